@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(spatula LANGUAGES CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SPATULA_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Debian 12 packages, found the standard way (see scripts/install_deps.sh).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco 2.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The repository root, so that tools find sim/models/ when run from anywhere.
+set(SPATULA_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(common)
+add_subdirectory(sim)
+add_subdirectory(planner)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+if(SPATULA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,7 @@
+add_executable(spatula
+  main.cc
+  model_command.cc
+)
+target_link_libraries(spatula PRIVATE spatula::planner spatula::sim CLI11::CLI11)
+# Put the tool at the top of the build tree: build/<preset>/spatula.
+set_target_properties(spatula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

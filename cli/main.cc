@@ -1,0 +1,18 @@
+// spatula: plans and tests nonprehensile burger manipulation.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"spatula: direct-collocation planning and simulation of burger flipping"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  spatula::cli::AddModelCommand(&app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return exit_code;
+}
