@@ -8,18 +8,18 @@
 <mujoco model="spatula_kitchen">
   <compiler angle="radian" autolimits="false"/>
 
-  <!-- 1 ms: the blade is 1 mm thick and the patty lands on it at up to
-       ~1 m/s during a scoop or a flip; at 2 ms a contact can be first seen
-       half a blade deep, and the patty then jitters on the blade. Elliptic
-       cones match the friction cone of the paper's Constraint 8 (a pyramid
-       would let the patty slide earlier on the diagonals). multiccd gives the
-       flat patty faces several contacts on the flat grill and blade, so they
-       rest flat instead of rocking on one point. -->
+  <!-- 1 ms: the grill's stiff contact (time constant 5 ms) wants at least
+       a few steps per time constant (MuJoCo's safety clamp is 2), and an
+       open-loop flip that lands all nine Table I burgers upside down at
+       1 ms misses two of them at 2 ms. Elliptic cones: isotropic Coulomb
+       friction, like the circular cone of Constraint 8 (eq. 20). multiccd
+       gives the patty's core cylinder several contacts on a flat face
+       instead of one; the rim capsules would keep it flat anyway. -->
   <option timestep="0.001" gravity="0 0 -9.81" cone="elliptic" integrator="Euler">
     <flag multiccd="enable"/>
   </option>
 
-  <size nkey="1"/>
+  <statistic center="0.55 -0.1 0.3" extent="1.0"/>
 
   <!-- Llvmpipe-friendly rendering: no shadow map, no multisampling. -->
   <visual>
@@ -48,15 +48,19 @@
       <geom contype="2" conaffinity="1" rgba="0.93 0.55 0.1 1"/>
     </default>
     <default class="tool">
-      <!-- priority 1: the blade's own friction (0.4) decides blade-burger
-           contacts; by default MuJoCo would take the burger's or the
-           grill's maximum. -->
-      <geom contype="2" conaffinity="1" priority="1" friction="0.4 0.005 0.0001"
+      <!-- priority 2 (above the grill's 1 and the burger's 0): the blade's
+           own friction 0.4 decides both blade-burger and blade-grill
+           contacts; MuJoCo would otherwise take the larger of the two. -->
+      <geom contype="2" conaffinity="1" priority="2" friction="0.4 0.005 0.0001"
             rgba="0.78 0.8 0.82 1"/>
     </default>
     <default class="burger">
       <geom contype="1" conaffinity="3" priority="0" friction="0.4 0.005 0.0001"
             rgba="0.55 0.33 0.2 1"/>
+      <default class="rim">
+        <!-- Radius half the patty's thickness; 16 of them close the ring. -->
+        <geom type="capsule" size="0.0075 0.0084"/>
+      </default>
     </default>
     <default class="mark">
       <geom contype="0" conaffinity="0"/>
@@ -96,11 +100,17 @@
     <!-- Near top-down views. overhead: image up = +x, right = -y; at
          fovy 45 from 1.23 m above the grill it sees 1.36 x 1.02 m. -->
     <camera name="overhead" pos="0.75 -0.15 1.30" xyaxes="0 -1 0 1 0 0" fovy="45"/>
-    <camera name="side" pos="0.60 -1.70 0.65" xyaxes="1 0 0 0 0.296 0.955" fovy="50"/>
+    <camera name="side" pos="0.25 -1.35 0.85" xyaxes="0.952 -0.305 0 0.127 0.396 0.909" fovy="50"/>
 
-    <!-- The arm. Zero pose: upper arm vertical, forearm horizontal along +x,
-         joint4 and joint6 axes along +x, joint5 axis along y; the blade is
-         then flat with its tip toward +x. -->
+    <!-- The arm, after a Fanuc LR Mate 200iD/7L (a1 0.05, d1 0.33, a2 0.44,
+         a3 0.035, d6 0.08) but with the forearm d4 = 0.47 m instead of
+         0.42: with 0.42 the flat blade at the grill corner (0.95, -0.55) is
+         out of reach (it needs 0.875 m from shoulder to wrist centre).
+         Zero pose: upper arm vertical, forearm horizontal along +x, joint4
+         and joint6 axes along +x, joint5 axis along y; the blade is then
+         flat with its tip toward +x. Joint ranges are LR Mate-like and hold
+         every grill and tray pose with >= 0.48 rad to spare. Joint damping 0
+         (eq. (1) has none); armature = rotor inertia. -->
     <body name="link1" pos="0 0 0">
       <joint name="joint1" type="hinge" axis="0 0 1" range="-2.96 2.96" armature="0.04"/>
       <geom name="link1_base" class="robot" type="cylinder" fromto="0 0 0.01 0 0 0.22"
@@ -145,8 +155,9 @@
                      0.15 m ahead of the flange and 0.11 m below it, so joint6
                      rolls it about an axis along its length (the flip) and the
                      wrist stays 0.11 m above a blade lying on the grill. The
-                     thin leg meets the blade on top of its back edge and rises
-                     backward, away from a patty on the blade. -->
+                     thin leg rises backward from above the blade's back edge,
+                     away from a patty on the blade; it stops 3 mm above the
+                     blade so that only the blade touches a grill it lies on. -->
                 <body name="spatula" pos="0 0 0">
                   <geom name="handle_shank" class="tool" type="capsule"
                         fromto="0 0 0 0.035 0 0" size="0.008" mass="0.05"/>
@@ -173,28 +184,28 @@
       <freejoint name="burger_free"/>
       <inertial pos="0 0 0" mass="0.11" diaginertia="7.08e-5 7.08e-5 1.375e-4"/>
       <geom name="burger_core" class="burger" type="cylinder" size="0.0425 0.0075"/>
-      <geom name="burger_rim0"  class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0425  0.0000 0" zaxis=" 0.0000  1.0000 0"/>
-      <geom name="burger_rim1"  class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0393  0.0163 0" zaxis="-0.3827  0.9239 0"/>
-      <geom name="burger_rim2"  class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0301  0.0301 0" zaxis="-0.7071  0.7071 0"/>
-      <geom name="burger_rim3"  class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0163  0.0393 0" zaxis="-0.9239  0.3827 0"/>
-      <geom name="burger_rim4"  class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0000  0.0425 0" zaxis="-1.0000  0.0000 0"/>
-      <geom name="burger_rim5"  class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0163  0.0393 0" zaxis="-0.9239 -0.3827 0"/>
-      <geom name="burger_rim6"  class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0301  0.0301 0" zaxis="-0.7071 -0.7071 0"/>
-      <geom name="burger_rim7"  class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0393  0.0163 0" zaxis="-0.3827 -0.9239 0"/>
-      <geom name="burger_rim8"  class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0425  0.0000 0" zaxis=" 0.0000 -1.0000 0"/>
-      <geom name="burger_rim9"  class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0393 -0.0163 0" zaxis=" 0.3827 -0.9239 0"/>
-      <geom name="burger_rim10" class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0301 -0.0301 0" zaxis=" 0.7071 -0.7071 0"/>
-      <geom name="burger_rim11" class="burger" type="capsule" size="0.0075 0.0084" pos="-0.0163 -0.0393 0" zaxis=" 0.9239 -0.3827 0"/>
-      <geom name="burger_rim12" class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0000 -0.0425 0" zaxis=" 1.0000  0.0000 0"/>
-      <geom name="burger_rim13" class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0163 -0.0393 0" zaxis=" 0.9239  0.3827 0"/>
-      <geom name="burger_rim14" class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0301 -0.0301 0" zaxis=" 0.7071  0.7071 0"/>
-      <geom name="burger_rim15" class="burger" type="capsule" size="0.0075 0.0084" pos=" 0.0393 -0.0163 0" zaxis=" 0.3827  0.9239 0"/>
+      <geom name="burger_rim0" class="rim" pos="0.0425 0.0000 0" zaxis="0.0000 1.0000 0"/>
+      <geom name="burger_rim1" class="rim" pos="0.0393 0.0163 0" zaxis="-0.3827 0.9239 0"/>
+      <geom name="burger_rim2" class="rim" pos="0.0301 0.0301 0" zaxis="-0.7071 0.7071 0"/>
+      <geom name="burger_rim3" class="rim" pos="0.0163 0.0393 0" zaxis="-0.9239 0.3827 0"/>
+      <geom name="burger_rim4" class="rim" pos="0.0000 0.0425 0" zaxis="-1.0000 0.0000 0"/>
+      <geom name="burger_rim5" class="rim" pos="-0.0163 0.0393 0" zaxis="-0.9239 -0.3827 0"/>
+      <geom name="burger_rim6" class="rim" pos="-0.0301 0.0301 0" zaxis="-0.7071 -0.7071 0"/>
+      <geom name="burger_rim7" class="rim" pos="-0.0393 0.0163 0" zaxis="-0.3827 -0.9239 0"/>
+      <geom name="burger_rim8" class="rim" pos="-0.0425 0.0000 0" zaxis="0.0000 -1.0000 0"/>
+      <geom name="burger_rim9" class="rim" pos="-0.0393 -0.0163 0" zaxis="0.3827 -0.9239 0"/>
+      <geom name="burger_rim10" class="rim" pos="-0.0301 -0.0301 0" zaxis="0.7071 -0.7071 0"/>
+      <geom name="burger_rim11" class="rim" pos="-0.0163 -0.0393 0" zaxis="0.9239 -0.3827 0"/>
+      <geom name="burger_rim12" class="rim" pos="0.0000 -0.0425 0" zaxis="1.0000 0.0000 0"/>
+      <geom name="burger_rim13" class="rim" pos="0.0163 -0.0393 0" zaxis="0.9239 0.3827 0"/>
+      <geom name="burger_rim14" class="rim" pos="0.0301 -0.0301 0" zaxis="0.7071 0.7071 0"/>
+      <geom name="burger_rim15" class="rim" pos="0.0393 -0.0163 0" zaxis="0.3827 0.9239 0"/>
       <!-- Visual only: the top starts raw (pink), the bottom is seared
            (dark brown), so a camera can tell which side is up. -->
       <geom name="burger_top_mark" class="mark" type="cylinder" size="0.040 0.0004"
             pos="0 0 0.0073" rgba="0.78 0.42 0.40 1"/>
       <geom name="burger_bottom_mark" class="mark" type="cylinder" size="0.040 0.0004"
-            pos="0 0 -0.0073" rgba="0.25 0.13 0.06 1"/>
+            pos="0 0 -0.0073" rgba="0.42 0.22 0.10 1"/>
     </body>
   </worldbody>
 
