@@ -17,6 +17,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -25,6 +26,7 @@ set(SPATULA_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(common)
 add_subdirectory(sim)
+add_subdirectory(vision)
 add_subdirectory(planner)
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -98,3 +98,77 @@ BENCHMARK(BM_SiteKinematicsAutoDiff18);
 
 }  // namespace
 }  // namespace spatula::planner
+
+namespace spatula::planner {
+namespace {
+
+template <typename F>
+void WithNodeJets(F f) {
+  Fixture& fx = Get();
+  JointVec<NodeJet> q, qd, qdd;
+  for (int i = 0; i < kNumJoints; ++i) {
+    q[i] = NodeJet::Variable(fx.q[i], i);
+    qd[i] = NodeJet::Variable(fx.qd[i], 6 + i);
+    qdd[i] = NodeJet::Variable(fx.qdd[i], 12 + i);
+  }
+  f(fx, q, qd, qdd);
+}
+
+void BM_InverseDynamicsJet2(benchmark::State& state) {
+  WithNodeJets([&](Fixture& fx, auto& q, auto& qd, auto& qdd) {
+    for (auto _ : state) benchmark::DoNotOptimize(fx.robot.InverseDynamics<NodeJet>(q, qd, qdd));
+  });
+}
+BENCHMARK(BM_InverseDynamicsJet2);
+
+void BM_SiteKinematicsJet2(benchmark::State& state) {
+  WithNodeJets([&](Fixture& fx, auto& q, auto& qd, auto& qdd) {
+    for (auto _ : state) benchmark::DoNotOptimize(fx.robot.SiteKinematics<NodeJet>(q, qd, qdd));
+  });
+}
+BENCHMARK(BM_SiteKinematicsJet2);
+
+}  // namespace
+}  // namespace spatula::planner
+
+namespace spatula::planner {
+namespace {
+
+void BM_InverseDynamicsFwd18(benchmark::State& state) {
+  Fixture& fx = Get();
+  JointVec<NodeFwd> q, qd, qdd;
+  for (int i = 0; i < kNumJoints; ++i) {
+    q[i] = NodeFwd::Variable(fx.q[i], i);
+    qd[i] = NodeFwd::Variable(fx.qd[i], 6 + i);
+    qdd[i] = NodeFwd::Variable(fx.qdd[i], 12 + i);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(fx.robot.InverseDynamics<NodeFwd>(q, qd, qdd));
+}
+BENCHMARK(BM_InverseDynamicsFwd18);
+
+// Exact Hessian of lambda^T u by forward-over-reverse: record, then sweep.
+void BM_InverseDynamicsHessianTape(benchmark::State& state) {
+  Fixture& fx = Get();
+  Tape<NodeFwd> tape;
+  std::vector<NodeFwd> adjoint;
+  for (auto _ : state) {
+    tape.Clear();
+    ScopedTape<NodeFwd> scope(&tape);
+    JointVec<NodeRev> q, qd, qdd;
+    for (int i = 0; i < kNumJoints; ++i) {
+      q[i] = NodeRev::Input(NodeFwd::Variable(fx.q[i], i));
+      qd[i] = NodeRev::Input(NodeFwd::Variable(fx.qd[i], 6 + i));
+      qdd[i] = NodeRev::Input(NodeFwd::Variable(fx.qdd[i], 12 + i));
+    }
+    const JointVec<NodeRev> u = fx.robot.InverseDynamics<NodeRev>(q, qd, qdd);
+    adjoint.assign(tape.size(), NodeFwd(0.0));
+    for (int i = 0; i < kNumJoints; ++i) adjoint[u[i].id] += NodeFwd(1.0 + i);
+    tape.Reverse(&adjoint);
+    benchmark::DoNotOptimize(adjoint[0].g[0]);
+    state.counters["tape_entries"] = tape.size();
+  }
+}
+BENCHMARK(BM_InverseDynamicsHessianTape);
+
+}  // namespace
+}  // namespace spatula::planner

@@ -1,11 +1,51 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
+
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
 
 namespace spatula::cli {
 
 /// Each subcommand registers its options on `app` and sets its callback. The
 /// callback's exit code goes to `*exit_code` (0 ok, 1 failure, 2 bad input).
 void AddModelCommand(CLI::App* app, int* exit_code);
+/// `spatula render`: the world, rendered off-screen, to a PNG (cli/render_command.cc).
+void AddRenderCommand(CLI::App* app, int* exit_code);
+/// `spatula detect`: render the overhead camera, detect burgers, compare with
+/// the truth (cli/detect_command.cc).
+void AddDetectCommand(CLI::App* app, int* exit_code);
+/// `spatula plan`: translate or pickup-and-flip to plan.json (cli/plan_command.cc).
+void AddPlanCommand(CLI::App* app, int* exit_code);
+
+/// Parses "a,b,c" into numbers; false on anything else (NaN and inf included).
+bool ParseNumberList(const std::string& text, std::vector<double>* values);
+
+/// The kitchen set up for a picture, shared by render and detect.
+struct KitchenScene {
+  sim::ModelPtr model;
+  sim::DataPtr data;
+  sim::KitchenLayout layout;
+  /// Height of the burger's top face above its body origin, along body z, m
+  /// (from the burger's collision geoms).
+  double burger_top_offset_m = 0;
+  /// Thickness of the burger, m (same source).
+  double burger_thickness_m = 0;
+};
+
+/// Loads the world at `model_path`, resets it to the home keyframe, if `park`
+/// turns joint1 to the end of its range nearest pi (the arm behind its base,
+/// out of the overhead camera's view), and if `burger_xy` is not empty ("X,Y",
+/// m, world) lays the burger flat on the grill there; then mj_forward. On bad
+/// input prints "spatula <command>: ..." and returns 2; otherwise 0.
+int LoadKitchenScene(const std::string& command, const std::string& model_path,
+                     const std::string& burger_xy, bool park, KitchenScene* scene);
+
+/// p_W of the centre of the burger's top face now, m, world.
+Eigen::Vector3d BurgerTopCentre(const KitchenScene& scene);
 
 }  // namespace spatula::cli

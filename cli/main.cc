@@ -8,6 +8,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   spatula::cli::AddModelCommand(&app, &exit_code);
+  spatula::cli::AddPlanCommand(&app, &exit_code);
+  spatula::cli::AddRenderCommand(&app, &exit_code);
+  spatula::cli::AddDetectCommand(&app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,8 +1,31 @@
 add_library(spatula_planner
   robot_model.cc
   friction_cone.cc
+  bezier.cc
+  segment_nlp.cc
+  ipopt_solver.cc
+  inverse_kinematics.cc
+  constraints.cc
+  initial_guess.cc
+  behaviors/behavior_common.cc
+  behaviors/translate.cc
+  behaviors/go_to.cc
+  behaviors/scoop.cc
+  behaviors/pickup.cc
+  behaviors/flip.cc
+  behaviors/turn_back.cc
+  world.cc
+  sequence_planner.cc
+  plan_io.cc
 )
 add_library(spatula::planner ALIAS spatula_planner)
 target_include_directories(spatula_planner PUBLIC ${PROJECT_SOURCE_DIR})
 # mujoco appears in robot_model.h (built from an mjModel), Eigen everywhere.
 target_link_libraries(spatula_planner PUBLIC Eigen3::Eigen mujoco::mujoco spatula::common)
+
+# Ipopt 3.11 from Debian: its cflags carry -DHAVE_CSTDDEF, which its headers need.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in.
+pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
+target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
+target_link_libraries(spatula_planner PRIVATE nlohmann_json::nlohmann_json)

@@ -48,7 +48,11 @@ Mat3<T> AxisAngle(const Eigen::Vector3d& axis, const T& angle) {
   Mat3<T> R;
   for (int r = 0; r < 3; ++r) {
     for (int col = 0; col < 3; ++col) {
-      R(r, col) = (r == col ? T(1) : T(0)) + s * K(r, col) + c1 * K2(r, col);
+      // Skip the structural zeros: for taped scalars every operation costs.
+      T entry = (r == col) ? T(1) : T(0);
+      if (K(r, col) != 0) entry = entry + s * K(r, col);
+      if (K2(r, col) != 0) entry = entry + c1 * K2(r, col);
+      R(r, col) = entry;
     }
   }
   return R;
@@ -325,6 +329,9 @@ Eigen::Matrix<double, 6, kNumJoints> RobotModel::SiteJacobian(const JointVec<dou
       const JointVec<T>&, const JointVec<T>&, const JointVec<T>&) const;
 SPATULA_INSTANTIATE(double)
 SPATULA_INSTANTIATE(NodeAutoDiff)
+SPATULA_INSTANTIATE(NodeJet)
+SPATULA_INSTANTIATE(NodeFwd)
+SPATULA_INSTANTIATE(NodeRev)
 #undef SPATULA_INSTANTIATE
 
 }  // namespace spatula::planner

@@ -4,6 +4,10 @@
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "planner/jet1.h"
+#include "planner/jet2.h"
+#include "planner/reverse_ad.h"
+
 namespace spatula::planner {
 
 /// The arm has six revolute joints (paper, Section II-A: n = m = 6).
@@ -26,7 +30,22 @@ using AutoDiff = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
 /// with respect to (q, qd, qdd) of one node, 18 directions.
 using NodeAutoDiff = AutoDiff<3 * kNumJoints>;
 
-/// Value of a scalar, for double or AutoDiff.
+/// First-order jet over one node's (q, qd, qdd): exact Jacobian rows.
+using NodeFwd = Jet1<3 * kNumJoints>;
+/// Taped scalar over NodeFwd: forward-over-reverse exact Hessians of
+/// lambda-weighted node functions (what Ipopt's eval_h needs).
+using NodeRev = Rev<NodeFwd>;
+/// Dense second-order jet over one node's (q, qd, qdd): the slow, simple
+/// reference the tape is tested against.
+using NodeJet = Jet2<3 * kNumJoints>;
+
+/// Value of a scalar, for double, Jet2 or AutoDiff.
+template <int N>
+double ValueOf(const Jet2<N>& x) { return x.v; }
+template <int N>
+double ValueOf(const Jet1<N>& x) { return x.v; }
+template <typename V>
+double ValueOf(const Rev<V>& x) { return ValueOf(x.v); }
 inline double ValueOf(double x) { return x; }
 template <typename D>
 double ValueOf(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }

@@ -1,7 +1,17 @@
 add_library(spatula_sim
   model_loader.cc
   kitchen.cc
+  planner_world.cc
+  egl_context.cc
+  renderer.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)
 target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spatula_sim PUBLIC mujoco::mujoco spatula::common)
+target_link_libraries(spatula_sim PUBLIC mujoco::mujoco spatula::common spatula::planner)
+# Off-screen rendering: link EGL and GL ourselves (libmujoco looks GL up at
+# run time, in the process). The renderer fills vision's camera and image
+# types (Eigen only); OpenCV is used privately, to encode PNGs.
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+target_link_libraries(spatula_sim
+  PUBLIC spatula::vision_types
+  PRIVATE OpenGL::EGL OpenGL::OpenGL opencv_core opencv_imgproc opencv_imgcodecs)

@@ -20,9 +20,33 @@ spatula_test(planner_robot_model_test
 spatula_test(planner_friction_cone_test
   SOURCES planner/friction_cone_test.cc
   LABELS unit LIBS spatula::planner)
+spatula_test(planner_jet2_test
+  SOURCES planner/jet2_test.cc
+  LABELS unit LIBS spatula::planner)
+spatula_test(planner_bezier_test
+  SOURCES planner/bezier_test.cc
+  LABELS unit LIBS spatula::planner)
+spatula_test(planner_segment_nlp_test
+  SOURCES planner/segment_nlp_test.cc
+  LABELS unit LIBS spatula::planner spatula::sim)
+spatula_test(planner_plan_verification_test
+  SOURCES planner/plan_verification_test.cc
+  LABELS "integration;slow" LIBS spatula::planner spatula::sim)
 spatula_test(sim_model_loader_test
   SOURCES sim/model_loader_test.cc
   LABELS unit LIBS spatula::sim)
+spatula_test(sim_renderer_test
+  SOURCES sim/renderer_test.cc
+  LABELS integration LIBS spatula::sim opencv_imgcodecs)
+spatula_test(vision_camera_model_test
+  SOURCES vision/camera_model_test.cc
+  LABELS unit LIBS spatula::vision_types)
+spatula_test(vision_burger_detector_unit_test
+  SOURCES vision/burger_detector_unit_test.cc
+  LABELS unit LIBS spatula::vision opencv_imgproc)
+spatula_test(vision_burger_detector_test
+  SOURCES vision/burger_detector_test.cc
+  LABELS integration LIBS spatula::vision spatula::sim)
 
 # The command-line tool, as a user runs it.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
@@ -32,3 +56,21 @@ add_test(NAME cli.model_not_a_kitchen
   COMMAND bash ${expect} 2 "missing or wrong" $<TARGET_FILE:spatula> model
           --model ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty_world.xml)
 set_tests_properties(cli.model_missing_file cli.model_not_a_kitchen PROPERTIES LABELS unit)
+add_test(NAME cli.render_burger_off_the_grill
+  COMMAND bash ${expect} 2 "outside the grill" $<TARGET_FILE:spatula> render --burger 1.9,0
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_render.png)
+add_test(NAME cli.render_writes_png
+  COMMAND bash ${expect} 0 "wrote" $<TARGET_FILE:spatula> render --burger 0.8,-0.3
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_render.png)
+add_test(NAME cli.detect_finds_the_burger
+  COMMAND bash ${expect} 0 "found 1 burger" $<TARGET_FILE:spatula> detect --park
+          --burger 0.7,-0.2 --overlay ${CMAKE_CURRENT_BINARY_DIR}/cli_detect.png)
+# No EGL vendor (libglvnd finds none): a clear message and exit 1, no crash.
+add_test(NAME cli.render_without_egl_fails_cleanly
+  COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
+          bash ${expect} 1 "no headless OpenGL context" $<TARGET_FILE:spatula> render
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_render.png)
+set_tests_properties(cli.render_burger_off_the_grill cli.render_without_egl_fails_cleanly
+  PROPERTIES LABELS unit)
+set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger PROPERTIES
+  LABELS integration)

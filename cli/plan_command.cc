@@ -1,0 +1,159 @@
+// spatula plan: plans translate or pickup-and-flip and writes plan.json.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "planner/plan_io.h"
+#include "planner/sequence_planner.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+
+namespace spatula::cli {
+namespace {
+
+struct PlanArgs {
+  std::string model = sim::kDefaultModelPath;
+  std::string behavior = "flip";
+  std::string burger;
+  std::string from = "home";
+  std::string to;
+  std::string out = "plan.json";
+  std::string cone = "physical";
+  double mu = 0.4;
+  double time_weight = 0;
+  double epsilon = 10;
+  int nodes = 21;
+  int print_level = 0;
+};
+
+int Fail(const std::string& message, int code = 2) {
+  std::fprintf(stderr, "spatula plan: %s\n", message.c_str());
+  return code;
+}
+
+void PrintSegment(const planner::PlannedSegment& s) {
+  std::printf("  %-10s %-28s iters %4d  %7.3f s  T %.3f s  cost %10.2f  violation %.1e%s\n",
+              s.name.c_str(), s.result.status_name.c_str(), s.result.iterations, s.result.solve_time_s,
+              s.result.trajectory.T, s.result.cost, s.result.max_violation,
+              s.attempts > 1 ? ("  (" + std::to_string(s.attempts) + " attempts)").c_str() : "");
+  if (!s.result.success) std::printf("    %s\n", s.message.c_str());
+}
+
+int RunPlan(const PlanArgs& args) {
+  std::string error;
+  sim::ModelPtr model = sim::LoadModelFromFile(args.model, &error);
+  if (!model) return Fail(error);
+  sim::KitchenLayout layout;
+  if (!sim::ResolveKitchenLayout(model.get(), args.model, &layout, &error)) return Fail(error);
+  planner::PlannerWorld world;
+  if (!sim::MakePlannerWorld(model.get(), layout, &world, &error)) return Fail(error);
+
+  planner::PlannerOptions options;
+  options.mu = args.mu;
+  options.num_nodes = args.nodes;
+  options.epsilon = args.epsilon;
+  options.time_weight = args.time_weight;
+  options.solver.print_level = args.print_level;
+  if (!planner::ParseConeModel(args.cone, &options.cone)) {
+    return Fail("--cone " + args.cone + " is not one of physical, pyramid, paper");
+  }
+  if (!options.IsValid(&error)) return Fail(error);
+
+  // Where the arm starts: home, or the blade flat at a point (by IK).
+  planner::SegmentStart start;
+  start.q = world.q_home;
+  if (args.from != "home") {
+    std::vector<double> p;
+    if (!ParseNumberList(args.from, &p) || p.size() != 3) {
+      return Fail("--from " + args.from + " must be 'home' or X,Y,Z in m");
+    }
+    planner::SitePoseTarget t;
+    t.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
+    const planner::IkResult ik = planner::SolveInverseKinematics(world.robot, t, world.q_home);
+    if (!ik.success) return Fail("--from " + args.from + ": the blade cannot lie flat there, " + ik.message);
+    start.q = ik.q;
+  }
+
+  planner::PlanFileHeader header;
+  header.model = sim::kDefaultModelPath == args.model ? args.model : args.model;
+  for (const char* j : sim::kJointNames) header.joint_names.push_back(j);
+  header.site = sim::kSpatulaSiteName;
+  header.mu = options.mu;
+  header.cone = planner::ConeModelName(options.cone);
+  header.behavior = args.behavior;
+
+  planner::Plan plan;
+  if (args.behavior == "flip") {
+    std::vector<double> p;
+    if (!ParseNumberList(args.burger, &p) || p.size() != 3) {
+      return Fail("--burger '" + args.burger + "' must be X,Y,Z in m (the burger's bottom centre)");
+    }
+    const Eigen::Vector3d p_b(p[0], p[1], p[2]);
+    if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
+    header.burger = p;
+    plan = planner::PlanPickupAndFlip(world, options, sim::BurgerParamsFromModel(model.get()), p_b, start);
+  } else if (args.behavior == "translate") {
+    std::vector<double> p;
+    if (!ParseNumberList(args.to, &p) || (p.size() != 3 && p.size() != 6)) {
+      return Fail("--to '" + args.to + "' must be X,Y,Z or X,Y,Z,ox,oy,oz (m, rad)");
+    }
+    planner::SitePoseTarget goal;
+    goal.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
+    if (p.size() == 6) goal.R_WS = planner::RotationFromEulerZYX<double>(Eigen::Vector3d(p[3], p[4], p[5]));
+    plan = planner::PlanTranslate(world, options, start, goal);
+  } else {
+    return Fail("--behavior " + args.behavior + " is not one of flip, translate");
+  }
+
+  std::printf("%s plan (%s cone, mu %.2f):\n", args.behavior.c_str(), header.cone.c_str(), options.mu);
+  for (const planner::PlannedSegment& s : plan.segments) PrintSegment(s);
+  std::printf("%s; total solve time %.3f s\n", plan.success ? "planned" : "FAILED", plan.total_solve_time_s);
+  if (!plan.success) std::printf("  %s\n", plan.message.c_str());
+  if (!planner::WritePlanJson(args.out, header, plan, &error)) return Fail(error, 1);
+  std::printf("wrote %s\n", args.out.c_str());
+  return plan.success ? 0 : 1;
+}
+
+}  // namespace
+
+bool ParseNumberList(const std::string& text, std::vector<double>* values) {
+  values->clear();
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) return false;
+      values->push_back(v);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return !values->empty();
+}
+
+void AddPlanCommand(CLI::App* app, int* exit_code) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app->add_subcommand("plan", "Plan a behaviour by direct collocation and write plan.json");
+  cmd->add_option("--behavior", args->behavior, "flip (pickup and flip) or translate")->capture_default_str();
+  cmd->add_option("--burger", args->burger, "flip: burger bottom centre X,Y,Z, m");
+  cmd->add_option("--from", args->from, "start: 'home' or the flat blade at X,Y,Z, m")->capture_default_str();
+  cmd->add_option("--to", args->to, "translate: goal X,Y,Z[,ox,oy,oz], m and rad");
+  cmd->add_option("--out", args->out, "plan file to write")->capture_default_str();
+  cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
+  cmd->add_option("--mu", args->mu, "friction coefficient for the cone")->capture_default_str();
+  cmd->add_option("--cone", args->cone, "physical, pyramid (eq. 5) or paper (eq. 20)")->capture_default_str();
+  cmd->add_option("--time-weight", args->time_weight, "cost weight on T besides sum u^2")->capture_default_str();
+  cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")->capture_default_str();
+  cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->capture_default_str();
+  cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
+  cmd->callback([args, exit_code] { *exit_code = RunPlan(*args); });
+}
+
+}  // namespace spatula::cli

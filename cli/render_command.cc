@@ -1,0 +1,217 @@
+// spatula render: the kitchen, rendered off-screen (EGL), to a PNG.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+#include "cli/commands.h"
+#include "sim/renderer.h"
+
+namespace spatula::cli {
+namespace {
+
+// Reach of a geom along its body's z axis from its centre, m, for the geom
+// types a patty is built of.
+double ZExtent(const mjModel* m, int g) {
+  const mjtNum* q = m->geom_quat + 4 * g;
+  mjtNum R[9];
+  mju_quat2Mat(R, q);
+  const mjtNum* s = m->geom_size + 3 * g;
+  const double az = std::abs(R[8]);  // |z of the geom's own z axis|
+  const double radial = std::sqrt(std::max(0.0, 1 - az * az));
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return s[0];
+    case mjGEOM_CAPSULE: return az * s[1] + s[0];
+    case mjGEOM_CYLINDER: return az * s[1] + radial * s[0];
+    case mjGEOM_BOX:
+      return std::abs(R[6]) * s[0] + std::abs(R[7]) * s[1] + std::abs(R[8]) * s[2];
+    default: return m->geom_rbound[g];
+  }
+}
+
+// Top and bottom of the burger's collision geoms along its body z, from the
+// body origin, m (visual marks, contype = conaffinity = 0, are paint on the
+// faces and do not count).
+void BurgerExtent(const mjModel* m, int body, double* top, double* bottom) {
+  *top = 0;
+  *bottom = 0;
+  for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    *top = std::max(*top, m->geom_pos[3 * g + 2] + ZExtent(m, g));
+    *bottom = std::min(*bottom, m->geom_pos[3 * g + 2] - ZExtent(m, g));
+  }
+}
+
+bool ParseXY(const std::string& text, double* x, double* y) {
+  char* end = nullptr;
+  *x = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != ',') return false;
+  const char* second = end + 1;
+  *y = std::strtod(second, &end);
+  return end != second && *end == '\0' && std::isfinite(*x) && std::isfinite(*y);
+}
+
+int RunRender(const std::string& model_path, const std::string& camera, int width, int height,
+              const std::string& burger_xy, bool park, int repeat, const std::string& out) {
+  KitchenScene scene;
+  if (const int code = LoadKitchenScene("render", model_path, burger_xy, park, &scene);
+      code != 0) {
+    return code;
+  }
+  const mjModel* m = scene.model.get();
+  if (mj_name2id(m, mjOBJ_CAMERA, camera.c_str()) < 0) {
+    std::string names;
+    for (int c = 0; c < m->ncam; ++c) {
+      const char* name = mj_id2name(m, mjOBJ_CAMERA, c);
+      names += std::string(c ? ", " : "") + (name ? name : "(unnamed)");
+    }
+    std::fprintf(stderr, "spatula render: --camera %s: the world has no such camera (it has %s)\n",
+                 camera.c_str(), names.c_str());
+    return 2;
+  }
+  sim::RendererOptions options;
+  options.width = width;
+  options.height = height;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    std::fprintf(stderr, "spatula render: %s\n", error.c_str());
+    return 2;
+  }
+  sim::RendererResult made = sim::Renderer::Create(m, options);
+  if (!made.renderer) {
+    std::fprintf(stderr, "spatula render: %s\n", made.message.c_str());
+    return made.status == sim::RendererStatus::kInvalidOptions ? 2 : 1;
+  }
+  std::printf("%s\n", made.message.c_str());
+
+  // The first frame pays for shader compilation; time the others.
+  sim::RenderResult frame = made.renderer->Render(m, scene.data.get(), camera);
+  std::vector<double> times_ms;
+  for (int i = 0; i < repeat && frame.ok(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    frame = made.renderer->Render(m, scene.data.get(), camera);
+    times_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+  }
+  if (!frame.ok()) {
+    std::fprintf(stderr, "spatula render: %s\n", frame.message.c_str());
+    return 1;
+  }
+  if (!times_ms.empty()) {
+    std::sort(times_ms.begin(), times_ms.end());
+    std::printf("render %d x %d px, camera %s: median %.1f ms over %zu frames (min %.1f, max %.1f)\n",
+                width, height, camera.c_str(), times_ms[times_ms.size() / 2], times_ms.size(),
+                times_ms.front(), times_ms.back());
+  }
+  if (!sim::WritePng(frame.image, out, &error)) {
+    std::fprintf(stderr, "spatula render: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %s (%d x %d px, camera %s)\n", out.c_str(), width, height, camera.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int LoadKitchenScene(const std::string& command, const std::string& model_path,
+                     const std::string& burger_xy, bool park, KitchenScene* scene) {
+  std::string error;
+  scene->model = sim::LoadModelFromFile(model_path, &error);
+  if (!scene->model) {
+    std::fprintf(stderr, "spatula %s: %s\n", command.c_str(), error.c_str());
+    return 2;
+  }
+  const mjModel* m = scene->model.get();
+  if (!sim::ResolveKitchenLayout(m, model_path, &scene->layout, &error)) {
+    std::fprintf(stderr, "spatula %s: %s\n", command.c_str(), error.c_str());
+    return 2;
+  }
+  scene->data = sim::MakeData(m);
+  mjData* d = scene->data.get();
+  mj_resetDataKeyframe(m, d, scene->layout.home_key_id);
+  double bottom = 0;
+  BurgerExtent(m, scene->layout.burger_body_id, &scene->burger_top_offset_m, &bottom);
+  scene->burger_thickness_m = scene->burger_top_offset_m - bottom;
+  if (park) {
+    const int j = scene->layout.joint_id[0];
+    const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+    d->qpos[scene->layout.qpos_adr[0]] = std::abs(hi - M_PI) <= std::abs(lo + M_PI) ? hi : lo;
+  }
+
+  if (!burger_xy.empty()) {
+    double x = 0, y = 0;
+    if (!ParseXY(burger_xy, &x, &y)) {
+      std::fprintf(stderr, "spatula %s: --burger '%s': expected X,Y in m, e.g. --burger 0.75,-0.15\n",
+                   command.c_str(), burger_xy.c_str());
+      return 2;
+    }
+    // The grill is an axis-aligned box in the world (ResolveKitchenLayout).
+    const int g = scene->layout.grill_geom_id;
+    const double* c = m->geom_pos + 3 * g;
+    const double* s = m->geom_size + 3 * g;
+    const double lo[2] = {c[0] - s[0], c[1] - s[1]}, hi[2] = {c[0] + s[0], c[1] + s[1]};
+    const double xy[2] = {x, y};
+    for (int i = 0; i < 2; ++i) {
+      if (xy[i] < lo[i] || xy[i] > hi[i]) {
+        std::fprintf(stderr, "spatula %s: --burger %c = %.3f m is outside the grill [%.3f, %.3f] m\n",
+                     command.c_str(), "xy"[i], xy[i], lo[i], hi[i]);
+        return 2;
+      }
+    }
+    // Flat on the grill: identity orientation, bottom face on the top face.
+    mjtNum* q = d->qpos + m->jnt_qposadr[scene->layout.burger_joint_id];
+    q[0] = x;
+    q[1] = y;
+    q[2] = scene->layout.grill_height_m - bottom;
+    q[3] = 1;
+    q[4] = q[5] = q[6] = 0;
+  }
+  mj_forward(m, d);
+  return 0;
+}
+
+Eigen::Vector3d BurgerTopCentre(const KitchenScene& scene) {
+  const int b = scene.layout.burger_body_id;
+  const mjtNum* p = scene.data->xpos + 3 * b;
+  const mjtNum* R = scene.data->xmat + 9 * b;  // row-major; column 2 is body z
+  return Eigen::Vector3d(p[0] + scene.burger_top_offset_m * R[2],
+                         p[1] + scene.burger_top_offset_m * R[5],
+                         p[2] + scene.burger_top_offset_m * R[8]);
+}
+
+void AddRenderCommand(CLI::App* app, int* exit_code) {
+  CLI::App* cmd = app->add_subcommand(
+      "render", "Render the world off-screen (EGL, home keyframe) to a PNG");
+  struct Args {
+    std::string model = sim::kDefaultModelPath;
+    std::string camera = sim::kOverheadCameraName;
+    int width = 640;
+    int height = 480;
+    std::string burger;
+    bool park = false;
+    int repeat = 0;
+    std::string out;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--model", args->model, "MJCF world file")->capture_default_str();
+  cmd->add_option("--camera", args->camera, "model camera to render")->capture_default_str();
+  cmd->add_option("--width", args->width, "image width, px")->capture_default_str();
+  cmd->add_option("--height", args->height, "image height, px")->capture_default_str();
+  cmd->add_option("--burger", args->burger, "lay the burger flat on the grill at X,Y (m, world)");
+  cmd->add_flag("--park", args->park,
+                "turn the arm (joint1) behind its base, out of the overhead camera's view");
+  cmd->add_option("--repeat", args->repeat,
+                  "render this many more frames and print the median time per frame")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "PNG file to write")->required();
+  cmd->callback([args, exit_code] {
+    *exit_code = RunRender(args->model, args->camera, args->width, args->height, args->burger,
+                           args->park, args->repeat, args->out);
+  });
+}
+
+}  // namespace spatula::cli

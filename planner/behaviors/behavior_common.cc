@@ -1,0 +1,60 @@
+#include "planner/behaviors/behavior_common.h"
+
+#include <Eigen/Geometry>
+
+#include "planner/constraints.h"
+
+namespace spatula::planner::internal {
+
+SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, std::string name,
+                     const SegmentStart& start, double t_min_s, double t_max_s) {
+  SegmentSpec spec;
+  spec.name = std::move(name);
+  spec.num_nodes = options.num_nodes;
+  spec.q_start = start.q;
+  spec.qd_start = start.qd;
+  spec.t_min_s = t_min_s;
+  spec.t_max_s = t_max_s;
+  spec.epsilon = options.epsilon;
+  spec.time_weight = options.time_weight;
+  spec.q_lower = world.robot.q_min();
+  spec.q_upper = world.robot.q_max();
+  spec.qd_limit = world.qd_limit_rad_s;
+  spec.qdd_limit = world.qdd_limit_rad_s2;
+  spec.u_limit = world.u_limit_nm;
+  // Node 0 is the given start state: configuration-only rows there would be
+  // constants, so Constraint 1 starts at node 1 (the speed row at node 0 too).
+  const std::vector<int> all = NodeRange(1, options.num_nodes - 1);
+  spec.constraints.push_back(SitePositionBox("spatula workspace (Constraint 1)", all,
+                                             world.site_lower_m, world.site_upper_m));
+  spec.constraints.push_back(
+      SiteSpeedAndAcceleration(all, world.site_speed_limit_m_s, world.site_accel_limit_m_s2));
+  return spec;
+}
+
+double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const JointVec<double>& q_goal) {
+  return GuessDuration(spec.q_start, q_goal, world.qd_limit_rad_s, 0.3, spec.t_min_s, spec.t_max_s);
+}
+
+bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
+                     const JointVec<double>& seed, const SegmentStart& start, double T,
+                     SegmentProblem* problem) {
+  const IkResult ik = SolveInverseKinematics(world.robot, goal, seed);
+  if (!ik.success) {
+    problem->ok = false;
+    problem->message = problem->spec.name + ": end pose " + ik.message;
+    return false;
+  }
+  problem->q_goal = ik.q;
+  if (T <= 0) T = DurationFor(world, problem->spec, ik.q);
+  problem->guess = TrajectoryFromControlPoints(world.robot, problem->spec.num_nodes,
+                                               BlendControlPoints(start.q, start.qd, ik.q, T), T);
+  problem->ok = true;
+  return true;
+}
+
+Eigen::Matrix3d PitchRotation(double o_y) {
+  return Eigen::AngleAxisd(o_y, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+
+}  // namespace spatula::planner::internal

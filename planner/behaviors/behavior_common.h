@@ -1,0 +1,29 @@
+#pragma once
+
+// Pieces every behaviour builder uses (internal to planner/behaviors/).
+
+#include <string>
+
+#include "planner/behaviors.h"
+#include "planner/initial_guess.h"
+
+namespace spatula::planner::internal {
+
+/// The spec every segment shares: start state, limits, time bounds, the
+/// workspace box and speed/acceleration bounds of Constraint 1.
+SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, std::string name,
+                     const SegmentStart& start, double t_min_s, double t_max_s);
+
+/// Solves IK for `goal` seeded at `seed`, then builds the blend guess from
+/// `start` to it. Fills problem->q_goal and guess, or ok = false.
+bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
+                     const JointVec<double>& seed, const SegmentStart& start, double T,
+                     SegmentProblem* problem);
+
+/// Duration guess inside the spec's bounds for a move to q_goal.
+double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const JointVec<double>& q_goal);
+
+/// Rotation about world y (the paper's pitch o_y).
+Eigen::Matrix3d PitchRotation(double o_y);
+
+}  // namespace spatula::planner::internal

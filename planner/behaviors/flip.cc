@@ -1,0 +1,53 @@
+// Flip (Section II-D2, Constraint 14): roll the blade by almost pi so that
+// the burger leaves it and lands on its other side; the cone holds for the
+// first 60 % of the nodes; the blade ends pointing down, clear of the grill.
+#include <cmath>
+
+#include "planner/behaviors/behavior_common.h"
+#include "planner/constraints.h"
+
+namespace spatula::planner {
+
+SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& options,
+                               const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                               const SegmentStart& start) {
+  SegmentProblem problem;
+  constexpr double kMinDurationS = 0.25, kMaxDurationS = 1.0;
+  problem.spec = internal::BaseSpec(world, options, kFlip, start, kMinDurationS, kMaxDurationS);
+  SegmentSpec& spec = problem.spec;
+  const int last = spec.num_nodes - 1;
+  const double h_g = p_b.z();
+  spec.end_at_rest = true;
+  const int contact_last =
+      static_cast<int>(std::floor(options.flip_contact_fraction * (spec.num_nodes - 1) + 1e-9));
+  spec.constraints.push_back(
+      FrictionCone(NodeRange(0, contact_last), options.mu, options.cone, world.robot.gravity_W()));
+  // Eq. (26), rows 2-4.
+  spec.constraints.push_back(BladeAxisBox("end blade normal (Constraint 14)", {last}, 2,
+                                          Eigen::Vector3d(-0.5, -0.5, -1.0), Eigen::Vector3d(0.0, 0.5, -0.8)));
+  spec.constraints.push_back(BladeAxisBox("blade direction (Constraint 14)", NodeRange(1, last), 0,
+                                          Eigen::Vector3d(0.6, -1.0, -1.0), Eigen::Vector3d(1.0, 1.0, 1.0)));
+  spec.constraints.push_back(SitePositionBox("end height (Constraint 14)", {last},
+                                             Eigen::Vector3d(-1e3, -1e3, h_g + 0.1),
+                                             Eigen::Vector3d(1e3, 1e3, h_g + 0.4)));
+  spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
+                                               h_g + 0.01, world.blade_length_m, world.blade_width_m));
+  // Guess: roll joint 6 (about an axis along the blade) by the flip roll, then
+  // IK to a pose that meets the end bounds: pitched slightly tip down so that
+  // the normal's x component is negative.
+  JointVec<double> q_rolled = start.q;
+  q_rolled[5] += options.flip_roll_rad;
+  Vec3<double> p_WS;
+  Mat3<double> R_WS;
+  world.robot.SitePose<double>(q_rolled, &p_WS, &R_WS);
+  SitePoseTarget goal;
+  goal.p_WS = p_WS;
+  goal.p_WS.z() = std::clamp(p_WS.z(), h_g + 0.15, h_g + 0.35);
+  const Vec3<double> o = EulerZYXFromRotation<double>(R_WS);
+  goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, 0.0));
+  (void)burger;
+  internal::GuessTowardPose(world, goal, q_rolled, start, -1, &problem);
+  return problem;
+}
+
+}  // namespace spatula::planner

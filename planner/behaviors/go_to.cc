@@ -1,0 +1,51 @@
+// Go to burger (Section II-D2, Constraint 10): from the start configuration to
+// the scoop-ready pose, blade pitched by o*_y with its tip at the burger's edge.
+#include "planner/behaviors/behavior_common.h"
+#include "planner/constraints.h"
+
+namespace spatula::planner {
+
+BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptions& options,
+                                   const BurgerParams& burger, const Eigen::Vector3d& p_b) {
+  BurgerTargets t;
+  // The paper's p_b.z is the grill surface under the burger; the site sits at
+  // the blade's mid-thickness, half a blade above it.
+  t.grill_height_m = p_b.z();
+  const double z_blade = p_b.z() + 0.5 * world.blade_thickness_m;
+  const double half_l = 0.5 * world.blade_length_m;
+  const double oy = options.scoop_pitch_rad;
+  // Constraint 10 / 11: tip at the burger's edge, p_b.x - d/2.
+  t.scoop_ready.p_WS = Eigen::Vector3d(p_b.x() - 0.5 * burger.diameter_m - half_l * std::cos(oy),
+                                       p_b.y(), z_blade + half_l * std::sin(oy));
+  t.scoop_ready.R_WS = internal::PitchRotation(oy);
+  t.under_burger.p_WS = Eigen::Vector3d(p_b.x(), p_b.y(), z_blade);
+  t.under_burger.R_WS = Eigen::Matrix3d::Identity();
+  // Constraint 13: 2 cm forward, 5 cm up, pitched back by 0.05 rad.
+  t.lifted.p_WS = Eigen::Vector3d(p_b.x() + 0.02, p_b.y(), z_blade + 0.05);
+  t.lifted.R_WS = internal::PitchRotation(-0.05);
+  return t;
+}
+
+SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& options,
+                               const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                               const SegmentStart& start) {
+  SegmentProblem problem;
+  constexpr double kMinDurationS = 0.3, kMaxDurationS = 1.5;
+  problem.spec = internal::BaseSpec(world, options, kGoTo, start, kMinDurationS, kMaxDurationS);
+  SegmentSpec& spec = problem.spec;
+  const int last = spec.num_nodes - 1;
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, burger, p_b);
+  const SitePoseTarget& goal = targets.scoop_ready;
+  // pdot = 0 and odot = 0 at the end: the arm stops there (Constraint 10).
+  spec.end_at_rest = true;
+  spec.constraints.push_back(SitePositionBox("end position (Constraint 10)", {last}, goal.p_WS, goal.p_WS));
+  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 10)", {last}, goal.R_WS));
+  // Keep the blade out of the grill on the way (its tip touches it at the end).
+  spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
+                                               targets.grill_height_m, world.blade_length_m,
+                                               world.blade_width_m));
+  internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
+  return problem;
+}
+
+}  // namespace spatula::planner

@@ -1,0 +1,30 @@
+// Pickup (Section II-D2, Constraint 13): lift the burger 5 cm and 2 cm
+// forward, blade pitched back by 0.05 rad, keeping it inside the cone.
+#include "planner/behaviors/behavior_common.h"
+#include "planner/constraints.h"
+
+namespace spatula::planner {
+
+SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions& options,
+                                 const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                                 const SegmentStart& start) {
+  SegmentProblem problem;
+  constexpr double kMinDurationS = 0.2, kMaxDurationS = 0.8;
+  problem.spec = internal::BaseSpec(world, options, kPickup, start, kMinDurationS, kMaxDurationS);
+  SegmentSpec& spec = problem.spec;
+  const int last = spec.num_nodes - 1;
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, burger, p_b);
+  const SitePoseTarget& goal = targets.lifted;
+  spec.end_at_rest = true;  // the flip starts from a held burger
+  spec.constraints.push_back(SitePositionBox("end position (Constraint 13)", {last}, goal.p_WS, goal.p_WS));
+  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 13)", {last}, goal.R_WS));
+  spec.constraints.push_back(
+      FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
+  spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
+                                               targets.grill_height_m, world.blade_length_m,
+                                               world.blade_width_m));
+  internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
+  return problem;
+}
+
+}  // namespace spatula::planner

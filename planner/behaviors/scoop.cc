@@ -1,0 +1,81 @@
+// Scoop (Section II-D2, Constraints 11, 12): slide the blade under the burger
+// with its front edge on the grill, ending flat under the burger.
+#include "planner/behaviors/behavior_common.h"
+#include "planner/constraints.h"
+
+namespace spatula::planner {
+
+SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions& options,
+                                const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                                const SegmentStart& start) {
+  SegmentProblem problem;
+  constexpr double kMinDurationS = 0.2, kMaxDurationS = 0.8;
+  problem.spec = internal::BaseSpec(world, options, kScoop, start, kMinDurationS, kMaxDurationS);
+  SegmentSpec& spec = problem.spec;
+  const int last = spec.num_nodes - 1;
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, burger, p_b);
+  const SitePoseTarget& goal = targets.under_burger;
+  // Decision: the scoop ends at rest under the burger; the pickup starts from rest.
+  spec.end_at_rest = true;
+  spec.constraints.push_back(SitePositionBox("end position (Constraint 11)", {last}, goal.p_WS, goal.p_WS));
+  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 11)", {last}, goal.R_WS));
+  // Constraint 12 at every node. The front edge's mid-thickness point rides
+  // half a blade thickness above the grill.
+  const double tip_height = targets.grill_height_m + 0.5 * world.blade_thickness_m;
+  // Node 0 is the fixed start and node N is pinned by the end pose: imposing
+  // the tip there too would add rows that are constant or redundant.
+  constexpr double kTipBelowM = 1.0e-3, kTipAboveM = 0.5e-3;
+  spec.constraints.push_back(
+      TipHeightBand(NodeRange(1, last - 1), tip_height, kTipBelowM, kTipAboveM, world.blade_length_m));
+  spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last - 1),
+                                               targets.grill_height_m - kTipBelowM, world.blade_length_m,
+                                               world.blade_width_m));
+  // A straight scoop: no roll, no yaw, no sideways drift (Constraint 1 bounds).
+  constexpr double kRollYawTolRad = 0.02, kSidewaysTolM = 0.003;
+  spec.constraints.push_back(SiteEulerBox(
+      "scoop orientation (Constraint 1)", NodeRange(1, last - 1),
+      Eigen::Vector3d(-kRollYawTolRad, -0.05, -kRollYawTolRad),
+      Eigen::Vector3d(kRollYawTolRad, options.scoop_pitch_rad + 0.05, kRollYawTolRad)));
+  spec.constraints.push_back(SitePositionBox(
+      "scoop line (Constraint 1)", NodeRange(1, last - 1),
+      Eigen::Vector3d(-1e3, p_b.y() - kSidewaysTolM, -1e3), Eigen::Vector3d(1e3, p_b.y() + kSidewaysTolM, 1e3)));
+
+  // Guess: IK along the straight tip-on-grill path, then a Bezier through it.
+  const IkResult end = SolveInverseKinematics(world.robot, goal, start.q);
+  if (!end.success) {
+    problem.message = std::string(kScoop) + ": end pose " + end.message;
+    return problem;
+  }
+  problem.q_goal = end.q;
+  constexpr int kWaypoints = 6;
+  std::vector<double> s;
+  std::vector<JointVec<double>> waypoints;
+  JointVec<double> seed = start.q;
+  for (int k = 1; k <= kWaypoints; ++k) {
+    const double f = static_cast<double>(k) / kWaypoints;
+    const double blend = f * f * (3 - 2 * f);  // smoothstep: starts and ends at rest
+    const double pitch = (1 - blend) * options.scoop_pitch_rad;
+    SitePoseTarget w;
+    w.R_WS = internal::PitchRotation(pitch);
+    const double x_tip = (1 - blend) * (targets.scoop_ready.p_WS.x() + 0.5 * world.blade_length_m *
+                                                                          std::cos(options.scoop_pitch_rad)) +
+                         blend * (goal.p_WS.x() + 0.5 * world.blade_length_m);
+    w.p_WS = Eigen::Vector3d(x_tip - 0.5 * world.blade_length_m * std::cos(pitch), p_b.y(),
+                             tip_height + 0.5 * world.blade_length_m * std::sin(pitch));
+    const IkResult ik = SolveInverseKinematics(world.robot, w, seed);
+    if (!ik.success) {
+      problem.message = std::string(kScoop) + ": scoop path " + ik.message;
+      return problem;
+    }
+    seed = ik.q;
+    s.push_back(f);
+    waypoints.push_back(ik.q);
+  }
+  const double T = 0.5 * (kMinDurationS + kMaxDurationS);
+  problem.guess = TrajectoryFromControlPoints(
+      world.robot, spec.num_nodes, FitControlPoints(start.q, start.qd, s, waypoints, T, true), T);
+  problem.ok = true;
+  return problem;
+}
+
+}  // namespace spatula::planner

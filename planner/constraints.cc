@@ -1,0 +1,105 @@
+#include "planner/constraints.h"
+
+#include <limits>
+
+namespace spatula::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+std::vector<int> NodeRange(int first, int last) {
+  std::vector<int> nodes;
+  for (int i = first; i <= last; ++i) nodes.push_back(i);
+  return nodes;
+}
+
+std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& lower,
+                                                      const Eigen::Vector3d& upper) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper,
+                            [](const auto& in, auto* out) {
+                              for (int r = 0; r < 3; ++r) out[r] = in.site.p_WS[r];
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> SiteOrientationEquals(std::string name, std::vector<int> nodes,
+                                                            const Eigen::Matrix3d& R_target) {
+  const Eigen::Matrix3d Rt = R_target.transpose();
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::Vector3d::Zero(),
+                            Eigen::Vector3d::Zero(), [Rt](const auto& in, auto* out) {
+                              using T = std::decay_t<decltype(out[0])>;
+                              const Mat3<T> E = Rt.template cast<T>() * in.site.R_WS;
+                              out[0] = 0.5 * (E(2, 1) - E(1, 2));
+                              out[1] = 0.5 * (E(0, 2) - E(2, 0));
+                              out[2] = 0.5 * (E(1, 0) - E(0, 1));
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> SiteEulerBox(std::string name, std::vector<int> nodes,
+                                                   const Eigen::Vector3d& lower,
+                                                   const Eigen::Vector3d& upper) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper,
+                            [](const auto& in, auto* out) {
+                              using T = std::decay_t<decltype(out[0])>;
+                              const Vec3<T> o = EulerZYXFromRotation<T>(in.site.R_WS);
+                              for (int r = 0; r < 3; ++r) out[r] = o[r];
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> SiteSpeedAndAcceleration(std::vector<int> nodes,
+                                                               double speed_m_s, double accel_m_s2) {
+  return MakeNodeConstraint("spatula speed and acceleration (Constraint 1)", std::move(nodes),
+                            Eigen::Vector2d(-kInf, -kInf),
+                            Eigen::Vector2d(speed_m_s * speed_m_s, accel_m_s2 * accel_m_s2),
+                            [](const auto& in, auto* out) {
+                              out[0] = in.site.v_WS.squaredNorm();
+                              out[1] = in.site.a_WS.squaredNorm();
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> FrictionCone(std::vector<int> nodes, double mu, ConeModel model,
+                                                   const Eigen::Vector3d& gravity_W) {
+  const int rows = ConeRowCount(model);
+  return MakeNodeConstraint("friction cone", std::move(nodes), Eigen::VectorXd::Zero(rows),
+                            Eigen::VectorXd::Constant(rows, kInf),
+                            [mu, model, gravity_W](const auto& in, auto* out) {
+                              FrictionConeRows(model, mu, in.site.R_WS, in.site.a_WS, gravity_W, out);
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::vector<int> nodes,
+                                                        double z_min, double length_m, double width_m) {
+  const double hl = 0.5 * length_m, hw = 0.5 * width_m;
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::Vector4d::Constant(z_min),
+                            Eigen::Vector4d::Constant(kInf), [hl, hw](const auto& in, auto* out) {
+                              const auto& R = in.site.R_WS;
+                              const double sx[4] = {1, 1, -1, -1}, sy[4] = {1, -1, 1, -1};
+                              for (int c = 0; c < 4; ++c) {
+                                out[c] = in.site.p_WS[2] + R(2, 0) * (sx[c] * hl) + R(2, 1) * (sy[c] * hw);
+                              }
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> TipHeightBand(std::vector<int> nodes, double height_m,
+                                                    double below_m, double above_m, double length_m) {
+  const double hl = 0.5 * length_m;
+  return MakeNodeConstraint("blade tip on the grill (Constraint 12)", std::move(nodes),
+                            Eigen::VectorXd::Constant(1, height_m - below_m),
+                            Eigen::VectorXd::Constant(1, height_m + above_m),
+                            [hl](const auto& in, auto* out) {
+                              out[0] = in.site.p_WS[2] + in.site.R_WS(2, 0) * hl;
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> BladeAxisBox(std::string name, std::vector<int> nodes, int axis,
+                                                   const Eigen::Vector3d& lower,
+                                                   const Eigen::Vector3d& upper) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper,
+                            [axis](const auto& in, auto* out) {
+                              for (int r = 0; r < 3; ++r) out[r] = in.site.R_WS(r, axis);
+                            });
+}
+
+}  // namespace spatula::planner

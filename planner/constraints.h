@@ -1,0 +1,62 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/friction_cone.h"
+#include "planner/node_constraint.h"
+
+namespace spatula::planner {
+
+/// Factories for the node constraints the behaviours are made of. Each takes
+/// the nodes it holds at; all quantities are of the spatula site S, world W.
+
+/// Constraint 1 / end positions: lower <= p_WS <= upper, m (equal for a target).
+std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& lower,
+                                                      const Eigen::Vector3d& upper);
+
+/// End orientation: R_WS = R_target, as the three rows of the skew part of
+/// R_target^T R_WS (zero at the target; the guess keeps away from the 180-degree twin).
+std::shared_ptr<const NodeConstraint> SiteOrientationEquals(std::string name, std::vector<int> nodes,
+                                                            const Eigen::Matrix3d& R_target);
+
+/// Constraint 1: orientation o = (o_x, o_y, o_z) (R = Rz Ry Rx) within bounds, rad.
+std::shared_ptr<const NodeConstraint> SiteEulerBox(std::string name, std::vector<int> nodes,
+                                                   const Eigen::Vector3d& lower,
+                                                   const Eigen::Vector3d& upper);
+
+/// Constraint 1: |v_WS| <= speed and |a_WS| <= accel (two squared rows).
+std::shared_ptr<const NodeConstraint> SiteSpeedAndAcceleration(std::vector<int> nodes,
+                                                               double speed_m_s, double accel_m_s2);
+
+/// Constraint 8 (and 14's first row): the burger does not slip.
+std::shared_ptr<const NodeConstraint> FrictionCone(std::vector<int> nodes, double mu, ConeModel model,
+                                                   const Eigen::Vector3d& gravity_W);
+
+/// The blade's four corners (mid-thickness) at least `z_min` high, m.
+std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::vector<int> nodes,
+                                                        double z_min, double length_m, double width_m);
+
+/// Constraint 12, eq. (24): the blade's front edge on the grill,
+/// p_z - (l_l / 2) sin(o_y) = h, written with R_WS(2,0) = -sin(o_y), within
+/// [h - below_m, h + above_m]. A band rather than an equality: with the
+/// outputs tied to degree-6 polynomials (Constraint 7) the equality at 19
+/// interior nodes over-determines the 18 free coefficients; pressing the tip a
+/// fraction of a millimetre into the grill is what a scoop does anyway.
+std::shared_ptr<const NodeConstraint> TipHeightBand(std::vector<int> nodes, double height_m,
+                                                    double below_m, double above_m, double length_m);
+
+/// Lower <= R_WS column `axis` <= upper (Constraint 14: the blade normal
+/// Fn = R e_z, axis 2; the blade direction R e_x, axis 0).
+std::shared_ptr<const NodeConstraint> BladeAxisBox(std::string name, std::vector<int> nodes, int axis,
+                                                   const Eigen::Vector3d& lower,
+                                                   const Eigen::Vector3d& upper);
+
+/// Nodes first..last inclusive.
+std::vector<int> NodeRange(int first, int last);
+
+}  // namespace spatula::planner

@@ -1,0 +1,239 @@
+#include "planner/ipopt_solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <unistd.h>
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include "common/demand.h"
+
+namespace spatula::planner {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+const char* StatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop (wall time)";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown";
+}
+
+// The TNLP view of a SegmentNlp.
+class SegmentTnlp : public Ipopt::TNLP {
+ public:
+  SegmentTnlp(SegmentNlp* nlp, const NodeTrajectory& guess, double max_wall_time_s)
+      : nlp_(nlp), max_wall_time_s_(max_wall_time_s), start_(std::chrono::steady_clock::now()) {
+    x0_.resize(nlp->num_vars());
+    nlp->Pack(guess, x0_.data());
+    x_final_ = x0_;
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = nlp_->num_vars();
+    m = nlp_->num_constraints();
+    nnz_jac = nlp_->jacobian_nonzeros();
+    nnz_h = nlp_->hessian_nonzeros();
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    nlp_->VariableBounds(x_l, x_u);
+    nlp_->ConstraintBounds(g_l, g_u);
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    SPATULA_DEMAND(init_x && !init_z && !init_lambda);
+    std::copy(x0_.begin(), x0_.end(), x);
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = nlp_->Cost(x);
+    return true;
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    nlp_->CostGradient(x, grad);
+    return true;
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    nlp_->Constraints(x, g);
+    return true;
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      nlp_->JacobianStructure(rows, cols);
+    } else {
+      nlp_->JacobianValues(x, values);
+    }
+    return true;
+  }
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      nlp_->HessianStructure(rows, cols);
+    } else {
+      nlp_->HessianValues(x, sigma, lambda, values);
+    }
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return elapsed < max_wall_time_s_;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    x_final_.assign(x, x + n);
+    cost_ = obj;
+  }
+
+  const std::vector<double>& x_final() const { return x_final_; }
+  double cost() const { return cost_; }
+  int iterations() const { return iterations_; }
+
+ private:
+  SegmentNlp* nlp_;
+  double max_wall_time_s_;
+  std::chrono::steady_clock::time_point start_;
+  std::vector<double> x0_, x_final_;
+  double cost_ = 0;
+  int iterations_ = 0;
+};
+
+}  // namespace
+
+bool SolverOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (max_iterations < 1) msg << "max_iterations = " << max_iterations << " must be >= 1";
+  else if (!(tolerance > 0)) msg << "tolerance = " << tolerance << " must be > 0";
+  else if (!(constraint_tolerance > 0)) msg << "constraint_tolerance = " << constraint_tolerance << " must be > 0";
+  else if (!(max_wall_time_s > 0)) msg << "max_wall_time_s = " << max_wall_time_s << " must be > 0";
+  else if (print_level < 0 || print_level > 12) msg << "print_level = " << print_level << " must be in [0, 12]";
+  *error = msg.str();
+  return error->empty();
+}
+
+double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* node) {
+  const int m = nlp->num_constraints();
+  std::vector<double> g(m), lo(m), hi(m);
+  nlp->Constraints(x, g.data());
+  nlp->ConstraintBounds(lo.data(), hi.data());
+  double worst = 0;
+  int worst_row = -1;
+  for (int r = 0; r < m; ++r) {
+    const double v = std::max({lo[r] - g[r], g[r] - hi[r], 0.0});
+    if (v > worst || !std::isfinite(g[r])) {
+      worst = std::isfinite(g[r]) ? v : INFINITY;
+      worst_row = r;
+    }
+  }
+  if (worst_row >= 0) {
+    if (group) *group = nlp->row_info()[worst_row].group;
+    if (node) *node = nlp->row_info()[worst_row].node;
+  }
+  return worst;
+}
+
+SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options) {
+  SolveResult result;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    result.message = nlp->spec().name + ": bad solver options: " + error;
+    result.trajectory = guess;
+    return result;
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(false);
+  Ipopt::OptionsList& o = *app->Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");  // no banner
+  o.SetIntegerValue("max_iter", options.max_iterations);
+  o.SetNumericValue("tol", options.tolerance);
+  o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  o.SetStringValue("linear_solver", "mumps");
+  o.SetIntegerValue("mumps_pivot_order", 0);  // AMD: a little faster on this structure
+  o.SetStringValue("hessian_approximation", "exact");
+  o.SetStringValue("mu_strategy", "adaptive");
+  std::string report_path;
+  if (options.derivative_test) {
+    o.SetStringValue("derivative_test", options.derivative_test_second_order ? "second-order" : "first-order");
+    o.SetNumericValue("derivative_test_perturbation", 1e-7);
+    o.SetNumericValue("derivative_test_tol", 1e-4);
+    report_path = (std::filesystem::temp_directory_path() /
+                   ("spatula_derivative_test_" + std::to_string(::getpid()) + ".txt"))
+                      .string();
+    o.SetStringValue("output_file", report_path);
+    o.SetIntegerValue("file_print_level", 5);
+    o.SetIntegerValue("max_iter", 1);
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.message = nlp->spec().name + ": Ipopt failed to initialise";
+    result.trajectory = guess;
+    return result;
+  }
+  Ipopt::SmartPtr<SegmentTnlp> tnlp = new SegmentTnlp(nlp, guess, options.max_wall_time_s);
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.status = static_cast<int>(status);
+  result.status_name = StatusName(status);
+  result.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.iterations = tnlp->iterations();
+  result.cost = tnlp->cost();
+  result.trajectory = nlp->Unpack(tnlp->x_final().data());
+  result.max_violation = MaxViolation(nlp, tnlp->x_final().data(), &result.worst_group, &result.worst_node);
+  if (options.derivative_test) {
+    std::ifstream in(report_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    result.derivative_test_report = text.str();
+    std::remove(report_path.c_str());
+    result.derivative_test_passed =
+        result.derivative_test_report.find("No errors detected by derivative checker") != std::string::npos;
+  }
+  std::ostringstream msg;
+  msg << nlp->spec().name << ": " << result.status_name << " after " << result.iterations
+      << " iterations, " << result.solve_time_s << " s, cost " << result.cost;
+  if (!result.success) {
+    msg << "; worst violation: " << result.worst_group;
+    if (result.worst_node >= 0) msg << " at node " << result.worst_node;
+    msg << " violated by " << result.max_violation;
+  }
+  result.message = msg.str();
+  return result;
+}
+
+}  // namespace spatula::planner

@@ -1,0 +1,133 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/bezier.h"
+#include "planner/node_constraint.h"
+#include "planner/robot_model.h"
+#include "planner/types.h"
+
+namespace spatula::planner {
+
+/// Joint trajectory sampled at the collocation nodes, row i = node i.
+struct NodeTrajectory {
+  Eigen::Matrix<double, Eigen::Dynamic, kNumJoints> q, qd, qdd, u;  ///< rad, rad/s, rad/s^2, N m
+  Eigen::Matrix<double, kBezierCoeffs, kNumJoints> alpha;  ///< Bezier coefficients, rad (eq. 15)
+  double T = 0;  ///< duration, s
+  int num_nodes() const { return static_cast<int>(q.rows()); }
+};
+
+/// One sub-behaviour's NLP (eq. 28): everything but the behaviour-specific
+/// node constraints is common (Constraints 2-7, 16).
+struct SegmentSpec {
+  std::string name;
+  int num_nodes = 21;  ///< N + 1; N must be even (Hermite-Simpson intervals)
+  JointVec<double> q_start = JointVec<double>::Zero();   ///< Constraint 16, rad
+  JointVec<double> qd_start = JointVec<double>::Zero();  ///< Constraint 16, rad/s
+  double t_min_s = 0.2, t_max_s = 3.0;  ///< Constraint 6
+  double epsilon = 10.0;  ///< output convergence rate of Constraint 7, 1/s
+  double torque_weight = 1.0;  ///< cost weight on sum of u_i^2 (eq. 6)
+  double time_weight = 0.0;    ///< optional cost weight on T, (N m)^2 / s
+  /// Constraint 4 and 5 bounds.
+  JointVec<double> q_lower, q_upper, qd_limit, qdd_limit, u_limit;
+  bool end_at_rest = false;  ///< qd_N = 0
+  bool fix_end_q = false;    ///< q_N = q_end (Constraint 15)
+  JointVec<double> q_end = JointVec<double>::Zero();
+  std::vector<std::shared_ptr<const NodeConstraint>> constraints;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// What one constraint row is, for reports ("friction cone at node 7").
+struct RowInfo {
+  std::string group;
+  int node = -1;  ///< -1 when the row is not tied to one node
+};
+
+/// The transcription of a SegmentSpec into an NLP with exact sparse first and
+/// second derivatives. Variables, per node i: (q_i, qd_i, qdd_i, u_i), then
+/// alpha (7 x 6, row-major by coefficient), then T: 21*24 + 42 + 1 = 547.
+/// Constraint rows, in order: dynamics (eq. 7) per node; Hermite-Simpson per
+/// interval (eqs. 8-9: the midpoint defect, then Simpson's rule); outputs
+/// (eq. 18) per node; y(0) = 0 and ydot(0) = 0; then the node constraints.
+class SegmentNlp {
+ public:
+  SegmentNlp(const RobotModel& robot, SegmentSpec spec);
+
+  int num_vars() const { return num_vars_; }
+  int num_constraints() const { return static_cast<int>(rows_.size()); }
+  int jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
+  int hessian_nonzeros() const { return static_cast<int>(hess_rows_.size()); }
+  const SegmentSpec& spec() const { return spec_; }
+  const std::vector<RowInfo>& row_info() const { return rows_; }
+
+  void VariableBounds(double* x_lower, double* x_upper) const;
+  void ConstraintBounds(double* g_lower, double* g_upper) const;
+  void JacobianStructure(int* rows, int* cols) const;
+  /// Lower triangle (row >= col).
+  void HessianStructure(int* rows, int* cols) const;
+
+  double Cost(const double* x) const;
+  void CostGradient(const double* x, double* grad) const;
+  void Constraints(const double* x, double* g);
+  void JacobianValues(const double* x, double* values);
+  /// sigma * Hessian(cost) + sum_r lambda_r Hessian(g_r), lower triangle.
+  void HessianValues(const double* x, double sigma, const double* lambda, double* values);
+
+  void Pack(const NodeTrajectory& traj, double* x) const;
+  NodeTrajectory Unpack(const double* x) const;
+
+  /// Node times t_i = i T / N for duration T.
+  Eigen::VectorXd NodeTimes(double T) const;
+
+  int q_index(int node, int j) const { return kNodeVars * node + j; }
+  int qd_index(int node, int j) const { return kNodeVars * node + kNumJoints + j; }
+  int qdd_index(int node, int j) const { return kNodeVars * node + 2 * kNumJoints + j; }
+  int u_index(int node, int j) const { return kNodeVars * node + 3 * kNumJoints + j; }
+  int alpha_index(int k, int j) const { return alpha_offset_ + kNumJoints * k + j; }
+  int T_index() const { return num_vars_ - 1; }
+
+ private:
+  static constexpr int kNodeVars = 4 * kNumJoints;
+  static constexpr int kJetVars = 3 * kNumJoints;
+
+  // The dynamics and node-constraint rows at every node for the point `x`:
+  // values only (doubles, cheap: line-search trial points) or with exact
+  // gradients (NodeFwd). Recomputed only when x changes or derivatives are
+  // asked for. Hessians are taped per node in HessianValues.
+  void EvaluateNodes(const double* x, bool with_derivatives);
+  // Emits the Jacobian in one fixed order: structure when `values` is null.
+  void EmitJacobian(const double* x, double* values);
+
+  const RobotModel& robot_;
+  SegmentSpec spec_;
+  int num_vars_ = 0;
+  int alpha_offset_ = 0;
+  int num_intervals_ = 0;
+  std::vector<BernsteinBasis> basis_;  // per node at s_i = i/N
+  std::vector<RowInfo> rows_;
+  std::vector<double> g_lower_, g_upper_;
+  int collocation_row_ = 0, output_row_ = 0, initial_row_ = 0, node_constraint_row_ = 0;
+  // Node constraints active at each node: (constraint index, first row).
+  std::vector<std::vector<std::pair<int, int>>> node_constraints_;
+
+  std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> hess_rows_, hess_cols_;
+  std::vector<std::vector<int>> node_hess_slot_;  // per node, packed 18x18 -> slot
+  std::vector<int> t_row_slot_;                   // (T, var) slot per var, -1 if none
+  std::vector<int> u_diag_slot_;                  // per node*6+j
+
+  // Cache of the node jets.
+  std::vector<double> cached_x_;
+  bool cached_derivatives_ = false;
+  // Per node: the 6 dynamics rows, then the node constraints' rows.
+  std::vector<std::vector<double>> node_values_;
+  std::vector<std::vector<NodeFwd::Grad>> node_grads_;  // d row / d (q, qd, qdd)
+  Tape<NodeFwd> tape_;  // reused by HessianValues
+};
+
+}  // namespace spatula::planner

@@ -1,0 +1,134 @@
+#include "planner/sequence_planner.h"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "planner/initial_guess.h"
+
+namespace spatula::planner {
+namespace {
+
+SegmentStart EndOf(const NodeTrajectory& traj) {
+  SegmentStart s;
+  const int last = traj.num_nodes() - 1;
+  s.q = traj.q.row(last).transpose();
+  s.qd = traj.qd.row(last).transpose();
+  return s;
+}
+
+}  // namespace
+
+bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error) {
+  std::ostringstream msg;
+  const char* axis[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(p_b[i])) {
+      msg << "burger location " << axis[i] << " = " << p_b[i] << " is not a finite number";
+      *error = msg.str();
+      return false;
+    }
+  }
+  auto check = [&](int i, double lo, double hi) {
+    if (p_b[i] < lo || p_b[i] > hi) {
+      msg << "burger location " << axis[i] << " = " << p_b[i] << " m is outside the grill [" << lo << ", "
+          << hi << "] m";
+      return false;
+    }
+    return true;
+  };
+  constexpr double kHeightToleranceM = 0.01;  // grill height perturbations are millimetres
+  const bool ok = check(0, world.grill_x_range_m[0], world.grill_x_range_m[1]) &&
+                  check(1, world.grill_y_range_m[0], world.grill_y_range_m[1]) &&
+                  check(2, world.grill_height_m - kHeightToleranceM, world.grill_height_m + kHeightToleranceM);
+  *error = msg.str();
+  return ok;
+}
+
+PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options, SegmentProblem problem) {
+  PlannedSegment out;
+  out.name = problem.spec.name;
+  if (!problem.ok) {
+    out.message = problem.message;
+    out.result.message = problem.message;
+    out.result.status_name = "Not_Solved (no initial guess)";
+    return out;
+  }
+  SegmentNlp nlp(world.robot, problem.spec);
+  NodeTrajectory guess = problem.guess;
+  for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
+    out.attempts = attempt;
+    SolveResult r = SolveSegment(&nlp, guess, options.solver);
+    const double previous_time = out.result.solve_time_s;
+    out.result = std::move(r);
+    out.result.solve_time_s += previous_time;  // time of every attempt counts
+    if (out.result.success) break;
+    // Retry: the same path, stretched toward the upper time bound.
+    const double T = problem.spec.t_min_s +
+                     (problem.spec.t_max_s - problem.spec.t_min_s) * (0.5 + 0.25 * (attempt - 1));
+    guess = TrajectoryFromControlPoints(world.robot, problem.spec.num_nodes,
+                                        BlendControlPoints(problem.spec.q_start, problem.spec.qd_start,
+                                                           problem.q_goal, T),
+                                        T);
+  }
+  out.message = out.result.message;
+  if (out.attempts > 1) out.message += " (attempt " + std::to_string(out.attempts) + ")";
+  return out;
+}
+
+Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
+                       const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                       const SegmentStart& start) {
+  Plan plan;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    plan.message = "planner options: " + error;
+    return plan;
+  }
+  if (!ValidateBurgerLocation(world, p_b, &error)) {
+    plan.message = error;
+    return plan;
+  }
+  using Builder = std::function<SegmentProblem(const SegmentStart&)>;
+  const std::vector<Builder> builders = {
+      [&](const SegmentStart& s) { return MakeGoToProblem(world, options, burger, p_b, s); },
+      [&](const SegmentStart& s) { return MakeScoopProblem(world, options, burger, p_b, s); },
+      [&](const SegmentStart& s) { return MakePickupProblem(world, options, burger, p_b, s); },
+      [&](const SegmentStart& s) { return MakeFlipProblem(world, options, burger, p_b, s); },
+      [&](const SegmentStart& s) { return MakeTurnBackProblem(world, options, s); },
+  };
+  SegmentStart s = start;
+  plan.success = true;
+  for (const Builder& build : builders) {
+    PlannedSegment seg = SolveProblem(world, options, build(s));
+    plan.total_solve_time_s += seg.result.solve_time_s;
+    const bool ok = seg.result.success;
+    if (ok) s = EndOf(seg.result.trajectory);
+    plan.segments.push_back(std::move(seg));
+    if (!ok) {
+      plan.success = false;
+      plan.message = "failed at " + plan.segments.back().name + ": " + plan.segments.back().message;
+      return plan;
+    }
+  }
+  plan.message = "pickup and flip planned in " + std::to_string(plan.total_solve_time_s) + " s";
+  return plan;
+}
+
+Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options, const SegmentStart& start,
+                   const SitePoseTarget& goal) {
+  Plan plan;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    plan.message = "planner options: " + error;
+    return plan;
+  }
+  PlannedSegment seg = SolveProblem(world, options, MakeTranslateProblem(world, options, start, goal));
+  plan.total_solve_time_s = seg.result.solve_time_s;
+  plan.success = seg.result.success;
+  plan.message = seg.message;
+  plan.segments.push_back(std::move(seg));
+  return plan;
+}
+
+}  // namespace spatula::planner

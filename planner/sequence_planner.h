@@ -1,0 +1,50 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/behaviors.h"
+#include "planner/ipopt_solver.h"
+#include "planner/world.h"
+
+namespace spatula::planner {
+
+/// One solved (or failed) sub-behaviour of a plan.
+struct PlannedSegment {
+  std::string name;
+  SolveResult result;   ///< status, iterations, time, trajectory
+  int attempts = 0;     ///< initial guesses tried
+  std::string message;
+};
+
+/// A chain of segments, each starting at the previous one's end state
+/// (Constraint 16). Planning stops at the first segment that fails.
+struct Plan {
+  bool success = false;
+  std::vector<PlannedSegment> segments;
+  double total_solve_time_s = 0;  ///< sum over segments and attempts
+  std::string message;
+};
+
+/// Checks that a burger at p_b (m, world; bottom centre) can be planned for:
+/// finite, on the grill region of `world`. Returns false with a message
+/// naming the value and the bound.
+bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error);
+
+/// Pickup and flip: go_to, scoop, pickup, flip, turn_back.
+Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
+                       const BurgerParams& burger, const Eigen::Vector3d& p_b,
+                       const SegmentStart& start);
+
+/// Translate from `start` to `goal`.
+Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options,
+                   const SegmentStart& start, const SitePoseTarget& goal);
+
+/// Solves one built problem, retrying from other guesses (longer durations)
+/// when Ipopt fails.
+PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options,
+                            SegmentProblem problem);
+
+}  // namespace spatula::planner

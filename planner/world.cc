@@ -1,0 +1,34 @@
+#include "planner/world.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace spatula::planner {
+
+bool PlannerOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (num_nodes < 3 || (num_nodes - 1) % 2 != 0) {
+    msg << "num_nodes = " << num_nodes << " must be odd and >= 3";
+  } else if (!(epsilon > 0)) {
+    msg << "epsilon = " << epsilon << " must be > 0";
+  } else if (!(time_weight >= 0)) {
+    msg << "time_weight = " << time_weight << " must be >= 0";
+  } else if (!(mu > 0 && mu <= 2)) {
+    msg << "mu = " << mu << " must be in (0, 2]";
+  } else if (!(scoop_pitch_rad > 0 && scoop_pitch_rad < 1.2)) {
+    msg << "scoop_pitch_rad = " << scoop_pitch_rad << " must be in (0, 1.2)";
+  } else if (!(flip_contact_fraction >= 0 && flip_contact_fraction <= 1)) {
+    msg << "flip_contact_fraction = " << flip_contact_fraction << " must be in [0, 1]";
+  } else if (!(std::abs(flip_roll_rad) > 1.5 && std::abs(flip_roll_rad) < 3.5)) {
+    msg << "flip_roll_rad = " << flip_roll_rad << " must have magnitude in (1.5, 3.5)";
+  } else if (max_attempts < 1) {
+    msg << "max_attempts = " << max_attempts << " must be >= 1";
+  } else {
+    std::string solver_error;
+    if (!solver.IsValid(&solver_error)) msg << "solver: " << solver_error;
+  }
+  *error = msg.str();
+  return error->empty();
+}
+
+}  // namespace spatula::planner

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "planner/friction_cone.h"
+#include "planner/ipopt_solver.h"
+#include "planner/robot_model.h"
+#include "planner/types.h"
+
+namespace spatula::planner {
+
+/// What the planner knows of the world: the robot (built from the MJCF), its
+/// limits, the grill and the blade. sim/planner_world.h fills it from the
+/// kitchen model.
+struct PlannerWorld {
+  RobotModel robot;
+  JointVec<double> q_home = JointVec<double>::Zero();  ///< Constraint 15, rad
+  JointVec<double> qd_limit_rad_s = JointVec<double>::Constant(1.0);
+  JointVec<double> qdd_limit_rad_s2 = JointVec<double>::Constant(200.0);
+  JointVec<double> u_limit_nm = JointVec<double>::Constant(1.0);
+  double grill_height_m = 0;  ///< h_g
+  double blade_length_m = 0;  ///< l_l
+  double blade_width_m = 0;   ///< l_w
+  double blade_thickness_m = 0;
+  /// Where a burger may lie on the grill (its centre), m, world.
+  Eigen::Vector2d grill_x_range_m = Eigen::Vector2d(0.55, 0.95);
+  Eigen::Vector2d grill_y_range_m = Eigen::Vector2d(-0.55, 0.25);
+  /// Box the spatula centre must stay in (Constraint 1), m, world.
+  Eigen::Vector3d site_lower_m = Eigen::Vector3d(0.15, -0.80, 0.0);
+  Eigen::Vector3d site_upper_m = Eigen::Vector3d(1.05, 0.80, 1.0);
+  double site_speed_limit_m_s = 4.0;      ///< Constraint 1, |v|
+  double site_accel_limit_m_s2 = 60.0;    ///< Constraint 1, |a|
+};
+
+/// The burger as the planner models it (Section II-C).
+struct BurgerParams {
+  double diameter_m = 0.10;   ///< d
+  double thickness_m = 0.015;
+  double mass_kg = 0.11;
+};
+
+/// How to plan: the paper's choices are the defaults.
+struct PlannerOptions {
+  int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
+  double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
+  double time_weight = 0.0;     ///< cost on T besides sum u^2; 0 = the paper's eq. (6)
+  double mu = 0.4;              ///< friction coefficient the cone uses
+  ConeModel cone = ConeModel::kPhysical;
+  double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10
+  /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
+  double flip_contact_fraction = 0.6;
+  /// Roll of the blade at the end of the flip about its own axis, rad (the
+  /// sign picks the side the burger leaves by).
+  double flip_roll_rad = 0.85 * 3.14159265358979;
+  SolverOptions solver;
+  int max_attempts = 3;  ///< Ipopt retries with other initial guesses
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace spatula::planner

@@ -1,0 +1,178 @@
+// Solved plans checked with code independent of the NLP's constraint
+// functions: MuJoCo's mj_inverse, site kinematics and object acceleration,
+// and a separate implementation of the Hermite-Simpson defects.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "planner/behaviors.h"
+#include "planner/sequence_planner.h"
+#include "test/planner/planner_fixture.h"
+
+namespace spatula::planner {
+namespace {
+
+// Ipopt's constr_viol_tol is 1e-6 on rows of unit O(1..100): residuals of the
+// solution, recomputed by MuJoCo, must be of that order.
+constexpr double kTorqueResidualTolNm = 1e-4;
+constexpr double kDefectTol = 1e-5;
+constexpr double kPositionTolM = 1e-3;       // the 1 mm
+constexpr double kOrientationTolRad = 1e-3;  // and 1 mrad
+constexpr double kConeAngleTolRad = 1e-3;
+
+// The paper's Table I locations (p_b, m).
+const std::vector<Eigen::Vector3d>& TableOneLocations() {
+  static const std::vector<Eigen::Vector3d> kLocations = {
+      {0.64, -0.33, 0.073}, {0.75, 0.00, 0.073}, {0.76, 0.09, 0.072}, {0.64, -0.33, 0.072},
+      {0.68, -0.31, 0.072}, {0.69, -0.16, 0.072}, {0.73, -0.13, 0.072}, {0.73, -0.18, 0.072},
+      {0.75, -0.45, 0.072}, {0.84, 0.12, 0.072}};
+  return kLocations;
+}
+
+class PlanVerificationTest : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override {
+    ASSERT_NO_FATAL_FAILURE(kitchen_.Load());
+    model_ = kitchen_.model.get();
+    model_->opt.disableflags |= mjDSBL_CONSTRAINT;  // eq. (1) only
+    data_ = sim::MakeData(model_);
+  }
+
+  void SetState(const NodeTrajectory& tr, int i) {
+    mj_resetData(model_, data_.get());
+    for (int j = 0; j < kNumJoints; ++j) {
+      data_->qpos[kitchen_.layout.qpos_adr[j]] = tr.q(i, j);
+      data_->qvel[kitchen_.layout.dof_adr[j]] = tr.qd(i, j);
+      data_->qacc[kitchen_.layout.dof_adr[j]] = tr.qdd(i, j);
+    }
+  }
+
+  // Angle between the specific contact force a - g (MuJoCo's site
+  // acceleration, which includes -g) and the blade normal.
+  double ConeAngle(const NodeTrajectory& tr, int i) {
+    SetState(tr, i);
+    mj_inverse(model_, data_.get());
+    mj_rnePostConstraint(model_, data_.get());
+    mjtNum acc[6];
+    mj_objectAcceleration(model_, data_.get(), mjOBJ_SITE, kitchen_.layout.site_id, acc, 0);
+    const Eigen::Vector3d f(acc[3], acc[4], acc[5]);
+    const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
+    const Eigen::Vector3d n(R[2], R[5], R[8]);
+    return std::acos(std::clamp(n.dot(f) / f.norm(), -1.0, 1.0));
+  }
+
+  void ExpectPose(const NodeTrajectory& tr, const SitePoseTarget& target, const std::string& what) {
+    SetState(tr, tr.num_nodes() - 1);
+    mj_kinematics(model_, data_.get());
+    const mjtNum* p = data_->site_xpos + 3 * kitchen_.layout.site_id;
+    const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
+    Eigen::Matrix3d R_WS;
+    R_WS << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+    EXPECT_LT((Eigen::Vector3d(p[0], p[1], p[2]) - target.p_WS).norm(), kPositionTolM) << what;
+    const double angle =
+        std::acos(std::clamp(((R_WS * target.R_WS.transpose()).trace() - 1) / 2, -1.0, 1.0));
+    EXPECT_LT(angle, kOrientationTolRad) << what;
+  }
+
+  test::KitchenPlanner kitchen_;
+  mjModel* model_ = nullptr;
+  sim::DataPtr data_;
+};
+
+TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
+  const Eigen::Vector3d p_b = TableOneLocations()[GetParam()];
+  const PlannerWorld& world = kitchen_.world;
+  const PlannerOptions options;
+  const Plan plan = PlanPickupAndFlip(world, options, kitchen_.burger, p_b,
+                                      SegmentStart{world.q_home, JointVec<double>::Zero()});
+  ASSERT_TRUE(plan.success) << plan.message;
+  ASSERT_EQ(plan.segments.size(), 5u);
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, kitchen_.burger, p_b);
+
+  double worst_between_nodes_rad = 0;
+  for (size_t k = 0; k < plan.segments.size(); ++k) {
+    const PlannedSegment& seg = plan.segments[k];
+    const NodeTrajectory& tr = seg.result.trajectory;
+    const int n = tr.num_nodes();
+    // Dynamics residual (eq. 7) by mj_inverse; limits.
+    for (int i = 0; i < n; ++i) {
+      SetState(tr, i);
+      mj_inverse(model_, data_.get());
+      for (int j = 0; j < kNumJoints; ++j) {
+        EXPECT_NEAR(data_->qfrc_inverse[kitchen_.layout.dof_adr[j]], tr.u(i, j), kTorqueResidualTolNm)
+            << seg.name << " node " << i << " joint " << j;
+        EXPECT_LE(std::abs(tr.u(i, j)), world.u_limit_nm[j] + 1e-6);
+        EXPECT_LE(std::abs(tr.qd(i, j)), world.qd_limit_rad_s[j] + 1e-6);
+        EXPECT_GE(tr.q(i, j), world.robot.q_min()[j] - 1e-6);
+        EXPECT_LE(tr.q(i, j), world.robot.q_max()[j] + 1e-6);
+      }
+    }
+    // Hermite-Simpson defects, implemented again here.
+    const double h = 2 * tr.T / (n - 1);
+    for (int a = 0; a + 2 < n; a += 2) {
+      const int m = a + 1, b = a + 2;
+      for (int j = 0; j < kNumJoints; ++j) {
+        const double q_mid = 0.5 * (tr.q(a, j) + tr.q(b, j)) + h / 8 * (tr.qd(a, j) - tr.qd(b, j));
+        const double qd_mid = 0.5 * (tr.qd(a, j) + tr.qd(b, j)) + h / 8 * (tr.qdd(a, j) - tr.qdd(b, j));
+        EXPECT_NEAR(tr.q(m, j), q_mid, kDefectTol) << seg.name;
+        EXPECT_NEAR(tr.qd(m, j), qd_mid, kDefectTol) << seg.name;
+        EXPECT_NEAR(tr.q(b, j) - tr.q(a, j), h / 6 * (tr.qd(a, j) + 4 * tr.qd(m, j) + tr.qd(b, j)), kDefectTol);
+        EXPECT_NEAR(tr.qd(b, j) - tr.qd(a, j), h / 6 * (tr.qdd(a, j) + 4 * tr.qdd(m, j) + tr.qdd(b, j)),
+                    kDefectTol);
+      }
+    }
+    // Continuity (Constraint 16).
+    if (k > 0) {
+      const NodeTrajectory& prev = plan.segments[k - 1].result.trajectory;
+      EXPECT_LT((prev.q.row(prev.num_nodes() - 1) - tr.q.row(0)).norm(), 1e-9) << seg.name;
+      EXPECT_LT((prev.qd.row(prev.num_nodes() - 1) - tr.qd.row(0)).norm(), 1e-9) << seg.name;
+    }
+    // The cone where the burger rides: every node of the pickup, the first
+    // 60 % of the flip's.
+    int cone_last = -1;
+    if (seg.name == kPickup) cone_last = n - 1;
+    if (seg.name == kFlip) cone_last = static_cast<int>(std::floor(options.flip_contact_fraction * (n - 1)));
+    for (int i = 0; i <= cone_last; ++i) {
+      EXPECT_LE(ConeAngle(tr, i), std::atan(options.mu) + kConeAngleTolRad) << seg.name << " node " << i;
+    }
+    // Between nodes, on the cubic Hermite interpolant of each sub-interval.
+    for (int i = 0; i < cone_last; ++i) {
+      const double dt = tr.T / (n - 1);
+      for (double s : {0.25, 0.5, 0.75}) {
+        NodeTrajectory mid = tr;
+        for (int j = 0; j < kNumJoints; ++j) {
+          const double q0 = tr.q(i, j), q1 = tr.q(i + 1, j), v0 = tr.qd(i, j) * dt, v1 = tr.qd(i + 1, j) * dt;
+          // Cubic Hermite basis and its derivatives in s.
+          const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+          const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+          const double d00 = 6 * s * s - 6 * s, d10 = 3 * s * s - 4 * s + 1, d01 = -d00, d11 = 3 * s * s - 2 * s;
+          const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = -e00, e11 = 6 * s - 2;
+          mid.q(i, j) = h00 * q0 + h10 * v0 + h01 * q1 + h11 * v1;
+          mid.qd(i, j) = (d00 * q0 + d10 * v0 + d01 * q1 + d11 * v1) / dt;
+          mid.qdd(i, j) = (e00 * q0 + e10 * v0 + e01 * q1 + e11 * v1) / (dt * dt);
+        }
+        worst_between_nodes_rad =
+            std::max(worst_between_nodes_rad, ConeAngle(mid, i) - std::atan(options.mu));
+      }
+    }
+  }
+  ExpectPose(plan.segments[0].result.trajectory, targets.scoop_ready, "go_to end (Constraint 10)");
+  ExpectPose(plan.segments[1].result.trajectory, targets.under_burger, "scoop end (Constraint 11)");
+  ExpectPose(plan.segments[2].result.trajectory, targets.lifted, "pickup end (Constraint 13)");
+  const NodeTrajectory& back = plan.segments[4].result.trajectory;
+  EXPECT_LT((back.q.row(back.num_nodes() - 1).transpose() - world.q_home).norm(), 1e-6);
+  // Between nodes the cone is not imposed; measured 0.016-0.032 rad beyond
+  // atan(mu) over Table I. A bound that catches a coarser grid or a worse fit.
+  constexpr double kBetweenNodesBoundRad = 0.05;
+  EXPECT_LT(worst_between_nodes_rad, kBetweenNodesBoundRad);
+  std::printf("location (%.2f, %.2f, %.3f): solve %.2f s; cone excess between nodes %.4f rad\n", p_b.x(),
+              p_b.y(), p_b.z(), plan.total_solve_time_s, std::max(0.0, worst_between_nodes_rad));
+}
+
+INSTANTIATE_TEST_SUITE_P(TableOne, PlanVerificationTest, ::testing::Range(0, 10));
+
+}  // namespace
+}  // namespace spatula::planner

@@ -1,0 +1,244 @@
+#include "planner/segment_nlp.h"
+
+#include <random>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "planner/behaviors.h"
+#include "planner/initial_guess.h"
+#include "planner/ipopt_solver.h"
+#include "planner/sequence_planner.h"
+#include "test/planner/planner_fixture.h"
+
+namespace spatula::planner {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Central differences with step 1e-6 on O(1..100) functions: truncation
+// ~1e-10, round-off ~1e-10 / 1e-6; relative 1e-5 leaves room for both.
+constexpr double kFdStep = 1e-6;
+constexpr double kFdRelTol = 1e-5;
+
+class SegmentNlpTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_NO_FATAL_FAILURE(kitchen_.Load()); }
+
+  // Every behaviour's problem at a Table I location, each starting where the
+  // previous one's end pose is (by IK, not by solving).
+  std::vector<SegmentProblem> AllProblems() {
+    const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+    const PlannerWorld& w = kitchen_.world;
+    std::vector<SegmentProblem> problems;
+    SegmentStart s{w.q_home, JointVec<double>::Zero()};
+    problems.push_back(MakeGoToProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    problems.push_back(MakeScoopProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    problems.push_back(MakePickupProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    problems.push_back(MakeFlipProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    problems.push_back(MakeTurnBackProblem(w, options_, s));
+    SitePoseTarget goal;
+    goal.p_WS = Eigen::Vector3d(0.5, 0.55, 0.15);
+    problems.push_back(MakeTranslateProblem(w, options_, SegmentStart{w.q_home, JointVec<double>::Zero()}, goal));
+    for (const SegmentProblem& p : problems) EXPECT_TRUE(p.ok) << p.spec.name << ": " << p.message;
+    return problems;
+  }
+
+  // A point near the guess, off every constraint surface.
+  static std::vector<double> PerturbedGuess(SegmentNlp* nlp, const NodeTrajectory& guess, uint32_t seed) {
+    std::vector<double> x(nlp->num_vars());
+    nlp->Pack(guess, x.data());
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    for (double& v : x) v += u(rng);
+    return x;
+  }
+
+  test::KitchenPlanner kitchen_;
+  PlannerOptions options_;
+};
+
+TEST_F(SegmentNlpTest, SizesAreThePapers) {
+  const SegmentProblem p = MakeTurnBackProblem(kitchen_.world, options_,
+                                               SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()});
+  SegmentNlp nlp(kitchen_.world.robot, p.spec);
+  // Section IV-C: Z in R^504, alpha in R^42, T: 547 decision variables.
+  EXPECT_EQ(nlp.num_vars(), 547);
+}
+
+TEST_F(SegmentNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
+  for (SegmentProblem& p : AllProblems()) {
+    SegmentNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 11);
+    const int m = nlp.num_constraints();
+    std::vector<int> rows(nlp.jacobian_nonzeros()), cols(nlp.jacobian_nonzeros());
+    std::vector<double> values(nlp.jacobian_nonzeros());
+    nlp.JacobianStructure(rows.data(), cols.data());
+    nlp.JacobianValues(x.data(), values.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, nlp.num_vars());
+    for (size_t k = 0; k < values.size(); ++k) J(rows[k], cols[k]) += values[k];
+    std::vector<double> gp(m), gm(m);
+    for (int v = 0; v < nlp.num_vars(); ++v) {
+      const double x0 = x[v];
+      x[v] = x0 + kFdStep;
+      nlp.Constraints(x.data(), gp.data());
+      x[v] = x0 - kFdStep;
+      nlp.Constraints(x.data(), gm.data());
+      x[v] = x0;
+      for (int r = 0; r < m; ++r) {
+        const double fd = (gp[r] - gm[r]) / (2 * kFdStep);
+        ASSERT_NEAR(J(r, v), fd, kFdRelTol * (1 + std::abs(fd)))
+            << p.spec.name << ": d(" << nlp.row_info()[r].group << " row " << r << ")/dx" << v;
+      }
+    }
+  }
+}
+
+TEST_F(SegmentNlpTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
+  std::mt19937 rng(12);
+  for (SegmentProblem& p : AllProblems()) {
+    SegmentNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 13);
+    const int n = nlp.num_vars(), m = nlp.num_constraints();
+    std::vector<double> lambda(m);
+    std::normal_distribution<double> normal;
+    for (double& l : lambda) l = normal(rng);
+    const double sigma = 0.7;
+    std::vector<int> rows(nlp.hessian_nonzeros()), cols(nlp.hessian_nonzeros());
+    std::vector<double> values(nlp.hessian_nonzeros());
+    nlp.HessianStructure(rows.data(), cols.data());
+    nlp.HessianValues(x.data(), sigma, lambda.data(), values.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (size_t k = 0; k < values.size(); ++k) {
+      ASSERT_GE(rows[k], cols[k]);
+      H(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
+    }
+    // Gradient of the Lagrangian from the exact Jacobian.
+    std::vector<int> jr(nlp.jacobian_nonzeros()), jc(nlp.jacobian_nonzeros());
+    nlp.JacobianStructure(jr.data(), jc.data());
+    auto lagrangian_gradient = [&](const std::vector<double>& at) {
+      std::vector<double> jv(nlp.jacobian_nonzeros()), grad(n);
+      nlp.JacobianValues(at.data(), jv.data());
+      nlp.CostGradient(at.data(), grad.data());
+      Eigen::VectorXd g = sigma * Eigen::Map<Eigen::VectorXd>(grad.data(), n);
+      for (size_t k = 0; k < jv.size(); ++k) g[jc[k]] += lambda[jr[k]] * jv[k];
+      return g;
+    };
+    // Every column of node 10, a u column, some alpha columns and T.
+    std::vector<int> columns;
+    for (int v = 0; v < 24; ++v) columns.push_back(nlp.q_index(10, 0) + v);
+    for (int k : {0, 3, 6}) columns.push_back(nlp.alpha_index(k, 2));
+    columns.push_back(nlp.T_index());
+    for (int v : columns) {
+      std::vector<double> xp = x, xm = x;
+      xp[v] += kFdStep;
+      xm[v] -= kFdStep;
+      const Eigen::VectorXd fd = (lagrangian_gradient(xp) - lagrangian_gradient(xm)) / (2 * kFdStep);
+      for (int r = 0; r < n; ++r) {
+        ASSERT_NEAR(H(r, v), fd[r], kFdRelTol * (1 + std::abs(fd[r])))
+            << p.spec.name << ": H(" << r << ", " << v << ")";
+      }
+    }
+  }
+}
+
+TEST_F(SegmentNlpTest, CollocationDefectsVanishOnACubicTrajectory) {
+  // Hermite-Simpson is exact for a cubic q(t): x = (q, qd) is then matched by
+  // its cubic Hermite interpolant and Simpson's rule integrates it exactly.
+  const SegmentProblem p = MakeTurnBackProblem(kitchen_.world, options_,
+                                               SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()});
+  SegmentNlp nlp(kitchen_.world.robot, p.spec);
+  NodeTrajectory traj = p.guess;
+  const double T = 0.9;
+  traj.T = T;
+  for (int i = 0; i < traj.num_nodes(); ++i) {
+    const double t = T * i / (traj.num_nodes() - 1);
+    for (int j = 0; j < kNumJoints; ++j) {
+      const double a = 0.1 * (j + 1), b = -0.3 + 0.05 * j, c = 0.2, d = -0.4 + 0.1 * j;
+      traj.q(i, j) = a + b * t + c * t * t + d * t * t * t;
+      traj.qd(i, j) = b + 2 * c * t + 3 * d * t * t;
+      traj.qdd(i, j) = 2 * c + 6 * d * t;
+    }
+  }
+  std::vector<double> x(nlp.num_vars()), g(nlp.num_constraints());
+  nlp.Pack(traj, x.data());
+  nlp.Constraints(x.data(), g.data());
+  int checked = 0;
+  for (int r = 0; r < nlp.num_constraints(); ++r) {
+    if (nlp.row_info()[r].group.rfind("collocation", 0) == 0) {
+      EXPECT_NEAR(g[r], 0.0, 1e-12) << "row " << r;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 10 * 24);  // 10 intervals, 12 midpoint defects + 12 Simpson rows
+}
+
+TEST_F(SegmentNlpTest, OutputRowsVanishOnTheBezierItself) {
+  // q = P(t) exactly (y = 0) satisfies Constraint 7 and its initial conditions.
+  const SegmentProblem p = MakeTurnBackProblem(kitchen_.world, options_,
+                                               SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()});
+  SegmentNlp nlp(kitchen_.world.robot, p.spec);
+  BezierCoeffs alpha;
+  for (int k = 0; k < kBezierCoeffs; ++k) {
+    for (int j = 0; j < kNumJoints; ++j) alpha(k, j) = 0.1 * std::sin(1.3 * k + j);
+  }
+  alpha.row(1) = alpha.row(0);  // start at rest (qd_0 = 0)
+  const NodeTrajectory traj = TrajectoryFromControlPoints(kitchen_.world.robot, 21, alpha, 0.7);
+  std::vector<double> x(nlp.num_vars()), g(nlp.num_constraints());
+  nlp.Pack(traj, x.data());
+  nlp.Constraints(x.data(), g.data());
+  for (int r = 0; r < nlp.num_constraints(); ++r) {
+    const std::string& group = nlp.row_info()[r].group;
+    if (group.find("output") != std::string::npos || group.find("dynamics (eq. 7)") != std::string::npos) {
+      EXPECT_NEAR(g[r], 0.0, 1e-9) << group << " row " << r;
+    }
+  }
+}
+
+// Ipopt's checker differences every variable and, for the Hessian, costs
+// about one evaluation per constraint row: the first-order test runs on the
+// full 21-node problems, the second-order one on 3-node problems, which have
+// every row type of the 21-node ones.
+TEST_F(SegmentNlpTest, IpoptFirstOrderDerivativeCheckerPassesOnEveryBehaviour) {
+  SolverOptions solver;
+  solver.derivative_test = true;
+  solver.derivative_test_second_order = false;
+  for (SegmentProblem& p : AllProblems()) {
+    SegmentNlp nlp(kitchen_.world.robot, p.spec);
+    const SolveResult r = SolveSegment(&nlp, p.guess, solver);
+    EXPECT_TRUE(r.derivative_test_passed) << p.spec.name << ":\n" << r.derivative_test_report.substr(0, 4000);
+  }
+}
+
+TEST_F(SegmentNlpTest, IpoptSecondOrderDerivativeCheckerPassesOnEveryBehaviour) {
+  options_.num_nodes = 3;
+  SolverOptions solver;
+  solver.derivative_test = true;
+  for (SegmentProblem& p : AllProblems()) {
+    SegmentNlp nlp(kitchen_.world.robot, p.spec);
+    const SolveResult r = SolveSegment(&nlp, p.guess, solver);
+    EXPECT_TRUE(r.derivative_test_passed) << p.spec.name << ":\n" << r.derivative_test_report.substr(0, 4000);
+  }
+}
+
+TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {
+  PlannerWorld world;
+  world.grill_height_m = 0.072;
+  std::string error;
+  EXPECT_FALSE(ValidateBurgerLocation(world, Eigen::Vector3d(NAN, 0, 0.072), &error));
+  EXPECT_THAT(error, HasSubstr("x = nan is not a finite number"));
+  EXPECT_FALSE(ValidateBurgerLocation(world, Eigen::Vector3d(1.9, 0, 0.072), &error));
+  EXPECT_THAT(error, HasSubstr("burger location x = 1.9 m is outside the grill [0.55, 0.95] m"));
+  EXPECT_FALSE(ValidateBurgerLocation(world, Eigen::Vector3d(0.7, 0, 0.2), &error));
+  EXPECT_THAT(error, HasSubstr("z = 0.2 m"));
+  EXPECT_TRUE(ValidateBurgerLocation(world, Eigen::Vector3d(0.75, -0.45, 0.073), &error)) << error;
+}
+
+}  // namespace
+}  // namespace spatula::planner

@@ -1,0 +1,377 @@
+#include "vision/burger_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include <Eigen/Cholesky>
+#include <opencv2/imgproc.hpp>
+
+namespace spatula::vision {
+namespace {
+
+// At most this many rejected blobs are described in a "no burger" message.
+constexpr int kMaxReasons = 5;
+// How far from an outline point to look for an occluder, px: the opening can
+// pull the mask's edge a pixel inside the colour's, and the patty's own rim
+// lies between its top face and anything beyond.
+constexpr int kOcclusionSearchPx = 2;
+
+std::string Printf(const char* fmt, double a, double b = 0, double c = 0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), fmt, a, b, c);
+  return buffer;
+}
+
+// A circle in the plane: centre and radius, m, plus the RMS residual.
+struct Circle {
+  Eigen::Vector2d center;
+  double radius = 0;
+  double rms = 0;
+};
+
+// Algebraic (Kasa) least-squares circle through `points`: minimises
+// sum (x^2 + y^2 + D x + E y + F)^2, on coordinates centred at their mean for
+// conditioning. Exact for points on a circle; unbiased for a full outline.
+std::optional<Circle> FitCircle(const std::vector<Eigen::Vector2d>& points) {
+  if (points.size() < 3) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d q = p - mean;
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    b -= row * q.squaredNorm();
+  }
+  Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return std::nullopt;
+  const Eigen::Vector3d def = ldlt.solve(b);
+  Circle c;
+  const Eigen::Vector2d center_q(-0.5 * def[0], -0.5 * def[1]);
+  const double r2 = center_q.squaredNorm() - def[2];
+  if (!(r2 > 0)) return std::nullopt;
+  c.center = center_q + mean;
+  c.radius = std::sqrt(r2);
+  double sum = 0;
+  for (const Eigen::Vector2d& p : points) {
+    const double e = (p - c.center).norm() - c.radius;
+    sum += e * e;
+  }
+  c.rms = std::sqrt(sum / static_cast<double>(points.size()));
+  return c;
+}
+
+// Shoelace area and perimeter of a closed polygon, in its units.
+void AreaAndPerimeter(const std::vector<Eigen::Vector2d>& poly, double* area, double* perimeter) {
+  double a = 0, p = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& u = poly[i];
+    const Eigen::Vector2d& v = poly[(i + 1) % poly.size()];
+    a += u.x() * v.y() - v.x() * u.y();
+    p += (v - u).norm();
+  }
+  *area = 0.5 * std::abs(a);
+  *perimeter = p;
+}
+
+// Pixels of `hsv` inside `range` (hue wrapping through 0 if h_min > h_max).
+cv::Mat Segment(const cv::Mat& hsv, const HsvRange& range) {
+  cv::Mat mask;
+  if (range.h_min <= range.h_max) {
+    cv::inRange(hsv, cv::Scalar(range.h_min, range.s_min, range.v_min),
+                cv::Scalar(range.h_max, range.s_max, range.v_max), mask);
+  } else {
+    cv::Mat low, high;
+    cv::inRange(hsv, cv::Scalar(0, range.s_min, range.v_min),
+                cv::Scalar(range.h_max, range.s_max, range.v_max), low);
+    cv::inRange(hsv, cv::Scalar(range.h_min, range.s_min, range.v_min),
+                cv::Scalar(179, range.s_max, range.v_max), high);
+    cv::bitwise_or(low, high, mask);
+  }
+  return mask;
+}
+
+// One outer contour of one colour's mask.
+struct Blob {
+  const std::vector<cv::Point>& contour;
+  const cv::Mat& mask;
+  const std::string& colour;
+};
+
+// Depth along the optical axis of the point where pixel `uv`'s ray meets the
+// plane z_W = `z`, m; +inf if it does not.
+double PlaneDepth(const CameraModel& camera, const Eigen::Vector2d& uv, double z) {
+  const std::optional<Eigen::Vector3d> p_W = camera.BackProjectToPlaneZ(uv, z);
+  if (!p_W) return std::numeric_limits<double>::infinity();
+  return (camera.X_WC.inverse() * *p_W).z();
+}
+
+// True if the outline point `p` borders something nearer to the camera than
+// the top-face plane (the spatula, the arm): there the blob's edge is the
+// occluder's, not the patty's. Needs depth.
+bool AtOccluder(const Image& image, const cv::Mat& mask, const CameraModel& camera,
+                const cv::Point& p, const DetectorOptions& options) {
+  const int r = kOcclusionSearchPx;
+  for (int dv = -r; dv <= r; ++dv) {
+    for (int du = -r; du <= r; ++du) {
+      const int u = p.x + du, v = p.y + dv;
+      if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+      if (mask.at<std::uint8_t>(v, u) != 0) continue;
+      const double plane = PlaneDepth(camera, Eigen::Vector2d(u, v), options.top_face_height_m);
+      if (image.depth(u, v) < plane - options.occlusion_margin_m) return true;
+    }
+  }
+  return false;
+}
+
+// The patty that `blob` shows, or empty with the reason in `*why` (left empty
+// for specks too small to mention).
+std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
+                                       const CameraModel& camera, const DetectorOptions& options,
+                                       std::string* why) {
+  const std::vector<cv::Point>& contour = blob.contour;
+  const cv::Moments mu = cv::moments(contour);
+  const cv::Point2d centroid = mu.m00 > 0 ? cv::Point2d(mu.m10 / mu.m00, mu.m01 / mu.m00)
+                                          : cv::Point2d(contour[0]);
+  auto reject = [&](const std::string& reason) {
+    *why = blob.colour + " blob at px (" + Printf("%.0f, %.0f", centroid.x, centroid.y) +
+           "): " + reason;
+    return std::nullopt;
+  };
+  if (mu.m00 < options.min_area_px) {
+    if (mu.m00 < 0.25 * options.min_area_px) return std::nullopt;  // noise: not worth a word
+    return reject(Printf("area %.0f px < %.0f px", mu.m00, options.min_area_px));
+  }
+  const cv::Rect box = cv::boundingRect(contour);
+  if (options.reject_at_border &&
+      (box.x <= 0 || box.y <= 0 || box.x + box.width >= image.width ||
+       box.y + box.height >= image.height)) {
+    return reject("touches the image border (patty partly out of view)");
+  }
+  // Hollow blobs (a ring of this colour) are not a top face.
+  cv::Mat inside = cv::Mat::zeros(blob.mask.size(), CV_8U);
+  cv::drawContours(inside, std::vector<std::vector<cv::Point>>{contour}, 0, 255, cv::FILLED);
+  const double inside_px = cv::countNonZero(inside);
+  cv::bitwise_and(inside, blob.mask, inside);
+  const double fill = inside_px > 0 ? cv::countNonZero(inside) / inside_px : 0;
+  if (fill < options.min_fill) {
+    return reject(Printf("fill %.2f < %.2f (hollow)", fill, options.min_fill));
+  }
+
+  // The outline on the top-face plane, in world metres: a circle there
+  // whatever the camera's tilt. Where the depth shows an occluder in front,
+  // the outline is the occluder's edge: leave those points out of the fit.
+  const double z = options.top_face_height_m;
+  std::vector<Eigen::Vector2d> outline_W, visible_W;
+  outline_W.reserve(contour.size());
+  for (const cv::Point& p : contour) {
+    const std::optional<Eigen::Vector3d> p_W =
+        camera.BackProjectToPlaneZ(Eigen::Vector2d(p.x, p.y), z);
+    if (!p_W) return reject(Printf("outline does not meet the plane z = %.3f m", z));
+    outline_W.emplace_back(p_W->x(), p_W->y());
+    if (!image.has_depth() || !AtOccluder(image, blob.mask, camera, p, options)) {
+      visible_W.push_back(outline_W.back());
+    }
+  }
+  const double occluded = 1.0 - static_cast<double>(visible_W.size()) / outline_W.size();
+  if (occluded > options.max_occluded_fraction) {
+    return reject(Printf("%.0f%% of its outline is hidden by something nearer (> %.0f%%)",
+                         100 * occluded, 100 * options.max_occluded_fraction));
+  }
+  double area_m2 = 0, perimeter_m = 0;
+  AreaAndPerimeter(outline_W, &area_m2, &perimeter_m);
+  const double circularity =
+      perimeter_m > 0 ? 4 * M_PI * area_m2 / (perimeter_m * perimeter_m) : 0;
+  const std::optional<Circle> circle = FitCircle(visible_W);
+  if (!circle) return reject("no circle fits its outline");
+
+  // Half a pixel back: the outline runs through the outermost pixels'
+  // centres. A pixel's footprint on the plane at the centre, m:
+  const Eigen::Vector3d c_W(circle->center.x(), circle->center.y(), z);
+  double m_per_px = 0;
+  if (std::optional<Eigen::Vector2d> c_px = camera.Project(c_W)) {
+    const auto a = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0.5, 0), z);
+    const auto b = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0.5, 0), z);
+    const auto c = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0, 0.5), z);
+    const auto d = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0, 0.5), z);
+    if (a && b && c && d) m_per_px = 0.5 * ((*a - *b).norm() + (*c - *d).norm());
+  }
+  const double radius = circle->radius + 0.5 * m_per_px;
+
+  if (radius < options.min_radius_m || radius > options.max_radius_m) {
+    return reject(Printf("radius %.1f mm outside [%.1f, %.1f] mm", 1e3 * radius,
+                         1e3 * options.min_radius_m, 1e3 * options.max_radius_m));
+  }
+  // An occluded outline is not round; its visible arc still has to fit.
+  if (occluded == 0 && circularity < options.min_circularity) {
+    return reject(Printf("circularity %.2f < %.2f", circularity, options.min_circularity));
+  }
+  if (circle->rms > options.max_fit_rms_ratio * circle->radius) {
+    return reject(Printf("circle fit RMS %.1f mm > %.2f x radius", 1e3 * circle->rms,
+                         options.max_fit_rms_ratio));
+  }
+
+  BurgerDetection det;
+  det.p_W = c_W;
+  det.radius_m = radius;
+  det.centroid_px = Eigen::Vector2d(centroid.x, centroid.y);
+  if (contour.size() >= 5) {
+    const cv::RotatedRect ellipse = cv::fitEllipse(contour);
+    det.ellipse_center_px = Eigen::Vector2d(ellipse.center.x, ellipse.center.y);
+  } else {
+    det.ellipse_center_px = det.centroid_px;
+  }
+  det.area_px = mu.m00;
+  det.circularity = circularity;
+  det.fit_rms_m = circle->rms;
+  det.occluded_fraction = occluded;
+  det.colour = blob.colour;
+  return det;
+}
+
+bool InRange(int value, int lo, int hi) { return value >= lo && value <= hi; }
+
+}  // namespace
+
+bool HsvRange::IsValid(std::string* error) const {
+  std::string message;
+  const std::string what = "colour '" + name + "': ";
+  if (!InRange(h_min, 0, 179) || !InRange(h_max, 0, 179)) {
+    message = what + Printf("hue [%.0f, %.0f] must lie in [0, 179] (OpenCV's 8-bit hue, deg / 2)",
+                            h_min, h_max);
+  } else if (!InRange(s_min, 0, 255) || !InRange(s_max, 0, 255) || s_min > s_max) {
+    message = what + Printf("saturation [%.0f, %.0f] must be an interval in [0, 255]", s_min,
+                            s_max);
+  } else if (!InRange(v_min, 0, 255) || !InRange(v_max, 0, 255) || v_min > v_max) {
+    message = what + Printf("value [%.0f, %.0f] must be an interval in [0, 255]", v_min, v_max);
+  }
+  if (message.empty()) return true;
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+std::vector<HsvRange> KitchenTopFaceColours() {
+  // Hue 0-6 (wrapping from 172): the raw face's 1-3 with margin, clear of the
+  // side band's 11. S from 50: the clipped raw face is ~95.
+  HsvRange raw{"raw", 172, 6, 50, 200, 100, 255};
+  // The seared face shares the side band's hue (11) and value; only its
+  // saturation (173-193) sets it apart from the side band's (<= 164). Hue
+  // <= 14 excludes the arm (>= 16).
+  HsvRange seared{"seared", 8, 14, 169, 240, 60, 220};
+  return {raw, seared};
+}
+
+bool DetectorOptions::IsValid(std::string* error) const {
+  std::string message;
+  if (!std::isfinite(top_face_height_m)) {
+    message = "detector top_face_height_m is not set: give the world z of the patty's top "
+              "face, m (grill height + burger thickness)";
+  } else if (top_face_colours.empty()) {
+    message = "detector top_face_colours is empty: give at least one HSV range";
+  } else if (morphology_kernel_px < 1 || morphology_kernel_px % 2 == 0) {
+    message = Printf("detector morphology_kernel_px = %.0f must be odd and >= 1 (1: none)",
+                     morphology_kernel_px);
+  } else if (!(min_area_px >= 0)) {
+    message = Printf("detector min_area_px = %g must be >= 0", min_area_px);
+  } else if (!(min_radius_m > 0) || !(max_radius_m > min_radius_m)) {
+    message = Printf("detector radius range [%g, %g] m must satisfy 0 < min < max",
+                     min_radius_m, max_radius_m);
+  } else if (!(min_circularity >= 0 && min_circularity <= 1)) {
+    message = Printf("detector min_circularity = %g must be in [0, 1]", min_circularity);
+  } else if (!(max_fit_rms_ratio > 0)) {
+    message = Printf("detector max_fit_rms_ratio = %g must be > 0", max_fit_rms_ratio);
+  } else if (!(min_fill >= 0 && min_fill <= 1)) {
+    message = Printf("detector min_fill = %g must be in [0, 1]", min_fill);
+  } else if (!(occlusion_margin_m > 0)) {
+    message = Printf("detector occlusion_margin_m = %g m must be > 0", occlusion_margin_m);
+  } else if (!(max_occluded_fraction >= 0 && max_occluded_fraction < 1)) {
+    message = Printf("detector max_occluded_fraction = %g must be in [0, 1)",
+                     max_occluded_fraction);
+  } else {
+    for (const HsvRange& range : top_face_colours) {
+      if (!range.IsValid(&message)) {
+        message = "detector " + message;
+        break;
+      }
+    }
+  }
+  if (message.empty()) return true;
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+DetectionResult DetectBurgers(const Image& image, const CameraModel& camera,
+                              const DetectorOptions& options) {
+  DetectionResult result;
+  std::string error;
+  if (!options.IsValid(&error) || !camera.IsValid(&error)) {
+    result.message = "invalid input: " + error;
+    return result;
+  }
+  if (image.empty() ||
+      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * image.height) {
+    result.message = "invalid input: the image is empty or its pixel buffer has the wrong size";
+    return result;
+  }
+  if (image.width != camera.width || image.height != camera.height) {
+    result.message = "invalid input: image " + std::to_string(image.width) + " x " +
+                     std::to_string(image.height) + " px does not match the camera model's " +
+                     std::to_string(camera.width) + " x " + std::to_string(camera.height) +
+                     " px";
+    return result;
+  }
+
+  const cv::Mat rgb(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  const cv::Mat kernel = cv::getStructuringElement(
+      cv::MORPH_RECT, cv::Size(options.morphology_kernel_px, options.morphology_kernel_px));
+  std::vector<std::string> reasons;
+  int rejected = 0;
+
+  for (const HsvRange& range : options.top_face_colours) {
+    // Segment the top-face colour only: the side band would pull the centre
+    // of an oblique view toward the camera.
+    cv::Mat mask = Segment(hsv, range);
+    if (options.morphology_kernel_px > 1) {
+      cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
+      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
+    }
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    for (const std::vector<cv::Point>& contour : contours) {
+      const Blob blob{contour, mask, range.name};
+      std::string why;
+      std::optional<BurgerDetection> det = Measure(blob, image, camera, options, &why);
+      if (det) {
+        result.burgers.push_back(*det);
+      } else if (!why.empty()) {
+        ++rejected;
+        if (static_cast<int>(reasons.size()) < kMaxReasons) reasons.push_back(why);
+      }
+    }
+  }
+
+  std::sort(result.burgers.begin(), result.burgers.end(),
+            [](const BurgerDetection& a, const BurgerDetection& b) { return a.area_px > b.area_px; });
+  if (result.burgers.empty()) {
+    result.message = "no burger found";
+  } else {
+    result.message = "found " + std::to_string(result.burgers.size()) +
+                     (result.burgers.size() == 1 ? " burger" : " burgers");
+  }
+  if (rejected > 0) {
+    result.message += "; rejected " + std::to_string(rejected) + " blob(s):";
+    for (const std::string& r : reasons) result.message += "\n  - " + r;
+    if (rejected > kMaxReasons) result.message += "\n  - ...";
+  }
+  return result;
+}
+
+}  // namespace spatula::vision
