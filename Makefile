@@ -16,8 +16,16 @@ build: deps
 	@cmake --preset $(PRESET) >/dev/null
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
+# Until the scenario runner lands, the main job is the most end-to-end thing
+# there is: find the burger in the overhead camera, then plan pickup-and-flip
+# for a Table I location.
+DEMO_DIR := out/demo
 demo: build
-	@./$(BUILD_DIR)/spatula demo
+	@mkdir -p $(DEMO_DIR)
+	@echo "== spatula demo: overhead camera -> burger detection ($(DEMO_DIR)/detect.png)"
+	@./$(BUILD_DIR)/spatula detect --park --burger 0.75,0.0 --overlay $(DEMO_DIR)/detect.png
+	@echo "== spatula demo: pickup-and-flip plan at Table I location (0.75, 0.00, 0.073)"
+	@./$(BUILD_DIR)/spatula plan --behavior flip --burger 0.75,0.0,0.073 --out $(DEMO_DIR)/plan.json
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)

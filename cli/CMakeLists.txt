@@ -2,9 +2,10 @@ add_executable(spatula
   main.cc
   model_command.cc
   plan_command.cc
+  bench_command.cc
   render_command.cc
   detect_command.cc
 )
-target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision CLI11::CLI11)
+target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Put the tool at the top of the build tree: build/<preset>/spatula.
 set_target_properties(spatula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,8 +21,11 @@ void AddRenderCommand(CLI::App* app, int* exit_code);
 void AddDetectCommand(CLI::App* app, int* exit_code);
 /// `spatula plan`: translate or pickup-and-flip to plan.json (cli/plan_command.cc).
 void AddPlanCommand(CLI::App* app, int* exit_code);
+/// `spatula bench`: planning-time figures (cli/bench_command.cc).
+void AddBenchCommand(CLI::App* app, int* exit_code);
 
-/// Parses "a,b,c" into numbers; false on anything else (NaN and inf included).
+/// Parses "a,b,c" into numbers; false on malformed text. "nan" and "inf"
+/// parse, so that validators can name the offending value and its bound.
 bool ParseNumberList(const std::string& text, std::vector<double>* values);
 
 /// The kitchen set up for a picture, shared by render and detect.

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   spatula::cli::AddModelCommand(&app, &exit_code);
   spatula::cli::AddPlanCommand(&app, &exit_code);
+  spatula::cli::AddBenchCommand(&app, &exit_code);
   spatula::cli::AddRenderCommand(&app, &exit_code);
   spatula::cli::AddDetectCommand(&app, &exit_code);
   try {

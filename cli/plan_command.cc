@@ -69,8 +69,8 @@ int RunPlan(const PlanArgs& args) {
   start.q = world.q_home;
   if (args.from != "home") {
     std::vector<double> p;
-    if (!ParseNumberList(args.from, &p) || p.size() != 3) {
-      return Fail("--from " + args.from + " must be 'home' or X,Y,Z in m");
+    if (!ParseNumberList(args.from, &p) || p.size() != 3 || !std::isfinite(p[0] + p[1] + p[2])) {
+      return Fail("--from " + args.from + " must be 'home' or X,Y,Z in m (finite numbers)");
     }
     planner::SitePoseTarget t;
     t.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
@@ -102,6 +102,9 @@ int RunPlan(const PlanArgs& args) {
     if (!ParseNumberList(args.to, &p) || (p.size() != 3 && p.size() != 6)) {
       return Fail("--to '" + args.to + "' must be X,Y,Z or X,Y,Z,ox,oy,oz (m, rad)");
     }
+    for (double v : p) {
+      if (!std::isfinite(v)) return Fail("--to '" + args.to + "' has a value that is not a finite number");
+    }
     planner::SitePoseTarget goal;
     goal.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
     if (p.size() == 6) goal.R_WS = planner::RotationFromEulerZYX<double>(Eigen::Vector3d(p[3], p[4], p[5]));
@@ -129,7 +132,7 @@ bool ParseNumberList(const std::string& text, std::vector<double>* values) {
     try {
       size_t used = 0;
       const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) return false;
+      if (used != item.size()) return false;
       values->push_back(v);
     } catch (const std::exception&) {
       return false;

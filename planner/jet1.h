@@ -18,7 +18,9 @@ struct Jet1 {
 
   Jet1() = default;
   Jet1(double value) : v(value) {}  // NOLINT(runtime/explicit): constants
-  Jet1(double value, const Grad& grad) : v(value), g(grad) {}
+  /// From a gradient expression, evaluated straight into g (no temporary).
+  template <typename Derived>
+  Jet1(double value, const Eigen::MatrixBase<Derived>& grad) : v(value), g(grad) {}
   static Jet1 Variable(double value, int index) {
     Jet1 x(value);
     x.g[index] = 1;

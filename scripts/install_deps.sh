@@ -10,7 +10,8 @@ packages=(
   coinor-libipopt-dev liblapack-dev libblas-dev libopenblas0-serial
   libnlopt-cxx-dev
   libopencv-dev
-  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri   # EGL off-screen on llvmpipe
+  libegl-dev libgl-dev libopengl-dev libglx-dev        # OpenGL::EGL, OpenGL::OpenGL
+  libegl-mesa0 libgl1-mesa-dri                         # EGL off-screen on llvmpipe
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib

@@ -29,6 +29,9 @@ spatula_test(planner_bezier_test
 spatula_test(planner_segment_nlp_test
   SOURCES planner/segment_nlp_test.cc
   LABELS unit LIBS spatula::planner spatula::sim)
+spatula_test(planner_plan_io_test
+  SOURCES planner/plan_io_test.cc
+  LABELS unit LIBS spatula::planner nlohmann_json::nlohmann_json)
 spatula_test(planner_plan_verification_test
   SOURCES planner/plan_verification_test.cc
   LABELS "integration;slow" LIBS spatula::planner spatula::sim)
@@ -74,3 +77,18 @@ set_tests_properties(cli.render_burger_off_the_grill cli.render_without_egl_fail
   PROPERTIES LABELS unit)
 set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger PROPERTIES
   LABELS integration)
+add_test(NAME cli.plan_burger_off_the_grill
+  COMMAND bash ${expect} 2 "burger location x = 1.9 m is outside the grill" $<TARGET_FILE:spatula> plan
+          --behavior flip --burger 1.9,0,0.072 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
+add_test(NAME cli.plan_burger_not_a_number
+  COMMAND bash ${expect} 2 "x = nan is not a finite number" $<TARGET_FILE:spatula> plan
+          --behavior flip --burger nan,0,0.072 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
+add_test(NAME cli.plan_unknown_behavior
+  COMMAND bash ${expect} 2 "is not one of flip, translate" $<TARGET_FILE:spatula> plan
+          --behavior juggle --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
+add_test(NAME cli.plan_translate_writes_plan
+  COMMAND bash ${expect} 0 "wrote" $<TARGET_FILE:spatula> plan --behavior translate
+          --from 0.65,-0.30,0.122 --to 0.80,-0.10,0.122 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
+set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
+  PROPERTIES LABELS unit)
+set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)

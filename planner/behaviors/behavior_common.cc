@@ -53,6 +53,13 @@ bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
   return true;
 }
 
+void AddEndPose(const SitePoseTarget& goal, const std::string& constraint, SegmentSpec* spec) {
+  const int last = spec->num_nodes - 1;
+  spec->constraints.push_back(
+      SitePositionBox("end position (" + constraint + ")", {last}, goal.p_WS, goal.p_WS));
+  spec->constraints.push_back(SiteOrientationEquals("end orientation (" + constraint + ")", {last}, goal.R_WS));
+}
+
 Eigen::Matrix3d PitchRotation(double o_y) {
   return Eigen::AngleAxisd(o_y, Eigen::Vector3d::UnitY()).toRotationMatrix();
 }

@@ -23,6 +23,10 @@ bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
 /// Duration guess inside the spec's bounds for a move to q_goal.
 double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const JointVec<double>& q_goal);
 
+/// p(q_N) = goal.p_WS and R(q_N) = goal.R_WS, labelled with the paper's
+/// constraint (e.g. "Constraint 10") for reports.
+void AddEndPose(const SitePoseTarget& goal, const std::string& constraint, SegmentSpec* spec);
+
 /// Rotation about world y (the paper's pitch o_y).
 Eigen::Matrix3d PitchRotation(double o_y);
 

@@ -38,8 +38,7 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
   const SitePoseTarget& goal = targets.scoop_ready;
   // pdot = 0 and odot = 0 at the end: the arm stops there (Constraint 10).
   spec.end_at_rest = true;
-  spec.constraints.push_back(SitePositionBox("end position (Constraint 10)", {last}, goal.p_WS, goal.p_WS));
-  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 10)", {last}, goal.R_WS));
+  internal::AddEndPose(goal, "Constraint 10", &spec);
   // Keep the blade out of the grill on the way (its tip touches it at the end).
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                targets.grill_height_m, world.blade_length_m,

@@ -16,8 +16,7 @@ SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions
   const BurgerTargets targets = ComputeBurgerTargets(world, options, burger, p_b);
   const SitePoseTarget& goal = targets.lifted;
   spec.end_at_rest = true;  // the flip starts from a held burger
-  spec.constraints.push_back(SitePositionBox("end position (Constraint 13)", {last}, goal.p_WS, goal.p_WS));
-  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 13)", {last}, goal.R_WS));
+  internal::AddEndPose(goal, "Constraint 13", &spec);
   spec.constraints.push_back(
       FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),

@@ -17,8 +17,7 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
   const SitePoseTarget& goal = targets.under_burger;
   // Decision: the scoop ends at rest under the burger; the pickup starts from rest.
   spec.end_at_rest = true;
-  spec.constraints.push_back(SitePositionBox("end position (Constraint 11)", {last}, goal.p_WS, goal.p_WS));
-  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 11)", {last}, goal.R_WS));
+  internal::AddEndPose(goal, "Constraint 11", &spec);
   // Constraint 12 at every node. The front edge's mid-thickness point rides
   // half a blade thickness above the grill.
   const double tip_height = targets.grill_height_m + 0.5 * world.blade_thickness_m;

@@ -13,8 +13,7 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
   SegmentSpec& spec = problem.spec;
   const int last = spec.num_nodes - 1;
   spec.end_at_rest = true;
-  spec.constraints.push_back(SitePositionBox("end position (Constraint 9)", {last}, goal.p_WS, goal.p_WS));
-  spec.constraints.push_back(SiteOrientationEquals("end orientation (Constraint 9)", {last}, goal.R_WS));
+  internal::AddEndPose(goal, "Constraint 9", &spec);
   spec.constraints.push_back(
       FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
   internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);

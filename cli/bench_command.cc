@@ -1,0 +1,176 @@
+// spatula bench: planning time and convergence over the Table I locations, a
+// grid over the reachable grill, and translate between the six key points of
+// Fig. 6. Prints a table and writes JSON; figures only, never pass/fail.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "planner/sequence_planner.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+
+namespace spatula::cli {
+namespace {
+
+struct BenchArgs {
+  std::string model = sim::kDefaultModelPath;
+  std::string out = "bench.json";
+  bool quick = false;
+};
+
+struct Samples {
+  std::vector<double> time_s;
+  std::vector<double> iterations;
+  int runs = 0, converged = 0;
+  void Add(bool ok, double t, int iters) {
+    ++runs;
+    converged += ok ? 1 : 0;
+    time_s.push_back(t);
+    iterations.push_back(iters);
+  }
+};
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(pos);
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+nlohmann::json Summary(const Samples& s) {
+  return {{"runs", s.runs},
+          {"converged", s.converged},
+          {"convergence_rate", s.runs ? static_cast<double>(s.converged) / s.runs : 0.0},
+          {"solve_time_s", {{"median", Quantile(s.time_s, 0.5)}, {"p95", Quantile(s.time_s, 0.95)},
+                            {"max", Quantile(s.time_s, 1.0)}}},
+          {"iterations", {{"median", Quantile(s.iterations, 0.5)}, {"p95", Quantile(s.iterations, 0.95)},
+                          {"max", Quantile(s.iterations, 1.0)}}}};
+}
+
+void PrintRow(const std::string& name, const Samples& s) {
+  std::printf("  %-22s %5d/%-5d %9.3f %9.3f %9.3f %8.0f %8.0f %8.0f\n", name.c_str(), s.converged, s.runs,
+              Quantile(s.time_s, 0.5), Quantile(s.time_s, 0.95), Quantile(s.time_s, 1.0),
+              Quantile(s.iterations, 0.5), Quantile(s.iterations, 0.95), Quantile(s.iterations, 1.0));
+}
+
+int RunBench(const BenchArgs& args) {
+  std::string error;
+  sim::ModelPtr model = sim::LoadModelFromFile(args.model, &error);
+  sim::KitchenLayout layout;
+  planner::PlannerWorld world;
+  if (!model || !sim::ResolveKitchenLayout(model.get(), args.model, &layout, &error) ||
+      !sim::MakePlannerWorld(model.get(), layout, &world, &error)) {
+    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
+    return 2;
+  }
+  const planner::BurgerParams burger = sim::BurgerParamsFromModel(model.get());
+  const planner::PlannerOptions options;
+  const double h = world.grill_height_m;
+
+  // The paper's Table I, then a grid over the grill region.
+  std::vector<std::pair<std::string, Eigen::Vector3d>> locations = {
+      {"table1", {0.64, -0.33, 0.073}}, {"table1", {0.75, 0.00, 0.073}}, {"table1", {0.76, 0.09, 0.072}},
+      {"table1", {0.64, -0.33, 0.072}}, {"table1", {0.68, -0.31, 0.072}}, {"table1", {0.69, -0.16, 0.072}},
+      {"table1", {0.73, -0.13, 0.072}}, {"table1", {0.73, -0.18, 0.072}}, {"table1", {0.75, -0.45, 0.072}},
+      {"table1", {0.84, 0.12, 0.072}}};
+  if (args.quick) locations.resize(2);
+  if (!args.quick) {
+    for (double x : {0.60, 0.70, 0.80, 0.90}) {
+      for (double y : {-0.50, -0.30, -0.10, 0.10, 0.20}) locations.push_back({"grid", {x, y, h}});
+    }
+  }
+  std::map<std::string, Samples> per_segment;
+  Samples full;
+  nlohmann::json runs = nlohmann::json::array();
+  const planner::SegmentStart home{world.q_home, planner::JointVec<double>::Zero()};
+  std::printf("pickup and flip at %zu locations:\n", locations.size());
+  for (const auto& [set, p_b] : locations) {
+    const planner::Plan plan = planner::PlanPickupAndFlip(world, options, burger, p_b, home);
+    int iterations = 0;
+    nlohmann::json segs = nlohmann::json::array();
+    for (const planner::PlannedSegment& s : plan.segments) {
+      per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
+      iterations += s.result.iterations;
+      segs.push_back({{"name", s.name}, {"status", s.result.status_name}, {"solve_time_s", s.result.solve_time_s},
+                      {"iterations", s.result.iterations}, {"attempts", s.attempts}});
+    }
+    full.Add(plan.success, plan.total_solve_time_s, iterations);
+    std::printf("  %-6s (%.2f, %+.2f, %.3f)  %-8s %6.3f s  %s\n", set.c_str(), p_b.x(), p_b.y(), p_b.z(),
+                plan.success ? "ok" : "FAILED", plan.total_solve_time_s,
+                plan.success ? "" : plan.message.c_str());
+    runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
+                    {"total_solve_time_s", plan.total_solve_time_s}, {"segments", segs}});
+  }
+
+  // Fig. 6: three key points over the grill, three over the tray; translate
+  // from each to the next with the burger on the flat blade.
+  const std::vector<Eigen::Vector3d> key_points = {
+      {0.65, -0.30, h + 0.05}, {0.80, -0.10, h + 0.05}, {0.70, 0.10, h + 0.05},
+      {0.45, 0.50, 0.11},      {0.55, 0.62, 0.11},      {0.60, 0.48, 0.11}};
+  Samples translate;
+  std::printf("translate between the %zu key points of Fig. 6:\n", key_points.size());
+  planner::SitePoseTarget first;
+  first.p_WS = key_points[0];
+  const planner::IkResult ik0 = planner::SolveInverseKinematics(world.robot, first, world.q_home);
+  planner::SegmentStart at{ik0.q, planner::JointVec<double>::Zero()};
+  const int legs = args.quick ? 1 : static_cast<int>(key_points.size());
+  for (int k = 0; k < legs; ++k) {
+    planner::SitePoseTarget goal;
+    goal.p_WS = key_points[(k + 1) % key_points.size()];
+    const planner::Plan plan = planner::PlanTranslate(world, options, at, goal);
+    const planner::PlannedSegment& s = plan.segments.front();
+    translate.Add(plan.success, s.result.solve_time_s, s.result.iterations);
+    std::printf("  leg %d -> %d  %-8s %6.3f s  %4d iterations\n", k, (k + 1) % 6, plan.success ? "ok" : "FAILED",
+                s.result.solve_time_s, s.result.iterations);
+    if (plan.success) {
+      const planner::NodeTrajectory& tr = s.result.trajectory;
+      at.q = tr.q.row(tr.num_nodes() - 1).transpose();
+    }
+  }
+
+  std::printf("\n  %-22s %11s %9s %9s %9s %8s %8s %8s\n", "segment", "converged", "median s", "p95 s",
+              "max s", "it med", "it p95", "it max");
+  nlohmann::json segments_json;
+  for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
+    PrintRow(name, per_segment[name]);
+    segments_json[name] = Summary(per_segment[name]);
+  }
+  PrintRow("translate", translate);
+  PrintRow("pickup-and-flip (5)", full);
+  nlohmann::json doc = {{"model", args.model}, {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}}},
+                        {"segments", segments_json}, {"translate", Summary(translate)},
+                        {"pickup_and_flip", Summary(full)}, {"runs", runs}};
+  const std::string tmp = args.out + ".tmp";
+  std::ofstream(tmp) << doc.dump(1) << "\n";
+  if (std::rename(tmp.c_str(), args.out.c_str()) != 0) {
+    std::fprintf(stderr, "spatula bench: cannot write %s\n", args.out.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", args.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App* app, int* exit_code) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app->add_subcommand(
+      "bench", "Planning time and convergence: Table I, a grill grid, Fig. 6 translates (figures, not pass/fail)");
+  cmd->add_option("--out", args->out, "JSON summary to write")->capture_default_str();
+  cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
+  cmd->add_flag("--quick", args->quick, "two locations and one translate leg (a smoke run)");
+  cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
+}
+
+}  // namespace spatula::cli
