@@ -1,5 +1,6 @@
 #include "planner/constraints.h"
 
+#include <cmath>
 #include <limits>
 
 namespace spatula::planner {
@@ -96,9 +97,23 @@ std::shared_ptr<const NodeConstraint> TipHeightBand(std::vector<int> nodes, doub
 std::shared_ptr<const NodeConstraint> BladeAxisBox(std::string name, std::vector<int> nodes, int axis,
                                                    const Eigen::Vector3d& lower,
                                                    const Eigen::Vector3d& upper) {
-  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper,
-                            [axis](const auto& in, auto* out) {
-                              for (int r = 0; r < 3; ++r) out[r] = in.site.R_WS(r, axis);
+  // Only the components with a finite bound become rows: a bound of +-1 on a
+  // unit vector's component is vacuous and, worse, degenerate (its gradient
+  // vanishes where it would be active), which stalls Ipopt.
+  std::vector<int> components;
+  for (int r = 0; r < 3; ++r) {
+    if (std::isfinite(lower[r]) || std::isfinite(upper[r])) components.push_back(r);
+  }
+  Eigen::VectorXd lo(components.size()), hi(components.size());
+  for (size_t k = 0; k < components.size(); ++k) {
+    lo[k] = lower[components[k]];
+    hi[k] = upper[components[k]];
+  }
+  return MakeNodeConstraint(std::move(name), std::move(nodes), lo, hi,
+                            [axis, components](const auto& in, auto* out) {
+                              for (size_t k = 0; k < components.size(); ++k) {
+                                out[k] = in.site.R_WS(components[k], axis);
+                              }
                             });
 }
 

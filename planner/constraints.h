@@ -51,7 +51,8 @@ std::shared_ptr<const NodeConstraint> TipHeightBand(std::vector<int> nodes, doub
                                                     double below_m, double above_m, double length_m);
 
 /// Lower <= R_WS column `axis` <= upper (Constraint 14: the blade normal
-/// Fn = R e_z, axis 2; the blade direction R e_x, axis 0).
+/// Fn = R e_z, axis 2; the blade direction R e_x, axis 0). Components whose
+/// bounds are both infinite are not rows.
 std::shared_ptr<const NodeConstraint> BladeAxisBox(std::string name, std::vector<int> nodes, int axis,
                                                    const Eigen::Vector3d& lower,
                                                    const Eigen::Vector3d& upper);

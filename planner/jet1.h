@@ -64,6 +64,13 @@ Jet1<N> operator*(double b, const Jet1<N>& a) { return Jet1<N>(a.v * b, b * a.g)
 template <int N>
 Jet1<N> operator/(const Jet1<N>& a, double b) { return a * (1.0 / b); }
 
+/// acc += a * b without a temporary (the reverse sweep's inner loop).
+template <int N>
+inline void AddProduct(const Jet1<N>& a, const Jet1<N>& b, Jet1<N>* acc) {
+  acc->v += a.v * b.v;
+  acc->g += a.v * b.g + b.v * a.g;
+}
+
 template <int N>
 bool operator<(const Jet1<N>& a, const Jet1<N>& b) { return a.v < b.v; }
 template <int N>

@@ -16,6 +16,12 @@ namespace spatula::planner {
 /// d(lambda^T f)/dx_i and whose gradient is row i of the Hessian of lambda^T f.
 /// This is how the planner gets the exact Hessian of the Lagrangian at a cost
 /// of a few function evaluations, instead of a dense second-order jet.
+/// acc += a * b; overloads may fuse it (Jet1 does, without a temporary).
+template <typename V>
+inline void AddProduct(const V& a, const V& b, V* acc) {
+  *acc += a * b;
+}
+
 template <typename V>
 class Tape {
  public:
@@ -38,8 +44,8 @@ class Tape {
     for (int k = size() - 1; k >= 0; --k) {
       const Entry& e = entries_[k];
       const V& w = (*adjoint)[k];
-      if (e.a >= 0) (*adjoint)[e.a] += e.da * w;
-      if (e.b >= 0) (*adjoint)[e.b] += e.db * w;
+      if (e.a >= 0) AddProduct(e.da, w, &(*adjoint)[e.a]);
+      if (e.b >= 0) AddProduct(e.db, w, &(*adjoint)[e.b]);
     }
   }
 

@@ -192,33 +192,44 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
   const int n = spec_.num_nodes;
   node_grads_.resize(n);
   node_values_.resize(n);
+  tapes_.resize(n);
+  output_ids_.resize(n);
+  input_ids_.resize(n);
   for (int i = 0; i < n; ++i) {
     int count = kNumJoints;
     for (const auto& [c, row] : node_constraints_[i]) count += spec_.constraints[c]->rows();
     std::vector<double>& values = node_values_[i];
     values.resize(count);
     if (with_derivatives) {
-      NodeInput<NodeFwd> in;
+      Tape<NodeFwd>& tape = tapes_[i];
+      tape.Clear();
+      ScopedTape<NodeFwd> scope(&tape);
+      NodeInput<NodeRev> in;
       for (int j = 0; j < kNumJoints; ++j) {
-        in.q[j] = NodeFwd::Variable(x[q_index(i, j)], j);
-        in.qd[j] = NodeFwd::Variable(x[qd_index(i, j)], kNumJoints + j);
-        in.qdd[j] = NodeFwd::Variable(x[qdd_index(i, j)], 2 * kNumJoints + j);
+        in.q[j] = NodeRev::Input(NodeFwd::Variable(x[q_index(i, j)], j));
+        in.qd[j] = NodeRev::Input(NodeFwd::Variable(x[qd_index(i, j)], kNumJoints + j));
+        in.qdd[j] = NodeRev::Input(NodeFwd::Variable(x[qdd_index(i, j)], 2 * kNumJoints + j));
+        input_ids_[i][j] = in.q[j].id;
+        input_ids_[i][kNumJoints + j] = in.qd[j].id;
+        input_ids_[i][2 * kNumJoints + j] = in.qdd[j].id;
       }
-      std::vector<NodeFwd> jets(count);
-      const JointVec<NodeFwd> u = robot_.InverseDynamics<NodeFwd>(in.q, in.qd, in.qdd);
-      for (int j = 0; j < kNumJoints; ++j) jets[j] = u[j];
+      std::vector<NodeRev> rows(count);
+      const JointVec<NodeRev> u = robot_.InverseDynamics<NodeRev>(in.q, in.qd, in.qdd);
+      for (int j = 0; j < kNumJoints; ++j) rows[j] = u[j];
       if (!node_constraints_[i].empty()) {
-        in.site = robot_.SiteKinematics<NodeFwd>(in.q, in.qd, in.qdd);
+        in.site = robot_.SiteKinematics<NodeRev>(in.q, in.qd, in.qdd);
         int offset = kNumJoints;
         for (const auto& [c, row] : node_constraints_[i]) {
-          spec_.constraints[c]->Evaluate(in, jets.data() + offset);
+          spec_.constraints[c]->Evaluate(in, rows.data() + offset);
           offset += spec_.constraints[c]->rows();
         }
       }
       node_grads_[i].resize(count);
+      output_ids_[i].resize(count);
       for (int r = 0; r < count; ++r) {
-        values[r] = jets[r].v;
-        node_grads_[i][r] = jets[r].g;
+        values[r] = rows[r].v.v;
+        node_grads_[i][r] = rows[r].v.g;
+        output_ids_[i][r] = rows[r].id;
       }
     } else {
       NodeInput<double> in;
@@ -400,51 +411,29 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   // Cost.
   for (int i = 0; i < n * kNumJoints; ++i) values[u_diag_slot_[i]] += sigma * 2 * spec_.torque_weight;
   // Node blocks: the Hessian of sum_r lambda_r f_r(q_i, qd_i, qdd_i) over the
-  // dynamics and behaviour rows, by forward-over-reverse on a tape.
+  // dynamics and behaviour rows, by sweeping each node's tape back with the
+  // multipliers (forward-over-reverse).
   std::vector<NodeFwd> adjoint;
-  std::vector<NodeRev> outputs;
   for (int i = 0; i < n; ++i) {
-    tape_.Clear();
-    ScopedTape<NodeFwd> scope(&tape_);
-    NodeInput<NodeRev> in;
+    adjoint.assign(tapes_[i].size(), NodeFwd(0.0));
     for (int j = 0; j < kNumJoints; ++j) {
-      in.q[j] = NodeRev::Input(NodeFwd::Variable(x[q_index(i, j)], j));
-      in.qd[j] = NodeRev::Input(NodeFwd::Variable(x[qd_index(i, j)], kNumJoints + j));
-      in.qdd[j] = NodeRev::Input(NodeFwd::Variable(x[qdd_index(i, j)], 2 * kNumJoints + j));
+      const int id = output_ids_[i][j];
+      if (id >= 0) adjoint[id] += NodeFwd(lambda[kNumJoints * i + j]);
     }
-    outputs.assign(node_values_[i].size(), NodeRev());
-    std::vector<double> weights(outputs.size());
-    const JointVec<NodeRev> u = robot_.InverseDynamics<NodeRev>(in.q, in.qd, in.qdd);
-    for (int j = 0; j < kNumJoints; ++j) {
-      outputs[j] = u[j];
-      weights[j] = lambda[kNumJoints * i + j];
-    }
-    if (!node_constraints_[i].empty()) {
-      in.site = robot_.SiteKinematics<NodeRev>(in.q, in.qd, in.qdd);
-      int offset = kNumJoints;
-      for (const auto& [c, first] : node_constraints_[i]) {
-        spec_.constraints[c]->Evaluate(in, outputs.data() + offset);
-        for (int r = 0; r < spec_.constraints[c]->rows(); ++r) weights[offset + r] = lambda[first + r];
-        offset += spec_.constraints[c]->rows();
+    int offset = kNumJoints;
+    for (const auto& [c, first] : node_constraints_[i]) {
+      for (int r = 0; r < spec_.constraints[c]->rows(); ++r) {
+        const int id = output_ids_[i][offset + r];
+        if (id >= 0) adjoint[id] += NodeFwd(lambda[first + r]);
       }
+      offset += spec_.constraints[c]->rows();
     }
-    adjoint.assign(tape_.size(), NodeFwd(0.0));
-    for (size_t r = 0; r < outputs.size(); ++r) {
-      if (outputs[r].id >= 0) adjoint[outputs[r].id] += NodeFwd(weights[r]);
-    }
-    tape_.Reverse(&adjoint);
-    // Input entry of each local variable (q, qd, qdd). The two halves of a
-    // mixed partial agree to round-off; average them.
-    int input_id[kJetVars];
-    for (int j = 0; j < kNumJoints; ++j) {
-      input_id[j] = in.q[j].id;
-      input_id[kNumJoints + j] = in.qd[j].id;
-      input_id[2 * kNumJoints + j] = in.qdd[j].id;
-    }
+    tapes_[i].Reverse(&adjoint);
+    // The two halves of a mixed partial agree to round-off; average them.
+    const std::array<int, kJetVars>& in = input_ids_[i];
     for (int a = 0; a < kJetVars; ++a) {
       for (int b = 0; b <= a; ++b) {
-        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] +=
-            0.5 * (adjoint[input_id[a]].g[b] + adjoint[input_id[b]].g[a]);
+        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] += 0.5 * (adjoint[in[a]].g[b] + adjoint[in[b]].g[a]);
       }
     }
   }

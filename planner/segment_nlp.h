@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,8 +98,10 @@ class SegmentNlp {
 
   // The dynamics and node-constraint rows at every node for the point `x`:
   // values only (doubles, cheap: line-search trial points) or with exact
-  // gradients (NodeFwd). Recomputed only when x changes or derivatives are
-  // asked for. Hessians are taped per node in HessianValues.
+  // gradients. With derivatives each node's rows are recorded on its tape
+  // (NodeRev over NodeFwd): the forward values carry the Jacobian rows, and
+  // HessianValues only sweeps the tapes back with Ipopt's multipliers.
+  // Recomputed only when x changes or derivatives are asked for.
   void EvaluateNodes(const double* x, bool with_derivatives);
   // Emits the Jacobian in one fixed order: structure when `values` is null.
   void EmitJacobian(const double* x, double* values);
@@ -127,7 +130,9 @@ class SegmentNlp {
   // Per node: the 6 dynamics rows, then the node constraints' rows.
   std::vector<std::vector<double>> node_values_;
   std::vector<std::vector<NodeFwd::Grad>> node_grads_;  // d row / d (q, qd, qdd)
-  Tape<NodeFwd> tape_;  // reused by HessianValues
+  std::vector<Tape<NodeFwd>> tapes_;                    // per node
+  std::vector<std::vector<int>> output_ids_;            // per node and row: tape entry, -1 if constant
+  std::vector<std::array<int, 3 * kNumJoints>> input_ids_;  // per node: tape entries of (q, qd, qdd)
 };
 
 }  // namespace spatula::planner

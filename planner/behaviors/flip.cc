@@ -2,6 +2,7 @@
 // the burger leaves it and lands on its other side; the cone holds for the
 // first 60 % of the nodes; the blade ends pointing down, clear of the grill.
 #include <cmath>
+#include <limits>
 
 #include "planner/behaviors/behavior_common.h"
 #include "planner/constraints.h"
@@ -22,11 +23,13 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
       static_cast<int>(std::floor(options.flip_contact_fraction * (spec.num_nodes - 1) + 1e-9));
   spec.constraints.push_back(
       FrictionCone(NodeRange(0, contact_last), options.mu, options.cone, world.robot.gravity_W()));
-  // Eq. (26), rows 2-4.
+  // Eq. (26), rows 2-4. The paper's bounds of -1 and 1 on unit-vector
+  // components are vacuous; they are left out (infinite) rather than imposed.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   spec.constraints.push_back(BladeAxisBox("end blade normal (Constraint 14)", {last}, 2,
-                                          Eigen::Vector3d(-0.5, -0.5, -1.0), Eigen::Vector3d(0.0, 0.5, -0.8)));
+                                          Eigen::Vector3d(-0.5, -0.5, -kInf), Eigen::Vector3d(0.0, 0.5, -0.8)));
   spec.constraints.push_back(BladeAxisBox("blade direction (Constraint 14)", NodeRange(1, last), 0,
-                                          Eigen::Vector3d(0.6, -1.0, -1.0), Eigen::Vector3d(1.0, 1.0, 1.0)));
+                                          Eigen::Vector3d(0.6, -kInf, -kInf), Eigen::Vector3d(kInf, kInf, kInf)));
   spec.constraints.push_back(SitePositionBox("end height (Constraint 14)", {last},
                                              Eigen::Vector3d(-1e3, -1e3, h_g + 0.1),
                                              Eigen::Vector3d(1e3, 1e3, h_g + 0.4)));
