@@ -74,10 +74,10 @@ class ScopedTape {
 /// id -1 for constants, which are not recorded.
 template <typename V>
 struct Rev {
-  V v = V(0.0);
+  V v;  // uninitialised by default, like V itself
   int id = -1;
 
-  Rev() = default;
+  Rev() {}  // NOLINT(modernize-use-equals-default)
   Rev(double c) : v(c) {}  // NOLINT(runtime/explicit): constants
   Rev(const V& value, int index) : v(value), id(index) {}
   /// An independent variable with value `value` (a Jet1 seeded by the caller).
