@@ -5,6 +5,7 @@ add_executable(spatula
   bench_command.cc
   render_command.cc
   detect_command.cc
+  trial_command.cc
 )
 target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Put the tool at the top of the build tree: build/<preset>/spatula.

@@ -23,6 +23,8 @@ void AddDetectCommand(CLI::App* app, int* exit_code);
 void AddPlanCommand(CLI::App* app, int* exit_code);
 /// `spatula bench`: planning-time figures (cli/bench_command.cc).
 void AddBenchCommand(CLI::App* app, int* exit_code);
+/// `spatula trial`: plan, track in MuJoCo and judge pickup-and-flip (cli/trial_command.cc).
+void AddTrialCommand(CLI::App* app, int* exit_code);
 
 /// Parses "a,b,c" into numbers; false on malformed text. "nan" and "inf"
 /// parse, so that validators can name the offending value and its bound.

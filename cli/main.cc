@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddBenchCommand(&app, &exit_code);
   spatula::cli::AddRenderCommand(&app, &exit_code);
   spatula::cli::AddDetectCommand(&app, &exit_code);
+  spatula::cli::AddTrialCommand(&app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,11 @@ add_library(spatula_sim
   planner_world.cc
   egl_context.cc
   renderer.cc
+  trajectory.cc
+  tracker.cc
+  contacts.cc
+  judges.cc
+  trial.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)
 target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})

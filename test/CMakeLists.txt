@@ -6,12 +6,22 @@ target_include_directories(spatula_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_test_support INTERFACE GTest::gtest GTest::gtest_main GTest::gmock)
 
 # spatula_test(NAME SOURCES... LABELS ... LIBS ...): one GoogleTest binary,
-# each TEST registered with ctest and labelled.
+# each TEST registered with ctest and labelled (with several labels, the
+# binary is one ctest test).
 function(spatula_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE spatula_test_support ${ARG_LIBS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  list(LENGTH ARG_LABELS num_labels)
+  if(num_labels GREATER 1)
+    # gtest_discover_tests writes its properties into a generated script that
+    # keeps only the first label of a list; a binary with several labels is
+    # one ctest test instead.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 spatula_test(planner_robot_model_test
@@ -41,6 +51,18 @@ spatula_test(sim_model_loader_test
 spatula_test(sim_renderer_test
   SOURCES sim/renderer_test.cc
   LABELS integration LIBS spatula::sim opencv_imgcodecs)
+spatula_test(sim_trajectory_test
+  SOURCES sim/trajectory_test.cc
+  LABELS unit LIBS spatula::sim)
+spatula_test(sim_tracker_test
+  SOURCES sim/tracker_test.cc
+  LABELS integration LIBS spatula::sim)
+spatula_test(sim_judges_test
+  SOURCES sim/judges_test.cc
+  LABELS integration LIBS spatula::sim)
+spatula_test(sim_trial_test
+  SOURCES sim/trial_test.cc
+  LABELS integration LIBS spatula::sim)
 spatula_test(vision_camera_model_test
   SOURCES vision/camera_model_test.cc
   LABELS unit LIBS spatula::vision_types)
@@ -74,6 +96,15 @@ add_test(NAME cli.render_without_egl_fails_cleanly
           bash ${expect} 1 "no headless OpenGL context" $<TARGET_FILE:spatula> render
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_render.png)
 set_tests_properties(cli.render_burger_off_the_grill cli.render_without_egl_fails_cleanly
+  PROPERTIES LABELS unit)
+add_test(NAME cli.trial_burger_off_the_grill
+  COMMAND bash ${expect} 2 "x = 1.9 m is outside the grill" $<TARGET_FILE:spatula> trial --burger 1.9,0,0.072)
+add_test(NAME cli.trial_burger_not_a_number
+  COMMAND bash ${expect} 2 "y = nan is not a finite number" $<TARGET_FILE:spatula> trial --burger 0.75,nan,0.072)
+add_test(NAME cli.trial_negative_friction
+  COMMAND bash ${expect} 2 "blade friction = -1 must be in [0, 10]" $<TARGET_FILE:spatula> trial
+          --burger 0.75,0,0.072 --blade-friction -1)
+set_tests_properties(cli.trial_burger_off_the_grill cli.trial_burger_not_a_number cli.trial_negative_friction
   PROPERTIES LABELS unit)
 set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger PROPERTIES
   LABELS integration)

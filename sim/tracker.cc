@@ -1,0 +1,158 @@
+#include "sim/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "common/demand.h"
+
+namespace spatula::sim {
+
+bool TrackerOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    if (!(kp_nm_per_rad[j] >= 0) || !std::isfinite(kp_nm_per_rad[j])) {
+      msg << "tracker kp[" << j << "] = " << kp_nm_per_rad[j] << " N m/rad must be finite and >= 0";
+    } else if (!(kd_nm_s_per_rad[j] >= 0) || !std::isfinite(kd_nm_s_per_rad[j])) {
+      msg << "tracker kd[" << j << "] = " << kd_nm_s_per_rad[j] << " N m s/rad must be finite and >= 0";
+    }
+    if (!msg.str().empty()) break;
+  }
+  if (msg.str().empty() && !(record_period_s > 0 && std::isfinite(record_period_s))) {
+    msg << "tracker record_period_s = " << record_period_s << " s must be > 0";
+  }
+  if (error) *error = msg.str();
+  return msg.str().empty();
+}
+
+void ReadSitePose(const mjData* data, const KitchenLayout& layout, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
+  const mjtNum* p = data->site_xpos + 3 * layout.site_id;
+  const mjtNum* R = data->site_xmat + 9 * layout.site_id;  // row-major
+  *p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
+  if (R_WS) *R_WS = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+}
+
+void ReadBurgerPose(const mjData* data, const KitchenLayout& layout, Eigen::Vector3d* p_WB, Eigen::Matrix3d* R_WB) {
+  const mjtNum* p = data->xpos + 3 * layout.burger_body_id;
+  const mjtNum* R = data->xmat + 9 * layout.burger_body_id;
+  *p_WB = Eigen::Vector3d(p[0], p[1], p[2]);
+  if (R_WB) *R_WB = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+}
+
+Tracker::Tracker(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory* trajectory,
+                 TrackerOptions options)
+    : model_(model), data_(data), layout_(layout), trajectory_(trajectory), options_(options),
+      scratch_(MakeData(model)), t0_s_(data->time) {
+  SPATULA_DEMAND(trajectory_ != nullptr && !trajectory_->empty());
+  std::string error;
+  SPATULA_DEMAND(options_.IsValid(&error));
+  const size_t n = trajectory_->segments().size();
+  result_.per_segment.resize(n);
+  joint_sq_sum_.assign(n, 0.0);
+  site_sq_sum_.assign(n, 0.0);
+}
+
+double Tracker::time_s() const { return data_->time - t0_s_; }
+
+void Tracker::Step() {
+  // mj_step1 computes positions and velocities of the current state, so the
+  // control and the errors below see the same state; mj_step2 integrates.
+  mj_step1(model_, data_);
+  const double t = time_s();
+  const TrajectorySample desired = trajectory_->Sample(t);
+  const int segment = trajectory_->SegmentAt(t);
+
+  // PD plus feed-forward per joint, clamped to the motor's ctrlrange.
+  bool any_saturated = false;
+  planner::JointVec<double> error_q;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    const double q = data_->qpos[layout_.qpos_adr[j]];
+    const double qd = data_->qvel[layout_.dof_adr[j]];
+    error_q[j] = desired.q[j] - q;
+    double u = options_.kp_nm_per_rad[j] * error_q[j] + options_.kd_nm_s_per_rad[j] * (desired.qd[j] - qd);
+    if (options_.feed_forward) u += desired.u[j];
+    const int a = layout_.actuator_id[j];
+    const double lo = model_->actuator_ctrlrange[2 * a], hi = model_->actuator_ctrlrange[2 * a + 1];
+    if (model_->actuator_ctrllimited[a] && (u <= lo || u >= hi)) {
+      u = std::clamp(u, lo, hi);
+      ++result_.saturated_steps_per_joint[j];
+      any_saturated = true;
+    }
+    data_->ctrl[a] = u;
+  }
+
+  // Blade error of the state the control was computed from.
+  for (int j = 0; j < kNumArmJoints; ++j) scratch_->qpos[layout_.qpos_adr[j]] = desired.q[j];
+  mj_kinematics(model_, scratch_.get());
+  Eigen::Vector3d p_desired, p_actual;
+  ReadSitePose(scratch_.get(), layout_, &p_desired, nullptr);
+  ReadSitePose(data_, layout_, &p_actual, nullptr);
+  const double site_error = (p_desired - p_actual).norm();
+  const double joint_error = error_q.cwiseAbs().maxCoeff();
+
+  for (TrackingStats* s : {&result_.overall, &result_.per_segment[segment]}) {
+    s->max_joint_error_rad = std::max(s->max_joint_error_rad, joint_error);
+    s->max_site_error_m = std::max(s->max_site_error_m, site_error);
+    ++s->steps;
+    if (any_saturated) ++s->saturated_steps;
+  }
+  joint_sq_sum_[segment] += error_q.squaredNorm() / kNumArmJoints;
+  site_sq_sum_[segment] += site_error * site_error;
+
+  if (t + 1e-9 >= next_record_s_) {
+    Record(desired, segment);
+    result_.records.back().p_WS_desired = p_desired;
+    next_record_s_ += options_.record_period_s;
+  }
+  mj_step2(model_, data_);
+}
+
+void Tracker::Record(const TrajectorySample& desired, int segment) {
+  TrackRecord r;
+  r.t_s = time_s();
+  r.segment = segment;
+  r.q_desired = desired.q;
+  for (int j = 0; j < kNumArmJoints; ++j) r.q[j] = data_->qpos[layout_.qpos_adr[j]];
+  ReadSitePose(data_, layout_, &r.p_WS, &r.R_WS);
+  ReadBurgerPose(data_, layout_, &r.p_WB, &r.R_WB);
+  const mjtNum* v = data_->qvel + model_->jnt_dofadr[layout_.burger_joint_id];  // free joint: linear, world
+  r.v_WB = Eigen::Vector3d(v[0], v[1], v[2]);
+  result_.records.push_back(r);
+}
+
+void Tracker::RunUntil(double t_s, const std::function<void(const mjData*)>& after_step) {
+  const double dt = model_->opt.timestep;
+  while (time_s() + 0.5 * dt < t_s) {
+    Step();
+    if (after_step) after_step(data_);
+  }
+}
+
+TrackingResult Tracker::Result() const {
+  TrackingResult out = result_;
+  double joint_sq = 0, site_sq = 0;
+  for (size_t k = 0; k < out.per_segment.size(); ++k) {
+    TrackingStats& s = out.per_segment[k];
+    if (s.steps > 0) {
+      s.rms_joint_error_rad = std::sqrt(joint_sq_sum_[k] / s.steps);
+      s.rms_site_error_m = std::sqrt(site_sq_sum_[k] / s.steps);
+    }
+    joint_sq += joint_sq_sum_[k];
+    site_sq += site_sq_sum_[k];
+  }
+  if (out.overall.steps > 0) {
+    out.overall.rms_joint_error_rad = std::sqrt(joint_sq / out.overall.steps);
+    out.overall.rms_site_error_m = std::sqrt(site_sq / out.overall.steps);
+  }
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "tracked %d steps: blade error max %.2f mm, RMS %.2f mm; joint error max %.4f rad; "
+                "%d steps with a saturated motor",
+                out.overall.steps, 1e3 * out.overall.max_site_error_m, 1e3 * out.overall.rms_site_error_m,
+                out.overall.max_joint_error_rad, out.overall.saturated_steps);
+  out.message = line;
+  return out;
+}
+
+}  // namespace spatula::sim

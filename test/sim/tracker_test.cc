@@ -1,0 +1,195 @@
+#include "sim/tracker.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sim/contacts.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "test/test_models.h"
+
+namespace spatula::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Six independent hinges (one per body, no coupling, no gravity), each with
+// inertia 0.5 kg m^2 about its axis and 0.1 kg m^2 of armature, plus the
+// site and the free body the tracker reads.
+constexpr const char* kSixHingesXml = R"(
+<mujoco>
+  <option timestep="0.001" gravity="0 0 0" integrator="Euler"/>
+  <worldbody>
+    <body name="b1"><joint name="j1" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
+    <body name="b2"><joint name="j2" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
+    <body name="b3"><joint name="j3" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
+    <body name="b4"><joint name="j4" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
+    <body name="b5"><joint name="j5" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
+    <body name="b6"><joint name="j6" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/>
+      <site name="tip" pos="0.2 0 0"/></body>
+    <body name="puck" pos="0 0 1"><freejoint name="puck_free"/><geom type="sphere" size="0.05" contype="0" conaffinity="0"/></body>
+  </worldbody>
+  <actuator>
+    <motor joint="j1"/><motor joint="j2"/><motor joint="j3"/><motor joint="j4"/><motor joint="j5"/><motor joint="j6"/>
+  </actuator>
+</mujoco>
+)";
+
+KitchenLayout SixHingesLayout(const mjModel* m) {
+  KitchenLayout layout;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    layout.joint_id[j] = j;
+    layout.qpos_adr[j] = m->jnt_qposadr[j];
+    layout.dof_adr[j] = m->jnt_dofadr[j];
+    layout.actuator_id[j] = j;
+  }
+  layout.site_id = mj_name2id(m, mjOBJ_SITE, "tip");
+  layout.burger_body_id = mj_name2id(m, mjOBJ_BODY, "puck");
+  layout.burger_joint_id = mj_name2id(m, mjOBJ_JOINT, "puck_free");
+  return layout;
+}
+
+// A trajectory that holds q at rest for T seconds.
+planner::NodeTrajectory Constant(const planner::JointVec<double>& q, double T) {
+  planner::NodeTrajectory n;
+  n.T = T;
+  n.q = q.transpose().replicate(2, 1);
+  n.qd.setZero(2, 6);
+  n.qdd.setZero(2, 6);
+  n.u.setZero(2, 6);
+  return n;
+}
+
+TEST(TrackerTest, PdStepResponseMatchesTheClosedForm) {
+  std::string error;
+  ModelPtr model = LoadModelFromString(kSixHingesXml, &error);
+  ASSERT_NE(model, nullptr) << error;
+  DataPtr data = MakeData(model.get());
+  const KitchenLayout layout = SixHingesLayout(model.get());
+
+  // I = 0.6 kg m^2; Kp = 60 N m/rad gives w = 10 rad/s; zeta = 0.3.
+  constexpr double kInertia = 0.6, kKp = 60, kZeta = 0.3, kStep = 0.5;
+  const double w = std::sqrt(kKp / kInertia), kd = 2 * kZeta * w * kInertia;
+  TrackerOptions options;
+  options.kp_nm_per_rad.setConstant(kKp);
+  options.kd_nm_s_per_rad.setConstant(kd);
+  JointTrajectory traj;
+  traj.Append("hold", Constant(planner::JointVec<double>::Constant(kStep), 2.0));
+  Tracker tracker(model.get(), data.get(), layout, &traj, options);
+
+  // Control computed once per 1 ms Euler step: errors of order w dt = 1 % of
+  // the step (measured 0.45 %, 0.0023 rad).
+  constexpr double kClosedFormTol = 0.01 * kStep;
+  const double wd = w * std::sqrt(1 - kZeta * kZeta);
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    tracker.Step();
+    const double t = tracker.time_s();
+    const double expected =
+        kStep * (1 - std::exp(-kZeta * w * t) * (std::cos(wd * t) + kZeta * w / wd * std::sin(wd * t)));
+    worst = std::max(worst, std::abs(data->qpos[0] - expected));
+  }
+  RecordProperty("worst_error_rad", std::to_string(worst));
+  EXPECT_LT(worst, kClosedFormTol);
+}
+
+TEST(TrackerTest, SaturationIsCountedAndControlsClamped) {
+  std::string error;
+  ModelPtr model = LoadModelFromString(kSixHingesXml, &error);
+  ASSERT_NE(model, nullptr) << error;
+  for (int a = 0; a < 6; ++a) {
+    model->actuator_ctrllimited[a] = 1;
+    model->actuator_ctrlrange[2 * a] = -1;
+    model->actuator_ctrlrange[2 * a + 1] = 1;
+  }
+  DataPtr data = MakeData(model.get());
+  JointTrajectory traj;
+  traj.Append("hold", Constant(planner::JointVec<double>::Constant(1.0), 0.1));
+  Tracker tracker(model.get(), data.get(), SixHingesLayout(model.get()), &traj, TrackerOptions{});
+  tracker.RunUntil(0.1);
+  EXPECT_LE(std::abs(data->ctrl[0]), 1.0);
+  const TrackingResult r = tracker.Result();
+  EXPECT_EQ(r.overall.saturated_steps, 100);
+  EXPECT_EQ(r.saturated_steps_per_joint[5], 100);
+  EXPECT_THAT(r.message, HasSubstr("100 steps with a saturated motor"));
+}
+
+TEST(TrackerTest, BadGainsAreRejectedWithTheValue) {
+  TrackerOptions options;
+  options.kp_nm_per_rad[2] = -5;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("kp[2] = -5"));
+  options = TrackerOptions{};
+  options.record_period_s = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("record_period_s = 0"));
+}
+
+// A smooth (minimum-jerk) move from home with mj_inverse's torques as the
+// plan, tracked in the kitchen: the blade must follow it closely.
+TEST(TrackerTest, TracksASmoothMoveWithTheBladeWithinHalfAMillimetre) {
+  std::string error;
+  ModelPtr model = LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  KitchenLayout layout;
+  ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
+  DataPtr data = MakeData(model.get());
+  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
+  mj_forward(model.get(), data.get());
+
+  planner::JointVec<double> q0, delta;
+  for (int j = 0; j < 6; ++j) q0[j] = data->qpos[layout.qpos_adr[j]];
+  delta << 0.4, -0.1, 0.15, 0.3, 0.3, 0.5;
+  constexpr int kNodes = 21;
+  constexpr double kT = 1.0;
+  planner::NodeTrajectory n;
+  n.T = kT;
+  n.q.resize(kNodes, 6);
+  n.qd.resize(kNodes, 6);
+  n.qdd.resize(kNodes, 6);
+  n.u.resize(kNodes, 6);
+  DataPtr inv = MakeData(model.get());
+  for (int i = 0; i < kNodes; ++i) {
+    const double s = static_cast<double>(i) / (kNodes - 1);
+    const double p = 10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s;
+    const double dp = (30 * s * s - 60 * s * s * s + 30 * s * s * s * s) / kT;
+    const double ddp = (60 * s - 180 * s * s + 120 * s * s * s) / (kT * kT);
+    n.q.row(i) = (q0 + p * delta).transpose();
+    n.qd.row(i) = (dp * delta).transpose();
+    n.qdd.row(i) = (ddp * delta).transpose();
+    // Feed-forward from MuJoCo's own inverse dynamics at the node.
+    mj_copyData(inv.get(), model.get(), data.get());
+    for (int j = 0; j < 6; ++j) {
+      inv->qpos[layout.qpos_adr[j]] = n.q(i, j);
+      inv->qvel[layout.dof_adr[j]] = n.qd(i, j);
+      inv->qacc[layout.dof_adr[j]] = n.qdd(i, j);
+    }
+    mj_inverse(model.get(), inv.get());
+    for (int j = 0; j < 6; ++j) n.u(i, j) = inv->qfrc_inverse[layout.dof_adr[j]];
+  }
+  JointTrajectory traj;
+  traj.Append("go_to", n);
+  Tracker tracker(model.get(), data.get(), layout, &traj, TrackerOptions{});
+  const ContactClassifier contacts(model.get(), layout);
+  BadContactLog bad;
+  tracker.RunUntil(kT + 0.2, [&](const mjData* d) { bad.Add(contacts.Classify(d, tracker.time_s()).bad); });
+  const TrackingResult r = tracker.Result();
+  RecordProperty("max_blade_error_mm", std::to_string(1e3 * r.overall.max_site_error_m));
+  RecordProperty("rms_blade_error_mm", std::to_string(1e3 * r.overall.rms_site_error_m));
+
+  // Measured 0.024 mm max (0.015 mm RMS): Hermite interpolation of the
+  // minimum-jerk nodes differs slightly from the quintic the torques were
+  // computed for, and the feed-forward is linear between nodes. 0.5 mm
+  // leaves a 20x margin and is half the ~1 mm the gains are chosen for.
+  constexpr double kBladeTolM = 0.0005;
+  EXPECT_LT(r.overall.max_site_error_m, kBladeTolM) << r.message;
+  EXPECT_EQ(r.overall.saturated_steps, 0) << r.message;
+  EXPECT_TRUE(bad.contacts().empty());
+  EXPECT_EQ(r.records.size(), 120u);  // 1.2 s at 10 ms
+}
+
+}  // namespace
+}  // namespace spatula::sim

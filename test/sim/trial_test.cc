@@ -1,0 +1,208 @@
+#include "sim/trial.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "planner/sequence_planner.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+#include "test/test_models.h"
+
+namespace spatula::sim {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// Table I, row 2 (at the nominal grill height).
+const Eigen::Vector3d kTableIBurger(0.75, 0.0, 0.072);
+
+// The kitchen with the burger at kTableIBurger and one pickup-and-flip plan
+// for it, shared by the tests (planning takes a few seconds).
+class PlannedTrialTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string error;
+    model_ = LoadModelFromFile(test::KitchenModelPath(), &error);
+    ASSERT_NE(model_, nullptr) << error;
+    ASSERT_TRUE(ResolveKitchenLayout(model_.get(), "kitchen.xml", &layout_, &error)) << error;
+    planner::PlannerWorld world;
+    ASSERT_TRUE(MakePlannerWorld(model_.get(), layout_, &world, &error)) << error;
+    planner::SegmentStart start;
+    start.q = world.q_home;
+    plan_ = std::make_unique<planner::Plan>(planner::PlanPickupAndFlip(
+        world, planner::PlannerOptions{}, BurgerParamsFromModel(model_.get()), kTableIBurger, start));
+    ASSERT_TRUE(plan_->success) << plan_->message;
+  }
+  static void TearDownTestSuite() {
+    model_.reset();
+    plan_.reset();
+  }
+
+  void SetUp() override {
+    ASSERT_NE(model_, nullptr);
+    ASSERT_NE(plan_, nullptr);
+    ASSERT_TRUE(plan_->success) << plan_->message;
+    data_ = MakeData(model_.get());
+    mj_resetDataKeyframe(model_.get(), data_.get(), layout_.home_key_id);
+    PlaceBurgerFlat(model_.get(), data_.get(), layout_, kTableIBurger, BurgerParamsFromModel(model_.get()).thickness_m);
+    mj_forward(model_.get(), data_.get());
+  }
+
+  // The plan's first `count` segments end to end.
+  static JointTrajectory FirstSegments(int count) {
+    JointTrajectory traj;
+    for (int k = 0; k < count; ++k) traj.Append(plan_->segments[k].name, plan_->segments[k].result.trajectory);
+    return traj;
+  }
+
+  inline static ModelPtr model_;
+  inline static KitchenLayout layout_;
+  inline static std::unique_ptr<planner::Plan> plan_;
+  DataPtr data_;
+};
+
+// The burger left alone does not move: its centre stays within 1 mm.
+constexpr double kUntouchedDriftM = 0.001;
+
+// What the paper reports for this location (10/10 scoops, 9/10 pickups).
+// Before the scoop was made to advance steadily tip-first, the torque-optimal
+// scoop met the burger flat at 0.5-1.3 m/s and shoved it along the grill.
+TEST_F(PlannedTrialTest, PlannedScoopAndPickupAtTableILocationPass) {
+  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
+  EXPECT_TRUE(r.scoop.success) << r.scoop.message;
+  EXPECT_TRUE(r.pickup.success) << r.pickup.message;
+}
+
+TEST_F(PlannedTrialTest, PlannedScoopIsJudgedAndTrackedClosely) {
+  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
+  ASSERT_TRUE(r.judged_scoop && r.judged_pickup);
+  EXPECT_FALSE(r.judged_flip);
+  // The verdicts agree with their measurements.
+  EXPECT_EQ(r.scoop.success, r.scoop.overlap_fraction >= 0.5);
+  EXPECT_EQ(r.pickup.success, r.pickup.touches_blade && !r.pickup.touches_grill);
+  // Measured 0.8 mm in go_to (free motion) and 1.9 mm in the scoop, where
+  // the blade rubs the grill and hits the burger; 3 mm bounds both with margin.
+  constexpr double kFreeMotionTolM = 0.002, kContactTolM = 0.003;
+  EXPECT_LT(r.tracking.per_segment[0].max_site_error_m, kFreeMotionTolM) << r.tracking.message;
+  EXPECT_LT(r.tracking.overall.max_site_error_m, kContactTolM) << r.tracking.message;
+  EXPECT_EQ(r.tracking.overall.saturated_steps, 0);
+  EXPECT_TRUE(r.bad_contacts.empty());
+}
+
+TEST_F(PlannedTrialTest, ScoopStoppedShortLeavesTheBurgerOnTheGrill) {
+  JointTrajectory traj = FirstSegments(3);
+  const TrajectorySegment& scoop = traj.segments()[traj.FindSegment("scoop")];
+  traj.HoldFrom(scoop.start_s + 0.3 * scoop.duration_s);
+  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
+  ASSERT_TRUE(r.judged_scoop);
+  EXPECT_FALSE(r.scoop.success);
+  EXPECT_LT(r.scoop.overlap_fraction, 0.5) << r.scoop.message;
+  EXPECT_FALSE(r.pickup.success);
+  EXPECT_TRUE(r.pickup.touches_grill);
+  // At 30 % the tip has just slid under the rim (the scoop advances from the
+  // burger's edge): the burger is nudged but stays on the grill, in place.
+  constexpr double kNudgeM = 0.02;
+  Eigen::Vector3d p_WB;
+  ReadBurgerPose(data_.get(), layout_, &p_WB, nullptr);
+  EXPECT_NEAR(p_WB.x(), kTableIBurger.x(), kNudgeM);
+  EXPECT_NEAR(p_WB.y(), kTableIBurger.y(), kNudgeM);
+  EXPECT_NEAR(p_WB.z(), kTableIBurger.z() + 0.0075, 0.002);  // resting on the grill
+}
+
+TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
+  // From home, a smooth move that lowers the wrist into the grill's front
+  // edge (link5 ends 0.14 m deep in the grill if nothing stopped it).
+  planner::NodeTrajectory n;
+  constexpr int kNodes = 11;
+  n.T = 1.5;
+  n.q.resize(kNodes, 6);
+  n.qd.resize(kNodes, 6);
+  n.qdd.setZero(kNodes, 6);
+  n.u.setZero(kNodes, 6);
+  planner::JointVec<double> q0, q1;
+  for (int j = 0; j < 6; ++j) q0[j] = data_->qpos[layout_.qpos_adr[j]];
+  q1 << 0, 1.1, 0.3, 0, 2.0, 0;
+  for (int i = 0; i < kNodes; ++i) {
+    const double s = static_cast<double>(i) / (kNodes - 1);
+    const double p = 3 * s * s - 2 * s * s * s, dp = (6 * s - 6 * s * s) / n.T;
+    n.q.row(i) = (q0 + p * (q1 - q0)).transpose();
+    n.qd.row(i) = (dp * (q1 - q0)).transpose();
+  }
+  JointTrajectory traj;
+  traj.Append("go_to", n);
+  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
+  ASSERT_FALSE(r.bad_contacts.empty());
+  bool link_on_grill = false;
+  for (const BadContact& c : r.bad_contacts) {
+    EXPECT_THAT(c.robot_geom, StartsWith("link"));
+    link_on_grill |= c.other_geom == "grill";
+  }
+  EXPECT_TRUE(link_on_grill) << r.bad_contacts[0].robot_geom << " touches " << r.bad_contacts[0].other_geom;
+}
+
+// The flip judged on its own: the burger laid on the blade as the flip
+// starts. Asserts what the judge measures, not that the planned flip lands.
+TEST_F(PlannedTrialTest, SeatedFlipReportsContactReleaseAndLanding) {
+  JudgeOptions judge;
+  judge.seat_burger_before_flip = true;
+  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(5), TrackerOptions{}, judge);
+  ASSERT_TRUE(r.judged_flip && r.burger_seated);
+  // Seated on the blade, it rides the first part of the flip at least.
+  EXPECT_GT(r.flip.contact_fraction, 0.3) << r.flip.paper_message;
+  EXPECT_LE(r.flip.contact_fraction, 1.0);
+  EXPECT_GT(r.flip_events.last_blade_contact_s, 0.0);
+  EXPECT_GT(r.flip_events.landing_s, r.flip_events.last_blade_contact_s);
+  EXPECT_GT(r.flip_events.max_height_m, layout_.grill_height_m);
+  // The offsets are those of where the burger lies now, from its start.
+  Eigen::Vector3d p_WB;
+  ReadBurgerPose(data_.get(), layout_, &p_WB, nullptr);
+  EXPECT_NEAR(r.flip.offset_x_m, p_WB.x() - kTableIBurger.x(), kUntouchedDriftM);
+  EXPECT_NEAR(r.flip.offset_y_m, p_WB.y() - kTableIBurger.y(), kUntouchedDriftM);
+  EXPECT_LT(r.flip.speed_m_s, JudgeOptions{}.settled_speed_m_s + 1e-12);
+  EXPECT_EQ(r.flip.paper_success, r.flip.success && r.flip.contact_fraction >= 0.6);
+  EXPECT_TRUE(r.bad_contacts.empty());
+}
+
+TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
+  TrialOptions options;
+  options.burger_p_W = kTableIBurger;
+  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+  ASSERT_EQ(r.planning.size(), 5u);
+  EXPECT_EQ(r.planning[3].name, "flip");
+  EXPECT_TRUE(r.judged_scoop && r.judged_pickup && r.judged_flip);
+  EXPECT_GE(r.flip.contact_fraction, 0.0);
+  EXPECT_LE(r.flip.contact_fraction, 1.0);
+  EXPECT_EQ(r.flip.paper_success, r.flip.success && r.flip.contact_fraction >= 0.6);
+  EXPECT_LE(std::abs(r.flip.top_face_z), 1.0);
+  EXPECT_FALSE(r.flip.message.empty());
+  EXPECT_EQ(r.segments.size(), 5u);
+}
+
+TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
+  TrialOptions options;
+  options.burger_p_W = Eigen::Vector3d(1.9, 0, 0.072);
+  TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  EXPECT_THAT(r.message, HasSubstr("x = 1.9 m is outside the grill"));
+
+  options.burger_p_W = Eigen::Vector3d(0.75, std::numeric_limits<double>::quiet_NaN(), 0.072);
+  r = RunTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  EXPECT_THAT(r.message, HasSubstr("y = nan is not a finite number"));
+
+  options.burger_p_W = kTableIBurger;
+  options.blade_friction = -1;
+  r = RunTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  EXPECT_THAT(r.message, HasSubstr("blade friction = -1 must be in [0, 10]"));
+}
+
+}  // namespace
+}  // namespace spatula::sim
