@@ -17,15 +17,16 @@ build: deps
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
 # Until the scenario runner lands, the main job is the most end-to-end thing
-# there is: find the burger in the overhead camera, then plan pickup-and-flip
-# for a Table I location.
+# there is: find the burger in the overhead camera, then one closed-loop trial
+# at a Table I location (plan, track in MuJoCo, judge by Section V).
 DEMO_DIR := out/demo
 demo: build
 	@mkdir -p $(DEMO_DIR)
 	@echo "== spatula demo: overhead camera -> burger detection ($(DEMO_DIR)/detect.png)"
 	@./$(BUILD_DIR)/spatula detect --park --burger 0.75,0.0 --overlay $(DEMO_DIR)/detect.png
-	@echo "== spatula demo: pickup-and-flip plan at Table I location (0.75, 0.00, 0.073)"
-	@./$(BUILD_DIR)/spatula plan --behavior flip --burger 0.75,0.0,0.073 --out $(DEMO_DIR)/plan.json
+	@echo "== spatula demo: pickup-and-flip trial at Table I location (0.75, 0.00, 0.073)"
+	@./$(BUILD_DIR)/spatula trial --burger 0.75,0.0,0.073 --json $(DEMO_DIR)/trial.json \
+	  --records $(DEMO_DIR)/trial.csv
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)

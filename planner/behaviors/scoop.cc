@@ -29,15 +29,38 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last - 1),
                                                targets.grill_height_m - kTipBelowM, world.blade_length_m,
                                                world.blade_width_m));
-  // A straight scoop: no roll, no yaw, no sideways drift (Constraint 1 bounds).
-  constexpr double kRollYawTolRad = 0.02, kSidewaysTolM = 0.003;
-  spec.constraints.push_back(SiteEulerBox(
-      "scoop orientation (Constraint 1)", NodeRange(1, last - 1),
-      Eigen::Vector3d(-kRollYawTolRad, -0.05, -kRollYawTolRad),
-      Eigen::Vector3d(kRollYawTolRad, options.scoop_pitch_rad + 0.05, kRollYawTolRad)));
-  spec.constraints.push_back(SitePositionBox(
-      "scoop line (Constraint 1)", NodeRange(1, last - 1),
-      Eigen::Vector3d(-1e3, p_b.y() - kSidewaysTolM, -1e3), Eigen::Vector3d(1e3, p_b.y() + kSidewaysTolM, 1e3)));
+  // A straight, steady scoop that leads with the tip (Constraint 1 bounds,
+  // our choice): no roll, no yaw, no sideways drift; the blade centre
+  // advances along a smoothstep ramp from the scoop-ready pose to under the
+  // burger (within 1 cm), and the pitch falls in proportion to the progress.
+  // Left free, the torque-optimal scoop winds up 26 cm behind the burger, or
+  // flattens first and then rushes in, and meets the burger flat at 0.5-1.3
+  // m/s, which shoves it along the grill instead of sliding under it (seen in
+  // simulation).
+  constexpr double kRollYawTolRad = 0.02, kSidewaysTolM = 0.003, kProgressTolM = 0.01;
+  constexpr double kPitchTolRad = 0.03;
+  const double x0 = targets.scoop_ready.p_WS.x(), x1 = goal.p_WS.x();
+  const double pitch0 = options.scoop_pitch_rad;
+  for (int i = 1; i < last; ++i) {
+    const double f = static_cast<double>(i) / last;
+    const double x_ramp = x0 + (x1 - x0) * f * f * (3 - 2 * f);
+    spec.constraints.push_back(SitePositionBox(
+        "scoop progress (Constraint 1)", {i},
+        Eigen::Vector3d(x_ramp - kProgressTolM, p_b.y() - kSidewaysTolM, -1e3),
+        Eigen::Vector3d(x_ramp + kProgressTolM, p_b.y() + kSidewaysTolM, 1e3)));
+  }
+  spec.constraints.push_back(SiteEulerBox("scoop orientation (Constraint 1)", NodeRange(1, last - 1),
+                                          Eigen::Vector3d(-kRollYawTolRad, -0.05, -kRollYawTolRad),
+                                          Eigen::Vector3d(kRollYawTolRad, pitch0 + 0.05, kRollYawTolRad)));
+  // o_y - o*_y (x1 - p_x) / (x1 - x0) in a band: the tip leads all the way in.
+  spec.constraints.push_back(MakeNodeConstraint(
+      "scoop pitch follows progress (Constraint 1)", NodeRange(1, last - 1),
+      Eigen::VectorXd::Constant(1, -kPitchTolRad), Eigen::VectorXd::Constant(1, kPitchTolRad),
+      [x0, x1, pitch0](const auto& in, auto* out) {
+        using T = std::decay_t<decltype(out[0])>;
+        const Vec3<T> o = EulerZYXFromRotation<T>(in.site.R_WS);
+        out[0] = o[1] - pitch0 * (x1 - in.site.p_WS[0]) / (x1 - x0);
+      }));
 
   // Guess: IK along the straight tip-on-grill path, then a Bezier through it.
   const IkResult end = SolveInverseKinematics(world.robot, goal, start.q);
