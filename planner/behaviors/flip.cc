@@ -33,6 +33,14 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   spec.constraints.push_back(SitePositionBox("end height (Constraint 14)", {last},
                                              Eigen::Vector3d(-1e3, -1e3, h_g + 0.1),
                                              Eigen::Vector3d(1e3, 1e3, h_g + 0.4)));
+  // Flip over the burger's spot, not behind it: left free, the torque-optimal
+  // flip swings the blade back toward the robot (to x ~ 0.2 m), throwing the
+  // burger off the grill. The blade centre stays within a box over p_b.
+  constexpr double kFlipBoxM = 0.10;
+  spec.constraints.push_back(SitePositionBox(
+      "flip stays over the burger (Constraint 1)", NodeRange(1, last),
+      Eigen::Vector3d(p_b.x() - kFlipBoxM, p_b.y() - kFlipBoxM, -1e3),
+      Eigen::Vector3d(p_b.x() + kFlipBoxM, p_b.y() + kFlipBoxM, 1e3)));
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                h_g + 0.01, world.blade_length_m, world.blade_width_m));
   // Guess: roll joint 6 (about an axis along the blade) by the flip roll, then

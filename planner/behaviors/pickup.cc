@@ -19,6 +19,14 @@ SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions
   internal::AddEndPose(goal, "Constraint 13", &spec);
   spec.constraints.push_back(
       FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
+  // Carry the burger up and forward, not back: left free, the torque-optimal
+  // pickup pulls the blade 17 cm back toward the robot (gravity torques are
+  // lower with the arm tucked in). Keep the blade within a box over p_b.
+  constexpr double kCarryBoxM = 0.04;
+  spec.constraints.push_back(SitePositionBox(
+      "pickup stays over the burger (Constraint 1)", NodeRange(1, last - 1),
+      Eigen::Vector3d(p_b.x() - kCarryBoxM, p_b.y() - kCarryBoxM, -1e3),
+      Eigen::Vector3d(p_b.x() + kCarryBoxM, p_b.y() + kCarryBoxM, 1e3)));
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                targets.grill_height_m, world.blade_length_m,
                                                world.blade_width_m));

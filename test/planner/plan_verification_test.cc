@@ -61,6 +61,11 @@ class PlanVerificationTest : public ::testing::TestWithParam<int> {
     const Eigen::Vector3d f(acc[3], acc[4], acc[5]);
     const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
     const Eigen::Vector3d n(R[2], R[5], R[8]);
+    // The cone's apex (f = 0: blade and burger in free fall together) is in
+    // the cone, and the optimizer does use it where the burger is released;
+    // the angle is undefined there.
+    constexpr double kFreeFallTolMS2 = 0.05;
+    if (f.norm() < kFreeFallTolMS2) return 0.0;
     return std::acos(std::clamp(n.dot(f) / f.norm(), -1.0, 1.0));
   }
 
