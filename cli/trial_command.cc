@@ -2,6 +2,7 @@
 // it in MuJoCo and judge scoop, pickup and flip (paper, Section V).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -11,7 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "sim/planner_world.h"
+#include "sim/renderer.h"
 #include "sim/trial.h"
+#include "vision/burger_detector.h"
+#include "vision/overlay.h"
 
 namespace spatula::cli {
 namespace {
@@ -24,6 +29,8 @@ struct TrialArgs {
   std::string json;
   std::string records;
   bool seat = false;
+  bool no_vision = false;
+  std::string save_frames;
 };
 
 int Fail(const std::string& message, int code) {
@@ -42,6 +49,8 @@ nlohmann::json Stats(const sim::TrackingStats& s) {
 nlohmann::json ToJson(const sim::TrialResult& r) {
   nlohmann::json j;
   j["true"] = Vec(r.burger_true_W);
+  j["detected"] = Vec(r.burger_planned_W);  // what the planner got (the truth with --no-vision)
+  j["vision"] = r.locate_message;
   j["status"] = r.status == sim::TrialResult::Status::kOk ? "ok" : "plan_failed";
   j["message"] = r.message;
   j["burger_seated_before_flip"] = r.burger_seated;
@@ -120,10 +129,55 @@ int RunTrialCommand(const TrialArgs& args) {
   options.blade_friction = args.blade_friction;
   options.grill_friction = args.grill_friction;
   options.judge.seat_burger_before_flip = args.seat;
+  // The camera in the loop (default): render the overhead camera with the arm
+  // at home, detect the burger, and plan from its detected bottom centre.
+  if (!args.no_vision) {
+    const std::string frames = args.save_frames;
+    options.locate_burger = [frames](const mjModel* m, mjData* d, const sim::KitchenLayout& layout,
+                                     Eigen::Vector3d* p_b, std::string* message) {
+      mj_forward(m, d);
+      sim::RendererResult made = sim::Renderer::Create(m);
+      if (!made.renderer) {
+        *message = made.message;
+        return false;
+      }
+      const sim::RenderResult frame = made.renderer->Render(m, d, sim::kOverheadCameraName);
+      if (!frame.ok()) {
+        *message = frame.message;
+        return false;
+      }
+      const double thickness = sim::BurgerParamsFromModel(m).thickness_m;
+      vision::DetectorOptions detector;
+      detector.top_face_height_m = layout.grill_height_m + thickness;
+      const vision::DetectionResult found = vision::DetectBurgers(frame.image, frame.camera, detector);
+      *message = found.message;
+      if (!frames.empty()) {
+        std::string error;
+        std::filesystem::create_directories(frames);
+        sim::WritePng(frame.image, frames + "/overhead.png", &error);
+        sim::WritePng(vision::OverlayDetections(frame.image, frame.camera, found, {}), frames + "/detection.png",
+                      &error);
+      }
+      if (found.burgers.size() != 1) {
+        if (!found.burgers.empty()) *message = "expected one burger, found " + std::to_string(found.burgers.size());
+        return false;
+      }
+      *p_b = found.burgers[0].p_W - Eigen::Vector3d(0, 0, thickness);
+      return true;
+    };
+  }
   const sim::TrialResult r = sim::RunTrial(args.model, options);
   if (r.status == sim::TrialResult::Status::kBadInput) return Fail(r.message, 2);
 
   std::printf("trial, burger at (%.3f, %.3f, %.3f) m:\n", p[0], p[1], p[2]);
+  if (args.no_vision) {
+    std::printf("planned from the true location (--no-vision)\n");
+  } else {
+    const Eigen::Vector3d err = r.burger_planned_W - r.burger_true_W;
+    std::printf("vision: %s; planned from (%.4f, %.4f, %.4f) m, %.2f mm from the truth in x-y\n",
+                r.locate_message.c_str(), r.burger_planned_W.x(), r.burger_planned_W.y(), r.burger_planned_W.z(),
+                1e3 * err.head<2>().norm());
+  }
   std::printf("planning:\n");
   for (const sim::PlanningReport& s : r.planning) {
     std::printf("  %-10s %-26s %7.3f s  T %.3f s\n", s.name.c_str(), s.status.c_str(), s.solve_time_s, s.duration_s);
@@ -197,6 +251,9 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");
   cmd->add_option("--records", args->records, "write the recorded run (every 10 ms) to this CSV file");
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
+  cmd->add_flag("--no-vision", args->no_vision, "plan from the true burger location instead of the camera's");
+  cmd->add_option("--save-frames", args->save_frames,
+                  "write the overhead frame and the detection overlay (PNG) to this directory");
   cmd->callback([args, exit_code] { *exit_code = RunTrialCommand(*args); });
 }
 

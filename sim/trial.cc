@@ -228,9 +228,22 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W, burger.thickness_m);
   mj_forward(model.get(), data.get());
 
+  // What the planner gets: the truth, or what locate_burger (the camera) says.
+  out.burger_planned_W = options.burger_p_W;
+  if (options.locate_burger) {
+    Eigen::Vector3d located;
+    const bool found = options.locate_burger(model.get(), data.get(), layout, &located, &out.locate_message);
+    mj_forward(model.get(), data.get());
+    if (!found || !planner::ValidateBurgerLocation(world, located, &error)) {
+      out.status = TrialResult::Status::kPlanFailed;
+      out.message = "locating the burger failed: " + (found ? error : out.locate_message);
+      return out;
+    }
+    out.burger_planned_W = located;
+  }
   planner::SegmentStart start;
   for (int j = 0; j < kNumArmJoints; ++j) start.q[j] = data->qpos[layout.qpos_adr[j]];
-  const planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, options.burger_p_W, start);
+  const planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, out.burger_planned_W, start);
   for (const planner::PlannedSegment& s : plan.segments) {
     out.planning.push_back({s.name, s.result.status_name, s.result.success, s.result.solve_time_s, s.result.trajectory.T});
   }
@@ -245,6 +258,8 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   TrialResult judged = TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker, options.judge);
   judged.status = TrialResult::Status::kOk;
   judged.burger_true_W = out.burger_true_W;
+  judged.burger_planned_W = out.burger_planned_W;
+  judged.locate_message = out.locate_message;
   judged.planning = out.planning;
   judged.message = judged.tracking.message;
   return judged;

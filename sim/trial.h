@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -46,6 +47,11 @@ struct TrialOptions {
   double blade_friction = std::numeric_limits<double>::quiet_NaN();
   double grill_friction = std::numeric_limits<double>::quiet_NaN();
   planner::PlannerOptions planner;  ///< its mu is overwritten by the blade friction
+  /// Where the planner is told the burger is (bottom centre, m, world):
+  /// called once with the arm at home and the burger placed, e.g. to render
+  /// the overhead camera and detect it. Empty: the planner gets the truth.
+  std::function<bool(const mjModel*, mjData*, const KitchenLayout&, Eigen::Vector3d* p_b_W, std::string* message)>
+      locate_burger;
   TrackerOptions tracker;
   JudgeOptions judge;
   bool IsValid(std::string* error) const;
@@ -76,6 +82,9 @@ struct TrialResult {
   Status status = Status::kOk;
   std::string message;
   Eigen::Vector3d burger_true_W = Eigen::Vector3d::Zero();  ///< m, world (bottom centre)
+  /// What the planner was given (the detection with locate_burger), m, world.
+  Eigen::Vector3d burger_planned_W = Eigen::Vector3d::Zero();
+  std::string locate_message;  ///< locate_burger's message, if it ran
   std::vector<PlanningReport> planning;
   bool judged_scoop = false, judged_pickup = false, judged_flip = false;
   ScoopVerdict scoop;

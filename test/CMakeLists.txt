@@ -123,3 +123,9 @@ add_test(NAME cli.plan_translate_writes_plan
 set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
   PROPERTIES LABELS unit)
 set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)
+# The closed loop with the camera: render, detect, plan from the detection, track, judge.
+add_test(NAME cli.trial_plans_from_the_camera
+  COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.75" $<TARGET_FILE:spatula> trial
+          --burger 0.75,0,0.073 --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
+          --json ${CMAKE_CURRENT_BINARY_DIR}/trial.json)
+set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration)
