@@ -54,6 +54,9 @@ struct PlannerOptions {
   /// Roll of the blade at the end of the flip about its own axis, rad (the
   /// sign picks the side the burger leaves by).
   double flip_roll_rad = 0.85 * 3.14159265358979;
+  /// Impose the friction cone on translate (Constraint 8). Off only to show,
+  /// in simulation, that a carry that ignores it makes the burger slip.
+  bool translate_cone = true;
   SolverOptions solver;
   int max_attempts = 3;  ///< Ipopt retries with other initial guesses
   bool IsValid(std::string* error) const;

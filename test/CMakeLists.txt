@@ -45,6 +45,9 @@ spatula_test(planner_plan_io_test
 spatula_test(planner_plan_verification_test
   SOURCES planner/plan_verification_test.cc
   LABELS "integration;slow" LIBS spatula::planner spatula::sim)
+spatula_test(sim_translate_trial_test
+  SOURCES sim/translate_trial_test.cc
+  LABELS integration LIBS spatula::sim)
 spatula_test(sim_model_loader_test
   SOURCES sim/model_loader_test.cc
   LABELS unit LIBS spatula::sim)

@@ -14,8 +14,10 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
   const int last = spec.num_nodes - 1;
   spec.end_at_rest = true;
   internal::AddEndPose(goal, "Constraint 9", &spec);
-  spec.constraints.push_back(
-      FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
+  if (options.translate_cone) {
+    spec.constraints.push_back(
+        FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
+  }
   internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
   return problem;
 }
