@@ -22,8 +22,8 @@ struct NodeInput {
 
 /// A vector function of one node's (q, qd, qdd) with bounds lower <= f <= upper,
 /// imposed at a set of nodes. Behaviours build their constraints (Constraints
-/// 1, 8-15) from these; the transcription differentiates them exactly with
-/// NodeJet. Equality rows have lower == upper.
+/// 1, 8-15) from these; the transcription differentiates them exactly on a
+/// tape (NodeRev). Equality rows have lower == upper.
 class NodeConstraint {
  public:
   NodeConstraint(std::string name, std::vector<int> nodes, Eigen::VectorXd lower,
@@ -42,9 +42,9 @@ class NodeConstraint {
 
   /// Writes rows() values to `out`.
   virtual void Evaluate(const NodeInput<double>& in, double* out) const = 0;
-  virtual void Evaluate(const NodeInput<NodeFwd>& in, NodeFwd* out) const = 0;
+  /// With NodeRev the rows are recorded on the active tape (values carry
+  /// the Jacobian; the tape gives the Hessian).
   virtual void Evaluate(const NodeInput<NodeRev>& in, NodeRev* out) const = 0;
-  virtual void Evaluate(const NodeInput<NodeJet>& in, NodeJet* out) const = 0;
 
  private:
   std::string name_;
@@ -61,9 +61,7 @@ class NodeConstraintFn final : public NodeConstraint {
       : NodeConstraint(std::move(name), std::move(nodes), std::move(lower), std::move(upper)),
         f_(std::move(f)) {}
   void Evaluate(const NodeInput<double>& in, double* out) const override { f_(in, out); }
-  void Evaluate(const NodeInput<NodeFwd>& in, NodeFwd* out) const override { f_(in, out); }
   void Evaluate(const NodeInput<NodeRev>& in, NodeRev* out) const override { f_(in, out); }
-  void Evaluate(const NodeInput<NodeJet>& in, NodeJet* out) const override { f_(in, out); }
 
  private:
   F f_;
