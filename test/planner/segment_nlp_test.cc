@@ -59,6 +59,18 @@ class SegmentNlpTest : public ::testing::Test {
     return x;
   }
 
+  // Ipopt's derivative checker at each behaviour's guess.
+  void ExpectDerivativeCheckerPasses(bool second_order) {
+    SolverOptions solver;
+    solver.derivative_test = true;
+    solver.derivative_test_second_order = second_order;
+    for (SegmentProblem& p : AllProblems()) {
+      SegmentNlp nlp(kitchen_.world.robot, p.spec);
+      const SolveResult r = SolveSegment(&nlp, p.guess, solver);
+      EXPECT_TRUE(r.derivative_test_passed) << p.spec.name << ":\n" << r.derivative_test_report.substr(0, 4000);
+    }
+  }
+
   test::KitchenPlanner kitchen_;
   PlannerOptions options_;
 };
@@ -206,25 +218,12 @@ TEST_F(SegmentNlpTest, OutputRowsVanishOnTheBezierItself) {
 // full 21-node problems, the second-order one on 3-node problems, which have
 // every row type of the 21-node ones.
 TEST_F(SegmentNlpTest, IpoptFirstOrderDerivativeCheckerPassesOnEveryBehaviour) {
-  SolverOptions solver;
-  solver.derivative_test = true;
-  solver.derivative_test_second_order = false;
-  for (SegmentProblem& p : AllProblems()) {
-    SegmentNlp nlp(kitchen_.world.robot, p.spec);
-    const SolveResult r = SolveSegment(&nlp, p.guess, solver);
-    EXPECT_TRUE(r.derivative_test_passed) << p.spec.name << ":\n" << r.derivative_test_report.substr(0, 4000);
-  }
+  ExpectDerivativeCheckerPasses(/*second_order=*/false);
 }
 
 TEST_F(SegmentNlpTest, IpoptSecondOrderDerivativeCheckerPassesOnEveryBehaviour) {
   options_.num_nodes = 3;
-  SolverOptions solver;
-  solver.derivative_test = true;
-  for (SegmentProblem& p : AllProblems()) {
-    SegmentNlp nlp(kitchen_.world.robot, p.spec);
-    const SolveResult r = SolveSegment(&nlp, p.guess, solver);
-    EXPECT_TRUE(r.derivative_test_passed) << p.spec.name << ":\n" << r.derivative_test_report.substr(0, 4000);
-  }
+  ExpectDerivativeCheckerPasses(/*second_order=*/true);
 }
 
 TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {
