@@ -80,7 +80,7 @@ int RunPlan(const PlanArgs& args) {
   }
 
   planner::PlanFileHeader header;
-  header.model = sim::kDefaultModelPath == args.model ? args.model : args.model;
+  header.model = args.model;
   for (const char* j : sim::kJointNames) header.joint_names.push_back(j);
   header.site = sim::kSpatulaSiteName;
   header.mu = options.mu;

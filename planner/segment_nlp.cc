@@ -263,8 +263,8 @@ void SegmentNlp::Constraints(const double* x, double* g) {
     for (int j = 0; j < kNumJoints; ++j) g[row++] = node_values_[i][j] - x[u_index(i, j)];
   }
   // Constraint 3: x = (q, qd), xdot = (qd, qdd).
-  auto xs = [&](int node, int c) { return c < kNumJoints ? x[q_index(node, c)] : x[qd_index(node, c - kNumJoints)]; };
-  auto xd = [&](int node, int c) { return c < kNumJoints ? x[qd_index(node, c)] : x[qdd_index(node, c - kNumJoints)]; };
+  auto xs = [&](int node, int c) { return x[x_index(node, c)]; };
+  auto xd = [&](int node, int c) { return x[xdot_index(node, c)]; };
   for (int k = 0; k < num_intervals_; ++k) {
     const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
     for (int c = 0; c < 2 * kNumJoints; ++c) {
@@ -337,26 +337,24 @@ void SegmentNlp::EmitJacobian(const double* x, double* values) {
       emit(row, u_index(i, j), -1.0);
     }
   }
-  auto xs_index = [&](int node, int c) { return c < kNumJoints ? q_index(node, c) : qd_index(node, c - kNumJoints); };
-  auto xd_index = [&](int node, int c) { return c < kNumJoints ? qd_index(node, c) : qdd_index(node, c - kNumJoints); };
   for (int k = 0; k < num_intervals_; ++k) {
     const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
     for (int c = 0; c < 2 * kNumJoints; ++c, ++row) {
-      emit(row, xs_index(m, c), 1.0);
-      emit(row, xs_index(a, c), -0.5);
-      emit(row, xs_index(b, c), -0.5);
-      emit(row, xd_index(a, c), -h / 8);
-      emit(row, xd_index(b, c), h / 8);
-      emit(row, T_index(), -dh_dT * (val(xd_index(a, c)) - val(xd_index(b, c))) / 8);
+      emit(row, x_index(m, c), 1.0);
+      emit(row, x_index(a, c), -0.5);
+      emit(row, x_index(b, c), -0.5);
+      emit(row, xdot_index(a, c), -h / 8);
+      emit(row, xdot_index(b, c), h / 8);
+      emit(row, T_index(), -dh_dT * (val(xdot_index(a, c)) - val(xdot_index(b, c))) / 8);
     }
     for (int c = 0; c < 2 * kNumJoints; ++c, ++row) {
-      emit(row, xs_index(b, c), 1.0);
-      emit(row, xs_index(a, c), -1.0);
-      emit(row, xd_index(a, c), -h / 6);
-      emit(row, xd_index(m, c), -4 * h / 6);
-      emit(row, xd_index(b, c), -h / 6);
+      emit(row, x_index(b, c), 1.0);
+      emit(row, x_index(a, c), -1.0);
+      emit(row, xdot_index(a, c), -h / 6);
+      emit(row, xdot_index(m, c), -4 * h / 6);
+      emit(row, xdot_index(b, c), -h / 6);
       emit(row, T_index(),
-           -dh_dT / 6 * (val(xd_index(a, c)) + 4 * val(xd_index(m, c)) + val(xd_index(b, c))));
+           -dh_dT / 6 * (val(xdot_index(a, c)) + 4 * val(xdot_index(m, c)) + val(xdot_index(b, c))));
     }
   }
   const double eps = spec_.epsilon;
@@ -439,18 +437,17 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   }
   // Collocation: h = 2T/N multiplies xdot, so each row is bilinear in (T, xdot).
   const double dh_dT = 2.0 / (n - 1);
-  auto xd_index = [&](int node, int c) { return c < kNumJoints ? qd_index(node, c) : qdd_index(node, c - kNumJoints); };
   int row = collocation_row_;
   for (int k = 0; k < num_intervals_; ++k) {
     const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
     for (int c = 0; c < 2 * kNumJoints; ++c, ++row) {
-      values[t_row_slot_[xd_index(a, c)]] += lambda[row] * (-dh_dT / 8);
-      values[t_row_slot_[xd_index(b, c)]] += lambda[row] * (dh_dT / 8);
+      values[t_row_slot_[xdot_index(a, c)]] += lambda[row] * (-dh_dT / 8);
+      values[t_row_slot_[xdot_index(b, c)]] += lambda[row] * (dh_dT / 8);
     }
     for (int c = 0; c < 2 * kNumJoints; ++c, ++row) {
-      values[t_row_slot_[xd_index(a, c)]] += lambda[row] * (-dh_dT / 6);
-      values[t_row_slot_[xd_index(m, c)]] += lambda[row] * (-4 * dh_dT / 6);
-      values[t_row_slot_[xd_index(b, c)]] += lambda[row] * (-dh_dT / 6);
+      values[t_row_slot_[xdot_index(a, c)]] += lambda[row] * (-dh_dT / 6);
+      values[t_row_slot_[xdot_index(m, c)]] += lambda[row] * (-4 * dh_dT / 6);
+      values[t_row_slot_[xdot_index(b, c)]] += lambda[row] * (-dh_dT / 6);
     }
   }
   // Outputs: P' / T and P'' / T^2.

@@ -91,6 +91,14 @@ class SegmentNlp {
   int u_index(int node, int j) const { return kNodeVars * node + 3 * kNumJoints + j; }
   int alpha_index(int k, int j) const { return alpha_offset_ + kNumJoints * k + j; }
   int T_index() const { return num_vars_ - 1; }
+  /// Component c (0..11) of the collocated state x = (q, qd) at a node, and
+  /// of its derivative xdot = (qd, qdd): the indices eqs. (8)-(9) work on.
+  int x_index(int node, int c) const {
+    return c < kNumJoints ? q_index(node, c) : qd_index(node, c - kNumJoints);
+  }
+  int xdot_index(int node, int c) const {
+    return c < kNumJoints ? qd_index(node, c) : qdd_index(node, c - kNumJoints);
+  }
 
  private:
   static constexpr int kNodeVars = 4 * kNumJoints;
