@@ -25,6 +25,17 @@ std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vec
                             });
 }
 
+std::shared_ptr<const NodeConstraint> BladePointXyBox(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& p_S, const Eigen::Vector2d& lower,
+                                                      const Eigen::Vector2d& upper) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper, [p_S](const auto& in, auto* out) {
+    const auto& R = in.site.R_WS;
+    for (int r = 0; r < 2; ++r) {
+      out[r] = in.site.p_WS[r] + R(r, 0) * p_S.x() + R(r, 1) * p_S.y() + R(r, 2) * p_S.z();
+    }
+  });
+}
+
 std::shared_ptr<const NodeConstraint> SiteOrientationEquals(std::string name, std::vector<int> nodes,
                                                             const Eigen::Matrix3d& R_target) {
   const Eigen::Matrix3d Rt = R_target.transpose();

@@ -19,6 +19,13 @@ std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vec
                                                       const Eigen::Vector3d& lower,
                                                       const Eigen::Vector3d& upper);
 
+/// A point fixed on the blade, p_WS + R_WS p_S (p_S in the blade frame, m),
+/// within lower <= (x, y) <= upper, m, world: where a burger riding on the
+/// blade at p_S is (the flip aims its landing with it).
+std::shared_ptr<const NodeConstraint> BladePointXyBox(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& p_S, const Eigen::Vector2d& lower,
+                                                      const Eigen::Vector2d& upper);
+
 /// End orientation: R_WS = R_target, as the three rows of the skew part of
 /// R_target^T R_WS (zero at the target; the guess keeps away from the 180-degree twin).
 std::shared_ptr<const NodeConstraint> SiteOrientationEquals(std::string name, std::vector<int> nodes,

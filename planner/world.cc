@@ -21,6 +21,10 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "flip_contact_fraction = " << flip_contact_fraction << " must be in [0, 1]";
   } else if (!(std::abs(flip_roll_rad) > 1.5 && std::abs(flip_roll_rad) < 3.5)) {
     msg << "flip_roll_rad = " << flip_roll_rad << " must have magnitude in (1.5, 3.5)";
+  } else if (!flip_burger_on_blade_S.allFinite() || flip_burger_on_blade_S.norm() > 0.2) {
+    msg << "flip_burger_on_blade_S must be finite and within 0.2 m of the blade centre";
+  } else if (!std::isfinite(flip_aim_margin_m)) {
+    msg << "flip_aim_margin_m = " << flip_aim_margin_m << " must be finite (<= 0 turns the aim off)";
   } else if (max_attempts < 1) {
     msg << "max_attempts = " << max_attempts << " must be >= 1";
   } else {

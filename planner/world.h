@@ -54,6 +54,15 @@ struct PlannerOptions {
   /// Roll of the blade at the end of the flip about its own axis, rad (the
   /// sign picks the side the burger leaves by).
   double flip_roll_rad = 0.85 * 3.14159265358979;
+  /// Landing aim: from the last cone node to the end of the flip, the point of
+  /// the blade where the burger rides (flip_burger_on_blade_S, blade frame, m;
+  /// the scoop leaves the burger's centre about 4.5 cm ahead of the blade
+  /// centre) stays within flip_aim_margin_m of the target in x and y. The
+  /// burger leaves the blade slowly at the top of the roll and drops almost
+  /// straight down, so where that point is when the roll happens is where it
+  /// lands. A margin <= 0 turns the aim off.
+  Eigen::Vector3d flip_burger_on_blade_S = Eigen::Vector3d(0.045, 0.0, 0.0);
+  double flip_aim_margin_m = 0.015;
   /// Impose the friction cone on translate (Constraint 8). Off only to show,
   /// in simulation, that a carry that ignores it makes the burger slip.
   bool translate_cone = true;

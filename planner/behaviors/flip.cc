@@ -41,6 +41,13 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
       "flip stays over the burger (Constraint 1)", NodeRange(1, last),
       Eigen::Vector3d(p_b.x() - kFlipBoxM, p_b.y() - kFlipBoxM, -1e3),
       Eigen::Vector3d(p_b.x() + kFlipBoxM, p_b.y() + kFlipBoxM, 1e3)));
+  if (options.flip_aim_margin_m > 0) {
+    const Eigen::Vector2d aim = p_b.head<2>();
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(options.flip_aim_margin_m);
+    spec.constraints.push_back(BladePointXyBox("landing aim: the burger's spot on the blade over p_b",
+                                               NodeRange(contact_last, last), options.flip_burger_on_blade_S,
+                                               aim - margin, aim + margin));
+  }
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                h_g + 0.01, world.blade_length_m, world.blade_width_m));
   // Guess: roll joint 6 (about an axis along the blade) by the flip roll, then
