@@ -8,6 +8,7 @@ add_library(spatula_sim
   tracker.cc
   contacts.cc
   judges.cc
+  perturbation.cc
   trial.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)

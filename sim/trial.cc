@@ -38,6 +38,10 @@ bool TrialOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   FrictionOk(blade_friction, "blade friction", &msg) && FrictionOk(grill_friction, "grill friction", &msg);
   std::string sub;
+  if (msg.str().empty() && !perturbation.IsValid(&sub)) msg << "perturbation: " << sub;
+  if (msg.str().empty() && !(std::isnan(planner_grill_height_m) || std::isfinite(planner_grill_height_m))) {
+    msg << "planner_grill_height_m = " << planner_grill_height_m << " must be finite (or NaN)";
+  }
   if (msg.str().empty() && !tracker.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !judge.IsValid(&sub)) msg << sub;
   if (error) *error = msg.str();
@@ -87,7 +91,7 @@ void SeatBurgerOnBlade(const mjModel* model, mjData* data, const KitchenLayout& 
 
 TrialResult TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                           const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
-                          const JudgeOptions& judge) {
+                          const JudgeOptions& judge, const SegmentEndHook& on_segment_end) {
   TrialResult out;
   out.segments = trajectory.segments();
   const planner::BurgerParams burger = BurgerParamsFromModel(model);
@@ -114,9 +118,17 @@ TrialResult TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayou
   const double pickup_end = k_pickup >= 0 ? trajectory.segments()[k_pickup].end_s() : -1;
   bool pickup_window_blade = false, pickup_window_grill = false;
 
-  // Every step: contacts, bad contacts, and the burger's flight after the flip starts.
+  // Every step: contacts, bad contacts, the hook at segment ends, and the
+  // burger's flight after the flip starts.
+  size_t next_end = 0;
   auto observe = [&](const mjData* d) {
     const double t = tracker.time_s();
+    if (on_segment_end) {
+      while (next_end < out.segments.size() && t >= out.segments[next_end].end_s() - 1e-9) {
+        on_segment_end(out.segments[next_end].name, model, data);
+        ++next_end;
+      }
+    }
     last = classifier.Classify(d, t);
     bad.Add(last.bad);
     if (t > pickup_end - kPickupWindowS && t <= pickup_end + 1e-9) {
@@ -210,12 +222,19 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   KitchenLayout layout;
   if (!ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
 
-  // Frictions before anything is planned or simulated.
-  if (!std::isnan(options.blade_friction)) model->geom_friction[3 * layout.blade_geom_id] = options.blade_friction;
-  if (!std::isnan(options.grill_friction)) model->geom_friction[3 * layout.grill_geom_id] = options.grill_friction;
-
+  // The planner's world and burger come from the nominal model: the robot
+  // knows its kitchen as designed, not this trial's variation of it.
   planner::PlannerWorld world;
   if (!MakePlannerWorld(model.get(), layout, &world, &error)) return bad_input(error);
+  const KitchenLayout nominal_layout = layout;
+  const planner::BurgerParams burger = BurgerParamsFromModel(model.get());
+  // The truth the simulator runs, before anything is planned or simulated.
+  WorldPerturbation truth = options.perturbation;
+  if (!std::isnan(options.blade_friction)) truth.blade_friction = options.blade_friction;
+  if (!std::isnan(options.grill_friction)) truth.grill_friction = options.grill_friction;
+  if (!ApplyWorldPerturbation(model.get(), layout, truth, &error)) return bad_input(error);
+  if (!ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
+
   if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return bad_input(error);
   planner::PlannerOptions planner_options = options.planner;
   planner_options.mu = model->geom_friction[3 * layout.blade_geom_id];
@@ -224,15 +243,16 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   // The arm at home, the burger flat at its true location, everything at rest.
   DataPtr data = MakeData(model.get());
   mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  const planner::BurgerParams burger = BurgerParamsFromModel(model.get());
-  PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W, burger.thickness_m);
+  PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W, BurgerParamsFromModel(model.get()).thickness_m);
   mj_forward(model.get(), data.get());
 
-  // What the planner gets: the truth, or what locate_burger (the camera) says.
+  // What the planner gets: the truth, or what locate_burger (the camera) says,
+  // in x-y; the grill height it is told in z.
   out.burger_planned_W = options.burger_p_W;
   if (options.locate_burger) {
     Eigen::Vector3d located;
-    const bool found = options.locate_burger(model.get(), data.get(), layout, &located, &out.locate_message);
+    const bool found =
+        options.locate_burger(model.get(), data.get(), nominal_layout, &located, &out.locate_message);
     mj_forward(model.get(), data.get());
     if (!found || !planner::ValidateBurgerLocation(world, located, &error)) {
       out.status = TrialResult::Status::kPlanFailed;
@@ -241,6 +261,7 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
     }
     out.burger_planned_W = located;
   }
+  if (!std::isnan(options.planner_grill_height_m)) out.burger_planned_W.z() = options.planner_grill_height_m;
   planner::SegmentStart start;
   for (int j = 0; j < kNumArmJoints; ++j) start.q[j] = data->qpos[layout.qpos_adr[j]];
   const planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, out.burger_planned_W, start);
@@ -255,7 +276,8 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
 
   JointTrajectory trajectory;
   for (const planner::PlannedSegment& s : plan.segments) trajectory.Append(s.name, s.result.trajectory);
-  TrialResult judged = TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker, options.judge);
+  TrialResult judged =
+      TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker, options.judge, options.on_segment_end);
   judged.status = TrialResult::Status::kOk;
   judged.burger_true_W = out.burger_true_W;
   judged.burger_planned_W = out.burger_planned_W;

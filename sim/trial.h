@@ -13,6 +13,7 @@
 #include "sim/contacts.h"
 #include "sim/judges.h"
 #include "sim/kitchen.h"
+#include "sim/perturbation.h"
 #include "sim/tracker.h"
 #include "sim/trajectory.h"
 
@@ -46,6 +47,13 @@ struct TrialOptions {
   /// planner's cone uses the blade's.
   double blade_friction = std::numeric_limits<double>::quiet_NaN();
   double grill_friction = std::numeric_limits<double>::quiet_NaN();
+  /// The trial's world: the truth the simulator runs (applied after the
+  /// planner's world is built from the nominal model). blade_friction and
+  /// grill_friction above, when set, override its frictions.
+  WorldPerturbation perturbation;
+  /// The grill height the planner is told, m: the z of the p_b it plans for
+  /// (Table I gives it per location). NaN: burger_p_W.z().
+  double planner_grill_height_m = std::numeric_limits<double>::quiet_NaN();
   planner::PlannerOptions planner;  ///< its mu is overwritten by the blade friction
   /// Where the planner is told the burger is (bottom centre, m, world):
   /// called once with the arm at home and the burger placed, e.g. to render
@@ -54,6 +62,8 @@ struct TrialOptions {
       locate_burger;
   TrackerOptions tracker;
   JudgeOptions judge;
+  /// Called as each planned segment ends, e.g. to save a frame.
+  std::function<void(const std::string& segment, const mjModel*, mjData*)> on_segment_end;
   bool IsValid(std::string* error) const;
 };
 
@@ -109,9 +119,10 @@ void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& la
 /// at the ends of the segments named scoop, pickup and flip (those present),
 /// then holds the end state until the flip is judged. Fills everything but
 /// status/planning/burger_true_W.
+using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
 TrialResult TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                           const JointTrajectory& trajectory, const TrackerOptions& tracker,
-                          const JudgeOptions& judge);
+                          const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {});
 
 /// The whole trial on the world at `model_path`: frictions, burger placed,
 /// PlanPickupAndFlip from the home keyframe and the true burger location,

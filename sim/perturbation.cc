@@ -1,0 +1,95 @@
+#include "sim/perturbation.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/demand.h"
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+
+namespace spatula::sim {
+namespace {
+
+// NaN (keep the model's) or within [lo, hi].
+bool InRange(double value, double lo, double hi, const char* name, const char* unit, std::ostringstream* msg) {
+  if (std::isnan(value) || (value >= lo && value <= hi)) return true;
+  *msg << name << " = " << value << " " << unit << " must be in [" << lo << ", " << hi << "]";
+  return false;
+}
+
+void SetNumeric(mjModel* m, const char* name, double value) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+  if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = value;
+}
+
+}  // namespace
+
+bool WorldPerturbation::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (!(std::isfinite(grill_height_offset_m) && std::abs(grill_height_offset_m) <= 0.01)) {
+    msg << "grill_height_offset_m = " << grill_height_offset_m << " m must be in [-0.01, 0.01]";
+  } else {
+    InRange(blade_friction, 0.01, 2.0, "blade_friction", "", &msg) &&
+        InRange(grill_friction, 0.01, 2.0, "grill_friction", "", &msg) &&
+        InRange(burger_mass_kg, 0.01, 1.0, "burger_mass_kg", "kg", &msg) &&
+        InRange(burger_diameter_m, 0.05, 0.15, "burger_diameter_m", "m", &msg);
+  }
+  if (error) *error = msg.str();
+  return msg.str().empty();
+}
+
+bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p, std::string* error) {
+  SPATULA_DEMAND(m != nullptr && error != nullptr);
+  if (!p.IsValid(error)) return false;
+  m->geom_pos[3 * layout.grill_geom_id + 2] += p.grill_height_offset_m;
+  if (!std::isnan(p.blade_friction)) m->geom_friction[3 * layout.blade_geom_id] = p.blade_friction;
+  if (!std::isnan(p.grill_friction)) m->geom_friction[3 * layout.grill_geom_id] = p.grill_friction;
+
+  const int b = layout.burger_body_id;
+  const double thickness_m = BurgerParamsFromModel(m).thickness_m;
+  if (!std::isnan(p.burger_diameter_m)) {
+    // The patty is a core cylinder of radius R - t/2 ringed by capsules of
+    // radius t/2 on that circle: scale the circle, keep the thickness.
+    const double d0 = BurgerParamsFromModel(m).diameter_m;
+    const double core0 = 0.5 * (d0 - thickness_m), core = 0.5 * (p.burger_diameter_m - thickness_m);
+    if (!(core0 > 0 && core > 0)) {
+      *error = "burger_diameter_m = " + std::to_string(p.burger_diameter_m) + " m must exceed the thickness";
+      return false;
+    }
+    const double s = core / core0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != b) continue;
+      mjtNum* size = m->geom_size + 3 * g;
+      mjtNum* pos = m->geom_pos + 3 * g;
+      if (m->geom_type[g] == mjGEOM_CYLINDER) {
+        size[0] *= s;  // the core and the visual marks
+        m->geom_rbound[g] = std::sqrt(size[0] * size[0] + size[1] * size[1]);
+      } else if (m->geom_type[g] == mjGEOM_CAPSULE) {
+        pos[0] *= s;
+        pos[1] *= s;
+        size[1] *= s;  // half-length: the ring stays closed
+        m->geom_rbound[g] = size[0] + size[1];
+      } else {
+        *error = std::string("burger geom ") + (mj_id2name(m, mjOBJ_GEOM, g) ? mj_id2name(m, mjOBJ_GEOM, g) : "?") +
+                 " is neither a cylinder nor a capsule; cannot rescale it";
+        return false;
+      }
+    }
+    SetNumeric(m, "burger_diameter", p.burger_diameter_m);
+  }
+  if (!std::isnan(p.burger_mass_kg)) {
+    m->body_mass[b] = p.burger_mass_kg;
+    SetNumeric(m, "burger_mass", p.burger_mass_kg);
+  }
+  if (!std::isnan(p.burger_mass_kg) || !std::isnan(p.burger_diameter_m)) {
+    // A uniform disc of the (new) radius, thickness and mass.
+    const double r = 0.5 * BurgerParamsFromModel(m).diameter_m, h = thickness_m, mass = m->body_mass[b];
+    m->body_inertia[3 * b + 0] = m->body_inertia[3 * b + 1] = mass * (3 * r * r + h * h) / 12.0;
+    m->body_inertia[3 * b + 2] = 0.5 * mass * r * r;
+  }
+  DataPtr data = MakeData(m);
+  mj_setConst(m, data.get());
+  return true;
+}
+
+}  // namespace spatula::sim
