@@ -1,5 +1,8 @@
 // Translate burger (Section II-D1, Constraint 9): carry the burger on the
 // blade to a pose, starting and ending at rest, without slipping.
+#include <cmath>
+#include <limits>
+
 #include "planner/behaviors/behavior_common.h"
 #include "planner/constraints.h"
 
@@ -14,6 +17,29 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
   const int last = spec.num_nodes - 1;
   spec.end_at_rest = true;
   internal::AddEndPose(goal, "Constraint 9", &spec);
+  // Keep the blade within 15 degrees of flat. The cone alone allows a tilted
+  // blade as long as the acceleration makes up for it, and the torque-optimal
+  // carry uses that: it tucks the arm in, tilting the blade 30 degrees, and
+  // rides the cone's edge for seconds. A MuJoCo contact at the edge of its
+  // cone creeps (soft friction), 15-25 mm per leg in the Fig. 6 scenario.
+  // tan(15 deg) = 0.27 leaves the cone room to spare at mu >= 0.3.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  spec.constraints.push_back(BladeAxisBox("blade near flat (Constraint 9)", NodeRange(1, last - 1), 2,
+                                          Eigen::Vector3d(-kInf, -kInf, std::cos(15.0 * M_PI / 180.0)),
+                                          Eigen::Vector3d(kInf, kInf, kInf)));
+  // Carry along the way, not around it (Constraint 1): left free, the
+  // torque-optimal carry between two grill points swings the blade back to
+  // the robot's base (x ~ 0.15 m, where gravity's lever arm is short) and out
+  // again, using all of T_max. The blade centre stays in the box spanned by
+  // the start and the goal, grown by kCorridorM (and a little more upward).
+  constexpr double kCorridorM = 0.05;
+  Vec3<double> p_start;
+  Mat3<double> R_start;
+  world.robot.SitePose<double>(start.q, &p_start, &R_start);
+  const Eigen::Vector3d lo = p_start.cwiseMin(goal.p_WS) - Eigen::Vector3d::Constant(kCorridorM);
+  const Eigen::Vector3d hi =
+      p_start.cwiseMax(goal.p_WS) + Eigen::Vector3d(kCorridorM, kCorridorM, 2 * kCorridorM);
+  spec.constraints.push_back(SitePositionBox("carry corridor (Constraint 1)", NodeRange(1, last - 1), lo, hi));
   if (options.translate_cone) {
     spec.constraints.push_back(
         FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
