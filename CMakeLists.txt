@@ -28,6 +28,7 @@ add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(vision)
 add_subdirectory(planner)
+add_subdirectory(scenarios)
 add_subdirectory(cli)
 add_subdirectory(bench)
 

@@ -16,17 +16,14 @@ build: deps
 	@cmake --preset $(PRESET) >/dev/null
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
-# Until the scenario runner lands, the main job is the most end-to-end thing
-# there is: find the burger in the overhead camera, then one closed-loop trial
-# at a Table I location (plan, track in MuJoCo, judge by Section V).
-DEMO_DIR := out/demo
+# The main job: the paper's Table I (scenarios/table1.yaml, 10 locations x 10
+# perturbed trials, planned from the overhead camera), every trial in its own
+# process; prints report.md. SCENARIO=... and OUT=... pick another.
+SCENARIO ?= scenarios/table1.yaml
+OUT ?= out/$(basename $(notdir $(SCENARIO)))
 demo: build
-	@mkdir -p $(DEMO_DIR)
-	@echo "== spatula demo: overhead camera -> burger detection ($(DEMO_DIR)/detect.png)"
-	@./$(BUILD_DIR)/spatula detect --park --burger 0.75,0.0 --overlay $(DEMO_DIR)/detect.png
-	@echo "== spatula demo: pickup-and-flip trial at Table I location (0.75, 0.00, 0.073)"
-	@./$(BUILD_DIR)/spatula trial --burger 0.75,0.0,0.073 --json $(DEMO_DIR)/trial.json \
-	  --records $(DEMO_DIR)/trial.csv
+	@rm -rf $(OUT)
+	@./$(BUILD_DIR)/spatula run $(SCENARIO) --out $(OUT) --jobs $(JOBS)
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)

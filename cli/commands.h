@@ -25,6 +25,8 @@ void AddPlanCommand(CLI::App* app, int* exit_code);
 void AddBenchCommand(CLI::App* app, int* exit_code);
 /// `spatula trial`: plan, track in MuJoCo and judge pickup-and-flip (cli/trial_command.cc).
 void AddTrialCommand(CLI::App* app, int* exit_code);
+/// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).
+void AddRunCommand(CLI::App* app, int* exit_code);
 
 /// Parses "a,b,c" into numbers; false on malformed text. "nan" and "inf"
 /// parse, so that validators can name the offending value and its bound.

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddRenderCommand(&app, &exit_code);
   spatula::cli::AddDetectCommand(&app, &exit_code);
   spatula::cli::AddTrialCommand(&app, &exit_code);
+  spatula::cli::AddRunCommand(&app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

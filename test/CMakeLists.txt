@@ -63,6 +63,9 @@ spatula_test(sim_tracker_test
 spatula_test(sim_judges_test
   SOURCES sim/judges_test.cc
   LABELS integration LIBS spatula::sim)
+spatula_test(sim_perturbation_test
+  SOURCES sim/perturbation_test.cc
+  LABELS unit LIBS spatula::sim)
 spatula_test(sim_trial_test
   SOURCES sim/trial_test.cc
   LABELS integration LIBS spatula::sim)
@@ -132,3 +135,41 @@ add_test(NAME cli.trial_plans_from_the_camera
           --burger 0.75,0,0.073 --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
           --json ${CMAKE_CURRENT_BINARY_DIR}/trial.json)
 set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration)
+
+# The scenario runner (issue: scenario runner).
+spatula_test(scenarios_scenario_test
+  SOURCES scenarios/scenario_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_runner_test
+  SOURCES scenarios/runner_test.cc
+  LABELS "integration;scenarios" LIBS spatula::scenarios)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/bad)
+set(rejects ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_rejects.sh)
+foreach(case
+    "misspelt|misspelt.yaml:3:1: trails: unknown key (did you mean 'trials'?)"
+    "broken|broken.yaml:3:10: (YAML): not valid YAML: end of sequence flow not found"
+    "wrong_type|wrong_type.yaml:3:9: trials: expected an integer in [1, 1000], got 'many'"
+    "nan|nan.yaml:6:19: perturb.grill_height_m: is '.nan', not a finite number; allowed: [0, 0.005] m"
+    "inverted|inverted.yaml:6:19: perturb.burger_mass_kg: [0.13, 0.09] is inverted"
+    "unreachable|unreachable.yaml:5: locations[1]: (1.4, 0) m is not reachable"
+    "unknown_behavior|unknown_behavior.yaml:2:11: behavior: 'juggle' is not a behaviour; allowed: flip, translate"
+    "out_of_range|out_of_range.yaml:3:9: trials: = 5000 is out of range; allowed: an integer in [1, 1000]")
+  string(FIND "${case}" "|" bar)
+  string(SUBSTRING "${case}" 0 ${bar} name)
+  math(EXPR from "${bar} + 1")
+  string(SUBSTRING "${case}" ${from} -1 text)
+  add_test(NAME cli.run_rejects_${name}
+    COMMAND bash ${rejects} $<TARGET_FILE:spatula> ${bad}/${name}.yaml "${text}"
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rejects_${name})
+  set_tests_properties(cli.run_rejects_${name} PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME cli.run_missing_scenario
+  COMMAND bash ${rejects} $<TARGET_FILE:spatula> no/such/scenario.yaml "cannot read the scenario file"
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing)
+set_tests_properties(cli.run_missing_scenario PROPERTIES LABELS unit)
+# The CI scenario end to end through the CLI: two perturbed trials through
+# the camera, the reports and the map.
+add_test(NAME cli.run_smoke_scenario
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" run \"$2\" --out \"$1\" --jobs 2 --save-frames && test -s \"$1/report.md\" && test -s \"$1/map.png\" && test -s \"$1/frames/trial_0000/fig7.png\" && test -s \"$1/frames/trial_0000/02_after_pickup_side.png\" && grep -q '| \\*\\*total\\*\\* | \\*\\*' \"$1/report.md\""
+          $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_smoke ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml)
+set_tests_properties(cli.run_smoke_scenario PROPERTIES LABELS integration)

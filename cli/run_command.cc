@@ -1,0 +1,85 @@
+// spatula run SCENARIO --out DIR: every trial of a scenario file through the
+// closed loop, in parallel processes; trials.jsonl and the Table I reports.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "cli/commands.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+
+namespace spatula::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  int jobs = 0;
+  bool save_frames = false;
+  bool resume = false;
+  bool quiet = false;
+  bool print_report = true;
+};
+
+int Fail(const std::string& message, int code) {
+  std::fprintf(stderr, "spatula run: %s\n", message.c_str());
+  return code;
+}
+
+int RunRunCommand(const RunArgs& args) {
+  std::string error;
+  // Everything is checked before DIR is touched.
+  const std::optional<scenarios::Scenario> scenario = scenarios::LoadScenario(args.scenario, &error);
+  if (!scenario) return Fail(error, 2);
+  if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
+  if (args.jobs < 0 || args.jobs > 256) {
+    return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
+  }
+  std::ifstream in(args.scenario);
+  std::stringstream text;
+  text << in.rdbuf();
+  scenarios::RunOptions options;
+  options.out_dir = args.out;
+  options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.save_frames = args.save_frames;
+  options.resume = args.resume;
+  options.progress = !args.quiet;
+  const size_t trials = scenarios::DrawTrials(*scenario).size();
+  if (!args.quiet) {
+    std::fprintf(stderr, "spatula run: %s (%s): %zu trials, %d jobs -> %s\n", scenario->name.c_str(),
+                 scenarios::BehaviorName(scenario->behavior), trials, options.jobs, args.out.c_str());
+  }
+  const int code = scenarios::RunScenario(*scenario, text.str(), options, &error);
+  if (code != 0) return Fail(error, code);
+  const std::filesystem::path dir(args.out);
+  if (args.print_report) {
+    std::ifstream md(dir / "report.md");
+    std::printf("%s", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
+  }
+  std::printf("wrote %s/{trials.jsonl, report.json, report.csv, report.md%s}\n", args.out.c_str(),
+              scenario->behavior == scenarios::Behavior::kFlip ? ", map.png" : "");
+  return 0;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App* app, int* exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app->add_subcommand(
+      "run", "Run every trial of a scenario file (scenarios/*.yaml) and write Table I-style reports");
+  cmd->add_option("scenario", args->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("--out", args->out, "output folder: trials.jsonl, report.{json,csv,md}, map.png, frames/")
+      ->required();
+  cmd->add_option("--jobs", args->jobs, "trials at once, each in its own process (default: the number of cores)");
+  cmd->add_flag("--save-frames", args->save_frames,
+                "per trial, frames at sub-behaviour boundaries, records.csv and a Fig. 7 plot in DIR/frames/");
+  cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
+  cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->callback([args, exit_code] { *exit_code = RunRunCommand(*args); });
+}
+
+}  // namespace spatula::cli

@@ -1,0 +1,14 @@
+# The scenario runner: YAML scenarios, trials in processes, reports.
+find_package(yaml-cpp REQUIRED)
+add_library(spatula_scenarios
+  scenario.cc
+  closed_loop.cc
+  runner.cc
+  run_pool.cc
+  report.cc
+)
+add_library(spatula::scenarios ALIAS spatula_scenarios)
+target_include_directories(spatula_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spatula_scenarios
+  PUBLIC spatula::sim spatula::planner nlohmann_json::nlohmann_json
+  PRIVATE spatula::vision yaml-cpp)

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""A map of the grill (top view, robot base frame) with each scenario
+location coloured by its flip success ratio and labelled k/n.
+
+usage: plot_map.py REPORT.json OUT.png
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.patches as patches  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(argv):
+    if len(argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(argv[1]) as f:
+        report = json.load(f)
+    fig, ax = plt.subplots(figsize=(7, 7))
+    grill = report.get("grill")
+    if grill:
+        (x0, x1), (y0, y1) = grill["x_m"], grill["y_m"]
+        ax.add_patch(patches.Rectangle((y0, x0), y1 - y0, x1 - x0, facecolor="0.85", edgecolor="0.3"))
+        ax.set_xlim(y1 + 0.05, y0 - 0.05)  # +y to the left: the view from behind the robot, x up
+        ax.set_ylim(x0 - 0.05, x1 + 0.05)
+    cmap = plt.get_cmap("RdYlGn")
+    locations = report.get("locations", [])
+    for row in locations:
+        x, y = row["location"][0], row["location"][1]
+        n = max(row["trials"], 1)
+        ratio = row["flip"] / n
+        ax.scatter([y], [x], s=500, color=cmap(ratio), edgecolor="black", zorder=3)
+        ax.annotate(f'{row["flip"]}/{row["trials"]}', (y, x), ha="center", va="center", fontsize=8, zorder=4)
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
+    fig.colorbar(sm, ax=ax, shrink=0.7, label="flip success ratio")
+    ax.set_aspect("equal")
+    ax.set_xlabel("y (m)")
+    ax.set_ylabel("x (m)")
+    totals = report.get("totals", {})
+    ax.set_title(f'{report.get("scenario", "")}: flips {totals.get("flip", 0)}/{totals.get("trials", 0)}')
+    fig.tight_layout()
+    fig.savefig(argv[2], dpi=100)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

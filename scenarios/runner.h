@@ -1,0 +1,58 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "scenarios/scenario.h"
+#include "sim/perturbation.h"
+
+namespace spatula::scenarios {
+
+/// One trial of a scenario: which location (or waypoint run) and repeat, its
+/// seed, and what it drew. A pure function of the scenario and the index.
+struct TrialSpec {
+  int index = 0;           ///< 0-based over the whole run
+  int location_index = 0;  ///< flip: into Scenario::locations; translate: 0
+  int repeat = 0;          ///< 0-based within the location
+  uint64_t seed = 0;       ///< derived from the scenario's seed, the location and the repeat
+  /// Flip: placement offset from the location, m, world (x-y).
+  /// Translate: the burger's offset on the blade from its centre, m, blade frame (x-y).
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
+  sim::WorldPerturbation world;
+};
+
+/// Every trial of `scenario`, in index order (location-major).
+std::vector<TrialSpec> DrawTrials(const Scenario& scenario);
+
+/// Runs one trial in this process and returns its trials.jsonl record.
+/// Failures (bad plan, lost burger) are fields of the record, never throws.
+/// With `frames_dir` non-empty, writes the overhead and detection frames,
+/// a frame at each sub-behaviour boundary, records.csv and fig7.png there.
+nlohmann::json RunOneTrial(const Scenario& scenario, const TrialSpec& spec, const std::string& frames_dir);
+
+struct RunOptions {
+  std::string out_dir;
+  int jobs = 1;              ///< trial processes at once
+  bool save_frames = false;  ///< DIR/frames/trial_NNNN/
+  bool resume = false;       ///< finish the trials DIR/trials.jsonl lacks
+  bool progress = true;      ///< a progress line on stderr
+};
+
+/// `spatula run`: every trial in its own process, `jobs` at a time, each
+/// record appended to DIR/trials.jsonl as it finishes; then the reports.
+/// Returns the exit status (0 done, 1 could not write, 2 bad use of DIR) and
+/// sets `*error` when not 0.
+int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
+                std::string* error);
+
+/// The reports of a run from its trial records (any order): report.json's content.
+nlohmann::json BuildReport(const Scenario& scenario, const std::vector<nlohmann::json>& trials);
+/// report.md (Table I layout) and report.csv from BuildReport's result.
+std::string ReportMarkdown(const nlohmann::json& report);
+std::string ReportCsv(const nlohmann::json& report);
+
+}  // namespace spatula::scenarios

@@ -1,0 +1,357 @@
+#include "scenarios/scenario.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "common/demand.h"
+#include "planner/inverse_kinematics.h"
+#include "planner/sequence_planner.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+
+namespace spatula::scenarios {
+namespace {
+
+// A problem with the file: where, which field, what.
+struct ScenarioError {
+  int line = 0, column = 0;  // 1-based; 0 = the whole file
+  std::string field, what;
+};
+
+[[noreturn]] void Throw(const YAML::Node& at, const std::string& field, const std::string& what) {
+  const YAML::Mark m = at.Mark();
+  throw ScenarioError{m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, field, what};
+}
+
+std::string Show(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+// Levenshtein distance, for "did you mean".
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diag = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+void CheckKeys(const YAML::Node& map, const std::string& prefix, const std::vector<std::string>& allowed) {
+  std::set<std::string> seen;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) Throw(key, prefix.empty() ? "(key)" : prefix, "keys must be plain names");
+    const std::string k = key.Scalar();
+    if (!seen.insert(k).second) Throw(key, prefix + k, "appears twice");
+    bool known = false;
+    std::string best;
+    int best_d = 1 << 20;
+    for (const std::string& a : allowed) {
+      if (a == k) known = true;
+      const int d = EditDistance(a, k);
+      if (d < best_d) best_d = d, best = a;
+    }
+    if (!known) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Throw(key, prefix + k,
+            "unknown key" + (best_d <= 3 ? " (did you mean '" + best + "'?)" : std::string()) + "; allowed: " + list);
+    }
+  }
+}
+
+std::string G(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+double Number(const YAML::Node& node, const std::string& field, double lo, double hi, const std::string& unit) {
+  const std::string range = "[" + G(lo) + ", " + G(hi) + "]" +
+                            (unit.empty() ? "" : " " + unit);
+  if (!node.IsScalar()) Throw(node, field, "expected a number in " + range + ", got " + Show(node));
+  const std::string& s = node.Scalar();
+  double v = 0;
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") {
+    v = std::nan("");
+  } else if (s == ".inf" || s == "+.inf" || s == ".Inf") {
+    v = INFINITY;
+  } else if (s == "-.inf" || s == "-.Inf") {
+    v = -INFINITY;
+  } else {
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size()) {
+      Throw(node, field, "expected a number in " + range + ", got " + Show(node));
+    }
+  }
+  if (!std::isfinite(v)) Throw(node, field, "is " + Show(node) + ", not a finite number; allowed: " + range);
+  if (v < lo || v > hi) Throw(node, field, "= " + s + " is out of range; allowed: " + range);
+  return v;
+}
+
+long long Integer(const YAML::Node& node, const std::string& field, long long lo, long long hi) {
+  const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!node.IsScalar()) Throw(node, field, "expected " + range + ", got " + Show(node));
+  const std::string& s = node.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || end != s.c_str() + s.size() || errno != 0) {
+    Throw(node, field, "expected " + range + ", got " + Show(node));
+  }
+  if (v < lo || v > hi) Throw(node, field, "= " + s + " is out of range; allowed: " + range);
+  return v;
+}
+
+bool Bool(const YAML::Node& node, const std::string& field) {
+  const std::string s = node.IsScalar() ? node.Scalar() : "";
+  if (s == "true" || s == "True" || s == "yes") return true;
+  if (s == "false" || s == "False" || s == "no") return false;
+  Throw(node, field, "expected true or false, got " + Show(node));
+}
+
+std::string Text(const YAML::Node& node, const std::string& field) {
+  if (!node.IsScalar()) Throw(node, field, "expected text, got " + Show(node));
+  return node.Scalar();
+}
+
+// A number (a fixed value) or [lo, hi], both within [min, max].
+Range RangeOf(const YAML::Node& node, const std::string& field, double min, double max, const std::string& unit) {
+  if (node.IsScalar()) {
+    const double v = Number(node, field, min, max, unit);
+    return {v, v};
+  }
+  if (!node.IsSequence() || node.size() != 2) {
+    Throw(node, field, "expected [lo, hi] (or one number) within [" + G(min) + ", " +
+                           G(max) + "]" + (unit.empty() ? "" : " " + unit) + ", got " +
+                           (node.IsSequence() ? "a list of " + std::to_string(node.size()) : Show(node)));
+  }
+  Range r{Number(node[0], field + "[0]", min, max, unit), Number(node[1], field + "[1]", min, max, unit)};
+  if (r.lo > r.hi) {
+    Throw(node, field, "[" + node[0].Scalar() + ", " + node[1].Scalar() + "] is inverted; need lo <= hi");
+  }
+  return r;
+}
+
+std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& field, std::vector<int>* lines) {
+  if (!node.IsSequence() || node.size() == 0) {
+    Throw(node, field, "expected a non-empty list of [x, y, z] in m, got " + Show(node));
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node p = node[i];
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    if (!p.IsSequence() || p.size() != 3) Throw(p, f, "expected [x, y, z] in m, got " + Show(p));
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) v[k] = Number(p[k], f + "." + "xyz"[k], -2.0, 2.0, "m");
+    out.push_back(v);
+    lines->push_back(p.Mark().line + 1);
+  }
+  return out;
+}
+
+Scenario Parse(const YAML::Node& root, const std::string& file) {
+  Scenario s;
+  s.file = file;
+  if (!root.IsMap()) Throw(root, "(file)", "a scenario is a mapping of keys (name, behavior, trials, ...)");
+  CheckKeys(root, "", {"name", "description", "behavior", "trials", "seed", "locations", "waypoints", "perturb",
+                       "vision", "model", "landing_margin_m", "trial_timeout_s"});
+  if (!root["name"]) Throw(root, "name", "is required (text)");
+  s.name = Text(root["name"], "name");
+  if (s.name.empty()) Throw(root["name"], "name", "must not be empty");
+  if (root["description"]) s.description = Text(root["description"], "description");
+  if (!root["behavior"]) Throw(root, "behavior", "is required: flip or translate");
+  const std::string behavior = Text(root["behavior"], "behavior");
+  if (behavior == "flip") {
+    s.behavior = Behavior::kFlip;
+  } else if (behavior == "translate") {
+    s.behavior = Behavior::kTranslate;
+  } else {
+    Throw(root["behavior"], "behavior", "'" + behavior + "' is not a behaviour; allowed: flip, translate");
+  }
+  if (root["trials"]) s.trials = static_cast<int>(Integer(root["trials"], "trials", 1, 1000));
+  if (root["seed"]) s.seed = static_cast<uint64_t>(Integer(root["seed"], "seed", 0, (1LL << 53)));
+  if (s.behavior == Behavior::kFlip) {
+    if (root["waypoints"]) Throw(root["waypoints"], "waypoints", "is for translate; a flip scenario lists locations");
+    if (!root["locations"]) Throw(root, "locations", "is required for behavior flip: a list of [x, y, z], m");
+    s.locations = Points(root["locations"], "locations", &s.point_lines);
+  } else {
+    if (root["locations"]) Throw(root["locations"], "locations", "is for flip; a translate scenario lists waypoints");
+    if (!root["waypoints"]) Throw(root, "waypoints", "is required for behavior translate: a list of [x, y, z], m");
+    s.waypoints = Points(root["waypoints"], "waypoints", &s.point_lines);
+    if (s.waypoints.size() < 2) Throw(root["waypoints"], "waypoints", "needs at least 2 points (a start and a goal)");
+  }
+  if (const YAML::Node p = root["perturb"]) {
+    if (!p.IsMap()) Throw(p, "perturb", "expected a mapping, got " + Show(p));
+    CheckKeys(p, "perturb.", {"position_m", "grill_height_m", "blade_friction", "grill_friction", "burger_mass_kg",
+                              "burger_diameter_m"});
+    PerturbSpec& q = s.perturb;
+    if (p["position_m"]) q.position_m = Number(p["position_m"], "perturb.position_m", 0, 0.05, "m");
+    if (p["grill_height_m"]) q.grill_height_m = Number(p["grill_height_m"], "perturb.grill_height_m", 0, 0.005, "m");
+    if (p["blade_friction"]) q.blade_friction = RangeOf(p["blade_friction"], "perturb.blade_friction", 0.05, 2.0, "");
+    if (p["grill_friction"]) q.grill_friction = RangeOf(p["grill_friction"], "perturb.grill_friction", 0.05, 2.0, "");
+    if (p["burger_mass_kg"]) {
+      q.burger_mass_kg = RangeOf(p["burger_mass_kg"], "perturb.burger_mass_kg", 0.02, 0.5, "kg");
+    }
+    if (p["burger_diameter_m"]) {
+      q.burger_diameter_m = RangeOf(p["burger_diameter_m"], "perturb.burger_diameter_m", 0.06, 0.14, "m");
+    }
+  }
+  if (root["vision"]) s.vision = Bool(root["vision"], "vision");
+  if (root["landing_margin_m"]) {
+    s.landing_margin_m = Number(root["landing_margin_m"], "landing_margin_m", 0.005, 0.5, "m");
+  }
+  if (root["trial_timeout_s"]) s.trial_timeout_s = Number(root["trial_timeout_s"], "trial_timeout_s", 1, 3600, "s");
+  if (root["model"]) {
+    s.model = Text(root["model"], "model");
+    // Relative to the scenario file's folder.
+    std::filesystem::path m(s.model);
+    if (m.is_relative()) m = std::filesystem::path(file).parent_path() / m;
+    if (!std::filesystem::exists(m)) Throw(root["model"], "model", "no such file: " + m.string());
+    s.model = m.string();
+  } else {
+    s.model = sim::kDefaultModelPath;
+  }
+  return s;
+}
+
+std::string Format(const std::string& file, const ScenarioError& e) {
+  std::ostringstream out;
+  out << file;
+  if (e.line > 0) out << ":" << e.line << ":" << e.column;
+  out << ": " << e.field << ": " << e.what;
+  return out.str();
+}
+
+}  // namespace
+
+const char* BehaviorName(Behavior b) { return b == Behavior::kFlip ? "flip" : "translate"; }
+
+std::optional<Scenario> ParseScenario(const std::string& text, const std::string& file, std::string* error) {
+  SPATULA_DEMAND(error != nullptr);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    return Parse(root, file);
+  } catch (const ScenarioError& e) {
+    *error = Format(file, e);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own message carries its position; say it in our form.
+    ScenarioError se{e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
+                     "(YAML)", "not valid YAML: " + e.msg};
+    *error = Format(file, se);
+  }
+  return std::nullopt;
+}
+
+std::optional<Scenario> LoadScenario(const std::string& path, std::string* error) {
+  SPATULA_DEMAND(error != nullptr);
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot read the scenario file";
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path, error);
+}
+
+bool CheckReachable(const Scenario& s, std::string* error) {
+  SPATULA_DEMAND(error != nullptr);
+  sim::ModelPtr model = sim::LoadModelFromFile(s.model, error);
+  if (!model) return false;
+  sim::KitchenLayout layout;
+  if (!sim::ResolveKitchenLayout(model.get(), s.model, &layout, error)) return false;
+  planner::PlannerWorld world;
+  if (!sim::MakePlannerWorld(model.get(), layout, &world, error)) return false;
+  auto where = [&](size_t i, const char* field) {
+    return s.file + ":" + std::to_string(i < s.point_lines.size() ? s.point_lines[i] : 0) + ": " + field + "[" +
+           std::to_string(i) + "]: ";
+  };
+  for (size_t i = 0; i < s.locations.size(); ++i) {
+    const Eigen::Vector3d& p = s.locations[i];
+    const double r = s.perturb.position_m;
+    // The perturbed placements must be plannable too: the box shrunk by r.
+    const Eigen::Vector2d lo = world.grill_x_range_m, hi = world.grill_y_range_m;
+    std::ostringstream why;
+    if (p.x() - r < lo[0] || p.x() + r > lo[1] || p.y() - r < hi[0] || p.y() + r > hi[1]) {
+      why << "(" << p.x() << ", " << p.y() << ") m" << (r > 0 ? " grown by perturb.position_m" : "")
+          << " is not reachable; a burger must lie with x in [" << lo[0] << ", " << lo[1] << "] and y in ["
+          << hi[0] << ", " << hi[1] << "] m";
+    } else if (std::abs(p.z() - world.grill_height_m) > 0.005) {
+      why << "z = " << p.z() << " m is not the grill height; allowed: [" << world.grill_height_m - 0.005 << ", "
+          << world.grill_height_m + 0.005 << "] m";
+    }
+    if (!why.str().empty()) {
+      *error = where(i, "locations") + why.str();
+      return false;
+    }
+  }
+  for (size_t i = 0; i < s.waypoints.size(); ++i) {
+    planner::SitePoseTarget goal;
+    goal.p_WS = s.waypoints[i];
+    goal.R_WS = Eigen::AngleAxisd(std::atan2(goal.p_WS.y(), goal.p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
+    const planner::IkResult ik = planner::SolveInverseKinematics(world.robot, goal, world.q_home);
+    const Eigen::Vector3d& p = goal.p_WS;
+    std::ostringstream why;
+    if ((p.array() < world.site_lower_m.array()).any() || (p.array() > world.site_upper_m.array()).any()) {
+      why << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m is outside the spatula's workspace box ["
+          << world.site_lower_m.transpose() << "] .. [" << world.site_upper_m.transpose() << "] m";
+    } else if (!ik.success) {
+      why << "(" << p.x() << ", " << p.y() << ", " << p.z()
+          << ") m is not reachable with the blade flat (inverse kinematics: " << ik.message << ")";
+    }
+    if (!why.str().empty()) {
+      *error = where(i, "waypoints") + why.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string ScenarioFingerprint(const Scenario& s) {
+  nlohmann::json j;
+  j["name"] = s.name;
+  j["behavior"] = BehaviorName(s.behavior);
+  j["trials"] = s.trials;
+  j["seed"] = s.seed;
+  auto pts = [](const std::vector<Eigen::Vector3d>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& p : v) a.push_back({p.x(), p.y(), p.z()});
+    return a;
+  };
+  j["locations"] = pts(s.locations);
+  j["waypoints"] = pts(s.waypoints);
+  auto range = [](const std::optional<Range>& r) { return r ? nlohmann::json{r->lo, r->hi} : nlohmann::json(); };
+  j["perturb"] = {{"position_m", s.perturb.position_m},
+                  {"grill_height_m", s.perturb.grill_height_m},
+                  {"blade_friction", range(s.perturb.blade_friction)},
+                  {"grill_friction", range(s.perturb.grill_friction)},
+                  {"burger_mass_kg", range(s.perturb.burger_mass_kg)},
+                  {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
+  j["vision"] = s.vision;
+  j["model"] = std::filesystem::path(s.model).filename().string();
+  j["landing_margin_m"] = s.landing_margin_m;
+  return j.dump();
+}
+
+}  // namespace spatula::scenarios

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace spatula::scenarios {
+
+/// A closed interval [lo, hi] a perturbation is drawn from, uniformly.
+struct Range {
+  double lo = 0, hi = 0;
+};
+
+/// What each trial draws (all optional; absent = the model's value).
+struct PerturbSpec {
+  double position_m = 0;      ///< uniform in the disc of this radius around the location, m
+  double grill_height_m = 0;  ///< uniform in [-this, +this], m
+  std::optional<Range> blade_friction;  ///< patty on blade (grease); the planner's cone uses it
+  std::optional<Range> grill_friction;  ///< patty on grill (stickiness)
+  std::optional<Range> burger_mass_kg;
+  std::optional<Range> burger_diameter_m;
+};
+
+enum class Behavior { kFlip, kTranslate };
+const char* BehaviorName(Behavior b);
+
+/// A scenario file (scenarios/*.yaml), validated.
+struct Scenario {
+  std::string file;  ///< as given
+  std::string name;
+  std::string description;
+  Behavior behavior = Behavior::kFlip;
+  int trials = 1;         ///< per location (flip) or per run of the waypoints (translate)
+  uint64_t seed = 1;
+  /// Flip: burger locations p_b (bottom centre), m, world; z is the grill
+  /// height the planner is told.
+  std::vector<Eigen::Vector3d> locations;
+  /// Translate: blade-centre key points visited in order, m, world; the
+  /// burger starts on the blade at the first.
+  std::vector<Eigen::Vector3d> waypoints;
+  std::vector<int> point_lines;  ///< 1-based line of each location or waypoint in the file
+  PerturbSpec perturb;
+  bool vision = true;  ///< plan from the detected pose (flip), not the true one
+  std::string model;   ///< MJCF world, resolved path (default: the kitchen)
+  /// Flip judge: landing margin in x and y, m (paper: 5 cm).
+  double landing_margin_m = 0.05;
+  /// Wall-time limit of one trial's process, s; it is recorded as failed.
+  double trial_timeout_s = 300;
+};
+
+/// Reads and validates a scenario. On any problem returns nullopt and sets
+/// `*error` to one message "FILE:LINE:COL: FIELD: what is wrong; allowed: ...".
+/// Checks types, unknown (misspelt) keys, ranges, NaN, inverted ranges and
+/// the behaviour name; reachability is checked by CheckReachable.
+std::optional<Scenario> LoadScenario(const std::string& path, std::string* error);
+/// The same from text (`file` names it in messages).
+std::optional<Scenario> ParseScenario(const std::string& text, const std::string& file, std::string* error);
+
+/// Every location (grown by the perturbation radius) lies where the planner
+/// can reach a burger, and every waypoint is reachable; false with a message
+/// naming the file, line, field and the allowed region. Loads the model.
+bool CheckReachable(const Scenario& scenario, std::string* error);
+
+/// Stable fingerprint of everything that decides the results (for --resume).
+std::string ScenarioFingerprint(const Scenario& scenario);
+
+}  // namespace spatula::scenarios

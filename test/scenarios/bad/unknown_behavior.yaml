@@ -1,0 +1,4 @@
+name: x
+behavior: juggle
+locations:
+  - [0.75, 0.0, 0.072]

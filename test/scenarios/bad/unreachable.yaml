@@ -1,0 +1,5 @@
+name: x
+behavior: flip
+locations:
+  - [0.75, 0.0, 0.072]
+  - [1.40, 0.0, 0.072]

@@ -1,0 +1,230 @@
+// Scenario files: every kind of bad input gets one message naming the file,
+// the line, the field and what is allowed; good files read as written.
+#include "scenarios/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/demand.h"
+#include "scenarios/runner.h"
+
+namespace spatula::scenarios {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const char* kGood = R"(name: t
+behavior: flip
+trials: 3
+seed: 5
+locations:
+  - [0.64, -0.33, 0.073]
+  - [0.75, 0.0, 0.072]
+perturb:
+  position_m: 0.005
+  grill_height_m: 0.001
+  blade_friction: [0.35, 0.5]
+  grill_friction: 0.8
+vision: false
+)";
+
+// The message for `text`, which must not parse.
+std::string ErrorOf(const std::string& text) {
+  std::string error;
+  const std::optional<Scenario> s = ParseScenario(text, "bad.yaml", &error);
+  EXPECT_FALSE(s.has_value()) << text;
+  return error;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  SPATULA_DEMAND(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ScenarioTest, AGoodFileReadsAsWritten) {
+  std::string error;
+  const std::optional<Scenario> s = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->name, "t");
+  EXPECT_EQ(s->behavior, Behavior::kFlip);
+  EXPECT_EQ(s->trials, 3);
+  EXPECT_EQ(s->seed, 5u);
+  ASSERT_EQ(s->locations.size(), 2u);
+  EXPECT_DOUBLE_EQ(s->locations[0].z(), 0.073);
+  EXPECT_EQ(s->point_lines, (std::vector<int>{6, 7}));
+  EXPECT_DOUBLE_EQ(s->perturb.position_m, 0.005);
+  ASSERT_TRUE(s->perturb.blade_friction.has_value());
+  EXPECT_DOUBLE_EQ(s->perturb.blade_friction->hi, 0.5);
+  ASSERT_TRUE(s->perturb.grill_friction.has_value());  // one number: a fixed value
+  EXPECT_DOUBLE_EQ(s->perturb.grill_friction->lo, 0.8);
+  EXPECT_DOUBLE_EQ(s->perturb.grill_friction->hi, 0.8);
+  EXPECT_FALSE(s->perturb.burger_mass_kg.has_value());
+  EXPECT_FALSE(s->vision);
+}
+
+TEST(ScenarioTest, AMisspeltKeyIsNamedWithItsLineAndASuggestion) {
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials:", "trails:")),
+              AllOf(StartsWith("bad.yaml:3:1: trails: unknown key"), HasSubstr("did you mean 'trials'?"),
+                    HasSubstr("allowed: name, description, behavior, trials")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "grill_height_m:", "grill_hieght_m:")),
+              AllOf(StartsWith("bad.yaml:10:3: perturb.grill_hieght_m: unknown key"),
+                    HasSubstr("did you mean 'grill_height_m'?")));
+}
+
+TEST(ScenarioTest, AWrongTypeIsNamed) {
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: three")),
+              AllOf(StartsWith("bad.yaml:3:9: trials: expected an integer in [1, 1000]"), HasSubstr("'three'")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: 2.5")), HasSubstr("trials: expected an integer"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "vision: false", "vision: maybe")),
+              AllOf(StartsWith("bad.yaml:13:9: vision: expected true or false"), HasSubstr("'maybe'")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "  - [0.64, -0.33, 0.073]", "  - [0.64, -0.33]")),
+              StartsWith("bad.yaml:6:5: locations[0]: expected [x, y, z] in m"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: [0, 1]")),
+              AllOf(StartsWith("bad.yaml:9:15: perturb.position_m: expected a number in [0, 0.05] m"),
+                    HasSubstr("got a list")));
+}
+
+TEST(ScenarioTest, BrokenYamlGivesItsPosition) {
+  EXPECT_THAT(ErrorOf("name: t\nbehavior: [flip\ntrials: 2\n"), AllOf(StartsWith("bad.yaml:"), HasSubstr("not valid YAML")));
+  EXPECT_THAT(ErrorOf("- just\n- a list\n"), HasSubstr("a scenario is a mapping"));
+}
+
+TEST(ScenarioTest, OutOfRangeNanAndInvertedRangesAreNamed) {
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: 0")),
+              AllOf(StartsWith("bad.yaml:3:9: trials: = 0 is out of range"), HasSubstr("[1, 1000]")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: 0.2")),
+              AllOf(StartsWith("bad.yaml:9:15: perturb.position_m: = 0.2 is out of range"), HasSubstr("[0, 0.05] m")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: .nan")),
+              AllOf(HasSubstr("perturb.position_m: is '.nan', not a finite number"), HasSubstr("[0, 0.05] m")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "0.75, 0.0, 0.072", "0.75, nan, 0.072")),
+              AllOf(StartsWith("bad.yaml:7:"), HasSubstr("locations[1].y")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "[0.5, 0.35]")),
+              AllOf(StartsWith("bad.yaml:11:19: perturb.blade_friction: [0.5, 0.35] is inverted")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "[0.35, 5]")),
+              AllOf(HasSubstr("perturb.blade_friction[1]: = 5 is out of range"), HasSubstr("[0.05, 2]")));
+}
+
+TEST(ScenarioTest, UnknownBehaviourAndMissingKeysAreNamed) {
+  EXPECT_THAT(ErrorOf(Replace(kGood, "behavior: flip", "behavior: juggle")),
+              AllOf(StartsWith("bad.yaml:2:11: behavior: 'juggle' is not a behaviour"),
+                    HasSubstr("allowed: flip, translate")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "behavior: flip\n", "")), HasSubstr("behavior: is required"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "behavior: flip", "behavior: translate")),
+              HasSubstr("locations: is for flip; a translate scenario lists waypoints"));
+}
+
+TEST(ScenarioTest, UnreachableLocationsAreNamedWithTheirLine) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(Replace(kGood, "0.75, 0.0, 0.072", "1.30, 0.0, 0.072"), "far.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_FALSE(CheckReachable(*s, &error));
+  EXPECT_THAT(error, AllOf(StartsWith("far.yaml:7: locations[1]: (1.3, 0) m"), HasSubstr("is not reachable"),
+                           HasSubstr("x in [")));
+  // A location at the edge is unreachable once the placement radius grows it.
+  s = ParseScenario(Replace(kGood, "0.75, 0.0, 0.072", "0.95, 0.0, 0.072"), "edge.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_FALSE(CheckReachable(*s, &error));
+  EXPECT_THAT(error, HasSubstr("grown by perturb.position_m"));
+  // And a z that is not the grill.
+  s = ParseScenario(Replace(kGood, "0.75, 0.0, 0.072", "0.75, 0.0, 0.2"), "z.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_FALSE(CheckReachable(*s, &error));
+  EXPECT_THAT(error, AllOf(HasSubstr("locations[1]: z = 0.2 m is not the grill height"), HasSubstr("allowed")));
+}
+
+TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
+  for (const char* name : {"table1.yaml", "translate.yaml", "smoke.yaml"}) {
+    const std::string path = (std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / name).string();
+    std::string error;
+    const std::optional<Scenario> s = LoadScenario(path, &error);
+    ASSERT_TRUE(s.has_value()) << error;
+    EXPECT_TRUE(CheckReachable(*s, &error)) << error;
+  }
+  std::string error;
+  const std::optional<Scenario> table1 =
+      LoadScenario((std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / "table1.yaml").string(), &error);
+  ASSERT_TRUE(table1.has_value());
+  EXPECT_EQ(table1->locations.size(), 10u);
+  EXPECT_EQ(DrawTrials(*table1).size(), 100u);
+}
+
+TEST(DrawTrialsTest, DrawsAreSeededWithinTheirRangesAndIndependentOfEachOther) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  const std::vector<TrialSpec> a = DrawTrials(*s), b = DrawTrials(*s);
+  ASSERT_EQ(a.size(), 6u);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].index, static_cast<int>(i));
+    EXPECT_EQ(a[i].location_index, static_cast<int>(i / 3));
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].offset_m, b[i].offset_m);
+    EXPECT_LE(a[i].offset_m.norm(), 0.005);
+    EXPECT_LE(std::abs(a[i].world.grill_height_offset_m), 0.001);
+    EXPECT_GE(a[i].world.blade_friction, 0.35);
+    EXPECT_LE(a[i].world.blade_friction, 0.5);
+    EXPECT_DOUBLE_EQ(a[i].world.grill_friction, 0.8);
+    EXPECT_TRUE(std::isnan(a[i].world.burger_mass_kg));  // not perturbed: the model's
+    for (size_t j = 0; j < i; ++j) EXPECT_NE(a[i].seed, a[j].seed);
+  }
+  // Another seed, other draws.
+  s->seed = 6;
+  EXPECT_NE(DrawTrials(*s)[0].offset_m, a[0].offset_m);
+  // Adding a perturbation leaves the others' draws as they were.
+  s->seed = 5;
+  s->perturb.burger_mass_kg = Range{0.09, 0.13};
+  const std::vector<TrialSpec> c = DrawTrials(*s);
+  EXPECT_EQ(c[2].offset_m, a[2].offset_m);
+  EXPECT_EQ(c[2].world.blade_friction, a[2].world.blade_friction);
+  EXPECT_GE(c[2].world.burger_mass_kg, 0.09);
+}
+
+TEST(ReportTest, CountsEachJudgePerLocationLikeTableI) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  auto record = [](int trial, int loc, bool scoop, bool pickup, bool flip) {
+    nlohmann::json j = {{"trial", trial}, {"location_index", loc}, {"status", "ok"}};
+    j["scoop"]["success"] = scoop;
+    j["pickup"]["success"] = pickup;
+    j["flip"] = {{"success", flip}, {"offset_x_m", 0.01}, {"offset_y_m", -0.02}};
+    j["flip_paper"]["success"] = flip;
+    j["failed_stage"] = flip ? nlohmann::json() : nlohmann::json(scoop ? (pickup ? "flip" : "pickup") : "scoop");
+    j["planning"] = {{{"name", "go_to"}, {"solve_time_s", 0.5}}, {{"name", "flip"}, {"solve_time_s", 1.0}}};
+    return j;
+  };
+  const std::vector<nlohmann::json> trials = {record(4, 1, true, true, false), record(0, 0, true, true, true),
+                                              record(1, 0, false, false, false), record(3, 1, true, false, false),
+                                              nlohmann::json{{"trial", 5}, {"location_index", 1},
+                                                             {"status", "plan_failed"}, {"failed_stage", "planning"}}};
+  const nlohmann::json r = BuildReport(*s, trials);
+  ASSERT_EQ(r["locations"].size(), 2u);
+  EXPECT_EQ(r["locations"][0]["trials"], 2);
+  EXPECT_EQ(r["locations"][0]["scoop"], 1);
+  EXPECT_EQ(r["locations"][0]["flip"], 1);
+  EXPECT_EQ(r["locations"][1]["trials"], 3);
+  EXPECT_EQ(r["locations"][1]["scoop"], 2);
+  EXPECT_EQ(r["locations"][1]["pickup"], 1);
+  EXPECT_EQ(r["locations"][1]["flip"], 0);
+  EXPECT_EQ(r["locations"][1]["plan_failed"], 1);
+  EXPECT_EQ(r["totals"]["trials"], 5);
+  EXPECT_EQ(r["totals"]["flip"], 1);
+  EXPECT_EQ(r["trials_expected"], 6);
+  EXPECT_EQ(r["failures_by_stage"]["pickup"], 1);
+  EXPECT_DOUBLE_EQ(r["planning_time_s"]["per_trial"]["median"].get<double>(), 1.5);
+  EXPECT_EQ(r["planning_time_s"]["segment_order"][0], "go_to");
+  const std::string md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("| (+0.64, -0.33, 0.073) | 1/2 | 1/2 | 1/2 | 1/2 | scoop 1 |"));
+  EXPECT_THAT(md, HasSubstr("| **total** | **3/5** | **2/5** | **1/5** | **1/5** | |"));
+  EXPECT_THAT(ReportCsv(r), HasSubstr("1,0.75,0,0.072,3,2,1,0,0,1\n"));
+}
+
+}  // namespace
+}  // namespace spatula::scenarios
