@@ -185,6 +185,26 @@ TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
   EXPECT_EQ(r.segments.size(), 5u);
 }
 
+// The perturbed world the planner does not know: a less sticky grill, a
+// greasier blade (the planner's cone uses it), a bigger, heavier patty. The
+// scoop slides under it only while the grill grips the patty about twice as
+// hard as the blade does (0.72 / 0.35 here; 0.75 / 0.40 shoves it along).
+TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
+  TrialOptions options;
+  options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
+  options.perturbation.grill_friction = 0.72;
+  options.perturbation.blade_friction = 0.35;
+  options.perturbation.burger_mass_kg = 0.12;
+  options.perturbation.burger_diameter_m = 0.102;
+  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+  EXPECT_TRUE(r.scoop.success) << r.scoop.message;
+  EXPECT_TRUE(r.pickup.success) << r.pickup.message;
+  EXPECT_TRUE(r.flip.success) << r.flip.message;
+  EXPECT_LT(std::abs(r.flip.offset_x_m), 0.05);
+  EXPECT_LT(std::abs(r.flip.offset_y_m), 0.05);
+}
+
 TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
   TrialOptions options;
   options.burger_p_W = Eigen::Vector3d(1.9, 0, 0.072);
