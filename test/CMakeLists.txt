@@ -39,6 +39,9 @@ spatula_test(planner_bezier_test
 spatula_test(planner_segment_nlp_test
   SOURCES planner/segment_nlp_test.cc
   LABELS unit LIBS spatula::planner spatula::sim)
+spatula_test(planner_burger_flight_test
+  SOURCES planner/burger_flight_test.cc
+  LABELS unit LIBS spatula::planner spatula::sim)
 spatula_test(planner_plan_io_test
   SOURCES planner/plan_io_test.cc
   LABELS unit LIBS spatula::planner nlohmann_json::nlohmann_json)
