@@ -3,10 +3,21 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/burger_flight.h"
+
 namespace spatula::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Acceleration of the point p_S (blade frame, m) of the blade, m/s^2, world:
+// a_WS + alpha x r + w x (w x r) with r = R_WS p_S.
+template <typename In>
+auto PointAcceleration(const In& in, const Eigen::Vector3d& p_S) {
+  using T = std::decay_t<decltype(in.site.p_WS[0])>;
+  const Vec3<T> r = in.site.R_WS * p_S.template cast<T>();
+  return Vec3<T>(in.site.a_WS + in.site.alpha_WS.cross(r) + in.site.w_WS.cross(in.site.w_WS.cross(r)));
+}
 
 }  // namespace
 
@@ -25,15 +36,18 @@ std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vec
                             });
 }
 
-std::shared_ptr<const NodeConstraint> BladePointXyBox(std::string name, std::vector<int> nodes,
-                                                      const Eigen::Vector3d& p_S, const Eigen::Vector2d& lower,
-                                                      const Eigen::Vector2d& upper) {
-  return MakeNodeConstraint(std::move(name), std::move(nodes), lower, upper, [p_S](const auto& in, auto* out) {
-    const auto& R = in.site.R_WS;
-    for (int r = 0; r < 2; ++r) {
-      out[r] = in.site.p_WS[r] + R(r, 0) * p_S.x() + R(r, 1) * p_S.y() + R(r, 2) * p_S.z();
-    }
-  });
+std::shared_ptr<const NodeConstraint> BurgerLanding(std::string name, std::vector<int> nodes,
+                                                    const Eigen::Vector3d& p_SB, double z_land_m,
+                                                    const Eigen::Vector3d& gravity_W, const Eigen::Vector2d& lower,
+                                                    const Eigen::Vector2d& upper, double max_top_face_z) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::Vector3d(lower.x(), lower.y(), -kInf),
+                            Eigen::Vector3d(upper.x(), upper.y(), max_top_face_z),
+                            [p_SB, z_land_m, gravity_W](const auto& in, auto* out) {
+                              const auto flight = PredictBurgerFlight(in.site, p_SB, z_land_m, gravity_W);
+                              out[0] = flight.p_land_W.x();
+                              out[1] = flight.p_land_W.y();
+                              out[2] = flight.n_land_W.z();
+                            });
 }
 
 std::shared_ptr<const NodeConstraint> SiteOrientationEquals(std::string name, std::vector<int> nodes,
@@ -78,6 +92,29 @@ std::shared_ptr<const NodeConstraint> FrictionCone(std::vector<int> nodes, doubl
                             Eigen::VectorXd::Constant(rows, kInf),
                             [mu, model, gravity_W](const auto& in, auto* out) {
                               FrictionConeRows(model, mu, in.site.R_WS, in.site.a_WS, gravity_W, out);
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> BladeNormalPush(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& p_S, const Eigen::Vector3d& gravity_W,
+                                                      double lower, double upper) {
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::VectorXd::Constant(1, lower),
+                            Eigen::VectorXd::Constant(1, upper), [p_S, gravity_W](const auto& in, auto* out) {
+                              using T = std::decay_t<decltype(out[0])>;
+                              const Vec3<T> f = PointAcceleration(in, p_S) - gravity_W.template cast<T>();
+                              out[0] = in.site.R_WS.col(2).dot(f);
+                            });
+}
+
+std::shared_ptr<const NodeConstraint> FrictionConeAt(std::vector<int> nodes, double mu, ConeModel model,
+                                                     const Eigen::Vector3d& gravity_W, const Eigen::Vector3d& p_S) {
+  const int rows = ConeRowCount(model);
+  return MakeNodeConstraint("friction cone where the burger rides", std::move(nodes), Eigen::VectorXd::Zero(rows),
+                            Eigen::VectorXd::Constant(rows, kInf),
+                            [mu, model, gravity_W, p_S](const auto& in, auto* out) {
+                              using T = std::decay_t<decltype(out[0])>;
+                              const Vec3<T> a = PointAcceleration(in, p_S);
+                              FrictionConeRows(model, mu, in.site.R_WS, a, gravity_W, out);
                             });
 }
 

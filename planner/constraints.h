@@ -19,12 +19,16 @@ std::shared_ptr<const NodeConstraint> SitePositionBox(std::string name, std::vec
                                                       const Eigen::Vector3d& lower,
                                                       const Eigen::Vector3d& upper);
 
-/// A point fixed on the blade, p_WS + R_WS p_S (p_S in the blade frame, m),
-/// within lower <= (x, y) <= upper, m, world: where a burger riding on the
-/// blade at p_S is (the flip aims its landing with it).
-std::shared_ptr<const NodeConstraint> BladePointXyBox(std::string name, std::vector<int> nodes,
-                                                      const Eigen::Vector3d& p_S, const Eigen::Vector2d& lower,
-                                                      const Eigen::Vector2d& upper);
+/// The burger's landing if it leaves the blade at these nodes
+/// (PredictBurgerFlight in planner/burger_flight.h, riding at `p_SB`, blade
+/// frame, m; touchdown when its centre is at `z_land_m`): rows 0-1 the
+/// landing centre's x, y within lower <= (x, y) <= upper (m, world); row 2
+/// the top-face normal's z at touchdown <= `max_top_face_z` (it lands upside
+/// down and flat).
+std::shared_ptr<const NodeConstraint> BurgerLanding(std::string name, std::vector<int> nodes,
+                                                    const Eigen::Vector3d& p_SB, double z_land_m,
+                                                    const Eigen::Vector3d& gravity_W, const Eigen::Vector2d& lower,
+                                                    const Eigen::Vector2d& upper, double max_top_face_z);
 
 /// End orientation: R_WS = R_target, as the three rows of the skew part of
 /// R_target^T R_WS (zero at the target; the guess keeps away from the 180-degree twin).
@@ -43,6 +47,20 @@ std::shared_ptr<const NodeConstraint> SiteSpeedAndAcceleration(std::vector<int> 
 /// Constraint 8 (and 14's first row): the burger does not slip.
 std::shared_ptr<const NodeConstraint> FrictionCone(std::vector<int> nodes, double mu, ConeModel model,
                                                    const Eigen::Vector3d& gravity_W);
+
+/// The specific force a burger riding at `p_S` (blade frame, m) would feel
+/// from the blade along its normal, n . (a_P - g) (m/s^2; a_P the point's
+/// acceleration, world), within [lower, upper]: > 0 the blade presses the
+/// burger, < 0 it falls away from it faster than gravity (the burger leaves).
+std::shared_ptr<const NodeConstraint> BladeNormalPush(std::string name, std::vector<int> nodes,
+                                                      const Eigen::Vector3d& p_S, const Eigen::Vector3d& gravity_W,
+                                                      double lower, double upper);
+
+/// Constraint 8 at a point of the blade: FrictionCone with the acceleration
+/// of the point p_S (blade frame, m) where the burger rides, a_WS + alpha x r
+/// + w x (w x r), instead of the blade centre's.
+std::shared_ptr<const NodeConstraint> FrictionConeAt(std::vector<int> nodes, double mu, ConeModel model,
+                                                     const Eigen::Vector3d& gravity_W, const Eigen::Vector3d& p_S);
 
 /// The blade's four corners (mid-thickness) at least `z_min` high, m.
 std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::vector<int> nodes,

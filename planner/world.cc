@@ -25,6 +25,15 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "flip_burger_on_blade_S must be finite and within 0.2 m of the blade centre";
   } else if (!std::isfinite(flip_aim_margin_m)) {
     msg << "flip_aim_margin_m = " << flip_aim_margin_m << " must be finite (<= 0 turns the aim off)";
+  } else if (!flip_aim_offset_W.allFinite() || flip_aim_offset_W.norm() > 0.2) {
+    msg << "flip_aim_offset_W = (" << flip_aim_offset_W.x() << ", " << flip_aim_offset_W.y()
+        << ") m must be finite and within 0.2 m of p_b";
+  } else if (!(flip_landing_top_face_z >= -1 && flip_landing_top_face_z < 0)) {
+    msg << "flip_landing_top_face_z = " << flip_landing_top_face_z << " must be in [-1, 0) (upside down)";
+  } else if (!(flip_release_push_m_s2 >= 0 && std::isfinite(flip_release_push_m_s2))) {
+    msg << "flip_release_push_m_s2 = " << flip_release_push_m_s2 << " m/s^2 must be >= 0";
+  } else if (!(flip_fall_away_m_s2 >= 0 && std::isfinite(flip_fall_away_m_s2))) {
+    msg << "flip_fall_away_m_s2 = " << flip_fall_away_m_s2 << " m/s^2 must be >= 0";
   } else if (max_attempts < 1) {
     msg << "max_attempts = " << max_attempts << " must be >= 1";
   } else {

@@ -54,15 +54,32 @@ struct PlannerOptions {
   /// Roll of the blade at the end of the flip about its own axis, rad (the
   /// sign picks the side the burger leaves by).
   double flip_roll_rad = 0.85 * 3.14159265358979;
-  /// Landing aim: from the last cone node to the end of the flip, the point of
-  /// the blade where the burger rides (flip_burger_on_blade_S, blade frame, m;
-  /// the scoop leaves the burger's centre about 4.5 cm ahead of the blade
-  /// centre) stays within flip_aim_margin_m of the target in x and y. The
-  /// burger leaves the blade slowly at the top of the roll and drops almost
-  /// straight down, so where that point is when the roll happens is where it
-  /// lands. A margin <= 0 turns the aim off.
+  /// Landing aim (Section II-D2: "the take-off angular velocity from the
+  /// spatula is crucial for a perfect landing"). The burger rides at
+  /// flip_burger_on_blade_S (blade frame, m, on the blade's mid-plane; the
+  /// scoop leaves its centre about 4.5 cm ahead of the blade centre) and
+  /// leaves the blade at the last cone node, the release, with the velocity
+  /// of that point and the blade's angular velocity; then it flies
+  /// ballistically (planner/burger_flight.h). At the release node its
+  /// predicted landing centre is within flip_aim_margin_m of p_b +
+  /// flip_aim_offset_W in x and y, its top face lands with world z <=
+  /// flip_landing_top_face_z (upside down and flat, so that it does not
+  /// bounce or tumble away), the blade presses it by at most
+  /// flip_release_push_m_s2 (it is almost in free fall, so that it lets go
+  /// right there and adds no velocity), and from the next node to the end the
+  /// blade falls away from it by at least flip_fall_away_m_s2 (so that it
+  /// leaves, and the blade does not catch up with it while it flies).
+  /// Measured at the ten Table I locations: releasing at the cone's end
+  /// without the last two, the blade carried the burger on for 0.1-0.2 s or
+  /// caught it again later in the roll. A margin <= 0 turns the aim off.
   Eigen::Vector3d flip_burger_on_blade_S = Eigen::Vector3d(0.045, 0.0, 0.0);
-  double flip_aim_margin_m = 0.015;
+  double flip_aim_margin_m = 0.005;
+  /// Where the landing is aimed relative to p_b, m, world (x, y): zero, or
+  /// the correction of a forward model (sim/landing_aim.h).
+  Eigen::Vector2d flip_aim_offset_W = Eigen::Vector2d::Zero();
+  double flip_landing_top_face_z = -0.98;
+  double flip_release_push_m_s2 = 1.0;
+  double flip_fall_away_m_s2 = 1.0;
   /// Impose the friction cone on translate (Constraint 8). Off only to show,
   /// in simulation, that a carry that ignores it makes the burger slip.
   bool translate_cone = true;

@@ -21,8 +21,14 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   spec.end_at_rest = true;
   const int contact_last =
       static_cast<int>(std::floor(options.flip_contact_fraction * (spec.num_nodes - 1) + 1e-9));
-  spec.constraints.push_back(
-      FrictionCone(NodeRange(0, contact_last), options.mu, options.cone, world.robot.gravity_W()));
+  // The cone holds where the burger rides, not at the blade centre: 4.5 cm
+  // out, the roll's centripetal and angular accelerations add up to 1.4-2.8
+  // m/s^2 over Table I.
+  const Eigen::Vector3d p_SB =
+      options.flip_burger_on_blade_S +
+      Eigen::Vector3d(0, 0, 0.5 * world.blade_thickness_m + 0.5 * burger.thickness_m);
+  const Eigen::Vector3d& g_W = world.robot.gravity_W();
+  spec.constraints.push_back(FrictionConeAt(NodeRange(0, contact_last), options.mu, options.cone, g_W, p_SB));
   // Eq. (26), rows 2-4. The paper's bounds of -1 and 1 on unit-vector
   // components are vacuous; they are left out (infinite) rather than imposed.
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -41,12 +47,26 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
       "flip stays over the burger (Constraint 1)", NodeRange(1, last),
       Eigen::Vector3d(p_b.x() - kFlipBoxM, p_b.y() - kFlipBoxM, -1e3),
       Eigen::Vector3d(p_b.x() + kFlipBoxM, p_b.y() + kFlipBoxM, 1e3)));
+  // Landing aim (PlannerOptions): a clean release at the last cone node and
+  // the ballistic landing from there, upside down and flat, at the target.
+  // Before it the torque-optimal flip, only kept over p_b, threw the burger
+  // sideways off the roll at 0.5 m/s from 0.5 m above the grill: it came down
+  // on its rim 20 cm away, bounced and tumbled, and settled 6-19 cm from p_b.
+  // Landing flat it does not bounce: it stops within 2 cm of its touchdown.
   if (options.flip_aim_margin_m > 0) {
-    const Eigen::Vector2d aim = p_b.head<2>();
+    const Eigen::Vector2d aim = p_b.head<2>() + options.flip_aim_offset_W;
     const Eigen::Vector2d margin = Eigen::Vector2d::Constant(options.flip_aim_margin_m);
-    spec.constraints.push_back(BladePointXyBox("landing aim: the burger's spot on the blade over p_b",
-                                               NodeRange(contact_last, last), options.flip_burger_on_blade_S,
-                                               aim - margin, aim + margin));
+    constexpr double kNoBound = 1e20;
+    spec.constraints.push_back(BladeNormalPush("release: the blade barely presses the burger", {contact_last},
+                                               p_SB, g_W, -kNoBound, options.flip_release_push_m_s2));
+    if (contact_last < last) {
+      spec.constraints.push_back(BladeNormalPush("after the release the blade falls away from the burger",
+                                                 NodeRange(contact_last + 1, last), p_SB, g_W, -kNoBound,
+                                                 -options.flip_fall_away_m_s2));
+    }
+    spec.constraints.push_back(BurgerLanding("landing aim: upside down, flat, at p_b", {contact_last}, p_SB,
+                                             h_g + 0.5 * burger.thickness_m, g_W, aim - margin, aim + margin,
+                                             options.flip_landing_top_face_z));
   }
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                h_g + 0.01, world.blade_length_m, world.blade_width_m));
@@ -63,7 +83,6 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   goal.p_WS.z() = std::clamp(p_WS.z(), h_g + 0.15, h_g + 0.35);
   const Vec3<double> o = EulerZYXFromRotation<double>(R_WS);
   goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, 0.0));
-  (void)burger;
   internal::GuessTowardPose(world, goal, q_rolled, start, -1, &problem);
   return problem;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "planner/behaviors.h"
@@ -22,6 +23,9 @@ constexpr double kDefectTol = 1e-5;
 constexpr double kPositionTolM = 1e-3;       // the 1 mm
 constexpr double kOrientationTolRad = 1e-3;  // and 1 mrad
 constexpr double kConeAngleTolRad = 1e-3;
+constexpr double kLandingTolM = 1e-4;       // Ipopt's 1e-6 through a ~0.4 s flight
+constexpr double kNormalTol = 1e-4;
+constexpr double kForceTolMS2 = 1e-3;
 
 // The paper's Table I locations (p_b, m).
 const std::vector<Eigen::Vector3d>& TableOneLocations() {
@@ -50,23 +54,43 @@ class PlanVerificationTest : public ::testing::TestWithParam<int> {
     }
   }
 
-  // Angle between the specific contact force a - g (MuJoCo's site
-  // acceleration, which includes -g) and the blade normal.
-  double ConeAngle(const NodeTrajectory& tr, int i) {
+  // The specific contact force a - g at the point p_S of the blade (blade
+  // frame, m): MuJoCo's site acceleration, which includes -g, carried to the
+  // point rigidly (+ alpha x r + w x (w x r)). Also the blade normal, the
+  // point's position and velocity and the blade's angular velocity, world.
+  struct PointMotion {
+    Eigen::Vector3d f, n, p, v, w;
+  };
+  PointMotion MotionAt(const NodeTrajectory& tr, int i, const Eigen::Vector3d& p_S) {
     SetState(tr, i);
     mj_inverse(model_, data_.get());
     mj_rnePostConstraint(model_, data_.get());
-    mjtNum acc[6];
+    mjtNum acc[6], vel[6];
     mj_objectAcceleration(model_, data_.get(), mjOBJ_SITE, kitchen_.layout.site_id, acc, 0);
-    const Eigen::Vector3d f(acc[3], acc[4], acc[5]);
+    mj_objectVelocity(model_, data_.get(), mjOBJ_SITE, kitchen_.layout.site_id, vel, 0);
     const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
-    const Eigen::Vector3d n(R[2], R[5], R[8]);
+    const mjtNum* x = data_->site_xpos + 3 * kitchen_.layout.site_id;
+    Eigen::Matrix3d R_WS;
+    R_WS << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+    const Eigen::Vector3d r = R_WS * p_S, w(vel[0], vel[1], vel[2]), alpha(acc[0], acc[1], acc[2]);
+    PointMotion m;
+    m.f = Eigen::Vector3d(acc[3], acc[4], acc[5]) + alpha.cross(r) + w.cross(w.cross(r));
+    m.n = R_WS.col(2);
+    m.p = Eigen::Vector3d(x[0], x[1], x[2]) + r;
+    m.v = Eigen::Vector3d(vel[3], vel[4], vel[5]) + w.cross(r);
+    m.w = w;
+    return m;
+  }
+
+  // Angle between that force and the blade normal.
+  double ConeAngle(const NodeTrajectory& tr, int i, const Eigen::Vector3d& p_S = Eigen::Vector3d::Zero()) {
+    const PointMotion m = MotionAt(tr, i, p_S);
     // The cone's apex (f = 0: blade and burger in free fall together) is in
     // the cone, and the optimizer does use it where the burger is released;
     // the angle is undefined there.
     constexpr double kFreeFallTolMS2 = 0.05;
-    if (f.norm() < kFreeFallTolMS2) return 0.0;
-    return std::acos(std::clamp(n.dot(f) / f.norm(), -1.0, 1.0));
+    if (m.f.norm() < kFreeFallTolMS2) return 0.0;
+    return std::acos(std::clamp(m.n.dot(m.f) / m.f.norm(), -1.0, 1.0));
   }
 
   void ExpectPose(const NodeTrajectory& tr, const SitePoseTarget& target, const std::string& what) {
@@ -135,13 +159,39 @@ TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
       EXPECT_LT((prev.q.row(prev.num_nodes() - 1) - tr.q.row(0)).norm(), 1e-9) << seg.name;
       EXPECT_LT((prev.qd.row(prev.num_nodes() - 1) - tr.qd.row(0)).norm(), 1e-9) << seg.name;
     }
-    // The cone where the burger rides: every node of the pickup, the first
-    // 60 % of the flip's.
+    // The cone where the burger rides: every node of the pickup (at the
+    // blade centre), the first 60 % of the flip's (at the burger's centre,
+    // flip_burger_on_blade_S raised by the half thicknesses).
     int cone_last = -1;
+    Eigen::Vector3d p_S = Eigen::Vector3d::Zero();
     if (seg.name == kPickup) cone_last = n - 1;
-    if (seg.name == kFlip) cone_last = static_cast<int>(std::floor(options.flip_contact_fraction * (n - 1)));
+    if (seg.name == kFlip) {
+      cone_last = static_cast<int>(std::floor(options.flip_contact_fraction * (n - 1)));
+      p_S = options.flip_burger_on_blade_S +
+            Eigen::Vector3d(0, 0, 0.5 * world.blade_thickness_m + 0.5 * kitchen_.burger.thickness_m);
+    }
     for (int i = 0; i <= cone_last; ++i) {
-      EXPECT_LE(ConeAngle(tr, i), std::atan(options.mu) + kConeAngleTolRad) << seg.name << " node " << i;
+      EXPECT_LE(ConeAngle(tr, i, p_S), std::atan(options.mu) + kConeAngleTolRad) << seg.name << " node " << i;
+    }
+    // The landing aim, from MuJoCo's kinematics at the release node: the
+    // burger flies from there with its point's velocity and the blade's
+    // angular velocity; its centre comes down to the grill plus half its
+    // thickness within the margin of p_b, its top face down; the blade barely
+    // presses it at the release and falls away from it afterwards.
+    if (seg.name == kFlip) {
+      const PointMotion rel = MotionAt(tr, cone_last, p_S);
+      const double g = -model_->opt.gravity[2], drop = rel.p.z() - (p_b.z() + 0.5 * kitchen_.burger.thickness_m);
+      const double t = (rel.v.z() + std::sqrt(rel.v.z() * rel.v.z() + 2 * g * drop)) / g;
+      const Eigen::Vector2d land = rel.p.head<2>() + t * rel.v.head<2>();
+      const Eigen::Vector3d n_land = Eigen::AngleAxisd(rel.w.norm() * t, rel.w.normalized()) * rel.n;
+      EXPECT_LE((land - p_b.head<2>()).cwiseAbs().maxCoeff(), options.flip_aim_margin_m + kLandingTolM)
+          << "predicted landing (" << land.x() << ", " << land.y() << ")";
+      EXPECT_LE(n_land.z(), options.flip_landing_top_face_z + kNormalTol);
+      EXPECT_LE(rel.n.dot(rel.f), options.flip_release_push_m_s2 + kForceTolMS2);
+      for (int i = cone_last + 1; i < n; ++i) {
+        const PointMotion after = MotionAt(tr, i, p_S);
+        EXPECT_LE(after.n.dot(after.f), -options.flip_fall_away_m_s2 + kForceTolMS2) << "node " << i;
+      }
     }
     // Between nodes, on the cubic Hermite interpolant of each sub-interval.
     for (int i = 0; i < cone_last; ++i) {
@@ -160,7 +210,7 @@ TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
           mid.qdd(i, j) = (e00 * q0 + e10 * v0 + e01 * q1 + e11 * v1) / (dt * dt);
         }
         worst_between_nodes_rad =
-            std::max(worst_between_nodes_rad, ConeAngle(mid, i) - std::atan(options.mu));
+            std::max(worst_between_nodes_rad, ConeAngle(mid, i, p_S) - std::atan(options.mu));
       }
     }
   }

@@ -83,6 +83,20 @@ TEST_F(SegmentNlpTest, SizesAreThePapers) {
   EXPECT_EQ(nlp.num_vars(), 547);
 }
 
+// The derivative tests below check every behaviour's rows; the flip's must
+// include its landing aim (the flight model's sqrt and Rodrigues rotation),
+// the release and fall-away rows and the cone at the burger's point.
+TEST_F(SegmentNlpTest, FlipCarriesTheLandingAimTheDerivativeTestsCheck) {
+  const std::vector<SegmentProblem> problems = AllProblems();
+  ASSERT_EQ(problems[3].spec.name, kFlip);
+  std::vector<std::string> names;
+  for (const auto& c : problems[3].spec.constraints) names.push_back(c->name());
+  EXPECT_THAT(names, ::testing::Contains(HasSubstr("landing aim")));
+  EXPECT_THAT(names, ::testing::Contains(HasSubstr("release")));
+  EXPECT_THAT(names, ::testing::Contains(HasSubstr("falls away")));
+  EXPECT_THAT(names, ::testing::Contains(HasSubstr("friction cone where the burger rides")));
+}
+
 TEST_F(SegmentNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
   for (SegmentProblem& p : AllProblems()) {
     SegmentNlp nlp(kitchen_.world.robot, p.spec);
