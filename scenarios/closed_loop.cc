@@ -76,6 +76,18 @@ nlohmann::json TrialResultToJson(const sim::TrialResult& r) {
     j["planning"].push_back({{"name", p.name}, {"status", p.status}, {"success", p.success},
                              {"solve_time_s", p.solve_time_s}, {"duration_s", p.duration_s}});
   }
+  {
+    const sim::LandingAimReport& a = r.landing_aim;
+    nlohmann::json aim = {{"ran", a.ran}, {"replans", a.replans}, {"aim_offset_m", {a.aim_offset_W.x(), a.aim_offset_W.y()}},
+                          {"p_SB_after_pickup_m", Vec(a.p_SB_after_pickup)}, {"wall_time_s", a.wall_time_s},
+                          {"message", a.message}};
+    aim["predicted_miss_m"] = nlohmann::json::array();
+    for (size_t k = 0; k < a.predicted_miss_W.size(); ++k) {
+      aim["predicted_miss_m"].push_back({{"x", a.predicted_miss_W[k].x()}, {"y", a.predicted_miss_W[k].y()},
+                                         {"flipped", static_cast<bool>(a.predicted_flipped[k])}});
+    }
+    j["landing_aim"] = aim;
+  }
   if (r.judged_scoop) {
     j["scoop"] = {{"success", r.scoop.success}, {"overlap_fraction", r.scoop.overlap_fraction},
                   {"p_SB_m", Vec(r.scoop.p_SB)}, {"message", r.scoop.message}};

@@ -10,6 +10,7 @@ add_library(spatula_sim
   judges.cc
   perturbation.cc
   trial.cc
+  landing_aim.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)
 target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -44,6 +44,7 @@ bool TrialOptions::IsValid(std::string* error) const {
   }
   if (msg.str().empty() && !tracker.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !judge.IsValid(&sub)) msg << sub;
+  if (msg.str().empty() && !landing_aim.IsValid(&sub)) msg << sub;
   if (error) *error = msg.str();
   return msg.str().empty();
 }
@@ -221,6 +222,9 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   if (!model) return bad_input(error);
   KitchenLayout layout;
   if (!ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
+  // The world as the planner believes it to be, for the landing aim's
+  // forward model: copied before anything of the trial's is changed.
+  ModelPtr nominal(mj_copyModel(nullptr, model.get()));
 
   // The planner's world and burger come from the nominal model: the robot
   // knows its kitchen as designed, not this trial's variation of it.
@@ -264,7 +268,13 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   if (!std::isnan(options.planner_grill_height_m)) out.burger_planned_W.z() = options.planner_grill_height_m;
   planner::SegmentStart start;
   for (int j = 0; j < kNumArmJoints; ++j) start.q[j] = data->qpos[layout.qpos_adr[j]];
-  const planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, out.burger_planned_W, start);
+  planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, out.burger_planned_W, start);
+  // The planner is told the blade's friction (its cone uses it); the rest of
+  // the nominal world is the model's own.
+  nominal->geom_friction[3 * layout.blade_geom_id] = planner_options.mu;
+  const LandingAimReport aim = AimLandingWithForwardModel(nominal.get(), nominal_layout, world, planner_options, burger,
+                                                          out.burger_planned_W, options.tracker,
+                                                          options.landing_aim, &plan);
   for (const planner::PlannedSegment& s : plan.segments) {
     out.planning.push_back({s.name, s.result.status_name, s.result.success, s.result.solve_time_s, s.result.trajectory.T});
   }
@@ -283,6 +293,7 @@ TrialResult RunTrial(const std::string& model_path, const TrialOptions& options)
   judged.burger_planned_W = out.burger_planned_W;
   judged.locate_message = out.locate_message;
   judged.planning = out.planning;
+  judged.landing_aim = aim;
   judged.message = judged.tracking.message;
   return judged;
 }

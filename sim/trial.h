@@ -14,6 +14,7 @@
 #include "sim/judges.h"
 #include "sim/kitchen.h"
 #include "sim/perturbation.h"
+#include "sim/landing_aim.h"
 #include "sim/tracker.h"
 #include "sim/trajectory.h"
 
@@ -64,6 +65,9 @@ struct TrialOptions {
   JudgeOptions judge;
   /// Called as each planned segment ends, e.g. to save a frame.
   std::function<void(const std::string& segment, const mjModel*, mjData*)> on_segment_end;
+  /// After planning, aim the flip's landing with a forward model of the
+  /// nominal world (sim/landing_aim.h).
+  LandingAimOptions landing_aim;
   bool IsValid(std::string* error) const;
 };
 
@@ -105,6 +109,7 @@ struct TrialResult {
   std::vector<TrajectorySegment> segments;
   std::vector<BadContact> bad_contacts;
   bool burger_seated = false;  ///< JudgeOptions::seat_burger_before_flip was applied
+  LandingAimReport landing_aim;  ///< what the forward model predicted and replanned
 };
 
 /// Lays the burger of `data` centred on the blade, its bottom face on the

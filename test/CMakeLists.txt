@@ -72,6 +72,9 @@ spatula_test(sim_perturbation_test
 spatula_test(sim_trial_test
   SOURCES sim/trial_test.cc
   LABELS integration LIBS spatula::sim)
+spatula_test(sim_landing_aim_test
+  SOURCES sim/landing_aim_test.cc
+  LABELS integration LIBS spatula::sim)
 spatula_test(vision_camera_model_test
   SOURCES vision/camera_model_test.cc
   LABELS unit LIBS spatula::vision_types)

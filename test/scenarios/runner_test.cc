@@ -98,6 +98,17 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
     EXPECT_TRUE(r["scoop"].contains("success"));
     EXPECT_TRUE(r["flip"].contains("offset_x_m"));
     EXPECT_EQ(r["planning"].size(), 5u);
+    // The forward model's aim is recorded: one predicted miss per simulated
+    // flip, or none when the nominal world's pickup did not hold the burger.
+    ASSERT_TRUE(r.contains("landing_aim")) << r.dump(2);
+    const nlohmann::json& aim = r["landing_aim"];
+    EXPECT_TRUE(aim["ran"].get<bool>()) << aim.dump();
+    if (aim["predicted_miss_m"].empty()) {
+      EXPECT_EQ(aim["replans"], 0) << aim.dump();
+      EXPECT_THAT(aim["message"].get<std::string>(), HasSubstr("does not hold the burger")) << aim.dump();
+    } else {
+      EXPECT_EQ(aim["predicted_miss_m"].size(), aim["replans"].get<size_t>() + 1) << aim.dump();
+    }
     // The planner was given the camera's estimate, close to the truth but not it.
     const double dx = r["detected"][0].get<double>() - r["true"][0].get<double>();
     EXPECT_LT(std::abs(dx), 0.002);

@@ -1,0 +1,123 @@
+#include "sim/landing_aim.h"
+
+#include <cmath>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sim/model_loader.h"
+#include "sim/planner_world.h"
+#include "sim/trial.h"
+#include "test/test_models.h"
+
+namespace spatula::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Table I, row 2, at the nominal grill height (as in trial_test.cc).
+const Eigen::Vector3d kTableIBurger(0.75, 0.0, 0.072);
+
+void ExpectLandedUpsideDownWithinTheMargin(const TrialResult& r) {
+  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+  EXPECT_TRUE(r.scoop.success) << r.scoop.message;
+  EXPECT_TRUE(r.pickup.success) << r.pickup.message;
+  ASSERT_TRUE(r.judged_flip);
+  EXPECT_LT(r.flip.top_face_z, FlipCriteria{}.max_top_face_z) << r.flip.message;
+  EXPECT_LE(std::abs(r.flip.offset_x_m), FlipCriteria{}.landing_margin_m) << r.flip.message;
+  EXPECT_LE(std::abs(r.flip.offset_y_m), FlipCriteria{}.landing_margin_m) << r.flip.message;
+  EXPECT_TRUE(r.flip.success) << r.flip.message;
+  EXPECT_TRUE(r.flip.paper_success) << r.flip.paper_message;
+}
+
+// The whole loop as a trial runs it: plan, aim with the forward model, track
+// in MuJoCo, judge. Measured: lands 1-2 mm from the spot after one replan.
+TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
+  TrialOptions options;
+  options.burger_p_W = kTableIBurger;
+  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  ExpectLandedUpsideDownWithinTheMargin(r);
+
+  const LandingAimReport& aim = r.landing_aim;
+  ASSERT_TRUE(aim.ran) << aim.message;
+  ASSERT_EQ(aim.predicted_miss_W.size(), static_cast<size_t>(aim.replans) + 1);
+  ASSERT_EQ(aim.predicted_flipped.size(), aim.predicted_miss_W.size());
+  EXPECT_LE(aim.replans, options.landing_aim.max_replans);
+  EXPECT_GT(aim.wall_time_s, 0.0);
+  // The nominal world is this trial's world (no perturbation): the miss of
+  // the kept plan, predicted there, is within the tolerance, and the trial
+  // lands near the prediction (the simulations differ only by solver warm
+  // starts: measured 1 mm apart).
+  Eigen::Vector2d best = aim.predicted_miss_W.front();
+  for (const Eigen::Vector2d& m : aim.predicted_miss_W) {
+    if (m.cwiseAbs().maxCoeff() < best.cwiseAbs().maxCoeff()) best = m;
+  }
+  EXPECT_LE(best.cwiseAbs().maxCoeff(), options.landing_aim.tolerance_m);
+  constexpr double kPredictionTolM = 0.01;
+  EXPECT_NEAR(r.flip.offset_x_m, best.x(), kPredictionTolM);
+  EXPECT_NEAR(r.flip.offset_y_m, best.y(), kPredictionTolM);
+  // The burger sits about where the planner assumes it rides.
+  constexpr double kSeatTolM = 0.01;
+  EXPECT_NEAR(aim.p_SB_after_pickup.x(), planner::PlannerOptions{}.flip_burger_on_blade_S.x(), kSeatTolM);
+  EXPECT_NEAR(aim.p_SB_after_pickup.y(), 0.0, kSeatTolM);
+}
+
+// The planner's ballistic aim alone (no forward model) already lands within
+// the margin here (measured 1.2 and 2.3 cm in x and y).
+TEST(LandingAimTest, PlannersBallisticAimAloneLandsWithinTheMargin) {
+  TrialOptions options;
+  options.burger_p_W = kTableIBurger;
+  options.landing_aim.enabled = false;
+  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  ExpectLandedUpsideDownWithinTheMargin(r);
+  EXPECT_FALSE(r.landing_aim.ran);
+  EXPECT_EQ(r.landing_aim.replans, 0);
+  EXPECT_TRUE(r.landing_aim.predicted_miss_W.empty());
+}
+
+TEST(LandingAimTest, DisabledOrWithoutAFlipLeavesThePlanAlone) {
+  std::string error;
+  ModelPtr model = LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  KitchenLayout layout;
+  ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
+  planner::PlannerWorld world;
+  ASSERT_TRUE(MakePlannerWorld(model.get(), layout, &world, &error)) << error;
+  planner::Plan plan;  // failed: no segments
+  LandingAimOptions aim;
+  LandingAimReport report = AimLandingWithForwardModel(model.get(), layout, world, planner::PlannerOptions{},
+                                                       BurgerParamsFromModel(model.get()), kTableIBurger,
+                                                       TrackerOptions{}, aim, &plan);
+  EXPECT_FALSE(report.ran);
+  EXPECT_THAT(report.message, HasSubstr("no pickup-and-flip plan"));
+  EXPECT_TRUE(plan.segments.empty());
+  aim.enabled = false;
+  report = AimLandingWithForwardModel(model.get(), layout, world, planner::PlannerOptions{},
+                                      BurgerParamsFromModel(model.get()), kTableIBurger, TrackerOptions{}, aim, &plan);
+  EXPECT_FALSE(report.ran);
+  EXPECT_EQ(report.message, "off");
+}
+
+TEST(LandingAimTest, BadOptionsAreRejectedWithTheValueAndTheBound) {
+  LandingAimOptions aim;
+  std::string error;
+  EXPECT_TRUE(aim.IsValid(&error)) << error;
+  aim.max_replans = -1;
+  EXPECT_FALSE(aim.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("max_replans = -1 must be in [0, 5]"));
+  aim = LandingAimOptions{};
+  aim.tolerance_m = 0;
+  EXPECT_FALSE(aim.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("tolerance_m = 0 m must be in (0, 0.05)"));
+
+  // And through a trial, before anything is planned.
+  TrialOptions options;
+  options.landing_aim.max_replans = 9;
+  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  EXPECT_THAT(r.message, HasSubstr("max_replans = 9 must be in [0, 5]"));
+}
+
+}  // namespace
+}  // namespace spatula::sim
