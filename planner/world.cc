@@ -17,6 +17,12 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "mu = " << mu << " must be in (0, 2]";
   } else if (!(scoop_pitch_rad > 0 && scoop_pitch_rad < 1.2)) {
     msg << "scoop_pitch_rad = " << scoop_pitch_rad << " must be in (0, 1.2)";
+  } else if (!(scoop_approach_m >= 0 && scoop_approach_m <= 0.05)) {
+    msg << "scoop_approach_m = " << scoop_approach_m << " m must be in [0, 0.05]";
+  } else if (!std::isnan(scoop_contact_pitch_rad) &&
+             !(scoop_contact_pitch_rad >= 0 && scoop_contact_pitch_rad <= scoop_pitch_rad)) {
+    msg << "scoop_contact_pitch_rad = " << scoop_contact_pitch_rad << " must be NaN (o*_y) or in [0, scoop_pitch_rad = "
+        << scoop_pitch_rad << "]";
   } else if (!(flip_contact_fraction >= 0 && flip_contact_fraction <= 1)) {
     msg << "flip_contact_fraction = " << flip_contact_fraction << " must be in [0, 1]";
   } else if (!(std::abs(flip_roll_rad) > 1.5 && std::abs(flip_roll_rad) < 3.5)) {

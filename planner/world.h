@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -49,6 +50,19 @@ struct PlannerOptions {
   double mu = 0.4;              ///< friction coefficient the cone uses
   ConeModel cone = ConeModel::kPhysical;
   double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10
+  /// Scoop approach (our deviation from Constraint 10, which puts the tip at
+  /// the burger's edge): the scoop-ready tip stops scoop_approach_m short of
+  /// the burger's edge, so that the scoop meets the patty with the blade
+  /// already moving instead of pushing it from rest. Measured on 40 Table I
+  /// trials (4 per location, every perturbation): with no gap 20/40 scoops
+  /// succeeded (the patty is shoved along the grill whenever grill/blade
+  /// friction is below about 1.95); with a gap of 1, 2 or 3 cm 38-39/40.
+  /// While the tip crosses the gap the pitch may fall from o*_y to
+  /// scoop_contact_pitch_rad (NaN keeps o*_y, the default); then it falls
+  /// to 0 under the burger. Flattening to 0.15 rad in the gap scooped
+  /// 35/40, so the default keeps the pitch. A gap of 0 is the paper's scoop.
+  double scoop_approach_m = 0.02;
+  double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;
   /// Roll of the blade at the end of the flip about its own axis, rad (the

@@ -135,10 +135,14 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   }
   const Eigen::Vector3d& loc = s.locations[t.location_index];
   sim::TrialOptions options;
-  options.burger_p_W = Eigen::Vector3d(loc.x() + t.offset_m.x(), loc.y() + t.offset_m.y(),
-                                       layout.grill_height_m + t.world.grill_height_offset_m);
-  options.planner_grill_height_m = loc.z();
+  // The location's z is the grill's height there (Table I lists 0.072 and
+  // 0.073 m): the true grill is there, moved by the drawn offset, and the
+  // planner is told z itself.
   options.perturbation = t.world;
+  options.perturbation.grill_height_offset_m += loc.z() - layout.grill_height_m;
+  options.burger_p_W = Eigen::Vector3d(loc.x() + t.offset_m.x(), loc.y() + t.offset_m.y(),
+                                       layout.grill_height_m + options.perturbation.grill_height_offset_m);
+  options.planner_grill_height_m = loc.z();
   options.judge.flip.landing_margin_m = s.landing_margin_m;
   if (s.vision) options.locate_burger = MakeCameraLocator(frames_dir);
   FrameSaver frames(frames_dir);

@@ -14,8 +14,9 @@ BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptio
   const double z_blade = p_b.z() + 0.5 * world.blade_thickness_m;
   const double half_l = 0.5 * world.blade_length_m;
   const double oy = options.scoop_pitch_rad;
-  // Constraint 10 / 11: tip at the burger's edge, p_b.x - d/2.
-  t.scoop_ready.p_WS = Eigen::Vector3d(p_b.x() - 0.5 * burger.diameter_m - half_l * std::cos(oy),
+  // Constraint 10 / 11: tip at the burger's edge, p_b.x - d/2, less the
+  // approach gap (PlannerOptions::scoop_approach_m).
+  t.scoop_ready.p_WS = Eigen::Vector3d(p_b.x() - 0.5 * burger.diameter_m - options.scoop_approach_m - half_l * std::cos(oy),
                                        p_b.y(), z_blade + half_l * std::sin(oy));
   t.scoop_ready.R_WS = internal::PitchRotation(oy);
   t.under_burger.p_WS = Eigen::Vector3d(p_b.x(), p_b.y(), z_blade);

@@ -1,5 +1,6 @@
 #include "planner/segment_nlp.h"
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -238,6 +239,77 @@ TEST_F(SegmentNlpTest, IpoptFirstOrderDerivativeCheckerPassesOnEveryBehaviour) {
 TEST_F(SegmentNlpTest, IpoptSecondOrderDerivativeCheckerPassesOnEveryBehaviour) {
   options_.num_nodes = 3;
   ExpectDerivativeCheckerPasses(/*second_order=*/true);
+}
+
+// The scoop's running start: the scoop-ready tip stops scoop_approach_m short
+// of the burger's edge (0 is the paper's Constraint 10).
+TEST_F(SegmentNlpTest, ScoopReadyTipStopsTheApproachShortOfTheBurgersEdge) {
+  const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+  const double half_l = 0.5 * kitchen_.world.blade_length_m;
+  for (const double approach_m : {0.0, 0.02, 0.035}) {
+    options_.scoop_approach_m = approach_m;
+    const BurgerTargets t = ComputeBurgerTargets(kitchen_.world, options_, kitchen_.burger, p_b);
+    const double tip_x = t.scoop_ready.p_WS.x() + half_l * std::cos(options_.scoop_pitch_rad);
+    EXPECT_NEAR(tip_x, p_b.x() - 0.5 * kitchen_.burger.diameter_m - approach_m, 1e-12) << approach_m;
+  }
+}
+
+// With a contact pitch, the solved scoop flattens while the tip crosses the
+// gap: where the tip reaches the burger's edge the pitch is the contact
+// pitch, and it keeps o*_y at the start and ends flat (within the 0.03 rad
+// band of the schedule and the 1 cm progress band).
+TEST_F(SegmentNlpTest, SolvedScoopFlattensToTheContactPitchAcrossTheGap) {
+  const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+  options_.scoop_approach_m = 0.03;
+  options_.scoop_contact_pitch_rad = 0.1;
+  const PlannerWorld& w = kitchen_.world;
+  SegmentProblem go_to = MakeGoToProblem(w, options_, kitchen_.burger, p_b, SegmentStart{w.q_home, {}});
+  ASSERT_TRUE(go_to.ok) << go_to.message;
+  SegmentProblem scoop =
+      MakeScoopProblem(w, options_, kitchen_.burger, p_b, SegmentStart{go_to.q_goal, JointVec<double>::Zero()});
+  ASSERT_TRUE(scoop.ok) << scoop.message;
+  const PlannedSegment solved = SolveProblem(w, options_, std::move(scoop));
+  ASSERT_TRUE(solved.result.success) << solved.message;
+  const NodeTrajectory& traj = solved.result.trajectory;
+  const double half_l = 0.5 * w.blade_length_m;
+  const double edge_x = p_b.x() - 0.5 * kitchen_.burger.diameter_m;
+  double pitch_at_edge = NAN, first_pitch = NAN, last_pitch = NAN;
+  double prev_tip_x = -1e9, prev_pitch = NAN;
+  for (int i = 0; i < traj.num_nodes(); ++i) {
+    Vec3<double> p_WS;
+    Mat3<double> R_WS;
+    w.robot.SitePose<double>(traj.q.row(i).transpose(), &p_WS, &R_WS);
+    const double pitch = EulerZYXFromRotation<double>(R_WS)[1];
+    const double tip_x = p_WS.x() + half_l * std::cos(pitch);
+    if (i == 0) first_pitch = pitch;
+    last_pitch = pitch;
+    // Between the two nodes around the edge, interpolate linearly.
+    if (std::isnan(pitch_at_edge) && prev_tip_x < edge_x && tip_x >= edge_x) {
+      const double s = (edge_x - prev_tip_x) / (tip_x - prev_tip_x);
+      pitch_at_edge = prev_pitch + s * (pitch - prev_pitch);
+    }
+    prev_tip_x = tip_x;
+    prev_pitch = pitch;
+  }
+  EXPECT_NEAR(first_pitch, options_.scoop_pitch_rad, 1e-6);
+  EXPECT_NEAR(last_pitch, 0.0, 1e-3);
+  ASSERT_FALSE(std::isnan(pitch_at_edge)) << "the tip never reached the burger's edge";
+  EXPECT_NEAR(pitch_at_edge, options_.scoop_contact_pitch_rad, 0.05);
+}
+
+TEST(PlannerOptionsTest, ScoopApproachAndContactPitchOutOfRangeNameTheValue) {
+  PlannerOptions options;
+  std::string error;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
+  options.scoop_approach_m = 0.08;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("scoop_approach_m = 0.08 m must be in [0, 0.05]"));
+  options = PlannerOptions{};
+  options.scoop_contact_pitch_rad = 0.5;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("scoop_contact_pitch_rad = 0.5 must be NaN (o*_y) or in [0, scoop_pitch_rad = 0.314]"));
+  options.scoop_contact_pitch_rad = 0.1;
+  EXPECT_TRUE(options.IsValid(&error)) << error;
 }
 
 TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {

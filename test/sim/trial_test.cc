@@ -186,9 +186,9 @@ TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
 }
 
 // The perturbed world the planner does not know: a less sticky grill, a
-// greasier blade (the planner's cone uses it), a bigger, heavier patty. The
-// scoop slides under it only while the grill grips the patty about twice as
-// hard as the blade does (0.72 / 0.35 here; 0.75 / 0.40 shoves it along).
+// greasier blade (the planner's cone uses it), a bigger, heavier patty
+// (0.72 / 0.35: the paper's scoop from rest slid under it only while the
+// grill gripped the patty about twice as hard as the blade did).
 TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
   TrialOptions options;
   options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
@@ -203,6 +203,31 @@ TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
   EXPECT_TRUE(r.flip.success) << r.flip.message;
   EXPECT_LT(std::abs(r.flip.offset_x_m), 0.05);
   EXPECT_LT(std::abs(r.flip.offset_y_m), 0.05);
+}
+
+// The scoop's running start (PlannerOptions::scoop_approach_m): the paper's
+// scoop, tip at the patty's edge, pushes it from rest and shoves it along a
+// grill that grips it less than twice as hard as the blade (0.75 / 0.40
+// here); starting 2 cm short, the blade meets it already moving and slides
+// under.
+TEST(TrialTest, ScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
+  TrialOptions options;
+  options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
+  options.perturbation.grill_friction = 0.75;
+  options.perturbation.blade_friction = 0.40;
+  options.landing_aim.enabled = false;
+  ASSERT_GT(options.planner.scoop_approach_m, 0.0);
+  const TrialResult running = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(running.status, TrialResult::Status::kOk) << running.message;
+  EXPECT_TRUE(running.scoop.success) << running.scoop.message;
+  EXPECT_TRUE(running.pickup.success) << running.pickup.message;
+
+  options.planner.scoop_approach_m = 0;
+  const TrialResult from_rest = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(from_rest.status, TrialResult::Status::kOk) << from_rest.message;
+  EXPECT_FALSE(from_rest.scoop.success) << from_rest.scoop.message;
+  // Shoved: the patty ends further out on the blade.
+  EXPECT_GT(from_rest.scoop.p_SB.x(), running.scoop.p_SB.x());
 }
 
 TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
