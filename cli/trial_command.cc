@@ -70,6 +70,11 @@ int RunTrialCommand(const TrialArgs& args) {
   if (!args.no_vision) {
     options.locate_burger = scenarios::MakeCameraLocator(args.save_frames);
   }
+  // Frames at each sub-behaviour boundary, beside the detection's.
+  scenarios::FrameSaver frames(args.save_frames);
+  options.on_segment_end = [&frames](const std::string& segment, const mjModel* m, mjData* d) {
+    frames.Save(segment, m, d);
+  };
   const sim::TrialResult r = sim::RunTrial(args.model, options);
   if (r.status == sim::TrialResult::Status::kBadInput) return Fail(r.message, 2);
 
@@ -114,6 +119,13 @@ int RunTrialCommand(const TrialArgs& args) {
       std::printf("  t = %.3f s: %s touches %s\n", c.t_s, c.robot_geom.c_str(), c.other_geom.c_str());
     }
   }
+  if (!args.save_frames.empty()) {
+    if (frames.error().empty()) {
+      std::printf("frames: %s\n", args.save_frames.c_str());
+    } else {
+      std::printf("frames: not all saved: %s\n", frames.error().c_str());
+    }
+  }
   if (!args.records.empty() && r.status == sim::TrialResult::Status::kOk) {
     std::string error;
     if (!scenarios::WriteFileAtomically(args.records, scenarios::TrackRecordsCsv(r), &error)) return Fail(error, 1);
@@ -145,7 +157,8 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   cmd->add_flag("--no-vision", args->no_vision, "plan from the true burger location instead of the camera's");
   cmd->add_option("--save-frames", args->save_frames,
-                  "write the overhead frame and the detection overlay (PNG) to this directory");
+                  "write the overhead frame, the detection overlay and the side and overhead frames at each "
+                  "sub-behaviour boundary (PNG) to this directory");
   cmd->callback([args, exit_code] { *exit_code = RunTrialCommand(*args); });
 }
 

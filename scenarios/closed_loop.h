@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sim/renderer.h"
 #include "sim/trial.h"
 
 namespace spatula::scenarios {
@@ -14,6 +16,23 @@ namespace spatula::scenarios {
 /// grill height); writes overhead.png and detection.png to `frames_dir`
 /// unless it is empty.
 decltype(sim::TrialOptions::locate_burger) MakeCameraLocator(const std::string& frames_dir);
+
+/// Renders the `side` and overhead cameras to DIR/NN_after_SEGMENT_CAMERA.png
+/// each time Save is called (an empty DIR saves nothing); the first failure
+/// (no EGL, an unwritable folder) is kept in error() and stops saving.
+class FrameSaver {
+ public:
+  explicit FrameSaver(std::string dir);
+  ~FrameSaver();
+  void Save(const std::string& segment, const mjModel* m, mjData* d);
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string dir_;
+  std::unique_ptr<sim::Renderer> renderer_;
+  std::string error_;
+  int count_ = 0;
+};
 
 /// Everything a trial measured, as JSON (the fields of `spatula trial --json`
 /// and of a trials.jsonl line).

@@ -72,38 +72,6 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", num(t.world.burger_diameter_m)}};
 }
 
-// Renders frames at sub-behaviour boundaries into a trial's folder.
-class FrameSaver {
- public:
-  explicit FrameSaver(std::string dir) : dir_(std::move(dir)) {}
-  void Save(const std::string& segment, const mjModel* m, mjData* d) {
-    if (dir_.empty()) return;
-    if (!renderer_) {
-      sim::RendererResult made = sim::Renderer::Create(m);
-      if (!made.renderer) {
-        error_ = made.message;
-        dir_.clear();
-        return;
-      }
-      renderer_ = std::move(made.renderer);
-    }
-    mj_forward(m, d);
-    char name[64];
-    std::snprintf(name, sizeof name, "%02d_after_%s", count_++, segment.c_str());
-    for (const char* camera : {"side", sim::kOverheadCameraName}) {
-      if (mj_name2id(m, mjOBJ_CAMERA, camera) < 0) continue;
-      const sim::RenderResult frame = renderer_->Render(m, d, camera);
-      if (frame.ok()) sim::WritePng(frame.image, dir_ + "/" + name + "_" + camera + ".png", &error_);
-    }
-  }
-  const std::string& error() const { return error_; }
-
- private:
-  std::string dir_;
-  std::unique_ptr<sim::Renderer> renderer_;
-  std::string error_;
-  int count_ = 0;
-};
 
 void WriteFrameFiles(const std::string& dir, const sim::TrialResult& r, const std::string& title,
                      nlohmann::json* record) {

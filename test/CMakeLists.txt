@@ -140,7 +140,14 @@ add_test(NAME cli.trial_plans_from_the_camera
   COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.75" $<TARGET_FILE:spatula> trial
           --burger 0.75,0,0.073 --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
           --json ${CMAKE_CURRENT_BINARY_DIR}/trial.json)
-set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration)
+set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration FIXTURES_SETUP trial_frames)
+# --save-frames: the detection overlay and both cameras at every sub-behaviour boundary.
+set(frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames)
+add_test(NAME cli.trial_saves_boundary_frames
+  COMMAND bash -c "for f in detection 00_after_go_to_side 01_after_scoop_side 02_after_pickup_overhead \
+                   03_after_flip_side 04_after_turn_back_overhead; do test -s ${frames}/$f.png || \
+                   { echo missing ${frames}/$f.png; exit 1; }; done")
+set_tests_properties(cli.trial_saves_boundary_frames PROPERTIES LABELS integration FIXTURES_REQUIRED trial_frames)
 
 # The scenario runner (issue: scenario runner).
 spatula_test(scenarios_scenario_test
