@@ -29,12 +29,26 @@ def main(argv):
         ax.set_ylim(x0 - 0.05, x1 + 0.05)
     cmap = plt.get_cmap("RdYlGn")
     locations = report.get("locations", [])
+    # Rows at the same x-y (Table I lists (0.64, -0.33) at two grill heights)
+    # share one marker, coloured by their pooled ratio, labelled row by row.
+    spots = {}
     for row in locations:
         x, y = row["location"][0], row["location"][1]
-        n = max(row["trials"], 1)
-        ratio = row["flip"] / n
-        ax.scatter([y], [x], s=500, color=cmap(ratio), edgecolor="black", zorder=3)
-        ax.annotate(f'{row["flip"]}/{row["trials"]}', (y, x), ha="center", va="center", fontsize=8, zorder=4)
+        spots.setdefault((round(x, 3), round(y, 3)), []).append(row)
+    for (x, y), rows in spots.items():
+        flips = sum(r["flip"] for r in rows)
+        trials = sum(r["trials"] for r in rows)
+        ratio = flips / max(trials, 1)
+        if len(rows) == 1:
+            label = f'{rows[0]["flip"]}/{rows[0]["trials"]}'
+        else:
+            label = "\n".join(f'{r["flip"]}/{r["trials"]} z {r["location"][2]:.3f}' for r in rows)
+        ax.scatter([y], [x], s=500 * len(rows), color=cmap(ratio), edgecolor="black", zorder=3)
+        if len(rows) == 1:
+            ax.annotate(label, (y, x), ha="center", va="center", fontsize=8, zorder=4)
+        else:
+            ax.annotate(label, (y, x), xytext=(0, -30), textcoords="offset points", ha="center", va="top",
+                        fontsize=7, zorder=4, bbox=dict(boxstyle="round", fc="white", alpha=0.8))
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
     fig.colorbar(sm, ax=ax, shrink=0.7, label="flip success ratio")
     ax.set_aspect("equal")
