@@ -74,6 +74,16 @@ inline void AddProduct(const Jet1<N>& a, const Jet1<N>& b, Jet1<N>* acc) {
   acc->g += a.v * b.g + b.v * a.g;
 }
 
+/// acc += s * w for a plain number s, without a temporary.
+template <int N>
+inline void AddScaled(double s, const Jet1<N>& w, Jet1<N>* acc) {
+  acc->v += s * w.v;
+  acc->g += s * w.g;
+}
+/// The value of a jet whose gradient is zero (a constant).
+template <int N>
+inline double ConstantPart(const Jet1<N>& x) { return x.v; }
+
 template <int N>
 bool operator<(const Jet1<N>& a, const Jet1<N>& b) { return a.v < b.v; }
 template <int N>

@@ -21,36 +21,67 @@ template <typename V>
 inline void AddProduct(const V& a, const V& b, V* acc) {
   *acc += a * b;
 }
+/// acc += s * w for a plain number s; overloads may fuse it.
+template <typename V>
+inline void AddScaled(double s, const V& w, V* acc) {
+  *acc += s * w;
+}
+inline void AddScaled(double s, const double& w, double* acc) { *acc += s * w; }
+/// The plain number of a value whose derivative parts are zero (a constant).
+inline double ConstantPart(double v) { return v; }
 
 template <typename V>
 class Tape {
  public:
-  /// One elementary operation: up to two parents with local partials.
+  /// One elementary operation: up to two parents with local partials. Most
+  /// partials are plain numbers (sums, differences, products with a
+  /// constant): they are kept as doubles, and only the others as full values
+  /// of V, in a side store. With V = Jet1<18> this keeps an entry at 32 bytes
+  /// instead of 312; the sweep was bound by reading the tape.
   struct Entry {
     int a = -1, b = -1;
-    V da, db;
+    int partials = -1;  ///< index of (da, db) in the side store, or -1: da_s, db_s
+    double da_s = 0, db_s = 0;
   };
 
   void Reserve(int n) { entries_.reserve(n); }
-  void Clear() { entries_.clear(); }
+  void Clear() {
+    entries_.clear();
+    partials_.clear();
+  }
   int size() const { return static_cast<int>(entries_.size()); }
+  /// An operation with general partials (values of V).
   int Push(int a, const V& da, int b, const V& db) {
-    entries_.push_back(Entry{a, b, da, db});
+    entries_.push_back(Entry{a, b, static_cast<int>(partials_.size()), 0.0, 0.0});
+    partials_.push_back(da);
+    partials_.push_back(db);
+    return static_cast<int>(entries_.size()) - 1;
+  }
+  /// An operation whose partials are plain numbers.
+  int PushLinear(int a, double da, int b, double db) {
+    entries_.push_back(Entry{a, b, -1, da, db});
     return static_cast<int>(entries_.size()) - 1;
   }
   /// Propagates `adjoint` (one per entry, the outputs' seeded) to the inputs.
   void Reverse(std::vector<V>* adjoint) const {
     SPATULA_DEMAND(static_cast<int>(adjoint->size()) == size());
+    V* adj = adjoint->data();
     for (int k = size() - 1; k >= 0; --k) {
       const Entry& e = entries_[k];
-      const V& w = (*adjoint)[k];
-      if (e.a >= 0) AddProduct(e.da, w, &(*adjoint)[e.a]);
-      if (e.b >= 0) AddProduct(e.db, w, &(*adjoint)[e.b]);
+      const V& w = adj[k];
+      if (e.partials < 0) {
+        if (e.a >= 0) AddScaled(e.da_s, w, &adj[e.a]);
+        if (e.b >= 0) AddScaled(e.db_s, w, &adj[e.b]);
+      } else {
+        if (e.a >= 0) AddProduct(partials_[e.partials], w, &adj[e.a]);
+        if (e.b >= 0) AddProduct(partials_[e.partials + 1], w, &adj[e.b]);
+      }
     }
   }
 
  private:
   std::vector<Entry> entries_;
+  std::vector<V> partials_;
 };
 
 /// The tape Rev<V> operations record on (one per thread).
@@ -81,15 +112,24 @@ struct Rev {
   Rev(double c) : v(c) {}  // NOLINT(runtime/explicit): constants
   Rev(const V& value, int index) : v(value), id(index) {}
   /// An independent variable with value `value` (a Jet1 seeded by the caller).
-  static Rev Input(const V& value) { return Rev(value, g_active_tape<V>->Push(-1, V(0.0), -1, V(0.0))); }
+  static Rev Input(const V& value) { return Rev(value, g_active_tape<V>->PushLinear(-1, 0.0, -1, 0.0)); }
   /// Result of a unary operation with partial d.
   static Rev Unary(const V& value, const Rev& x, const V& d) {
     if (x.id < 0) return Rev(value, -1);
     return Rev(value, g_active_tape<V>->Push(x.id, d, -1, V(0.0)));
   }
+  /// Result of a unary operation with a plain-number partial d.
+  static Rev UnaryLinear(const V& value, const Rev& x, double d) {
+    if (x.id < 0) return Rev(value, -1);
+    return Rev(value, g_active_tape<V>->PushLinear(x.id, d, -1, 0.0));
+  }
   static Rev Binary(const V& value, const Rev& x, const V& dx, const Rev& y, const V& dy) {
     if (x.id < 0 && y.id < 0) return Rev(value, -1);
     return Rev(value, g_active_tape<V>->Push(x.id, dx, y.id, dy));
+  }
+  static Rev BinaryLinear(const V& value, const Rev& x, double dx, const Rev& y, double dy) {
+    if (x.id < 0 && y.id < 0) return Rev(value, -1);
+    return Rev(value, g_active_tape<V>->PushLinear(x.id, dx, y.id, dy));
   }
 
   Rev& operator+=(const Rev& b) { return *this = *this + b; }
@@ -97,22 +137,29 @@ struct Rev {
   Rev& operator*=(const Rev& b) { return *this = *this * b; }
   Rev& operator/=(const Rev& b) { return *this = *this / b; }
 
-  friend Rev operator+(const Rev& a, const Rev& b) { return Binary(a.v + b.v, a, V(1.0), b, V(1.0)); }
-  friend Rev operator-(const Rev& a, const Rev& b) { return Binary(a.v - b.v, a, V(1.0), b, V(-1.0)); }
-  friend Rev operator*(const Rev& a, const Rev& b) { return Binary(a.v * b.v, a, b.v, b, a.v); }
+  friend Rev operator+(const Rev& a, const Rev& b) { return BinaryLinear(a.v + b.v, a, 1.0, b, 1.0); }
+  friend Rev operator-(const Rev& a, const Rev& b) { return BinaryLinear(a.v - b.v, a, 1.0, b, -1.0); }
+  // A value with id -1 depends on constants only, so its derivative parts are
+  // zero: the partial it gives the other factor is a plain number.
+  friend Rev operator*(const Rev& a, const Rev& b) {
+    if (a.id < 0) return UnaryLinear(a.v * b.v, b, ConstantPart(a.v));
+    if (b.id < 0) return UnaryLinear(a.v * b.v, a, ConstantPart(b.v));
+    return Binary(a.v * b.v, a, b.v, b, a.v);
+  }
   friend Rev operator/(const Rev& a, const Rev& b) {
     const V inv = 1.0 / b.v;
     const V q = a.v * inv;
+    if (b.id < 0) return UnaryLinear(q, a, ConstantPart(inv));
     return Binary(q, a, inv, b, -(q * inv));
   }
-  friend Rev operator-(const Rev& a) { return Unary(-a.v, a, V(-1.0)); }
-  friend Rev operator+(const Rev& a, double b) { return Unary(a.v + b, a, V(1.0)); }
-  friend Rev operator+(double b, const Rev& a) { return Unary(a.v + b, a, V(1.0)); }
-  friend Rev operator-(const Rev& a, double b) { return Unary(a.v - b, a, V(1.0)); }
-  friend Rev operator-(double b, const Rev& a) { return Unary(b - a.v, a, V(-1.0)); }
-  friend Rev operator*(const Rev& a, double b) { return Unary(a.v * b, a, V(b)); }
-  friend Rev operator*(double b, const Rev& a) { return Unary(a.v * b, a, V(b)); }
-  friend Rev operator/(const Rev& a, double b) { return Unary(a.v * (1.0 / b), a, V(1.0 / b)); }
+  friend Rev operator-(const Rev& a) { return UnaryLinear(-a.v, a, -1.0); }
+  friend Rev operator+(const Rev& a, double b) { return UnaryLinear(a.v + b, a, 1.0); }
+  friend Rev operator+(double b, const Rev& a) { return UnaryLinear(a.v + b, a, 1.0); }
+  friend Rev operator-(const Rev& a, double b) { return UnaryLinear(a.v - b, a, 1.0); }
+  friend Rev operator-(double b, const Rev& a) { return UnaryLinear(b - a.v, a, -1.0); }
+  friend Rev operator*(const Rev& a, double b) { return UnaryLinear(a.v * b, a, b); }
+  friend Rev operator*(double b, const Rev& a) { return UnaryLinear(a.v * b, a, b); }
+  friend Rev operator/(const Rev& a, double b) { return UnaryLinear(a.v * (1.0 / b), a, 1.0 / b); }
 
   friend bool operator<(const Rev& a, const Rev& b) { return a.v < b.v; }
   friend bool operator>(const Rev& a, const Rev& b) { return a.v > b.v; }

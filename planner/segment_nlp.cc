@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -411,9 +412,13 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   // Node blocks: the Hessian of sum_r lambda_r f_r(q_i, qd_i, qdd_i) over the
   // dynamics and behaviour rows, by sweeping each node's tape back with the
   // multipliers (forward-over-reverse).
-  std::vector<NodeFwd> adjoint;
+  std::vector<NodeFwd>& adjoint = adjoint_;
   for (int i = 0; i < n; ++i) {
-    adjoint.assign(tapes_[i].size(), NodeFwd(0.0));
+    // Zeroed as raw bytes: a jet is 19 doubles (and alignment padding), all
+    // bits zero is 0.0, and assigning a zero jet
+    // element by element took 5 % of a plan.
+    adjoint.resize(tapes_[i].size());
+    std::memset(static_cast<void*>(adjoint.data()), 0, adjoint.size() * sizeof(NodeFwd));
     for (int j = 0; j < kNumJoints; ++j) {
       const int id = output_ids_[i][j];
       if (id >= 0) adjoint[id] += NodeFwd(lambda[kNumJoints * i + j]);

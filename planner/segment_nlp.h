@@ -139,6 +139,7 @@ class SegmentNlp {
   std::vector<std::vector<double>> node_values_;
   std::vector<std::vector<NodeFwd::Grad>> node_grads_;  // d row / d (q, qd, qdd)
   std::vector<Tape<NodeFwd>> tapes_;                    // per node
+  std::vector<NodeFwd> adjoint_;                        // scratch of HessianValues
   std::vector<std::vector<int>> output_ids_;            // per node and row: tape entry, -1 if constant
   std::vector<std::array<int, 3 * kNumJoints>> input_ids_;  // per node: tape entries of (q, qd, qdd)
 };

@@ -30,6 +30,9 @@ spatula_test(planner_robot_model_test
 spatula_test(planner_friction_cone_test
   SOURCES planner/friction_cone_test.cc
   LABELS unit LIBS spatula::planner)
+spatula_test(planner_reverse_ad_test
+  SOURCES planner/reverse_ad_test.cc
+  LABELS unit LIBS spatula::planner)
 spatula_test(planner_jet2_test
   SOURCES planner/jet2_test.cc
   LABELS unit LIBS spatula::planner)
