@@ -17,6 +17,8 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "mu = " << mu << " must be in (0, 2]";
   } else if (!(scoop_pitch_rad > 0 && scoop_pitch_rad < 1.2)) {
     msg << "scoop_pitch_rad = " << scoop_pitch_rad << " must be in (0, 1.2)";
+  } else if (!(scoop_max_duration_s >= 0.25 && scoop_max_duration_s <= 2.0)) {
+    msg << "scoop_max_duration_s = " << scoop_max_duration_s << " s must be in [0.25, 2]";
   } else if (!(scoop_approach_m >= 0 && scoop_approach_m <= 0.05)) {
     msg << "scoop_approach_m = " << scoop_approach_m << " m must be in [0, 0.05]";
   } else if (!std::isnan(scoop_contact_pitch_rad) &&

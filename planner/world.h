@@ -50,18 +50,26 @@ struct PlannerOptions {
   double mu = 0.4;              ///< friction coefficient the cone uses
   ConeModel cone = ConeModel::kPhysical;
   double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10
-  /// Scoop approach (our deviation from Constraint 10, which puts the tip at
-  /// the burger's edge): the scoop-ready tip stops scoop_approach_m short of
-  /// the burger's edge, so that the scoop meets the patty with the blade
-  /// already moving instead of pushing it from rest. Measured on 40 Table I
-  /// trials (4 per location, every perturbation): with no gap 20/40 scoops
-  /// succeeded (the patty is shoved along the grill whenever grill/blade
-  /// friction is below about 1.95); with a gap of 1, 2 or 3 cm 38-39/40.
+  /// Upper bound on the scoop's duration, s (Constraint 6's T_max for the
+  /// scoop; the torque cost alone always takes T_max). A quick scoop meets
+  /// the patty fast enough that it slides under instead of pushing it along
+  /// the grill. On 30 trials with a greasy blade (0.45-0.5) on a slippery
+  /// grill (0.7-0.75), the hardest corner of Table I's draws, scoops (with
+  /// a 2 cm approach, below) succeeded 21/30 at 0.8 s (the earlier default), 29/30 at 0.6 s and
+  /// 30/30 at 0.5 and 0.4 s, and the patty ended 6.3, 4.9, 4.2 and 3.8 cm
+  /// ahead of the blade centre (median). Table I: 100/100 at 0.5 s.
+  double scoop_max_duration_s = 0.5;
+  /// Scoop approach, m: the scoop-ready tip stops this far short of the
+  /// burger's edge (0, the default, is Constraint 10: tip at the edge), so
+  /// that the blade meets the patty already moving. It mattered for the slow
+  /// scoop: at 0.8 s, 40 Table I trials scooped 20/40 with no gap and 38-39/40
+  /// with 1-3 cm; at 0.5 s both give 40/40, and 30/30 on the hard corner
+  /// above (the gap leaves the patty 0.5 cm further back on the blade).
   /// While the tip crosses the gap the pitch may fall from o*_y to
   /// scoop_contact_pitch_rad (NaN keeps o*_y, the default); then it falls
-  /// to 0 under the burger. Flattening to 0.15 rad in the gap scooped
-  /// 35/40, so the default keeps the pitch. A gap of 0 is the paper's scoop.
-  double scoop_approach_m = 0.02;
+  /// to 0 under the burger. Flattening to 0.15 rad in the gap scooped 35/40
+  /// at 0.8 s.
+  double scoop_approach_m = 0.0;
   double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;

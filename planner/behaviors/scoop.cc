@@ -11,8 +11,9 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
                                 const BurgerParams& burger, const Eigen::Vector3d& p_b,
                                 const SegmentStart& start) {
   SegmentProblem problem;
-  constexpr double kMinDurationS = 0.2, kMaxDurationS = 0.8;
-  problem.spec = internal::BaseSpec(world, options, kScoop, start, kMinDurationS, kMaxDurationS);
+  constexpr double kMinDurationS = 0.2;
+  const double max_duration_s = options.scoop_max_duration_s;
+  problem.spec = internal::BaseSpec(world, options, kScoop, start, kMinDurationS, max_duration_s);
   SegmentSpec& spec = problem.spec;
   const int last = spec.num_nodes - 1;
   const BurgerTargets targets = ComputeBurgerTargets(world, options, burger, p_b);
@@ -121,7 +122,7 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
     s.push_back(f);
     waypoints.push_back(ik.q);
   }
-  const double T = 0.5 * (kMinDurationS + kMaxDurationS);
+  const double T = 0.5 * (kMinDurationS + max_duration_s);
   problem.guess = TrajectoryFromControlPoints(
       world.robot, spec.num_nodes, FitControlPoints(start.q, start.qd, s, waypoints, T, true), T);
   problem.ok = true;

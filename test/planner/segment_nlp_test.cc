@@ -297,7 +297,7 @@ TEST_F(SegmentNlpTest, SolvedScoopFlattensToTheContactPitchAcrossTheGap) {
   EXPECT_NEAR(pitch_at_edge, options_.scoop_contact_pitch_rad, 0.05);
 }
 
-TEST(PlannerOptionsTest, ScoopApproachAndContactPitchOutOfRangeNameTheValue) {
+TEST(PlannerOptionsTest, ScoopOptionsOutOfRangeNameTheValue) {
   PlannerOptions options;
   std::string error;
   EXPECT_TRUE(options.IsValid(&error)) << error;
@@ -310,6 +310,10 @@ TEST(PlannerOptionsTest, ScoopApproachAndContactPitchOutOfRangeNameTheValue) {
   EXPECT_THAT(error, HasSubstr("scoop_contact_pitch_rad = 0.5 must be NaN (o*_y) or in [0, scoop_pitch_rad = 0.314]"));
   options.scoop_contact_pitch_rad = 0.1;
   EXPECT_TRUE(options.IsValid(&error)) << error;
+  options = PlannerOptions{};
+  options.scoop_max_duration_s = 0.1;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("scoop_max_duration_s = 0.1 s must be in [0.25, 2]"));
 }
 
 TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {

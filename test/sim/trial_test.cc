@@ -205,18 +205,19 @@ TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
   EXPECT_LT(std::abs(r.flip.offset_y_m), 0.05);
 }
 
-// The scoop's running start (PlannerOptions::scoop_approach_m): the paper's
-// scoop, tip at the patty's edge, pushes it from rest and shoves it along a
-// grill that grips it less than twice as hard as the blade (0.75 / 0.40
-// here); starting 2 cm short, the blade meets it already moving and slides
-// under.
-TEST(TrialTest, ScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
+// The scoop's running start (PlannerOptions::scoop_approach_m) on the slow
+// scoop of the earlier default (0.8 s): the paper's scoop, tip at the patty's
+// edge, pushes it from rest and shoves it along a grill that grips it less
+// than twice as hard as the blade (0.75 / 0.40 here); starting 2 cm short,
+// the blade meets it already moving and slides under.
+TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
   TrialOptions options;
   options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
   options.perturbation.grill_friction = 0.75;
   options.perturbation.blade_friction = 0.40;
   options.landing_aim.enabled = false;
-  ASSERT_GT(options.planner.scoop_approach_m, 0.0);
+  options.planner.scoop_max_duration_s = 0.8;
+  options.planner.scoop_approach_m = 0.02;
   const TrialResult running = RunTrial(test::KitchenModelPath(), options);
   ASSERT_EQ(running.status, TrialResult::Status::kOk) << running.message;
   EXPECT_TRUE(running.scoop.success) << running.scoop.message;
@@ -228,6 +229,31 @@ TEST(TrialTest, ScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
   EXPECT_FALSE(from_rest.scoop.success) << from_rest.scoop.message;
   // Shoved: the patty ends further out on the blade.
   EXPECT_GT(from_rest.scoop.p_SB.x(), running.scoop.p_SB.x());
+}
+
+// A quick scoop (PlannerOptions::scoop_max_duration_s, 0.5 s), from the tip
+// at the patty's edge as Constraint 10 has it, meets the patty faster and
+// shoves it less: on a greasy blade (0.48) and a slippery grill (0.70), the
+// hardest corner of Table I's draws, it slides under where the 0.8 s scoop of
+// the earlier default leaves the patty mostly off the blade.
+TEST(TrialTest, QuickScoopSlidesUnderWhereASlowOneShoves) {
+  TrialOptions options;
+  options.burger_p_W = Eigen::Vector3d(0.64, -0.33, 0.072);
+  options.perturbation.grill_friction = 0.70;
+  options.perturbation.blade_friction = 0.48;
+  options.landing_aim.enabled = false;
+  ASSERT_LE(options.planner.scoop_max_duration_s, 0.5);
+  ASSERT_EQ(options.planner.scoop_approach_m, 0.0);
+  const TrialResult quick = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(quick.status, TrialResult::Status::kOk) << quick.message;
+  EXPECT_TRUE(quick.scoop.success) << quick.scoop.message;
+  EXPECT_TRUE(quick.pickup.success) << quick.pickup.message;
+
+  options.planner.scoop_max_duration_s = 0.8;
+  const TrialResult slow = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(slow.status, TrialResult::Status::kOk) << slow.message;
+  EXPECT_FALSE(slow.scoop.success) << slow.scoop.message;
+  EXPECT_GT(slow.scoop.p_SB.x(), quick.scoop.p_SB.x() + 0.01);
 }
 
 TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
