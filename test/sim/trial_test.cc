@@ -205,30 +205,30 @@ TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
   EXPECT_LT(std::abs(r.flip.offset_y_m), 0.05);
 }
 
-// The scoop's running start (PlannerOptions::scoop_approach_m) on the slow
-// scoop of the earlier default (0.8 s): the paper's scoop, tip at the patty's
-// edge, pushes it from rest and shoves it along a grill that grips it less
-// than twice as hard as the blade (0.75 / 0.40 here); starting 2 cm short,
-// the blade meets it already moving and slides under.
-TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
+// Scoops the patty at `p_b` on a grill and blade of the given frictions with
+// two planner options, `slides` and `shoves`, and expects the first to slide
+// under it (and pick it up) and the second to shove it further out along the
+// blade, off it by the judge's measure, by at least `min_shove_m` more.
+void ExpectScoopSlidesUnderWithOneAndShovesWithTheOther(const Eigen::Vector3d& p_b, double grill_friction,
+                                                        double blade_friction,
+                                                        const planner::PlannerOptions& slides,
+                                                        const planner::PlannerOptions& shoves, double min_shove_m) {
   TrialOptions options;
-  options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
-  options.perturbation.grill_friction = 0.75;
-  options.perturbation.blade_friction = 0.40;
+  options.burger_p_W = p_b;
+  options.perturbation.grill_friction = grill_friction;
+  options.perturbation.blade_friction = blade_friction;
   options.landing_aim.enabled = false;
-  options.planner.scoop_max_duration_s = 0.8;
-  options.planner.scoop_approach_m = 0.02;
-  const TrialResult running = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(running.status, TrialResult::Status::kOk) << running.message;
-  EXPECT_TRUE(running.scoop.success) << running.scoop.message;
-  EXPECT_TRUE(running.pickup.success) << running.pickup.message;
+  options.planner = slides;
+  const TrialResult under = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(under.status, TrialResult::Status::kOk) << under.message;
+  EXPECT_TRUE(under.scoop.success) << under.scoop.message;
+  EXPECT_TRUE(under.pickup.success) << under.pickup.message;
 
-  options.planner.scoop_approach_m = 0;
-  const TrialResult from_rest = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(from_rest.status, TrialResult::Status::kOk) << from_rest.message;
-  EXPECT_FALSE(from_rest.scoop.success) << from_rest.scoop.message;
-  // Shoved: the patty ends further out on the blade.
-  EXPECT_GT(from_rest.scoop.p_SB.x(), running.scoop.p_SB.x());
+  options.planner = shoves;
+  const TrialResult shoved = RunTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(shoved.status, TrialResult::Status::kOk) << shoved.message;
+  EXPECT_FALSE(shoved.scoop.success) << shoved.scoop.message;
+  EXPECT_GT(shoved.scoop.p_SB.x(), under.scoop.p_SB.x() + min_shove_m);
 }
 
 // A quick scoop (PlannerOptions::scoop_max_duration_s, 0.5 s), from the tip
@@ -237,23 +237,28 @@ TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
 // hardest corner of Table I's draws, it slides under where the 0.8 s scoop of
 // the earlier default leaves the patty mostly off the blade.
 TEST(TrialTest, QuickScoopSlidesUnderWhereASlowOneShoves) {
-  TrialOptions options;
-  options.burger_p_W = Eigen::Vector3d(0.64, -0.33, 0.072);
-  options.perturbation.grill_friction = 0.70;
-  options.perturbation.blade_friction = 0.48;
-  options.landing_aim.enabled = false;
-  ASSERT_LE(options.planner.scoop_max_duration_s, 0.5);
-  ASSERT_EQ(options.planner.scoop_approach_m, 0.0);
-  const TrialResult quick = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(quick.status, TrialResult::Status::kOk) << quick.message;
-  EXPECT_TRUE(quick.scoop.success) << quick.scoop.message;
-  EXPECT_TRUE(quick.pickup.success) << quick.pickup.message;
+  const planner::PlannerOptions quick;
+  ASSERT_LE(quick.scoop_max_duration_s, 0.5);
+  ASSERT_EQ(quick.scoop_approach_m, 0.0);
+  planner::PlannerOptions slow = quick;
+  slow.scoop_max_duration_s = 0.8;
+  ExpectScoopSlidesUnderWithOneAndShovesWithTheOther(Eigen::Vector3d(0.64, -0.33, 0.072), 0.70, 0.48, quick, slow,
+                                                     0.01);
+}
 
-  options.planner.scoop_max_duration_s = 0.8;
-  const TrialResult slow = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(slow.status, TrialResult::Status::kOk) << slow.message;
-  EXPECT_FALSE(slow.scoop.success) << slow.scoop.message;
-  EXPECT_GT(slow.scoop.p_SB.x(), quick.scoop.p_SB.x() + 0.01);
+// The scoop's running start (PlannerOptions::scoop_approach_m) on the slow
+// scoop of the earlier default (0.8 s): the paper's scoop, tip at the patty's
+// edge, pushes it from rest and shoves it along a grill that grips it less
+// than twice as hard as the blade (0.75 / 0.40 here); starting 2 cm short,
+// the blade meets it already moving and slides under.
+TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
+  planner::PlannerOptions running;
+  running.scoop_max_duration_s = 0.8;
+  running.scoop_approach_m = 0.02;
+  planner::PlannerOptions from_rest = running;
+  from_rest.scoop_approach_m = 0;
+  ExpectScoopSlidesUnderWithOneAndShovesWithTheOther(Eigen::Vector3d(0.73, -0.18, 0.072), 0.75, 0.40, running,
+                                                     from_rest, 0.0);
 }
 
 TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
