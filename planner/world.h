@@ -55,9 +55,10 @@ struct PlannerOptions {
   /// the patty fast enough that it slides under instead of pushing it along
   /// the grill. On 30 trials with a greasy blade (0.45-0.5) on a slippery
   /// grill (0.7-0.75), the hardest corner of Table I's draws, scoops (with
-  /// a 2 cm approach, below) succeeded 21/30 at 0.8 s (the earlier default), 29/30 at 0.6 s and
-  /// 30/30 at 0.5 and 0.4 s, and the patty ended 6.3, 4.9, 4.2 and 3.8 cm
-  /// ahead of the blade centre (median). Table I: 100/100 at 0.5 s.
+  /// a 2 cm approach, below) succeeded 21/30 at 0.8 s (the earlier default),
+  /// 29/30 at 0.6 s and 30/30 at 0.5 and 0.4 s, and the patty ended 6.3,
+  /// 4.9, 4.2 and 3.8 cm ahead of the blade centre (median). Table I:
+  /// 100/100 at 0.5 s.
   double scoop_max_duration_s = 0.5;
   /// Scoop approach, m: the scoop-ready tip stops this far short of the
   /// burger's edge (0, the default, is Constraint 10: tip at the edge), so
