@@ -19,6 +19,19 @@ auto PointAcceleration(const In& in, const Eigen::Vector3d& p_S) {
   return Vec3<T>(in.site.a_WS + in.site.alpha_WS.cross(r) + in.site.w_WS.cross(in.site.w_WS.cross(r)));
 }
 
+// Constraint 8 with the acceleration `accel(in)` (world, m/s^2) of the point
+// where the burger rides.
+template <typename Accel>
+std::shared_ptr<const NodeConstraint> ConeAt(std::string name, std::vector<int> nodes, double mu, ConeModel model,
+                                             const Eigen::Vector3d& gravity_W, Accel accel) {
+  const int rows = ConeRowCount(model);
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::VectorXd::Zero(rows),
+                            Eigen::VectorXd::Constant(rows, kInf),
+                            [mu, model, gravity_W, accel](const auto& in, auto* out) {
+                              FrictionConeRows(model, mu, in.site.R_WS, accel(in), gravity_W, out);
+                            });
+}
+
 }  // namespace
 
 std::vector<int> NodeRange(int first, int last) {
@@ -87,12 +100,8 @@ std::shared_ptr<const NodeConstraint> SiteSpeedAndAcceleration(std::vector<int> 
 
 std::shared_ptr<const NodeConstraint> FrictionCone(std::vector<int> nodes, double mu, ConeModel model,
                                                    const Eigen::Vector3d& gravity_W) {
-  const int rows = ConeRowCount(model);
-  return MakeNodeConstraint("friction cone", std::move(nodes), Eigen::VectorXd::Zero(rows),
-                            Eigen::VectorXd::Constant(rows, kInf),
-                            [mu, model, gravity_W](const auto& in, auto* out) {
-                              FrictionConeRows(model, mu, in.site.R_WS, in.site.a_WS, gravity_W, out);
-                            });
+  return ConeAt("friction cone", std::move(nodes), mu, model, gravity_W,
+                [](const auto& in) { return in.site.a_WS; });
 }
 
 std::shared_ptr<const NodeConstraint> BladeNormalPush(std::string name, std::vector<int> nodes,
@@ -108,14 +117,8 @@ std::shared_ptr<const NodeConstraint> BladeNormalPush(std::string name, std::vec
 
 std::shared_ptr<const NodeConstraint> FrictionConeAt(std::vector<int> nodes, double mu, ConeModel model,
                                                      const Eigen::Vector3d& gravity_W, const Eigen::Vector3d& p_S) {
-  const int rows = ConeRowCount(model);
-  return MakeNodeConstraint("friction cone where the burger rides", std::move(nodes), Eigen::VectorXd::Zero(rows),
-                            Eigen::VectorXd::Constant(rows, kInf),
-                            [mu, model, gravity_W, p_S](const auto& in, auto* out) {
-                              using T = std::decay_t<decltype(out[0])>;
-                              const Vec3<T> a = PointAcceleration(in, p_S);
-                              FrictionConeRows(model, mu, in.site.R_WS, a, gravity_W, out);
-                            });
+  return ConeAt("friction cone where the burger rides", std::move(nodes), mu, model, gravity_W,
+                [p_S](const auto& in) { return PointAcceleration(in, p_S); });
 }
 
 std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::vector<int> nodes,

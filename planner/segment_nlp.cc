@@ -415,8 +415,8 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   std::vector<NodeFwd>& adjoint = adjoint_;
   for (int i = 0; i < n; ++i) {
     // Zeroed as raw bytes: a jet is 19 doubles (and alignment padding), all
-    // bits zero is 0.0, and assigning a zero jet
-    // element by element took 5 % of a plan.
+    // bits zero is 0.0, and assigning a zero jet element by element took 5 %
+    // of a plan.
     adjoint.resize(tapes_[i].size());
     std::memset(static_cast<void*>(adjoint.data()), 0, adjoint.size() * sizeof(NodeFwd));
     for (int j = 0; j < kNumJoints; ++j) {

@@ -7,8 +7,6 @@
 #include "planner/initial_guess.h"
 
 namespace spatula::planner {
-namespace {
-
 SegmentStart EndOf(const NodeTrajectory& traj) {
   SegmentStart s;
   const int last = traj.num_nodes() - 1;
@@ -16,8 +14,6 @@ SegmentStart EndOf(const NodeTrajectory& traj) {
   s.qd = traj.qd.row(last).transpose();
   return s;
 }
-
-}  // namespace
 
 bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error) {
   std::ostringstream msg;

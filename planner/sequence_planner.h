@@ -42,6 +42,10 @@ Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
 Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options,
                    const SegmentStart& start, const SitePoseTarget& goal);
 
+/// The state at a trajectory's last node: where the next segment starts
+/// (Constraint 16).
+SegmentStart EndOf(const NodeTrajectory& traj);
+
 /// Solves one built problem, retrying from other guesses (longer durations)
 /// when Ipopt fails.
 PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options,

@@ -72,7 +72,6 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", num(t.world.burger_diameter_m)}};
 }
 
-
 void WriteFrameFiles(const std::string& dir, const sim::TrialResult& r, const std::string& title,
                      nlohmann::json* record) {
   std::string error;

@@ -16,14 +16,6 @@ namespace {
 
 constexpr int kPickupIndex = 2, kFlipIndex = 3, kTurnBackIndex = 4;
 
-planner::SegmentStart EndOf(const planner::NodeTrajectory& traj) {
-  planner::SegmentStart s;
-  const int last = traj.num_nodes() - 1;
-  s.q = traj.q.row(last).transpose();
-  s.qd = traj.qd.row(last).transpose();
-  return s;
-}
-
 // What one forward simulation of a flip predicts.
 struct Prediction {
   Eigen::Vector2d miss_W = Eigen::Vector2d::Zero();
@@ -108,7 +100,7 @@ LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const 
   }
 
   planner::PlannerOptions replan_options = options;
-  const planner::SegmentStart flip_start = EndOf(plan->segments[kPickupIndex].result.trajectory);
+  const planner::SegmentStart flip_start = planner::EndOf(plan->segments[kPickupIndex].result.trajectory);
   Prediction best = PredictLanding(nominal_model, after_pickup.get(), layout,
                                    plan->segments[kFlipIndex].result.trajectory, p_b, tracker);
   report.predicted_miss_W.push_back(best.miss_W);
@@ -148,7 +140,7 @@ LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const 
   // The turn back from the end of the flip kept, if it changed.
   if (changed) {
     planner::SegmentProblem problem =
-        planner::MakeTurnBackProblem(world, options, EndOf(best_flip.result.trajectory));
+        planner::MakeTurnBackProblem(world, options, planner::EndOf(best_flip.result.trajectory));
     planner::PlannedSegment back = planner::SolveProblem(world, options, std::move(problem));
     if (back.result.success) {
       plan->segments[kTurnBackIndex] = std::move(back);
