@@ -25,6 +25,7 @@ struct BenchArgs {
   std::string model = sim::kDefaultModelPath;
   std::string out = "bench.json";
   bool quick = false;
+  std::vector<std::string> ipopt;
 };
 
 struct Samples {
@@ -75,7 +76,11 @@ int RunBench(const BenchArgs& args) {
     return 2;
   }
   const planner::BurgerParams burger = sim::BurgerParamsFromModel(model.get());
-  const planner::PlannerOptions options;
+  planner::PlannerOptions options;
+  if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) {
+    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
+    return 2;
+  }
   const double h = world.grill_height_m;
 
   // The paper's Table I, then a grid over the grill region.
@@ -148,7 +153,10 @@ int RunBench(const BenchArgs& args) {
   }
   PrintRow("translate", translate);
   PrintRow("pickup-and-flip (5)", full);
-  nlohmann::json doc = {{"model", args.model}, {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}}},
+  nlohmann::json ipopt_json = nlohmann::json::object();
+  for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
+  nlohmann::json doc = {{"model", args.model},
+                        {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
                         {"segments", segments_json}, {"translate", Summary(translate)},
                         {"pickup_and_flip", Summary(full)}, {"runs", runs}};
   const std::string tmp = args.out + ".tmp";
@@ -170,6 +178,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "JSON summary to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   cmd->add_flag("--quick", args->quick, "two locations and one translate leg (a smoke run)");
+  cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }
 

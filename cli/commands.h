@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -31,6 +32,11 @@ void AddRunCommand(CLI::App* app, int* exit_code);
 /// Parses "a,b,c" into numbers; false on malformed text. "nan" and "inf"
 /// parse, so that validators can name the offending value and its bound.
 bool ParseNumberList(const std::string& text, std::vector<double>* values);
+
+/// Parses repeated "--ipopt NAME=VALUE" texts and checks them against
+/// Ipopt's registered options; false, with a message, on the first bad one.
+bool ParseIpoptOptions(const std::vector<std::string>& texts,
+                       std::vector<std::pair<std::string, std::string>>* options, std::string* error);
 
 /// The kitchen set up for a picture, shared by render and detect.
 struct KitchenScene {

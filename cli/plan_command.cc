@@ -29,6 +29,7 @@ struct PlanArgs {
   double epsilon = 10;
   int nodes = 21;
   int print_level = 0;
+  std::vector<std::string> ipopt;
 };
 
 int Fail(const std::string& message, int code = 2) {
@@ -59,6 +60,7 @@ int RunPlan(const PlanArgs& args) {
   options.epsilon = args.epsilon;
   options.time_weight = args.time_weight;
   options.solver.print_level = args.print_level;
+  if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) return Fail(error);
   if (!planner::ParseConeModel(args.cone, &options.cone)) {
     return Fail("--cone " + args.cone + " is not one of physical, pyramid, paper");
   }
@@ -141,6 +143,24 @@ bool ParseNumberList(const std::string& text, std::vector<double>* values) {
   return !values->empty();
 }
 
+bool ParseIpoptOptions(const std::vector<std::string>& texts,
+                       std::vector<std::pair<std::string, std::string>>* options, std::string* error) {
+  options->clear();
+  for (const std::string& text : texts) {
+    const size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+      *error = "--ipopt '" + text + "' must be NAME=VALUE (an Ipopt option)";
+      return false;
+    }
+    options->emplace_back(text.substr(0, eq), text.substr(eq + 1));
+  }
+  if (!planner::ValidateIpoptOptions(*options, error)) {
+    *error = "--ipopt: " + *error;
+    return false;
+  }
+  return true;
+}
+
 void AddPlanCommand(CLI::App* app, int* exit_code) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app->add_subcommand("plan", "Plan a behaviour by direct collocation and write plan.json");
@@ -156,6 +176,7 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")->capture_default_str();
   cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->capture_default_str();
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
+  cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, exit_code] { *exit_code = RunPlan(*args); });
 }
 

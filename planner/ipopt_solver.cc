@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <IpIpoptApplication.hpp>
+#include <IpRegOptions.hpp>
 #include <IpTNLP.hpp>
 
 #include "common/demand.h"
@@ -133,6 +135,53 @@ class SegmentTnlp : public Ipopt::TNLP {
   int iterations_ = 0;
 };
 
+// Sets each (name, value) by the type Ipopt registered for the name.
+bool ApplyExtraOptions(const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app,
+                       const std::vector<std::pair<std::string, std::string>>& extra, std::string* error) {
+  for (const auto& [name, text] : extra) {
+    const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app->RegOptions()->GetOption(name);
+    if (!Ipopt::IsValid(option)) {
+      *error = "Ipopt option " + name + " does not exist";
+      return false;
+    }
+    bool ok = false;
+    std::ostringstream expected;
+    char* end = nullptr;
+    switch (option->Type()) {
+      case Ipopt::OT_Number: {
+        const double v = std::strtod(text.c_str(), &end);
+        ok = end != text.c_str() && *end == '\0' && option->IsValidNumberSetting(v) &&
+             app->Options()->SetNumericValue(name, v);
+        expected << "a number";
+        if (option->HasLower()) expected << (option->LowerStrict() ? " > " : " >= ") << option->LowerNumber();
+        if (option->HasUpper()) expected << (option->UpperStrict() ? " < " : " <= ") << option->UpperNumber();
+        break;
+      }
+      case Ipopt::OT_Integer: {
+        const long v = std::strtol(text.c_str(), &end, 10);
+        ok = end != text.c_str() && *end == '\0' && option->IsValidIntegerSetting(static_cast<int>(v)) &&
+             app->Options()->SetIntegerValue(name, static_cast<int>(v));
+        expected << "an integer";
+        if (option->HasLower()) expected << " >= " << option->LowerInteger();
+        if (option->HasUpper()) expected << " <= " << option->UpperInteger();
+        break;
+      }
+      default: {
+        ok = option->IsValidStringSetting(text) && app->Options()->SetStringValue(name, text);
+        expected << "one of";
+        const auto settings = option->GetValidStrings();
+        for (size_t k = 0; k < settings.size(); ++k) expected << (k ? ", " : " ") << settings[k].value_;
+        break;
+      }
+    }
+    if (!ok) {
+      *error = "Ipopt option " + name + " = '" + text + "' is not valid; allowed: " + expected.str();
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool SolverOptions::IsValid(std::string* error) const {
@@ -144,6 +193,12 @@ bool SolverOptions::IsValid(std::string* error) const {
   else if (print_level < 0 || print_level > 12) msg << "print_level = " << print_level << " must be in [0, 12]";
   *error = msg.str();
   return error->empty();
+}
+
+bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>& ipopt, std::string* error) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  return ApplyExtraOptions(app, ipopt, error);
 }
 
 double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* node) {
@@ -198,6 +253,11 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
     o.SetStringValue("output_file", report_path);
     o.SetIntegerValue("file_print_level", 5);
     o.SetIntegerValue("max_iter", 1);
+  }
+  if (!ApplyExtraOptions(app, options.ipopt, &error)) {
+    result.message = nlp->spec().name + ": " + error;
+    result.trajectory = guess;
+    return result;
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.message = nlp->spec().name + ": Ipopt failed to initialise";

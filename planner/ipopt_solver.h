@@ -1,6 +1,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/segment_nlp.h"
 
@@ -18,6 +20,11 @@ struct SolverOptions {
   /// With derivative_test: also check the Hessian (Ipopt's second-order test,
   /// which costs about one Hessian evaluation per constraint row).
   bool derivative_test_second_order = true;
+  /// Further Ipopt options by name and value text, set after the ones above
+  /// (e.g. {"mu_init", "0.01"}): for tuning and benchmarks. A name Ipopt does
+  /// not know, or a value outside its range, fails the solve with a message
+  /// naming both, before Ipopt runs.
+  std::vector<std::pair<std::string, std::string>> ipopt;
   bool IsValid(std::string* error) const;
 };
 
@@ -38,6 +45,10 @@ struct SolveResult {
   std::string derivative_test_report;
   NodeTrajectory trajectory;  ///< the final iterate (even on failure)
 };
+
+/// Checks options.ipopt against Ipopt's registered options (names, types,
+/// ranges) without solving anything.
+bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>& ipopt, std::string* error);
 
 /// Solves `nlp` from `guess` with Ipopt.
 SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options);

@@ -316,6 +316,35 @@ TEST(PlannerOptionsTest, ScoopOptionsOutOfRangeNameTheValue) {
   EXPECT_THAT(error, HasSubstr("scoop_max_duration_s = 0.1 s must be in [0.25, 2]"));
 }
 
+TEST(IpoptOptionsTest, NamesTheBadOptionAndItsRange) {
+  std::string error;
+  EXPECT_TRUE(ValidateIpoptOptions({{"mu_init", "0.01"}, {"max_iter", "5"}, {"mu_strategy", "monotone"}}, &error))
+      << error;
+  EXPECT_FALSE(ValidateIpoptOptions({{"no_such_option", "1"}}, &error));
+  EXPECT_THAT(error, HasSubstr("Ipopt option no_such_option does not exist"));
+  EXPECT_FALSE(ValidateIpoptOptions({{"mu_init", "-1"}}, &error));
+  EXPECT_THAT(error, HasSubstr("mu_init = '-1' is not valid; allowed: a number > 0"));
+  EXPECT_FALSE(ValidateIpoptOptions({{"max_iter", "2.5"}}, &error));
+  EXPECT_THAT(error, HasSubstr("max_iter = '2.5' is not valid; allowed: an integer >= 0"));
+  EXPECT_FALSE(ValidateIpoptOptions({{"mu_strategy", "bogus"}}, &error));
+  EXPECT_THAT(error, HasSubstr("allowed: one of monotone, adaptive"));
+}
+
+TEST_F(SegmentNlpTest, ExtraIpoptOptionsReachTheSolver) {
+  const SegmentProblem p = MakeTurnBackProblem(kitchen_.world, options_,
+                                               SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()});
+  SegmentNlp nlp(kitchen_.world.robot, p.spec);
+  SolverOptions solver;
+  solver.ipopt = {{"max_iter", "2"}};
+  const SolveResult capped = SolveSegment(&nlp, p.guess, solver);
+  EXPECT_EQ(capped.status_name, "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(capped.iterations, 2);
+  solver.ipopt = {{"max_iter", "-3"}};
+  const SolveResult refused = SolveSegment(&nlp, p.guess, solver);
+  EXPECT_FALSE(refused.success);
+  EXPECT_THAT(refused.message, HasSubstr("max_iter = '-3' is not valid"));
+}
+
 TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {
   PlannerWorld world;
   world.grill_height_m = 0.072;
