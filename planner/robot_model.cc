@@ -200,14 +200,15 @@ JointVec<double> RobotModel::q_max() const {
 
 template <typename T>
 void RobotModel::ForwardPass(const JointVec<T>& q, const JointVec<T>& qd,
-                             const JointVec<T>& qdd, const Vec3<T>& a_base_W,
+                             const JointVec<T>& qdd,
                              std::array<LinkState<T>, kNumJoints>* out) const {
-  // Parent of link 1 is the world: at rest, with the base acceleration (the
-  // gravity trick of RNEA puts -g here).
+  // Parent of link 1 is the world, at rest. A base acceleration (RNEA's
+  // gravity trick) would add the same vector to every a_WJ: BackwardPass adds
+  // it there, so that one pass serves the dynamics and the site.
   Mat3<T> R_WP = Mat3<T>::Identity();
   Vec3<T> p_WP = Vec3<T>::Zero();
   Vec3<T> w_P = Vec3<T>::Zero(), alpha_P = Vec3<T>::Zero();
-  Vec3<T> p_WJP = Vec3<T>::Zero(), v_JP = Vec3<T>::Zero(), a_JP = a_base_W;
+  Vec3<T> p_WJP = Vec3<T>::Zero(), v_JP = Vec3<T>::Zero(), a_JP = Vec3<T>::Zero();
   for (int i = 0; i < kNumJoints; ++i) {
     const LinkParams& L = links_[i];
     LinkState<T>& s = (*out)[i];
@@ -251,7 +252,12 @@ template <typename T>
 SiteMotion<T> RobotModel::SiteKinematics(const JointVec<T>& q, const JointVec<T>& qd,
                                          const JointVec<T>& qdd) const {
   std::array<LinkState<T>, kNumJoints> s;
-  ForwardPass<T>(q, qd, qdd, Vec3<T>::Zero(), &s);
+  ForwardPass<T>(q, qd, qdd, &s);
+  return SiteFromLinks<T>(s);
+}
+
+template <typename T>
+SiteMotion<T> RobotModel::SiteFromLinks(const std::array<LinkState<T>, kNumJoints>& s) const {
   const LinkState<T>& e = s[kNumJoints - 1];
   SiteMotion<T> out;
   out.p_WS = e.p_WB + e.R_WB * p_L6S_.template cast<T>();
@@ -267,16 +273,26 @@ SiteMotion<T> RobotModel::SiteKinematics(const JointVec<T>& q, const JointVec<T>
 template <typename T>
 JointVec<T> RobotModel::InverseDynamics(const JointVec<T>& q, const JointVec<T>& qd,
                                         const JointVec<T>& qdd) const {
-  return Rnea<T>(q, qd, qdd, (-gravity_W_).template cast<T>());
+  std::array<LinkState<T>, kNumJoints> s;
+  ForwardPass<T>(q, qd, qdd, &s);
+  return BackwardPass<T>(s, qd, qdd, -gravity_W_);
 }
 
 template <typename T>
-JointVec<T> RobotModel::Rnea(const JointVec<T>& q, const JointVec<T>& qd,
-                             const JointVec<T>& qdd, const Vec3<T>& a_base_W) const {
+JointVec<T> RobotModel::InverseDynamicsAndSite(const JointVec<T>& q, const JointVec<T>& qd,
+                                               const JointVec<T>& qdd, SiteMotion<T>* site) const {
   std::array<LinkState<T>, kNumJoints> s;
-  ForwardPass<T>(q, qd, qdd, a_base_W, &s);
-  // Backward pass: force and moment (about the joint anchor) that link i-1
-  // exerts on link i, which carries everything beyond it.
+  ForwardPass<T>(q, qd, qdd, &s);
+  *site = SiteFromLinks<T>(s);
+  return BackwardPass<T>(s, qd, qdd, -gravity_W_);
+}
+
+template <typename T>
+JointVec<T> RobotModel::BackwardPass(const std::array<LinkState<T>, kNumJoints>& s,
+                                     const JointVec<T>& qd, const JointVec<T>& qdd,
+                                     const Eigen::Vector3d& a_base_W) const {
+  // Force and moment (about the joint anchor) that link i-1 exerts on link
+  // i, which carries everything beyond it.
   Vec3<T> f_child = Vec3<T>::Zero(), n_child = Vec3<T>::Zero();
   Vec3<T> p_WJ_child = Vec3<T>::Zero();
   JointVec<T> u;
@@ -284,10 +300,18 @@ JointVec<T> RobotModel::Rnea(const JointVec<T>& q, const JointVec<T>& qd,
     const LinkParams& L = links_[i];
     const LinkState<T>& si = s[i];
     const Vec3<T> rc = si.p_WB + si.R_WB * L.p_BCm.template cast<T>() - si.p_WJ;
-    const Vec3<T> a_c = si.a_WJ + si.alpha_W.cross(rc) + si.w_W.cross(si.w_W.cross(rc));
-    const Mat3<T> I_W = si.R_WB * L.I_BCm_B.template cast<T>() * si.R_WB.transpose();
+    Vec3<T> a_c = si.a_WJ + si.alpha_W.cross(rc) + si.w_W.cross(si.w_W.cross(rc));
+    for (int k = 0; k < 3; ++k) {
+      if (a_base_W[k] != 0) a_c[k] = a_c[k] + a_base_W[k];
+    }
+    // Euler's equation about the centre of mass, in the link frame (fewer
+    // products than forming R I R^T), then back to the world.
+    const Mat3<T> R_BW = si.R_WB.transpose();
+    const Vec3<T> w_B = R_BW * si.w_W, alpha_B = R_BW * si.alpha_W;
+    const Eigen::Matrix3d& I_B = L.I_BCm_B;
+    const Vec3<T> n_cm_B = I_B.template cast<T>() * alpha_B + w_B.cross(I_B.template cast<T>() * w_B);
     const Vec3<T> f_own = a_c * T(L.mass_kg);
-    Vec3<T> n = I_W * si.alpha_W + si.w_W.cross(I_W * si.w_W) + rc.cross(f_own) + n_child;
+    Vec3<T> n = si.R_WB * n_cm_B + rc.cross(f_own) + n_child;
     if (i < kNumJoints - 1) n += (p_WJ_child - si.p_WJ).cross(f_child);
     const Vec3<T> f = f_own + f_child;
     u[i] = si.z_W.dot(n) + T(L.armature_kgm2) * qdd[i] + T(L.damping_nms) * qd[i];
@@ -304,7 +328,9 @@ Eigen::Matrix<double, kNumJoints, kNumJoints> RobotModel::MassMatrix(
   Eigen::Matrix<double, kNumJoints, kNumJoints> D;
   const JointVec<double> zero = JointVec<double>::Zero();
   for (int c = 0; c < kNumJoints; ++c) {
-    D.col(c) = Rnea<double>(q, zero, JointVec<double>::Unit(c), Eigen::Vector3d::Zero());
+    std::array<LinkState<double>, kNumJoints> s;
+    ForwardPass<double>(q, zero, JointVec<double>::Unit(c), &s);
+    D.col(c) = BackwardPass<double>(s, zero, JointVec<double>::Unit(c), Eigen::Vector3d::Zero());
   }
   return D;
 }
@@ -326,7 +352,9 @@ Eigen::Matrix<double, 6, kNumJoints> RobotModel::SiteJacobian(const JointVec<dou
   template SiteMotion<T> RobotModel::SiteKinematics<T>(                             \
       const JointVec<T>&, const JointVec<T>&, const JointVec<T>&) const;            \
   template JointVec<T> RobotModel::InverseDynamics<T>(                              \
-      const JointVec<T>&, const JointVec<T>&, const JointVec<T>&) const;
+      const JointVec<T>&, const JointVec<T>&, const JointVec<T>&) const;            \
+  template JointVec<T> RobotModel::InverseDynamicsAndSite<T>(                       \
+      const JointVec<T>&, const JointVec<T>&, const JointVec<T>&, SiteMotion<T>*) const;
 SPATULA_INSTANTIATE(double)
 SPATULA_INSTANTIATE(NodeAutoDiff)
 SPATULA_INSTANTIATE(NodeJet)

@@ -80,6 +80,12 @@ class RobotModel {
   JointVec<T> InverseDynamics(const JointVec<T>& q, const JointVec<T>& qd,
                               const JointVec<T>& qdd) const;
 
+  /// Both of the above from one forward pass: the torques, and the site's
+  /// motion in `*site`.
+  template <typename T>
+  JointVec<T> InverseDynamicsAndSite(const JointVec<T>& q, const JointVec<T>& qd,
+                                     const JointVec<T>& qdd, SiteMotion<T>* site) const;
+
   /// D(q), column by column from InverseDynamics without velocity and gravity.
   Eigen::Matrix<double, kNumJoints, kNumJoints> MassMatrix(const JointVec<double>& q) const;
 
@@ -89,14 +95,18 @@ class RobotModel {
  private:
   template <typename T>
   struct LinkState;
+  // Link motion outward from a base at rest.
   template <typename T>
   void ForwardPass(const JointVec<T>& q, const JointVec<T>& qd,
-                   const JointVec<T>& qdd, const Vec3<T>& a_base_W,
+                   const JointVec<T>& qdd,
                    std::array<LinkState<T>, kNumJoints>* links) const;
-  // Newton-Euler with the base accelerating at `a_base_W` (-g for gravity).
+  // Newton-Euler inward, with the base accelerating at `a_base_W` (-g for
+  // gravity): joint torques.
   template <typename T>
-  JointVec<T> Rnea(const JointVec<T>& q, const JointVec<T>& qd, const JointVec<T>& qdd,
-                   const Vec3<T>& a_base_W) const;
+  JointVec<T> BackwardPass(const std::array<LinkState<T>, kNumJoints>& links, const JointVec<T>& qd,
+                           const JointVec<T>& qdd, const Eigen::Vector3d& a_base_W) const;
+  template <typename T>
+  SiteMotion<T> SiteFromLinks(const std::array<LinkState<T>, kNumJoints>& links) const;
 
   std::array<LinkParams, kNumJoints> links_;
   Eigen::Vector3d p_L6S_ = Eigen::Vector3d::Zero();

@@ -215,10 +215,11 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
         input_ids_[i][2 * kNumJoints + j] = in.qdd[j].id;
       }
       std::vector<NodeRev> rows(count);
-      const JointVec<NodeRev> u = robot_.InverseDynamics<NodeRev>(in.q, in.qd, in.qdd);
+      const JointVec<NodeRev> u = node_constraints_[i].empty()
+                                      ? robot_.InverseDynamics<NodeRev>(in.q, in.qd, in.qdd)
+                                      : robot_.InverseDynamicsAndSite<NodeRev>(in.q, in.qd, in.qdd, &in.site);
       for (int j = 0; j < kNumJoints; ++j) rows[j] = u[j];
       if (!node_constraints_[i].empty()) {
-        in.site = robot_.SiteKinematics<NodeRev>(in.q, in.qd, in.qdd);
         int offset = kNumJoints;
         for (const auto& [c, row] : node_constraints_[i]) {
           spec_.constraints[c]->Evaluate(in, rows.data() + offset);
@@ -239,10 +240,11 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
         in.qd[j] = x[qd_index(i, j)];
         in.qdd[j] = x[qdd_index(i, j)];
       }
-      const JointVec<double> u = robot_.InverseDynamics<double>(in.q, in.qd, in.qdd);
+      const JointVec<double> u = node_constraints_[i].empty()
+                                     ? robot_.InverseDynamics<double>(in.q, in.qd, in.qdd)
+                                     : robot_.InverseDynamicsAndSite<double>(in.q, in.qd, in.qdd, &in.site);
       for (int j = 0; j < kNumJoints; ++j) values[j] = u[j];
       if (!node_constraints_[i].empty()) {
-        in.site = robot_.SiteKinematics<double>(in.q, in.qd, in.qdd);
         int offset = kNumJoints;
         for (const auto& [c, row] : node_constraints_[i]) {
           spec_.constraints[c]->Evaluate(in, values.data() + offset);

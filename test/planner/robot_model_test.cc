@@ -132,6 +132,32 @@ TEST_P(RobotModelTest, InverseDynamicsMatchesMjInverse) {
   }
 }
 
+// One forward pass for both: the torques still match mj_inverse, and the site
+// motion is the one SiteKinematics gives (which the tests above check
+// against MuJoCo); the gravity offset must not leak into the site's a_WS.
+TEST_P(RobotModelTest, SharedForwardPassGivesTheSameTorquesAndSiteMotion) {
+  std::mt19937 rng(13);
+  for (int k = 0; k < kNumRandomStates; ++k) {
+    JointVec<double> q, qd, qdd;
+    Draw(&rng, &q, &qd, &qdd);
+    Load(q, qd, qdd);
+    mj_inverse(model_.get(), data_.get());
+    SiteMotion<double> site;
+    const JointVec<double> u = robot_.InverseDynamicsAndSite<double>(q, qd, qdd, &site);
+    for (int i = 0; i < kNumJoints; ++i) {
+      EXPECT_NEAR(u[i], data_->qfrc_inverse[robot_.links()[i].dof_adr], kExactTol)
+          << "joint " << i << " state " << k;
+    }
+    const SiteMotion<double> alone = robot_.SiteKinematics<double>(q, qd, qdd);
+    EXPECT_LT((site.p_WS - alone.p_WS).norm(), 1e-12);
+    EXPECT_LT((site.R_WS - alone.R_WS).norm(), 1e-12);
+    EXPECT_LT((site.v_WS - alone.v_WS).norm(), 1e-12);
+    EXPECT_LT((site.w_WS - alone.w_WS).norm(), 1e-12);
+    EXPECT_LT((site.a_WS - alone.a_WS).norm(), 1e-12);
+    EXPECT_LT((site.alpha_WS - alone.alpha_WS).norm(), 1e-12);
+  }
+}
+
 TEST_P(RobotModelTest, MassMatrixMatchesMjFullM) {
   std::mt19937 rng(4);
   const int nv = model_->nv;
