@@ -132,18 +132,37 @@ struct Rev {
     return Rev(value, g_active_tape<V>->PushLinear(x.id, dx, y.id, dy));
   }
 
+  // x times the constant c.
+  static Rev TimesConstant(const Rev& x, double c) {
+    if (c == 0) return Rev(0.0);
+    if (c == 1) return x;
+    return UnaryLinear(x.v * c, x, c);
+  }
+
   Rev& operator+=(const Rev& b) { return *this = *this + b; }
   Rev& operator-=(const Rev& b) { return *this = *this - b; }
   Rev& operator*=(const Rev& b) { return *this = *this * b; }
   Rev& operator/=(const Rev& b) { return *this = *this / b; }
 
-  friend Rev operator+(const Rev& a, const Rev& b) { return BinaryLinear(a.v + b.v, a, 1.0, b, 1.0); }
-  friend Rev operator-(const Rev& a, const Rev& b) { return BinaryLinear(a.v - b.v, a, 1.0, b, -1.0); }
   // A value with id -1 depends on constants only, so its derivative parts are
-  // zero: the partial it gives the other factor is a plain number.
+  // zero: the partial it gives the other operand is a plain number. Exact
+  // zeros and ones among such constants (the structural zeros of rotation
+  // matrices and inertias) record nothing: x * 0 is the constant 0, x * 1 and
+  // x + 0 are x itself. So x * 0 is 0 even for an infinite or NaN x; the
+  // planner's rows are finite wherever Ipopt evaluates them.
+  static bool IsConstant(const Rev& x, double c) { return x.id < 0 && ConstantPart(x.v) == c; }
+  friend Rev operator+(const Rev& a, const Rev& b) {
+    if (IsConstant(a, 0.0)) return b;
+    if (IsConstant(b, 0.0)) return a;
+    return BinaryLinear(a.v + b.v, a, 1.0, b, 1.0);
+  }
+  friend Rev operator-(const Rev& a, const Rev& b) {
+    if (IsConstant(b, 0.0)) return a;
+    return BinaryLinear(a.v - b.v, a, 1.0, b, -1.0);
+  }
   friend Rev operator*(const Rev& a, const Rev& b) {
-    if (a.id < 0) return UnaryLinear(a.v * b.v, b, ConstantPart(a.v));
-    if (b.id < 0) return UnaryLinear(a.v * b.v, a, ConstantPart(b.v));
+    if (a.id < 0) return TimesConstant(b, ConstantPart(a.v));
+    if (b.id < 0) return TimesConstant(a, ConstantPart(b.v));
     return Binary(a.v * b.v, a, b.v, b, a.v);
   }
   friend Rev operator/(const Rev& a, const Rev& b) {
@@ -153,12 +172,12 @@ struct Rev {
     return Binary(q, a, inv, b, -(q * inv));
   }
   friend Rev operator-(const Rev& a) { return UnaryLinear(-a.v, a, -1.0); }
-  friend Rev operator+(const Rev& a, double b) { return UnaryLinear(a.v + b, a, 1.0); }
-  friend Rev operator+(double b, const Rev& a) { return UnaryLinear(a.v + b, a, 1.0); }
-  friend Rev operator-(const Rev& a, double b) { return UnaryLinear(a.v - b, a, 1.0); }
+  friend Rev operator+(const Rev& a, double b) { return b == 0 ? a : UnaryLinear(a.v + b, a, 1.0); }
+  friend Rev operator+(double b, const Rev& a) { return b == 0 ? a : UnaryLinear(a.v + b, a, 1.0); }
+  friend Rev operator-(const Rev& a, double b) { return b == 0 ? a : UnaryLinear(a.v - b, a, 1.0); }
   friend Rev operator-(double b, const Rev& a) { return UnaryLinear(b - a.v, a, -1.0); }
-  friend Rev operator*(const Rev& a, double b) { return UnaryLinear(a.v * b, a, b); }
-  friend Rev operator*(double b, const Rev& a) { return UnaryLinear(a.v * b, a, b); }
+  friend Rev operator*(const Rev& a, double b) { return TimesConstant(a, b); }
+  friend Rev operator*(double b, const Rev& a) { return TimesConstant(a, b); }
   friend Rev operator/(const Rev& a, double b) { return UnaryLinear(a.v * (1.0 / b), a, 1.0 / b); }
 
   friend bool operator<(const Rev& a, const Rev& b) { return a.v < b.v; }
