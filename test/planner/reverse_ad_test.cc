@@ -74,5 +74,38 @@ TEST(ReverseAdTest, ConstantsAreNotRecorded) {
   EXPECT_NEAR(z.v.g[0], 8.0, 1e-15);
 }
 
+// Exact constant zeros and ones (the structural zeros of a rotation matrix)
+// record nothing, and the derivatives through them stay exact.
+TEST(ReverseAdTest, ConstantZerosAndOnesRecordNothing) {
+  Tape<Fwd> tape;
+  ScopedTape<Fwd> scope(&tape);
+  const R x = R::Input(Fwd::Variable(0.5, 0));
+  const R y = R::Input(Fwd::Variable(-1.5, 1));
+  ASSERT_EQ(tape.size(), 2);
+  const R zero = x * R(0.0) + R(0.0) * y + 0.0 * x;
+  EXPECT_EQ(zero.id, -1);
+  EXPECT_EQ(zero.v.v, 0.0);
+  EXPECT_EQ(tape.size(), 2);
+  const R same = (R(1.0) * x) * 1.0 + R(0.0) - 0.0 + 0.0;
+  EXPECT_EQ(same.id, x.id);
+  EXPECT_EQ(tape.size(), 2);
+  // A 2x2 rotation-like product with a constant matrix holding zeros and
+  // ones: f = (1 x + 0 y) * (0 x + 1 y) = x y needs only the product entry.
+  const R f = (R(1.0) * x + R(0.0) * y) * (R(0.0) * x + R(1.0) * y);
+  EXPECT_EQ(tape.size(), 3);
+  EXPECT_NEAR(f.v.v, -0.75, 1e-15);
+  EXPECT_NEAR(f.v.g[0], -1.5, 1e-15);
+  EXPECT_NEAR(f.v.g[1], 0.5, 1e-15);
+  std::vector<Fwd> adjoint(tape.size(), Fwd(0.0));
+  adjoint[f.id] = Fwd(1.0);
+  tape.Reverse(&adjoint);
+  EXPECT_NEAR(adjoint[x.id].g[1], 1.0, 1e-15);  // d2f / dx dy
+  EXPECT_NEAR(adjoint[x.id].g[0], 0.0, 1e-15);
+  // A constant other than 0 or 1 is still a plain-number entry.
+  const R scaled = x * R(2.5);
+  EXPECT_EQ(tape.size(), 4);
+  EXPECT_NEAR(scaled.v.g[0], 2.5, 1e-15);
+}
+
 }  // namespace
 }  // namespace spatula::planner
