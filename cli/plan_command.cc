@@ -29,6 +29,7 @@ struct PlanArgs {
   double epsilon = 10;
   int nodes = 21;
   int print_level = 0;
+  double flip_max_height = INFINITY;
   std::vector<std::string> ipopt;
 };
 
@@ -60,6 +61,7 @@ int RunPlan(const PlanArgs& args) {
   options.epsilon = args.epsilon;
   options.time_weight = args.time_weight;
   options.solver.print_level = args.print_level;
+  options.flip_max_height_m = args.flip_max_height;
   if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) return Fail(error);
   if (!planner::ParseConeModel(args.cone, &options.cone)) {
     return Fail("--cone " + args.cone + " is not one of physical, pyramid, paper");
@@ -175,6 +177,8 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--time-weight", args->time_weight, "cost weight on T besides sum u^2")->capture_default_str();
   cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")->capture_default_str();
   cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->capture_default_str();
+  cmd->add_option("--flip-max-height", args->flip_max_height,
+                  "flip: cap on the blade centre's height above the grill at every node, m (default: none)");
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, exit_code] { *exit_code = RunPlan(*args); });

@@ -29,6 +29,8 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "flip_contact_fraction = " << flip_contact_fraction << " must be in [0, 1]";
   } else if (!(std::abs(flip_roll_rad) > 1.5 && std::abs(flip_roll_rad) < 3.5)) {
     msg << "flip_roll_rad = " << flip_roll_rad << " must have magnitude in (1.5, 3.5)";
+  } else if (!(flip_max_height_m >= 0.15)) {
+    msg << "flip_max_height_m = " << flip_max_height_m << " m must be >= 0.15 (infinite: no cap)";
   } else if (!flip_burger_on_blade_S.allFinite() || flip_burger_on_blade_S.norm() > 0.2) {
     msg << "flip_burger_on_blade_S must be finite and within 0.2 m of the blade centre";
   } else if (!std::isfinite(flip_aim_margin_m)) {

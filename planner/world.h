@@ -77,6 +77,15 @@ struct PlannerOptions {
   /// Roll of the blade at the end of the flip about its own axis, rad (the
   /// sign picks the side the burger leaves by).
   double flip_roll_rad = 0.85 * 3.14159265358979;
+  /// Highest the blade centre may rise above the grill (p_b z) at any flip
+  /// node, m; infinite (the default): only the paper's end height, h_g + 0.1
+  /// to h_g + 0.4. Left free, the torque-optimal flip lifts the blade about
+  /// 0.5 m and the burger falls from 0.49-0.62 m above the grill (Table I
+  /// run). Capped at 0.3 m with flip_contact_fraction 0.65 it fell from
+  /// 0.28-0.31 m and Table I still scored 100/100 (paper rule too), but the
+  /// landings spread wider: median 9.6 mm from the target against 7.0, and
+  /// 45 mm at worst in the hardest friction corner, against 35.
+  double flip_max_height_m = std::numeric_limits<double>::infinity();
   /// Landing aim (Section II-D2: "the take-off angular velocity from the
   /// spatula is crucial for a perfect landing"). The burger rides at
   /// flip_burger_on_blade_S (blade frame, m, on the blade's mid-plane; the

@@ -139,11 +139,15 @@ add_test(NAME cli.plan_bad_ipopt_option
   COMMAND bash ${expect} 2 "--ipopt: Ipopt option mu_init = '0' is not valid; allowed: a number > 0"
           $<TARGET_FILE:spatula> plan --behavior flip --burger 0.75,0,0.072 --ipopt mu_init=0
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bad_ipopt.json)
+add_test(NAME cli.plan_flip_height_cap_too_low
+  COMMAND bash ${expect} 2 "flip_max_height_m = 0.1 m must be >= 0.15" $<TARGET_FILE:spatula> plan
+          --behavior flip --burger 0.75,0,0.072 --flip-max-height 0.1
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_low_cap.json)
 add_test(NAME cli.bench_bad_ipopt_option
   COMMAND bash ${expect} 2 "--ipopt 'tol' must be NAME=VALUE" $<TARGET_FILE:spatula> bench --ipopt tol
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bench_bad_ipopt.json)
 set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
-  cli.plan_bad_ipopt_option cli.bench_bad_ipopt_option PROPERTIES LABELS unit)
+  cli.plan_bad_ipopt_option cli.plan_flip_height_cap_too_low cli.bench_bad_ipopt_option PROPERTIES LABELS unit)
 set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)
 # The closed loop with the camera: render, detect, plan from the detection, track, judge.
 add_test(NAME cli.trial_plans_from_the_camera

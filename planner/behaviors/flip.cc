@@ -47,6 +47,11 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
       "flip stays over the burger (Constraint 1)", NodeRange(1, last),
       Eigen::Vector3d(p_b.x() - kFlipBoxM, p_b.y() - kFlipBoxM, -1e3),
       Eigen::Vector3d(p_b.x() + kFlipBoxM, p_b.y() + kFlipBoxM, 1e3)));
+  if (std::isfinite(options.flip_max_height_m)) {
+    spec.constraints.push_back(SitePositionBox("flip height cap", NodeRange(1, last),
+                                               Eigen::Vector3d(-1e3, -1e3, -1e3),
+                                               Eigen::Vector3d(1e3, 1e3, h_g + options.flip_max_height_m)));
+  }
   // Landing aim (PlannerOptions): a clean release at the last cone node and
   // the ballistic landing from there, upside down and flat, at the target.
   // Before it the torque-optimal flip, only kept over p_b, threw the burger
@@ -80,7 +85,8 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   world.robot.SitePose<double>(q_rolled, &p_WS, &R_WS);
   SitePoseTarget goal;
   goal.p_WS = p_WS;
-  goal.p_WS.z() = std::clamp(p_WS.z(), h_g + 0.15, h_g + 0.35);
+  const double top = std::min(0.35, options.flip_max_height_m - 0.02);
+  goal.p_WS.z() = std::clamp(p_WS.z(), h_g + std::min(0.15, top), h_g + top);
   const Vec3<double> o = EulerZYXFromRotation<double>(R_WS);
   goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, 0.0));
   internal::GuessTowardPose(world, goal, q_rolled, start, -1, &problem);

@@ -316,6 +316,40 @@ TEST(PlannerOptionsTest, ScoopOptionsOutOfRangeNameTheValue) {
   EXPECT_THAT(error, HasSubstr("scoop_max_duration_s = 0.1 s must be in [0.25, 2]"));
 }
 
+// Highest blade centre z over a plan's flip nodes, m.
+double FlipPeakZ(const PlannerWorld& world, const Plan& plan) {
+  double peak = -INFINITY;
+  for (const PlannedSegment& s : plan.segments) {
+    if (s.name != kFlip) continue;
+    const NodeTrajectory& tr = s.result.trajectory;
+    for (int i = 0; i < tr.num_nodes(); ++i) {
+      Vec3<double> p_WS;
+      Mat3<double> R_WS;
+      world.robot.SitePose<double>(tr.q.row(i).transpose(), &p_WS, &R_WS);
+      peak = std::max(peak, p_WS.z());
+    }
+  }
+  return peak;
+}
+
+TEST_F(SegmentNlpTest, FlipHeightCapHoldsAtEveryNode) {
+  const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+  const SegmentStart home{kitchen_.world.q_home, JointVec<double>::Zero()};
+  constexpr double kCapM = 0.25;
+  const Plan free = PlanPickupAndFlip(kitchen_.world, options_, kitchen_.burger, p_b, home);
+  ASSERT_TRUE(free.success) << free.message;
+  EXPECT_GT(FlipPeakZ(kitchen_.world, free), p_b.z() + kCapM + 0.05) << "the cap would change nothing";
+  PlannerOptions capped = options_;
+  capped.flip_max_height_m = kCapM;
+  const Plan low = PlanPickupAndFlip(kitchen_.world, capped, kitchen_.burger, p_b, home);
+  ASSERT_TRUE(low.success) << low.message;
+  EXPECT_LE(FlipPeakZ(kitchen_.world, low), p_b.z() + kCapM + 1e-6);
+  capped.flip_max_height_m = 0.1;
+  std::string error;
+  EXPECT_FALSE(capped.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("flip_max_height_m = 0.1 m must be >= 0.15"));
+}
+
 TEST(IpoptOptionsTest, NamesTheBadOptionAndItsRange) {
   std::string error;
   EXPECT_TRUE(ValidateIpoptOptions({{"mu_init", "0.01"}, {"max_iter", "5"}, {"mu_strategy", "monotone"}}, &error))
