@@ -28,6 +28,8 @@ struct TrialArgs {
   bool seat = false;
   bool no_vision = false;
   std::string save_frames;
+  double flip_max_height = INFINITY;
+  double flip_contact_fraction = std::nan("");
 };
 
 int Fail(const std::string& message, int code) {
@@ -65,6 +67,8 @@ int RunTrialCommand(const TrialArgs& args) {
   options.blade_friction = args.blade_friction;
   options.grill_friction = args.grill_friction;
   options.judge.seat_burger_before_flip = args.seat;
+  options.planner.flip_max_height_m = args.flip_max_height;
+  if (!std::isnan(args.flip_contact_fraction)) options.planner.flip_contact_fraction = args.flip_contact_fraction;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
   if (!args.no_vision) {
@@ -150,6 +154,10 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--burger", args->burger, "burger bottom centre X,Y,Z, m (Z = grill height)")->required();
   cmd->add_option("--blade-friction", args->blade_friction, "blade friction[0] (and the planner's mu)");
   cmd->add_option("--grill-friction", args->grill_friction, "grill friction[0]");
+  cmd->add_option("--flip-max-height", args->flip_max_height,
+                  "cap on the blade centre's height above the grill during the flip, m (default: none)");
+  cmd->add_option("--flip-contact-fraction", args->flip_contact_fraction,
+                  "fraction of the flip's nodes that keep the friction cone (default 0.6, Constraint 14)");
   cmd->add_option("--json", args->json, "write the verdicts and measurements to this JSON file");
   cmd->add_flag("--seat-burger-before-flip", args->seat,
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");

@@ -66,6 +66,10 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   report["seed"] = s.seed;
   report["trials_per_location"] = s.trials;
   report["vision"] = s.vision;
+  nlohmann::json planner = nlohmann::json::object();
+  if (s.planner.flip_max_height_m) planner["flip_max_height_m"] = *s.planner.flip_max_height_m;
+  if (s.planner.flip_contact_fraction) planner["flip_contact_fraction"] = *s.planner.flip_contact_fraction;
+  report["planner"] = planner;
   report["trials_expected"] = DrawTrials(s).size();
   report["trials_finished"] = trials.size();
   // Planning times, per segment and per trial.
@@ -190,6 +194,15 @@ std::string ReportMarkdown(const nlohmann::json& r) {
      << r.value("trials_finished", 0) << " of " << r.value("trials_expected", 0) << " trials finished"
      << (r.value("vision", true) ? ", planned from the overhead camera's detection" : ", planned from the true pose")
      << ".\n\n";
+  if (r.contains("planner") && !r["planner"].empty()) {
+    md << "Planner settings changed from the defaults:";
+    const char* sep = " ";
+    for (const auto& [key, value] : r["planner"].items()) {
+      md << sep << "`" << key << "` = " << value.dump();
+      sep = ", ";
+    }
+    md << ".\n\n";
+  }
   if (r.value("behavior", "") == "flip") {
     md << "| Location p_b = (x, y, z) (m) | scoop | pickup | flip | flip, paper (>= 60 % contact) | failed stage |\n"
        << "|---|---|---|---|---|---|\n";

@@ -111,6 +111,8 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
                                        layout.grill_height_m + options.perturbation.grill_height_offset_m);
   options.planner_grill_height_m = loc.z();
   options.judge.flip.landing_margin_m = s.landing_margin_m;
+  if (s.planner.flip_max_height_m) options.planner.flip_max_height_m = *s.planner.flip_max_height_m;
+  if (s.planner.flip_contact_fraction) options.planner.flip_contact_fraction = *s.planner.flip_contact_fraction;
   if (s.vision) options.locate_burger = MakeCameraLocator(frames_dir);
   FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {

@@ -175,7 +175,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   s.file = file;
   if (!root.IsMap()) Throw(root, "(file)", "a scenario is a mapping of keys (name, behavior, trials, ...)");
   CheckKeys(root, "", {"name", "description", "behavior", "trials", "seed", "locations", "waypoints", "perturb",
-                       "vision", "model", "landing_margin_m", "trial_timeout_s"});
+                       "planner", "vision", "model", "landing_margin_m", "trial_timeout_s"});
   if (!root["name"]) Throw(root, "name", "is required (text)");
   s.name = Text(root["name"], "name");
   if (s.name.empty()) Throw(root["name"], "name", "must not be empty");
@@ -215,6 +215,17 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     }
     if (p["burger_diameter_m"]) {
       q.burger_diameter_m = RangeOf(p["burger_diameter_m"], "perturb.burger_diameter_m", 0.06, 0.14, "m");
+    }
+  }
+  if (const YAML::Node p = root["planner"]) {
+    if (!p.IsMap()) Throw(p, "planner", "expected a mapping, got " + Show(p));
+    if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
+    CheckKeys(p, "planner.", {"flip_max_height_m", "flip_contact_fraction"});
+    if (p["flip_max_height_m"]) {
+      s.planner.flip_max_height_m = Number(p["flip_max_height_m"], "planner.flip_max_height_m", 0.15, 1.0, "m");
+    }
+    if (p["flip_contact_fraction"]) {
+      s.planner.flip_contact_fraction = Number(p["flip_contact_fraction"], "planner.flip_contact_fraction", 0.3, 1.0, "");
     }
   }
   if (root["vision"]) s.vision = Bool(root["vision"], "vision");
@@ -348,6 +359,9 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"grill_friction", range(s.perturb.grill_friction)},
                   {"burger_mass_kg", range(s.perturb.burger_mass_kg)},
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
+  auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  j["planner"] = {{"flip_max_height_m", optional(s.planner.flip_max_height_m)},
+                  {"flip_contact_fraction", optional(s.planner.flip_contact_fraction)}};
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;

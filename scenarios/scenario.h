@@ -24,6 +24,13 @@ struct PerturbSpec {
   std::optional<Range> burger_diameter_m;
 };
 
+/// Planner settings a flip scenario may change (absent = the planner's
+/// defaults, planner/world.h).
+struct PlannerSpec {
+  std::optional<double> flip_max_height_m;      ///< cap on the blade's height above the grill in the flip, m
+  std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
+};
+
 enum class Behavior { kFlip, kTranslate };
 const char* BehaviorName(Behavior b);
 
@@ -43,6 +50,7 @@ struct Scenario {
   std::vector<Eigen::Vector3d> waypoints;
   std::vector<int> point_lines;  ///< 1-based line of each location or waypoint in the file
   PerturbSpec perturb;
+  PlannerSpec planner;
   bool vision = true;  ///< plan from the detected pose (flip), not the true one
   std::string model;   ///< MJCF world, resolved path (default: the kitchen)
   /// Flip judge: landing margin in x and y, m (paper: 5 cm).

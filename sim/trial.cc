@@ -42,6 +42,7 @@ bool TrialOptions::IsValid(std::string* error) const {
   if (msg.str().empty() && !(std::isnan(planner_grill_height_m) || std::isfinite(planner_grill_height_m))) {
     msg << "planner_grill_height_m = " << planner_grill_height_m << " must be finite (or NaN)";
   }
+  if (msg.str().empty() && !planner.IsValid(&sub)) msg << "planner: " << sub;
   if (msg.str().empty() && !tracker.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !judge.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !landing_aim.IsValid(&sub)) msg << sub;

@@ -119,8 +119,11 @@ add_test(NAME cli.trial_burger_not_a_number
 add_test(NAME cli.trial_negative_friction
   COMMAND bash ${expect} 2 "blade friction = -1 must be in [0, 10]" $<TARGET_FILE:spatula> trial
           --burger 0.75,0,0.072 --blade-friction -1)
+add_test(NAME cli.trial_bad_flip_contact_fraction
+  COMMAND bash ${expect} 2 "planner: flip_contact_fraction = 2 must be in [0, 1]" $<TARGET_FILE:spatula> trial
+          --burger 0.75,0,0.072 --flip-contact-fraction 2)
 set_tests_properties(cli.trial_burger_off_the_grill cli.trial_burger_not_a_number cli.trial_negative_friction
-  PROPERTIES LABELS unit)
+  cli.trial_bad_flip_contact_fraction PROPERTIES LABELS unit)
 set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger PROPERTIES
   LABELS integration)
 add_test(NAME cli.plan_burger_off_the_grill

@@ -139,8 +139,30 @@ TEST(ScenarioTest, UnreachableLocationsAreNamedWithTheirLine) {
   EXPECT_THAT(error, AllOf(HasSubstr("locations[1]: z = 0.2 m is not the grill height"), HasSubstr("allowed")));
 }
 
+TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
+  const std::string with = std::string(kGood) + "planner:\n  flip_max_height_m: 0.3\n  flip_contact_fraction: 0.65\n";
+  std::string error;
+  const std::optional<Scenario> s = ParseScenario(with, "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  ASSERT_TRUE(s->planner.flip_max_height_m.has_value());
+  EXPECT_DOUBLE_EQ(*s->planner.flip_max_height_m, 0.3);
+  EXPECT_DOUBLE_EQ(*s->planner.flip_contact_fraction, 0.65);
+  const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(plain.has_value());
+  EXPECT_FALSE(plain->planner.flip_max_height_m.has_value());
+  // They decide the results, so --resume must tell the two apart.
+  EXPECT_NE(ScenarioFingerprint(*s), ScenarioFingerprint(*plain));
+  EXPECT_THAT(ErrorOf(Replace(with, "flip_max_height_m: 0.3", "flip_max_height_m: 0.05")),
+              AllOf(StartsWith("bad.yaml:15:22: planner.flip_max_height_m: = 0.05 is out of range"),
+                    HasSubstr("[0.15, 1] m")));
+  EXPECT_THAT(ErrorOf(Replace(with, "flip_contact_fraction", "flip_contact_fractoin")),
+              AllOf(HasSubstr("planner.flip_contact_fractoin: unknown key"),
+                    HasSubstr("did you mean 'flip_contact_fraction'?")));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner: 0.3\n"), HasSubstr("planner: expected a mapping"));
+}
+
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
-  for (const char* name : {"table1.yaml", "translate.yaml", "smoke.yaml"}) {
+  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "translate.yaml", "smoke.yaml"}) {
     const std::string path = (std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / name).string();
     std::string error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
