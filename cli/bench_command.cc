@@ -153,12 +153,29 @@ int RunBench(const BenchArgs& args) {
   }
   PrintRow("translate", translate);
   PrintRow("pickup-and-flip (5)", full);
+  // The paper's budget: trajectories for 5 burgers on the grill in 90 s. The
+  // first five Table I locations were planned back to back above; the five
+  // slowest plans of the whole run bound any five.
+  nlohmann::json five = nlohmann::json::object();
+  if (full.time_s.size() >= 5) {
+    std::vector<double> slowest = full.time_s;
+    std::sort(slowest.rbegin(), slowest.rend());
+    double first = 0, worst = 0;
+    for (int k = 0; k < 5; ++k) {
+      first += full.time_s[k];
+      worst += slowest[k];
+    }
+    std::printf("\n  five burgers (the paper: 90 s): %.2f s for the first five Table I locations, %.2f s for the "
+                "five slowest plans\n",
+                first, worst);
+    five = {{"first_five_s", first}, {"five_slowest_s", worst}, {"paper_budget_s", 90.0}};
+  }
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
   nlohmann::json doc = {{"model", args.model},
                         {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
                         {"segments", segments_json}, {"translate", Summary(translate)},
-                        {"pickup_and_flip", Summary(full)}, {"runs", runs}};
+                        {"pickup_and_flip", Summary(full)}, {"five_burgers", five}, {"runs", runs}};
   const std::string tmp = args.out + ".tmp";
   std::ofstream(tmp) << doc.dump(1) << "\n";
   if (std::rename(tmp.c_str(), args.out.c_str()) != 0) {

@@ -146,6 +146,14 @@ add_test(NAME cli.plan_flip_height_cap_too_low
   COMMAND bash ${expect} 2 "flip_max_height_m = 0.1 m must be >= 0.15" $<TARGET_FILE:spatula> plan
           --behavior flip --burger 0.75,0,0.072 --flip-max-height 0.1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_low_cap.json)
+add_test(NAME cli.bench_quick_writes_its_figures
+  COMMAND bash -c "$<TARGET_FILE:spatula> bench --quick --ipopt tol=1e-6 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bench.json && \
+    python3 -c \"import json, sys; d = json.load(open(sys.argv[1])); \
+      assert d['pickup_and_flip']['runs'] == 2 and d['pickup_and_flip']['converged'] == 2, d['pickup_and_flip']; \
+      assert all(d['segments'][s]['runs'] == 2 for s in ['go_to', 'scoop', 'pickup', 'flip', 'turn_back']); \
+      assert d['translate']['runs'] == 1 and d['pickup_and_flip']['solve_time_s']['median'] > 0; \
+      assert d['options']['ipopt'] == {'tol': '1e-6'}, d['options']\" ${CMAKE_CURRENT_BINARY_DIR}/cli_bench.json")
+set_tests_properties(cli.bench_quick_writes_its_figures PROPERTIES LABELS integration)
 add_test(NAME cli.bench_bad_ipopt_option
   COMMAND bash ${expect} 2 "--ipopt 'tol' must be NAME=VALUE" $<TARGET_FILE:spatula> bench --ipopt tol
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bench_bad_ipopt.json)
