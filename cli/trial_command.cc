@@ -30,6 +30,7 @@ struct TrialArgs {
   std::string save_frames;
   double flip_max_height = INFINITY;
   double flip_contact_fraction = std::nan("");
+  double scoop_press = 0;
 };
 
 int Fail(const std::string& message, int code) {
@@ -69,6 +70,7 @@ int RunTrialCommand(const TrialArgs& args) {
   options.judge.seat_burger_before_flip = args.seat;
   options.planner.flip_max_height_m = args.flip_max_height;
   if (!std::isnan(args.flip_contact_fraction)) options.planner.flip_contact_fraction = args.flip_contact_fraction;
+  options.planner.scoop_press_m = args.scoop_press;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
   if (!args.no_vision) {
@@ -158,6 +160,9 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
                   "cap on the blade centre's height above the grill during the flip, m (default: none)");
   cmd->add_option("--flip-contact-fraction", args->flip_contact_fraction,
                   "fraction of the flip's nodes that keep the friction cone (default 0.6, Constraint 14)");
+  cmd->add_option("--scoop-press", args->scoop_press,
+                  "plan the scoop's blade this far below the grill height it is told, m, so that it presses on "
+                  "the grill (default 0)");
   cmd->add_option("--json", args->json, "write the verdicts and measurements to this JSON file");
   cmd->add_flag("--seat-burger-before-flip", args->seat,
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");

@@ -21,6 +21,8 @@ bool PlannerOptions::IsValid(std::string* error) const {
     msg << "scoop_max_duration_s = " << scoop_max_duration_s << " s must be in [0.25, 2]";
   } else if (!(scoop_approach_m >= 0 && scoop_approach_m <= 0.05)) {
     msg << "scoop_approach_m = " << scoop_approach_m << " m must be in [0, 0.05]";
+  } else if (!(scoop_press_m >= 0 && scoop_press_m <= 0.005)) {
+    msg << "scoop_press_m = " << scoop_press_m << " m must be in [0, 0.005]";
   } else if (!std::isnan(scoop_contact_pitch_rad) &&
              !(scoop_contact_pitch_rad >= 0 && scoop_contact_pitch_rad <= scoop_pitch_rad)) {
     msg << "scoop_contact_pitch_rad = " << scoop_contact_pitch_rad << " must be NaN (o*_y) or in [0, scoop_pitch_rad = "

@@ -71,6 +71,17 @@ struct PlannerOptions {
   /// to 0 under the burger. Flattening to 0.15 rad in the gap scooped 35/40
   /// at 0.8 s.
   double scoop_approach_m = 0.0;
+  /// How far below the grill height it is told (p_b.z) the planner puts the
+  /// blade for the scoop, m: from the scoop-ready pose through the scoop to
+  /// under the burger, and the pickup from there. The stiff PD arm then
+  /// presses the blade's edge on the grill, as a cook presses a spatula, and
+  /// still meets a grill that is lower than believed. Planned at the told
+  /// height, a grill 1.4-2.8 mm lower let the edge run into the patty's side
+  /// and shove it (7 of 50 trials of scenarios/stress.yaml). Measured with
+  /// 1.5 mm: stress scoops 42/50 instead of 35/50 and Table I stays 100/100,
+  /// but in the hardest friction corner of Table I's draws one flip of 30
+  /// missed (the landing aim over-corrected), so the default stays 0.
+  double scoop_press_m = 0.0;
   double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;

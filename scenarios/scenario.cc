@@ -220,12 +220,15 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) Throw(p, "planner", "expected a mapping, got " + Show(p));
     if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
-    CheckKeys(p, "planner.", {"flip_max_height_m", "flip_contact_fraction"});
+    CheckKeys(p, "planner.", {"flip_max_height_m", "flip_contact_fraction", "scoop_press_m"});
     if (p["flip_max_height_m"]) {
       s.planner.flip_max_height_m = Number(p["flip_max_height_m"], "planner.flip_max_height_m", 0.15, 1.0, "m");
     }
     if (p["flip_contact_fraction"]) {
       s.planner.flip_contact_fraction = Number(p["flip_contact_fraction"], "planner.flip_contact_fraction", 0.3, 1.0, "");
+    }
+    if (p["scoop_press_m"]) {
+      s.planner.scoop_press_m = Number(p["scoop_press_m"], "planner.scoop_press_m", 0.0, 0.005, "m");
     }
   }
   if (root["vision"]) s.vision = Bool(root["vision"], "vision");
@@ -361,7 +364,8 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
   auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   j["planner"] = {{"flip_max_height_m", optional(s.planner.flip_max_height_m)},
-                  {"flip_contact_fraction", optional(s.planner.flip_contact_fraction)}};
+                  {"flip_contact_fraction", optional(s.planner.flip_contact_fraction)},
+                  {"scoop_press_m", optional(s.planner.scoop_press_m)}};
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;

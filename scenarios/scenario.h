@@ -29,6 +29,7 @@ struct PerturbSpec {
 struct PlannerSpec {
   std::optional<double> flip_max_height_m;      ///< cap on the blade's height above the grill in the flip, m
   std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
+  std::optional<double> scoop_press_m;          ///< blade planned this far below the told grill, m
 };
 
 enum class Behavior { kFlip, kTranslate };

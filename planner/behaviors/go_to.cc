@@ -9,9 +9,11 @@ BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptio
                                    const BurgerParams& burger, const Eigen::Vector3d& p_b) {
   BurgerTargets t;
   // The paper's p_b.z is the grill surface under the burger; the site sits at
-  // the blade's mid-thickness, half a blade above it.
-  t.grill_height_m = p_b.z();
-  const double z_blade = p_b.z() + 0.5 * world.blade_thickness_m;
+  // the blade's mid-thickness, half a blade above it. The blade is planned
+  // scoop_press_m below that surface (PlannerOptions), so that it presses on
+  // the grill.
+  t.grill_height_m = p_b.z() - options.scoop_press_m;
+  const double z_blade = t.grill_height_m + 0.5 * world.blade_thickness_m;
   const double half_l = 0.5 * world.blade_length_m;
   const double oy = options.scoop_pitch_rad;
   // Constraint 10 / 11: tip at the burger's edge, p_b.x - d/2, less the

@@ -350,6 +350,25 @@ TEST_F(SegmentNlpTest, FlipHeightCapHoldsAtEveryNode) {
   EXPECT_THAT(error, HasSubstr("flip_max_height_m = 0.1 m must be >= 0.15"));
 }
 
+TEST_F(SegmentNlpTest, ScoopPressLowersEveryScoopTargetByItsDepth) {
+  const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+  const BurgerTargets told = ComputeBurgerTargets(kitchen_.world, options_, kitchen_.burger, p_b);
+  PlannerOptions pressed_options = options_;
+  pressed_options.scoop_press_m = 0.0015;
+  const BurgerTargets pressed = ComputeBurgerTargets(kitchen_.world, pressed_options, kitchen_.burger, p_b);
+  EXPECT_DOUBLE_EQ(told.grill_height_m, p_b.z());
+  EXPECT_NEAR(pressed.grill_height_m, p_b.z() - 0.0015, 1e-12);
+  for (const auto& [a, b] : {std::pair{told.scoop_ready, pressed.scoop_ready}, {told.under_burger, pressed.under_burger},
+                             {told.lifted, pressed.lifted}}) {
+    EXPECT_NEAR(b.p_WS.z(), a.p_WS.z() - 0.0015, 1e-12);
+    EXPECT_NEAR(b.p_WS.x(), a.p_WS.x(), 1e-12);
+  }
+  pressed_options.scoop_press_m = 0.01;
+  std::string error;
+  EXPECT_FALSE(pressed_options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("scoop_press_m = 0.01 m must be in [0, 0.005]"));
+}
+
 TEST(IpoptOptionsTest, NamesTheBadOptionAndItsRange) {
   std::string error;
   EXPECT_TRUE(ValidateIpoptOptions({{"mu_init", "0.01"}, {"max_iter", "5"}, {"mu_strategy", "monotone"}}, &error))

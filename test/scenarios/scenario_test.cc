@@ -140,13 +140,15 @@ TEST(ScenarioTest, UnreachableLocationsAreNamedWithTheirLine) {
 }
 
 TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
-  const std::string with = std::string(kGood) + "planner:\n  flip_max_height_m: 0.3\n  flip_contact_fraction: 0.65\n";
+  const std::string with = std::string(kGood) +
+                           "planner:\n  flip_max_height_m: 0.3\n  flip_contact_fraction: 0.65\n  scoop_press_m: 0.0015\n";
   std::string error;
   const std::optional<Scenario> s = ParseScenario(with, "good.yaml", &error);
   ASSERT_TRUE(s.has_value()) << error;
   ASSERT_TRUE(s->planner.flip_max_height_m.has_value());
   EXPECT_DOUBLE_EQ(*s->planner.flip_max_height_m, 0.3);
   EXPECT_DOUBLE_EQ(*s->planner.flip_contact_fraction, 0.65);
+  EXPECT_DOUBLE_EQ(*s->planner.scoop_press_m, 0.0015);
   const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
   ASSERT_TRUE(plain.has_value());
   EXPECT_FALSE(plain->planner.flip_max_height_m.has_value());
@@ -158,11 +160,13 @@ TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
   EXPECT_THAT(ErrorOf(Replace(with, "flip_contact_fraction", "flip_contact_fractoin")),
               AllOf(HasSubstr("planner.flip_contact_fractoin: unknown key"),
                     HasSubstr("did you mean 'flip_contact_fraction'?")));
+  EXPECT_THAT(ErrorOf(Replace(with, "scoop_press_m: 0.0015", "scoop_press_m: 0.01")),
+              AllOf(HasSubstr("planner.scoop_press_m: = 0.01 is out of range"), HasSubstr("[0, 0.005] m")));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "planner: 0.3\n"), HasSubstr("planner: expected a mapping"));
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
-  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "translate.yaml", "smoke.yaml"}) {
+  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "stress.yaml", "translate.yaml", "smoke.yaml"}) {
     const std::string path = (std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / name).string();
     std::string error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
