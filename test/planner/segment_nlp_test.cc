@@ -16,6 +16,7 @@
 namespace spatula::planner {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 // Central differences with step 1e-6 on O(1..100) functions: truncation
@@ -392,6 +393,13 @@ TEST_F(SegmentNlpTest, ExtraIpoptOptionsReachTheSolver) {
   const SolveResult capped = SolveSegment(&nlp, p.guess, solver);
   EXPECT_EQ(capped.status_name, "Maximum_Iterations_Exceeded");
   EXPECT_EQ(capped.iterations, 2);
+  // A failed solve names Ipopt's status and the worst violated group.
+  EXPECT_FALSE(capped.success);
+  EXPECT_FALSE(capped.worst_group.empty());
+  EXPECT_GT(capped.max_violation, 0);
+  EXPECT_THAT(capped.message, AllOf(HasSubstr("turn_back: Maximum_Iterations_Exceeded after 2 iterations"),
+                                    HasSubstr("worst violation: " + capped.worst_group),
+                                    HasSubstr("violated by")));
   solver.ipopt = {{"max_iter", "-3"}};
   const SolveResult refused = SolveSegment(&nlp, p.guess, solver);
   EXPECT_FALSE(refused.success);
