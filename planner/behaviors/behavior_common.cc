@@ -36,6 +36,8 @@ double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const Joi
   return GuessDuration(spec.q_start, q_goal, world.qd_limit_rad_s, 0.3, spec.t_min_s, spec.t_max_s);
 }
 
+double SlowestDurationOrAuto(const SegmentSpec& spec) { return spec.time_weight == 0 ? spec.t_max_s : -1; }
+
 bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
                      const JointVec<double>& seed, const SegmentStart& start, double T,
                      SegmentProblem* problem) {

@@ -20,6 +20,15 @@ bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
                      const JointVec<double>& seed, const SegmentStart& start, double T,
                      SegmentProblem* problem);
 
+/// The guess's duration for a free-space or carry segment: T_max when the
+/// cost weighs torque alone (a slower motion is then always cheaper, and the
+/// optimum sits at T_max: starting there cut go_to's and pickup's median
+/// iterations from 27 and 30 to 22 and 16 over the bench), else -1, which
+/// lets GuessTowardPose pick DurationFor. The flip and the turn back keep
+/// DurationFor: from T_max the turn back took more iterations, and one flip
+/// in 100 trials released the burger earlier.
+double SlowestDurationOrAuto(const SegmentSpec& spec);
+
 /// Duration guess inside the spec's bounds for a move to q_goal.
 double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const JointVec<double>& q_goal);
 

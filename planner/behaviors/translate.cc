@@ -44,7 +44,7 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
     spec.constraints.push_back(
         FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
   }
-  internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
+  internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
   return problem;
 }
 
