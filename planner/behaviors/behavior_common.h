@@ -20,13 +20,15 @@ bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
                      const JointVec<double>& seed, const SegmentStart& start, double T,
                      SegmentProblem* problem);
 
-/// The guess's duration for a free-space or carry segment: T_max when the
-/// cost weighs torque alone (a slower motion is then always cheaper, and the
-/// optimum sits at T_max: starting there cut go_to's and pickup's median
-/// iterations from 27 and 30 to 22 and 16 over the bench), else -1, which
-/// lets GuessTowardPose pick DurationFor. The flip and the turn back keep
-/// DurationFor: from T_max the turn back took more iterations, and one flip
-/// in 100 trials released the burger earlier.
+/// The guess's duration for go_to and translate: T_max when the cost weighs
+/// torque alone (a slower motion is then always cheaper, and every segment's
+/// optimum sits at T_max: starting there cut their median iterations from 27
+/// and 30 to 22 and 21 over the bench), else -1, which lets GuessTowardPose
+/// pick DurationFor. The other segments keep DurationFor. From T_max the turn
+/// back took more iterations (16 to 21); the pickup took far fewer (30 to 16)
+/// but its optima flipped worse under scenarios/stress.yaml (over two seeds, 6
+/// flips lost and 1 won of 100 paired trials); and a flip guessed at T_max
+/// let one Table I burger in 100 leave the blade too early.
 double SlowestDurationOrAuto(const SegmentSpec& spec);
 
 /// Duration guess inside the spec's bounds for a move to q_goal.

@@ -30,7 +30,7 @@ SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                targets.grill_height_m, world.blade_length_m,
                                                world.blade_width_m));
-  internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
+  internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
   return problem;
 }
 
