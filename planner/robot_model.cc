@@ -300,10 +300,10 @@ JointVec<T> RobotModel::BackwardPass(const std::array<LinkState<T>, kNumJoints>&
     const LinkParams& L = links_[i];
     const LinkState<T>& si = s[i];
     const Vec3<T> rc = si.p_WB + si.R_WB * L.p_BCm.template cast<T>() - si.p_WJ;
-    Vec3<T> a_c = si.a_WJ + si.alpha_W.cross(rc) + si.w_W.cross(si.w_W.cross(rc));
-    for (int k = 0; k < 3; ++k) {
-      if (a_base_W[k] != 0) a_c[k] = a_c[k] + a_base_W[k];
-    }
+    // The base acceleration comes last, as the forward pass would have carried
+    // it; its zero components record nothing on a tape.
+    const Vec3<T> a_c =
+        si.a_WJ + si.alpha_W.cross(rc) + si.w_W.cross(si.w_W.cross(rc)) + a_base_W.template cast<T>();
     // Euler's equation about the centre of mass, in the link frame (fewer
     // products than forming R I R^T), then back to the world.
     const Mat3<T> R_BW = si.R_WB.transpose();
