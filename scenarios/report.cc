@@ -67,9 +67,9 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   report["trials_per_location"] = s.trials;
   report["vision"] = s.vision;
   nlohmann::json planner = nlohmann::json::object();
-  if (s.planner.flip_max_height_m) planner["flip_max_height_m"] = *s.planner.flip_max_height_m;
-  if (s.planner.flip_contact_fraction) planner["flip_contact_fraction"] = *s.planner.flip_contact_fraction;
-  if (s.planner.scoop_press_m) planner["scoop_press_m"] = *s.planner.scoop_press_m;
+  for (const PlannerSetting& k : PlannerSettings()) {
+    if (s.planner.*k.spec) planner[k.key] = *(s.planner.*k.spec);
+  }
   report["planner"] = planner;
   report["trials_expected"] = DrawTrials(s).size();
   report["trials_finished"] = trials.size();

@@ -111,9 +111,9 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
                                        layout.grill_height_m + options.perturbation.grill_height_offset_m);
   options.planner_grill_height_m = loc.z();
   options.judge.flip.landing_margin_m = s.landing_margin_m;
-  if (s.planner.flip_max_height_m) options.planner.flip_max_height_m = *s.planner.flip_max_height_m;
-  if (s.planner.flip_contact_fraction) options.planner.flip_contact_fraction = *s.planner.flip_contact_fraction;
-  if (s.planner.scoop_press_m) options.planner.scoop_press_m = *s.planner.scoop_press_m;
+  for (const PlannerSetting& k : PlannerSettings()) {
+    if (s.planner.*k.spec) options.planner.*k.options = *(s.planner.*k.spec);
+  }
   if (s.vision) options.locate_burger = MakeCameraLocator(frames_dir);
   FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {

@@ -220,15 +220,11 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) Throw(p, "planner", "expected a mapping, got " + Show(p));
     if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
-    CheckKeys(p, "planner.", {"flip_max_height_m", "flip_contact_fraction", "scoop_press_m"});
-    if (p["flip_max_height_m"]) {
-      s.planner.flip_max_height_m = Number(p["flip_max_height_m"], "planner.flip_max_height_m", 0.15, 1.0, "m");
-    }
-    if (p["flip_contact_fraction"]) {
-      s.planner.flip_contact_fraction = Number(p["flip_contact_fraction"], "planner.flip_contact_fraction", 0.3, 1.0, "");
-    }
-    if (p["scoop_press_m"]) {
-      s.planner.scoop_press_m = Number(p["scoop_press_m"], "planner.scoop_press_m", 0.0, 0.005, "m");
+    std::vector<std::string> keys;
+    for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
+    CheckKeys(p, "planner.", keys);
+    for (const PlannerSetting& k : PlannerSettings()) {
+      if (p[k.key]) s.planner.*k.spec = Number(p[k.key], std::string("planner.") + k.key, k.lo, k.hi, k.unit);
     }
   }
   if (root["vision"]) s.vision = Bool(root["vision"], "vision");
@@ -342,6 +338,17 @@ bool CheckReachable(const Scenario& s, std::string* error) {
   return true;
 }
 
+const std::array<PlannerSetting, 3>& PlannerSettings() {
+  static const std::array<PlannerSetting, 3> kSettings = {{
+      {"flip_max_height_m", &PlannerSpec::flip_max_height_m, &planner::PlannerOptions::flip_max_height_m, 0.15, 1.0,
+       "m"},
+      {"flip_contact_fraction", &PlannerSpec::flip_contact_fraction, &planner::PlannerOptions::flip_contact_fraction,
+       0.3, 1.0, ""},
+      {"scoop_press_m", &PlannerSpec::scoop_press_m, &planner::PlannerOptions::scoop_press_m, 0.0, 0.005, "m"},
+  }};
+  return kSettings;
+}
+
 std::string ScenarioFingerprint(const Scenario& s) {
   nlohmann::json j;
   j["name"] = s.name;
@@ -362,10 +369,11 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"grill_friction", range(s.perturb.grill_friction)},
                   {"burger_mass_kg", range(s.perturb.burger_mass_kg)},
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
-  auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
-  j["planner"] = {{"flip_max_height_m", optional(s.planner.flip_max_height_m)},
-                  {"flip_contact_fraction", optional(s.planner.flip_contact_fraction)},
-                  {"scoop_press_m", optional(s.planner.scoop_press_m)}};
+  j["planner"] = nlohmann::json::object();
+  for (const PlannerSetting& k : PlannerSettings()) {
+    const std::optional<double>& v = s.planner.*k.spec;
+    j["planner"][k.key] = v ? nlohmann::json(*v) : nlohmann::json();
+  }
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;

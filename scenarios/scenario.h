@@ -1,11 +1,14 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "planner/world.h"
 
 namespace spatula::scenarios {
 
@@ -31,6 +34,19 @@ struct PlannerSpec {
   std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
   std::optional<double> scoop_press_m;          ///< blade planned this far below the told grill, m
 };
+
+/// One `planner:` key of a scenario file: the PlannerSpec field it fills, the
+/// PlannerOptions field it sets, and its allowed range.
+struct PlannerSetting {
+  const char* key;
+  std::optional<double> PlannerSpec::*spec;
+  double planner::PlannerOptions::*options;
+  double lo, hi;
+  const char* unit;
+};
+/// Every `planner:` key; parsing, the fingerprint, the reports and the runner
+/// all go through this list.
+const std::array<PlannerSetting, 3>& PlannerSettings();
 
 enum class Behavior { kFlip, kTranslate };
 const char* BehaviorName(Behavior b);
