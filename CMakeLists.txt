@@ -28,6 +28,7 @@ add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(vision)
 add_subdirectory(planner)
+add_subdirectory(trials)
 add_subdirectory(scenarios)
 add_subdirectory(cli)
 add_subdirectory(bench)
@@ -36,3 +37,11 @@ if(SPATULA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
+
+# cmake --install build/release --prefix P: P/bin/spatula, and the data it
+# reads under P/share/spatula/ (found there through common/resources.h, so
+# the installed tool runs with the source tree gone).
+install(TARGETS spatula RUNTIME DESTINATION bin)
+install(DIRECTORY sim/models/ DESTINATION share/spatula/sim/models)
+install(DIRECTORY scenarios/ DESTINATION share/spatula/scenarios
+  FILES_MATCHING PATTERN "*.yaml" PATTERN "*.py" PATTERN "*.md")

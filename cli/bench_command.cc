@@ -16,7 +16,7 @@
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 
 namespace spatula::cli {
 namespace {
@@ -71,11 +71,11 @@ int RunBench(const BenchArgs& args) {
   sim::KitchenLayout layout;
   planner::PlannerWorld world;
   if (!model || !sim::ResolveKitchenLayout(model.get(), args.model, &layout, &error) ||
-      !sim::MakePlannerWorld(model.get(), layout, &world, &error)) {
+      !trials::MakePlannerWorld(model.get(), layout, &world, &error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
     return 2;
   }
-  const planner::BurgerParams burger = sim::BurgerParamsFromModel(model.get());
+  const planner::BurgerParams burger = trials::BurgerParamsFromModel(model.get());
   planner::PlannerOptions options;
   if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());

@@ -31,8 +31,8 @@ int RunModel(const std::string& path) {
     return 2;
   }
   const mjModel* m = model.get();
-  std::printf("world %s: nq %d, nv %d, nu %d, bodies %d, geoms %d, timestep %.4f s\n",
-              path.c_str(), m->nq, m->nv, m->nu, m->nbody, m->ngeom, m->opt.timestep);
+  std::printf("world %s (%s): nq %d, nv %d, nu %d, bodies %d, geoms %d, timestep %.4f s\n",
+              path.c_str(), sim::ResolveRepoPath(path).c_str(), m->nq, m->nv, m->nu, m->nbody, m->ngeom, m->opt.timestep);
 
   std::printf("\narm joints (planner link = joint's body plus welded children):\n");
   std::printf("  %-8s %-10s %17s %17s %11s %10s %10s %9s\n", "joint", "body", "range (rad)",

@@ -11,7 +11,7 @@
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 
 namespace spatula::cli {
 namespace {
@@ -53,7 +53,7 @@ int RunPlan(const PlanArgs& args) {
   sim::KitchenLayout layout;
   if (!sim::ResolveKitchenLayout(model.get(), args.model, &layout, &error)) return Fail(error);
   planner::PlannerWorld world;
-  if (!sim::MakePlannerWorld(model.get(), layout, &world, &error)) return Fail(error);
+  if (!trials::MakePlannerWorld(model.get(), layout, &world, &error)) return Fail(error);
 
   planner::PlannerOptions options;
   options.mu = args.mu;
@@ -100,7 +100,7 @@ int RunPlan(const PlanArgs& args) {
     const Eigen::Vector3d p_b(p[0], p[1], p[2]);
     if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
     header.burger = p;
-    plan = planner::PlanPickupAndFlip(world, options, sim::BurgerParamsFromModel(model.get()), p_b, start);
+    plan = planner::PlanPickupAndFlip(world, options, trials::BurgerParamsFromModel(model.get()), p_b, start);
   } else if (args.behavior == "translate") {
     std::vector<double> p;
     if (!ParseNumberList(args.to, &p) || (p.size() != 3 && p.size() != 6)) {

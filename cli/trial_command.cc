@@ -12,8 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "scenarios/closed_loop.h"
-#include "sim/trial.h"
+#include "common/atomic_file.h"
+#include "trials/camera_locator.h"
+#include "trials/flip_trial.h"
+#include "trials/frame_saver.h"
+#include "trials/trial_record.h"
 
 namespace spatula::cli {
 namespace {
@@ -63,7 +66,7 @@ int RunTrialCommand(const TrialArgs& args) {
     return Fail("--burger '" + args.burger + "' must be X,Y,Z in m (the burger's bottom centre), e.g. 0.75,0,0.072",
                 2);
   }
-  sim::TrialOptions options;
+  trials::FlipTrialOptions options;
   options.burger_p_W = Eigen::Vector3d(p[0], p[1], p[2]);
   options.blade_friction = args.blade_friction;
   options.grill_friction = args.grill_friction;
@@ -74,31 +77,41 @@ int RunTrialCommand(const TrialArgs& args) {
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
   if (!args.no_vision) {
-    options.locate_burger = scenarios::MakeCameraLocator(args.save_frames);
+    options.locate_burger = trials::MakeCameraLocator(args.save_frames);
   }
   // Frames at each sub-behaviour boundary, beside the detection's.
-  scenarios::FrameSaver frames(args.save_frames);
+  trials::FrameSaver frames(args.save_frames);
   options.on_segment_end = [&frames](const std::string& segment, const mjModel* m, mjData* d) {
     frames.Save(segment, m, d);
   };
-  const sim::TrialResult r = sim::RunTrial(args.model, options);
-  if (r.status == sim::TrialResult::Status::kBadInput) return Fail(r.message, 2);
+  const trials::FlipTrialResult r = trials::RunFlipTrial(args.model, options);
+  if (r.status == trials::FlipTrialResult::Status::kBadInput) return Fail(r.message, 2);
 
   std::printf("trial, burger at (%.3f, %.3f, %.3f) m:\n", p[0], p[1], p[2]);
   if (args.no_vision) {
     std::printf("planned from the true location (--no-vision)\n");
   } else {
-    const Eigen::Vector3d err = r.burger_planned_W - r.burger_true_W;
-    std::printf("vision: %s; planned from (%.4f, %.4f, %.4f) m, %.2f mm from the truth in x-y\n",
-                r.locate_message.c_str(), r.burger_planned_W.x(), r.burger_planned_W.y(), r.burger_planned_W.z(),
-                1e3 * err.head<2>().norm());
+    if (r.burger_planned_W) {
+      const Eigen::Vector3d& p_b = *r.burger_planned_W;
+      const Eigen::Vector3d err = p_b - r.burger_true_W;
+      std::printf("vision: %s; planned from (%.4f, %.4f, %.4f) m, %.2f mm from the truth in x-y\n",
+                  r.locate_message.c_str(), p_b.x(), p_b.y(), p_b.z(), 1e3 * err.head<2>().norm());
+    } else {
+      std::printf("vision: %s\n", r.locate_message.c_str());
+    }
   }
   std::printf("planning:\n");
-  for (const sim::PlanningReport& s : r.planning) {
-    std::printf("  %-10s %-26s %7.3f s  T %.3f s\n", s.name.c_str(), s.status.c_str(), s.solve_time_s, s.duration_s);
+  for (const trials::PlanningReport& s : r.planning) {
+    std::printf("  %-10s %-26s %7.3f s  %3d iterations  T %.3f s\n", s.name.c_str(), s.status.c_str(),
+                s.solve_time_s, s.iterations, s.duration_s);
   }
+  if (r.landing_aim.ran) {
+    std::printf("  landing aim: %s (replans %.3f s, forward model %.3f s)\n", r.landing_aim.message.c_str(),
+                r.landing_aim.solve_time_s, r.landing_aim.forward_model_s);
+  }
+  std::printf("  planning total %.3f s\n", r.total_solve_time_s());
   int code = 0;
-  if (r.status == sim::TrialResult::Status::kPlanFailed) {
+  if (r.status == trials::FlipTrialResult::Status::kPlanFailed) {
     std::printf("%s\n", r.message.c_str());
     code = 1;
   } else {
@@ -132,14 +145,14 @@ int RunTrialCommand(const TrialArgs& args) {
       std::printf("frames: not all saved: %s\n", frames.error().c_str());
     }
   }
-  if (!args.records.empty() && r.status == sim::TrialResult::Status::kOk) {
+  if (!args.records.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
     std::string error;
-    if (!scenarios::WriteFileAtomically(args.records, scenarios::TrackRecordsCsv(r), &error)) return Fail(error, 1);
+    if (!WriteFileAtomically(args.records, trials::TrackRecordsCsv(r.tracking, r.segments), &error)) return Fail(error, 1);
     std::printf("wrote %s\n", args.records.c_str());
   }
   if (!args.json.empty()) {
     std::string error;
-    if (!scenarios::WriteFileAtomically(args.json, scenarios::TrialResultToJson(r).dump(2) + "\n", &error)) {
+    if (!WriteFileAtomically(args.json, trials::TrialResultToJson(r).dump(2) + "\n", &error)) {
       return Fail(error, 1);
     }
     std::printf("wrote %s\n", args.json.c_str());

@@ -1,5 +1,14 @@
-add_library(spatula_common INTERFACE)
+# Plain C++ helpers every library may use: invariants, the joint types, the
+# timed joint trajectory, atomic file writes, child processes, data files.
+add_library(spatula_common STATIC
+  atomic_file.cc
+  resources.cc
+  subprocess.cc
+)
 add_library(spatula::common ALIAS spatula_common)
-target_include_directories(spatula_common INTERFACE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(spatula_common INTERFACE
-  SPATULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(spatula_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spatula_common PUBLIC Eigen3::Eigen)
+# The source tree, as the last place to look for data files; only
+# resources.cc is compiled with it.
+set_source_files_properties(resources.cc PROPERTIES
+  COMPILE_DEFINITIONS "SPATULA_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -2,11 +2,13 @@
 
 #include <array>
 
+#include "common/node_trajectory.h"
+
 namespace spatula::planner {
 
 /// Degree of the desired-trajectory polynomials (eq. 15).
-inline constexpr int kBezierDegree = 6;
-inline constexpr int kBezierCoeffs = kBezierDegree + 1;
+using spatula::kBezierCoeffs;
+using spatula::kBezierDegree;
 
 /// Bernstein basis of degree 6 and its first two derivatives with respect to
 /// the normalised time s = t / T in [0, 1]. Eq. (15) in its standard form:

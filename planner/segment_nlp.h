@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "common/node_trajectory.h"
 #include "planner/bezier.h"
 #include "planner/node_constraint.h"
 #include "planner/robot_model.h"
@@ -15,12 +16,7 @@
 namespace spatula::planner {
 
 /// Joint trajectory sampled at the collocation nodes, row i = node i.
-struct NodeTrajectory {
-  Eigen::Matrix<double, Eigen::Dynamic, kNumJoints> q, qd, qdd, u;  ///< rad, rad/s, rad/s^2, N m
-  Eigen::Matrix<double, kBezierCoeffs, kNumJoints> alpha;  ///< Bezier coefficients, rad (eq. 15)
-  double T = 0;  ///< duration, s
-  int num_nodes() const { return static_cast<int>(q.rows()); }
-};
+using spatula::NodeTrajectory;
 
 /// One sub-behaviour's NLP (eq. 28): everything but the behaviour-specific
 /// node constraints is common (Constraints 2-7, 16).

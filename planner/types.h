@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "common/joints.h"
 #include "planner/jet1.h"
 #include "planner/jet2.h"
 #include "planner/reverse_ad.h"
@@ -11,15 +12,14 @@
 namespace spatula::planner {
 
 /// The arm has six revolute joints (paper, Section II-A: n = m = 6).
-inline constexpr int kNumJoints = 6;
+using spatula::kNumJoints;
 
 template <typename T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>
 using Mat3 = Eigen::Matrix<T, 3, 3>;
 /// One value per joint (q in rad, qd in rad/s, qdd in rad/s^2, u in N m).
-template <typename T>
-using JointVec = Eigen::Matrix<T, kNumJoints, 1>;
+using spatula::JointVec;
 
 /// Forward-mode automatic differentiation with N directional derivatives,
 /// fixed size so that nothing is allocated on the heap.

@@ -2,7 +2,6 @@
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
-  closed_loop.cc
   runner.cc
   run_pool.cc
   report.cc
@@ -10,5 +9,5 @@ add_library(spatula_scenarios
 add_library(spatula::scenarios ALIAS spatula_scenarios)
 target_include_directories(spatula_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_scenarios
-  PUBLIC spatula::sim spatula::planner nlohmann_json::nlohmann_json
-  PRIVATE spatula::vision yaml-cpp)
+  PUBLIC spatula::trials nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)

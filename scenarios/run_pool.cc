@@ -17,7 +17,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "scenarios/closed_loop.h"
+#include "common/atomic_file.h"
+#include "trials/plots.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -267,7 +268,7 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
   // The map of the grill (matplotlib); a missing plotter costs the picture only.
   if (scenario.behavior == Behavior::kFlip) {
     std::string plot_error;
-    if (!RunPlotScript("plot_map.py", {(dir / "report.json").string(), (dir / "map.png").string()}, &plot_error)) {
+    if (!trials::RunPlotScript("plot_map.py", {(dir / "report.json").string(), (dir / "map.png").string()}, &plot_error)) {
       std::fprintf(stderr, "spatula run: no map.png: %s\n", plot_error.c_str());
     }
   }

@@ -21,15 +21,12 @@
 #include <Eigen/Geometry>
 
 #include "common/demand.h"
-#include "planner/inverse_kinematics.h"
-#include "planner/sequence_planner.h"
-#include "scenarios/closed_loop.h"
-#include "sim/contacts.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
-#include "sim/renderer.h"
-#include "sim/tracker.h"
-#include "sim/trial.h"
+#include "trials/camera_locator.h"
+#include "trials/flip_trial.h"
+#include "trials/frame_saver.h"
+#include "trials/trial_record.h"
+#include "trials/translate_trial.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;
@@ -72,17 +69,6 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", num(t.world.burger_diameter_m)}};
 }
 
-void WriteFrameFiles(const std::string& dir, const sim::TrialResult& r, const std::string& title,
-                     nlohmann::json* record) {
-  std::string error;
-  const std::string csv = dir + "/records.csv";
-  if (!WriteFileAtomically(csv, TrackRecordsCsv(r), &error)) {
-    (*record)["frames_error"] = error;
-    return;
-  }
-  if (!RunPlotScript("plot_trial.py", {csv, dir + "/fig7.png", title}, &error)) (*record)["frames_error"] = error;
-}
-
 std::string Fmt(const char* f, double a, double b, double c) {
   char buf[96];
   std::snprintf(buf, sizeof buf, f, a, b, c);
@@ -90,18 +76,15 @@ std::string Fmt(const char* f, double a, double b, double c) {
 }
 
 nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
-  nlohmann::json rec;
   std::string error;
   // The true placement: the location moved by the drawn offset, on the true grill.
   sim::ModelPtr model = sim::LoadModelFromFile(s.model, &error);
   sim::KitchenLayout layout;
   if (!model || !sim::ResolveKitchenLayout(model.get(), s.model, &layout, &error)) {
-    rec["status"] = "bad_input";
-    rec["failure"] = error;
-    return rec;
+    return {{"status", "bad_input"}, {"failed_stage", "input"}, {"failure", error}};
   }
   const Eigen::Vector3d& loc = s.locations[t.location_index];
-  sim::TrialOptions options;
+  trials::FlipTrialOptions options;
   // The location's z is the grill's height there (Table I lists 0.072 and
   // 0.073 m): the true grill is there, moved by the drawn offset, and the
   // planner is told z itself.
@@ -114,159 +97,36 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   for (const PlannerSetting& k : PlannerSettings()) {
     if (s.planner.*k.spec) options.planner.*k.options = *(s.planner.*k.spec);
   }
-  if (s.vision) options.locate_burger = MakeCameraLocator(frames_dir);
-  FrameSaver frames(frames_dir);
+  if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir);
+  trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
     options.on_segment_end = [&frames](const std::string& seg, const mjModel* m, mjData* d) { frames.Save(seg, m, d); };
   }
-  const sim::TrialResult r = sim::RunTrial(s.model, options);
-  rec = TrialResultToJson(r);
-  rec["status"] = r.status == sim::TrialResult::Status::kOk
-                      ? "ok"
-                      : (r.status == sim::TrialResult::Status::kBadInput ? "bad_input" : "plan_failed");
-  // The first thing that went wrong, in the order of the behaviour.
-  std::string failed, why;
-  if (r.status != sim::TrialResult::Status::kOk) {
-    failed = r.status == sim::TrialResult::Status::kBadInput ? "input" : "planning";
-    why = r.message;
-  } else if (!r.scoop.success) {
-    failed = "scoop", why = r.scoop.message;
-  } else if (!r.pickup.success) {
-    failed = "pickup", why = r.pickup.message;
-  } else if (!r.flip.success) {
-    failed = "flip", why = r.flip.message;
-  }
-  rec["failed_stage"] = failed.empty() ? nlohmann::json() : nlohmann::json(failed);
-  rec["failure"] = why.empty() ? nlohmann::json() : nlohmann::json(why);
-  if (!frames_dir.empty() && r.status == sim::TrialResult::Status::kOk) {
-    WriteFrameFiles(frames_dir, r,
-                    s.name + " trial " + std::to_string(t.index) + Fmt(", p_b (%.3f, %.3f, %.3f) m", loc.x(), loc.y(), loc.z()),
-                    &rec);
+  const trials::FlipTrialResult r = trials::RunFlipTrial(s.model, options);
+  nlohmann::json rec = trials::TrialResultToJson(r);
+  if (!frames_dir.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
+    trials::WriteTrialPlots(
+        frames_dir, r.tracking, r.segments,
+        s.name + " trial " + std::to_string(t.index) + Fmt(", p_b (%.3f, %.3f, %.3f) m", loc.x(), loc.y(), loc.z()),
+        &rec);
   }
   if (!frames.error().empty()) rec["frames_error"] = frames.error();
   return rec;
 }
 
-// Translate (Fig. 6): the burger starts on the flat blade at the first key
-// point and is carried to each next one in turn, one NLP per leg chained by
-// end-point continuity, all tracked in one run.
 nlohmann::json RunTranslateTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
-  nlohmann::json rec;
-  std::string error;
-  auto fail = [&](const std::string& status, const std::string& why) {
-    rec["status"] = status;
-    rec["failure"] = why;
-    return rec;
-  };
-  sim::ModelPtr model = sim::LoadModelFromFile(s.model, &error);
-  sim::KitchenLayout layout;
-  if (!model || !sim::ResolveKitchenLayout(model.get(), s.model, &layout, &error)) return fail("bad_input", error);
-  planner::PlannerWorld world;
-  if (!sim::MakePlannerWorld(model.get(), layout, &world, &error)) return fail("bad_input", error);
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, t.world, &error)) return fail("bad_input", error);
-  if (!sim::ResolveKitchenLayout(model.get(), s.model, &layout, &error)) return fail("bad_input", error);
-  planner::PlannerOptions options;
-  // The cone at the true friction leaves no margin: planned at mu = 0.4 on a
-  // 0.4 blade the burger creeps about 17 mm over a carry (test/sim); planned
-  // at 85 % of it, it stays within a few mm.
-  constexpr double kFrictionSafety = 0.85;
-  options.mu = kFrictionSafety * model->geom_friction[3 * layout.blade_geom_id];
-  rec["planner_mu"] = options.mu;
-
-  auto flat_at = [](const Eigen::Vector3d& p) {
-    planner::SitePoseTarget goal;
-    goal.p_WS = p;
-    goal.R_WS = Eigen::AngleAxisd(std::atan2(p.y(), p.x()), Eigen::Vector3d::UnitZ()).matrix();
-    return goal;
-  };
-  const planner::IkResult ik = planner::SolveInverseKinematics(world.robot, flat_at(s.waypoints[0]), world.q_home);
-  if (!ik.success) return fail("plan_failed", "no inverse kinematics for waypoint 0: " + ik.message);
-
-  // Plan the legs.
-  sim::JointTrajectory trajectory;
-  planner::SegmentStart start{ik.q, planner::JointVec<double>::Zero()};
-  const size_t legs = s.waypoints.size() - 1;
-  for (size_t k = 0; k < legs; ++k) {
-    const planner::Plan plan = planner::PlanTranslate(world, options, start, flat_at(s.waypoints[k + 1]));
-    const planner::PlannedSegment& seg = plan.segments.front();
-    rec["planning"].push_back({{"name", "leg" + std::to_string(k + 1)},
-                               {"status", seg.result.status_name},
-                               {"success", seg.result.success},
-                               {"solve_time_s", seg.result.solve_time_s},
-                               {"duration_s", seg.result.trajectory.T}});
-    if (!plan.success) return fail("plan_failed", "planning leg " + std::to_string(k + 1) + " failed: " + plan.message);
-    trajectory.Append("leg" + std::to_string(k + 1), seg.result.trajectory);
-    const planner::SolveResult& res = seg.result;
-    start.q = res.trajectory.q.row(res.trajectory.num_nodes() - 1).transpose();
-    start.qd = res.trajectory.qd.row(res.trajectory.num_nodes() - 1).transpose();
-  }
-
-  // The arm at the first key point, the burger on the blade (offset drawn).
-  sim::DataPtr data = sim::MakeData(model.get());
-  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = ik.q[j];
-  mj_forward(model.get(), data.get());
-  const planner::BurgerParams burger = sim::BurgerParamsFromModel(model.get());
-  sim::SeatBurgerOnBlade(model.get(), data.get(), layout, burger.thickness_m);
-  {
-    Eigen::Vector3d p_WS;
-    Eigen::Matrix3d R_WS;
-    sim::ReadSitePose(data.get(), layout, &p_WS, &R_WS);
-    const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(t.offset_m.x(), t.offset_m.y(), 0);
-    mjtNum* q = data->qpos + model->jnt_qposadr[layout.burger_joint_id];
-    for (int i = 0; i < 3; ++i) q[i] += shift[i];
-    mj_forward(model.get(), data.get());
-  }
-  FrameSaver frames(frames_dir);
-  frames.Save("start", model.get(), data.get());
-  sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, sim::TrackerOptions{});
-  auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
-    mj_forward(model.get(), data.get());
-    sim::ReadSitePose(data.get(), layout, p_WS, R_WS);
-    sim::ReadBurgerPose(data.get(), layout, p_WB, nullptr);
-    return sim::BurgerInBlade(*p_WB, *p_WS, *R_WS);
-  };
-  Eigen::Vector3d p_WB, p_WS;
-  Eigen::Matrix3d R_WS;
-  Eigen::Vector3d p_SB_start = p_SB_now(&p_WB, &p_WS, &R_WS);
-  int passed = 0;
-  for (size_t k = 0; k < legs; ++k) {
-    tracker.RunUntil(trajectory.segments()[k].end_s());
-    const Eigen::Vector3d p_SB_end = p_SB_now(&p_WB, &p_WS, &R_WS);
-    // Where the burger's centre sits when it rides the blade at the key point.
-    const Eigen::Vector3d target = s.waypoints[k + 1] + R_WS.col(2) * p_SB_start.z() + R_WS * Eigen::Vector3d(p_SB_start.x(), p_SB_start.y(), 0);
-    const sim::TranslateVerdict v = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
-    frames.Save(trajectory.segments()[k].name, model.get(), data.get());
-    rec["legs"].push_back({{"leg", k + 1},
-                           {"from", Vec3(s.waypoints[k])},
-                           {"to", Vec3(s.waypoints[k + 1])},
-                           {"success", v.success},
-                           {"slip_m", v.slip_m},
-                           {"target_error_m", v.target_error_m},
-                           {"message", v.message}});
-    passed += v.success ? 1 : 0;
-    p_SB_start = p_SB_end;
-  }
-  const sim::TrackingResult tracking = tracker.Result();
-  for (size_t k = 0; k < legs && k < tracking.per_segment.size(); ++k) {
-    rec["legs"][k]["max_blade_error_m"] = tracking.per_segment[k].max_site_error_m;
-    rec["legs"][k]["rms_blade_error_m"] = tracking.per_segment[k].rms_site_error_m;
-  }
-  rec["status"] = "ok";
-  rec["legs_passed"] = passed;
-  rec["failed_stage"] = passed == static_cast<int>(legs) ? nlohmann::json() : nlohmann::json("translate");
-  rec["failure"] = nlohmann::json();
-  for (const auto& leg : rec["legs"]) {
-    if (!leg["success"].get<bool>()) {
-      rec["failure"] = "leg " + std::to_string(leg["leg"].get<int>()) + ": " + leg["message"].get<std::string>();
-      break;
-    }
-  }
+  trials::TranslateTrialOptions options;
+  options.waypoints = s.waypoints;
+  options.burger_offset_S = t.offset_m;
+  options.perturbation = t.world;
+  trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
-    sim::TrialResult r;
-    r.tracking = tracking;
-    r.segments = trajectory.segments();
-    WriteFrameFiles(frames_dir, r, s.name + " trial " + std::to_string(t.index), &rec);
+    options.on_leg_end = [&frames](const std::string& leg, const mjModel* m, mjData* d) { frames.Save(leg, m, d); };
+  }
+  const trials::TranslateTrialResult r = trials::RunTranslateTrial(s.model, options);
+  nlohmann::json rec = trials::TranslateTrialResultToJson(r);
+  if (!frames_dir.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
+    trials::WriteTrialPlots(frames_dir, r.tracking, r.segments, s.name + " trial " + std::to_string(t.index), &rec);
   }
   if (!frames.error().empty()) rec["frames_error"] = frames.error();
   return rec;

@@ -16,7 +16,7 @@
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -292,7 +292,7 @@ bool CheckReachable(const Scenario& s, std::string* error) {
   sim::KitchenLayout layout;
   if (!sim::ResolveKitchenLayout(model.get(), s.model, &layout, error)) return false;
   planner::PlannerWorld world;
-  if (!sim::MakePlannerWorld(model.get(), layout, &world, error)) return false;
+  if (!trials::MakePlannerWorld(model.get(), layout, &world, error)) return false;
   auto where = [&](size_t i, const char* field) {
     return s.file + ":" + std::to_string(i < s.point_lines.size() ? s.point_lines[i] : 0) + ": " + field + "[" +
            std::to_string(i) + "]: ";

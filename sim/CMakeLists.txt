@@ -1,7 +1,6 @@
 add_library(spatula_sim
   model_loader.cc
   kitchen.cc
-  planner_world.cc
   egl_context.cc
   renderer.cc
   trajectory.cc
@@ -9,12 +8,11 @@ add_library(spatula_sim
   contacts.cc
   judges.cc
   perturbation.cc
-  trial.cc
-  landing_aim.cc
+  track_and_judge.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)
 target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spatula_sim PUBLIC mujoco::mujoco spatula::common spatula::planner)
+target_link_libraries(spatula_sim PUBLIC mujoco::mujoco spatula::common)
 # Off-screen rendering: link EGL and GL ourselves (libmujoco looks GL up at
 # run time, in the process). The renderer fills vision's camera and image
 # types (Eigen only); OpenCV is used privately, to encode PNGs.

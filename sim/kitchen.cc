@@ -14,7 +14,20 @@ int Find(const mjModel* m, mjtObj type, const char* name, const char* what,
   return id;
 }
 
+double Numeric(const mjModel* m, const char* name, double fallback) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+  return (id >= 0 && m->numeric_size[id] >= 1) ? m->numeric_data[m->numeric_adr[id]] : fallback;
+}
+
 }  // namespace
+
+BurgerSpec BurgerFromModel(const mjModel* m) {
+  BurgerSpec b;
+  b.diameter_m = Numeric(m, "burger_diameter", b.diameter_m);
+  b.thickness_m = Numeric(m, "burger_thickness", b.thickness_m);
+  b.mass_kg = Numeric(m, "burger_mass", b.mass_kg);
+  return b;
+}
 
 bool ResolveKitchenLayout(const mjModel* m, const std::string& file,
                           KitchenLayout* layout, std::string* error) {

@@ -43,6 +43,15 @@ struct KitchenLayout {
   std::array<double, kNumArmJoints> speed_limit_rad_s{};
 };
 
+/// The burger as the model describes it: its custom numerics
+/// burger_diameter, burger_thickness and burger_mass (these defaults where absent).
+struct BurgerSpec {
+  double diameter_m = 0.10;
+  double thickness_m = 0.015;
+  double mass_kg = 0.11;
+};
+BurgerSpec BurgerFromModel(const mjModel* model);
+
 /// Finds every name above in `model` and fills `*layout`. On failure returns
 /// false and sets `*error` to one message naming `file` and listing every
 /// missing or malformed element.

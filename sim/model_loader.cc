@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/demand.h"
+#include "common/resources.h"
 
 namespace spatula::sim {
 namespace {
@@ -17,16 +18,7 @@ constexpr int kErrorSize = 1024;
 
 }  // namespace
 
-std::string ResolveRepoPath(const std::string& path) {
-  std::error_code ec;
-  if (fs::exists(path, ec)) return path;
-  const fs::path p(path);
-  if (p.is_relative()) {
-    const fs::path in_repo = fs::path(SPATULA_SOURCE_DIR) / p;
-    if (fs::exists(in_repo, ec)) return in_repo.string();
-  }
-  return path;
-}
+std::string ResolveRepoPath(const std::string& path) { return FindResource(path); }
 
 ModelPtr LoadModelFromFile(const std::string& path, std::string* error) {
   SPATULA_DEMAND(error != nullptr);

@@ -20,8 +20,8 @@ using DataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 /// The repository's default world, relative to the repository root.
 inline constexpr const char* kDefaultModelPath = "sim/models/kitchen.xml";
 
-/// Returns `path` if it names an existing file; otherwise, if it is relative
-/// and exists under the repository root, that path; otherwise `path` as given.
+/// Where the data file `path` is: common/resources.h's FindResource (the
+/// path itself, the installed share/spatula/, or the source tree).
 std::string ResolveRepoPath(const std::string& path);
 
 /// Loads an MJCF file. On failure returns nullptr and sets `*error` to a

@@ -5,7 +5,6 @@
 
 #include "common/demand.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
 
 namespace spatula::sim {
 namespace {
@@ -46,11 +45,11 @@ bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const World
   if (!std::isnan(p.grill_friction)) m->geom_friction[3 * layout.grill_geom_id] = p.grill_friction;
 
   const int b = layout.burger_body_id;
-  const double thickness_m = BurgerParamsFromModel(m).thickness_m;
+  const double thickness_m = BurgerFromModel(m).thickness_m;
   if (!std::isnan(p.burger_diameter_m)) {
     // The patty is a core cylinder of radius R - t/2 ringed by capsules of
     // radius t/2 on that circle: scale the circle, keep the thickness.
-    const double d0 = BurgerParamsFromModel(m).diameter_m;
+    const double d0 = BurgerFromModel(m).diameter_m;
     const double core0 = 0.5 * (d0 - thickness_m), core = 0.5 * (p.burger_diameter_m - thickness_m);
     if (!(core0 > 0 && core > 0)) {
       *error = "burger_diameter_m = " + std::to_string(p.burger_diameter_m) + " m must exceed the thickness";
@@ -83,7 +82,7 @@ bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const World
   }
   if (!std::isnan(p.burger_mass_kg) || !std::isnan(p.burger_diameter_m)) {
     // A uniform disc of the (new) radius, thickness and mass.
-    const double r = 0.5 * BurgerParamsFromModel(m).diameter_m, h = thickness_m, mass = m->body_mass[b];
+    const double r = 0.5 * BurgerFromModel(m).diameter_m, h = thickness_m, mass = m->body_mass[b];
     m->body_inertia[3 * b + 0] = m->body_inertia[3 * b + 1] = mass * (3 * r * r + h * h) / 12.0;
     m->body_inertia[3 * b + 2] = 0.5 * mass * r * r;
   }

@@ -65,7 +65,7 @@ void Tracker::Step() {
 
   // PD plus feed-forward per joint, clamped to the motor's ctrlrange.
   bool any_saturated = false;
-  planner::JointVec<double> error_q;
+  JointVec<double> error_q;
   for (int j = 0; j < kNumArmJoints; ++j) {
     const double q = data_->qpos[layout_.qpos_adr[j]];
     const double qd = data_->qvel[layout_.dof_adr[j]];

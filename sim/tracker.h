@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "planner/types.h"
+#include "common/joints.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "sim/trajectory.h"
@@ -21,14 +21,14 @@ struct TrackerOptions {
   /// Proportional gains, size 6, N m / rad. Stiff enough that with the
   /// planned torque as feed-forward the blade stays within about 1 mm; the
   /// wrist gains are lower because its motors saturate at 20 / 10 N m.
-  planner::JointVec<double> kp_nm_per_rad =
-      (planner::JointVec<double>() << 2000, 2000, 1000, 300, 300, 100).finished();
+  JointVec<double> kp_nm_per_rad =
+      (JointVec<double>() << 2000, 2000, 1000, 300, 300, 100).finished();
   /// Derivative gains, size 6, N m s / rad: 2 sqrt(Kp I), critical damping,
   /// with I the diagonal of the mass matrix at the home keyframe, armature
   /// included (0.64, 1.64, 0.62, 0.018, 0.019, 0.0043 kg m^2). Explicit in the
   /// 1 ms step, Kd dt / I stays below 0.31 (stable below 2).
-  planner::JointVec<double> kd_nm_s_per_rad =
-      (planner::JointVec<double>() << 72, 115, 50, 4.7, 4.8, 1.3).finished();
+  JointVec<double> kd_nm_s_per_rad =
+      (JointVec<double>() << 72, 115, 50, 4.7, 4.8, 1.3).finished();
   bool feed_forward = true;       ///< add the planned torque u(t)
   double record_period_s = 0.01;  ///< one TrackRecord every this many seconds
   bool IsValid(std::string* error) const;
@@ -37,8 +37,8 @@ struct TrackerOptions {
 /// One recorded instant of a tracked run. World frame W, spatula site S, burger body B.
 struct TrackRecord {
   double t_s = 0;  ///< trajectory time, s
-  planner::JointVec<double> q_desired = planner::JointVec<double>::Zero();  ///< rad
-  planner::JointVec<double> q = planner::JointVec<double>::Zero();          ///< rad
+  JointVec<double> q_desired = JointVec<double>::Zero();  ///< rad
+  JointVec<double> q = JointVec<double>::Zero();          ///< rad
   Eigen::Vector3d p_WS_desired = Eigen::Vector3d::Zero();  ///< planned blade centre, m, world
   Eigen::Vector3d p_WS = Eigen::Vector3d::Zero();          ///< actual blade centre, m, world
   Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();      ///< actual blade orientation

@@ -7,7 +7,7 @@
 
 namespace spatula::sim {
 
-void JointTrajectory::Append(const std::string& name, const planner::NodeTrajectory& traj) {
+void JointTrajectory::Append(const std::string& name, const NodeTrajectory& traj) {
   SPATULA_DEMAND(traj.num_nodes() >= 2);
   SPATULA_DEMAND(traj.T > 0 && std::isfinite(traj.T));
   SPATULA_DEMAND(traj.qd.rows() == traj.num_nodes() && traj.qdd.rows() == traj.num_nodes() &&
@@ -35,7 +35,7 @@ int JointTrajectory::FindSegment(const std::string& name) const {
 }
 
 TrajectorySample JointTrajectory::SampleInSegment(int k, double t_s) const {
-  const planner::NodeTrajectory& n = nodes_[k];
+  const NodeTrajectory& n = nodes_[k];
   const int intervals = n.num_nodes() - 1;
   const double h = n.T / intervals;
   const double tau = std::clamp(t_s - segments_[k].start_s, 0.0, n.T);
@@ -50,8 +50,8 @@ TrajectorySample JointTrajectory::SampleInSegment(int k, double t_s) const {
   const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
   const double dd00 = 12 * s - 6, dd10 = 6 * s - 4, dd01 = -12 * s + 6, dd11 = 6 * s - 2;
 
-  const planner::JointVec<double> q0 = n.q.row(i).transpose(), q1 = n.q.row(i + 1).transpose();
-  const planner::JointVec<double> v0 = n.qd.row(i).transpose(), v1 = n.qd.row(i + 1).transpose();
+  const JointVec<double> q0 = n.q.row(i).transpose(), q1 = n.q.row(i + 1).transpose();
+  const JointVec<double> v0 = n.qd.row(i).transpose(), v1 = n.qd.row(i + 1).transpose();
   TrajectorySample out;
   out.q = h00 * q0 + h10 * h * v0 + h01 * q1 + h11 * h * v1;
   out.qd = (d00 * q0 + d01 * q1) / h + d10 * v0 + d11 * v1;

@@ -3,17 +3,17 @@
 #include <string>
 #include <vector>
 
-#include "planner/segment_nlp.h"
-#include "planner/types.h"
+#include "common/node_trajectory.h"
+#include "common/joints.h"
 
 namespace spatula::sim {
 
 /// The arm's desired state at one time.
 struct TrajectorySample {
-  planner::JointVec<double> q = planner::JointVec<double>::Zero();    ///< joint angles, size 6, rad
-  planner::JointVec<double> qd = planner::JointVec<double>::Zero();   ///< joint speeds, size 6, rad/s
-  planner::JointVec<double> qdd = planner::JointVec<double>::Zero();  ///< joint accelerations, size 6, rad/s^2
-  planner::JointVec<double> u = planner::JointVec<double>::Zero();    ///< planned torques, size 6, N m
+  JointVec<double> q = JointVec<double>::Zero();    ///< joint angles, size 6, rad
+  JointVec<double> qd = JointVec<double>::Zero();   ///< joint speeds, size 6, rad/s
+  JointVec<double> qdd = JointVec<double>::Zero();  ///< joint accelerations, size 6, rad/s^2
+  JointVec<double> u = JointVec<double>::Zero();    ///< planned torques, size 6, N m
 };
 
 /// Where one segment lies on the trajectory's time axis.
@@ -33,7 +33,7 @@ struct TrajectorySegment {
 class JointTrajectory {
  public:
   /// Appends `traj` (at least 2 nodes, T > 0) after the current end.
-  void Append(const std::string& name, const planner::NodeTrajectory& traj);
+  void Append(const std::string& name, const NodeTrajectory& traj);
 
   /// From then on the trajectory holds its state at `t_s` (at rest). Used to
   /// stop a motion short, e.g. a scoop truncated at 30 %.
@@ -54,7 +54,7 @@ class JointTrajectory {
  private:
   TrajectorySample SampleInSegment(int k, double t_s) const;
   std::vector<TrajectorySegment> segments_;
-  std::vector<planner::NodeTrajectory> nodes_;
+  std::vector<NodeTrajectory> nodes_;
   double duration_s_ = 0;
   double hold_from_s_ = -1;  ///< < 0: no hold
 };

@@ -26,7 +26,7 @@ endfunction()
 
 spatula_test(planner_robot_model_test
   SOURCES planner/robot_model_test.cc
-  LABELS unit LIBS spatula::planner spatula::sim)
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_friction_cone_test
   SOURCES planner/friction_cone_test.cc
   LABELS unit LIBS spatula::planner)
@@ -41,19 +41,16 @@ spatula_test(planner_bezier_test
   LABELS unit LIBS spatula::planner)
 spatula_test(planner_segment_nlp_test
   SOURCES planner/segment_nlp_test.cc
-  LABELS unit LIBS spatula::planner spatula::sim)
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_burger_flight_test
   SOURCES planner/burger_flight_test.cc
-  LABELS unit LIBS spatula::planner spatula::sim)
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_plan_io_test
   SOURCES planner/plan_io_test.cc
   LABELS unit LIBS spatula::planner nlohmann_json::nlohmann_json)
 spatula_test(planner_plan_verification_test
   SOURCES planner/plan_verification_test.cc
-  LABELS "integration;slow" LIBS spatula::planner spatula::sim)
-spatula_test(sim_translate_trial_test
-  SOURCES sim/translate_trial_test.cc
-  LABELS integration LIBS spatula::sim)
+  LABELS "integration;slow" LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(sim_model_loader_test
   SOURCES sim/model_loader_test.cc
   LABELS unit LIBS spatula::sim)
@@ -72,12 +69,15 @@ spatula_test(sim_judges_test
 spatula_test(sim_perturbation_test
   SOURCES sim/perturbation_test.cc
   LABELS unit LIBS spatula::sim)
-spatula_test(sim_trial_test
-  SOURCES sim/trial_test.cc
-  LABELS integration LIBS spatula::sim)
-spatula_test(sim_landing_aim_test
-  SOURCES sim/landing_aim_test.cc
-  LABELS integration LIBS spatula::sim)
+spatula_test(trials_flip_trial_test
+  SOURCES trials/flip_trial_test.cc
+  LABELS integration LIBS spatula::trials)
+spatula_test(trials_landing_aim_test
+  SOURCES trials/landing_aim_test.cc
+  LABELS integration LIBS spatula::trials)
+spatula_test(trials_translate_trial_test
+  SOURCES trials/translate_trial_test.cc
+  LABELS integration LIBS spatula::trials)
 spatula_test(vision_camera_model_test
   SOURCES vision/camera_model_test.cc
   LABELS unit LIBS spatula::vision_types)
@@ -211,3 +211,13 @@ add_test(NAME cli.run_smoke_scenario
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" run \"$2\" --out \"$1\" --jobs 2 --save-frames && test -s \"$1/report.md\" && test -s \"$1/map.png\" && test -s \"$1/frames/trial_0000/fig7.png\" && test -s \"$1/frames/trial_0000/02_after_pickup_side.png\" && grep -q '| \\*\\*total\\*\\* | \\*\\*' \"$1/report.md\""
           $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_smoke ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml)
 set_tests_properties(cli.run_smoke_scenario PROPERTIES LABELS integration)
+
+# The installed tool finds its data under PREFIX/share/spatula, not in the
+# source tree: install, move the tree elsewhere, run it from an empty folder.
+add_test(NAME cli.installed_tool_finds_its_data
+  COMMAND bash -c "set -e; rm -rf \"$1\" && ${CMAKE_COMMAND} --install \"$0\" --prefix \"$1/a\" >/dev/null && \
+    mv \"$1/a\" \"$1/b\" && mkdir -p \"$1/empty\" && cd \"$1/empty\" && \
+    \"$1/b/bin/spatula\" model | grep -q \"($1/b/share/spatula/sim/models/kitchen.xml)\" && \
+    test -s \"$1/b/share/spatula/scenarios/plots/plot_trial.py\" && test -s \"$1/b/share/spatula/scenarios/table1.yaml\""
+  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed)
+set_tests_properties(cli.installed_tool_finds_its_data PROPERTIES LABELS unit)

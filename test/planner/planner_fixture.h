@@ -9,7 +9,7 @@
 #include "planner/world.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 #include "test/test_models.h"
 
 namespace spatula::test {
@@ -26,8 +26,8 @@ struct KitchenPlanner {
     model = sim::LoadModelFromFile(KitchenModelPath(), &error);
     ASSERT_NE(model, nullptr) << error;
     ASSERT_TRUE(sim::ResolveKitchenLayout(model.get(), KitchenModelPath(), &layout, &error)) << error;
-    ASSERT_TRUE(sim::MakePlannerWorld(model.get(), layout, &world, &error)) << error;
-    burger = sim::BurgerParamsFromModel(model.get());
+    ASSERT_TRUE(trials::MakePlannerWorld(model.get(), layout, &world, &error)) << error;
+    burger = trials::BurgerParamsFromModel(model.get());
   }
 };
 

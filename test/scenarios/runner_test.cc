@@ -56,7 +56,10 @@ nlohmann::json WithoutTimes(nlohmann::json j) {
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto& [k, v] : j.items()) {
-      if (k != "solve_time_s" && k != "wall_time_s") out[k] = WithoutTimes(v);
+      // The wall-clock fields: the only ones that differ between runs.
+      if (k != "solve_time_s" && k != "wall_time_s" && k != "forward_model_s" && k != "planning_time_s") {
+        out[k] = WithoutTimes(v);
+      }
     }
     return out;
   }

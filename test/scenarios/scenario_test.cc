@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "common/demand.h"
+#include "common/resources.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -167,7 +168,7 @@ TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
   for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "stress.yaml", "translate.yaml", "smoke.yaml"}) {
-    const std::string path = (std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / name).string();
+    const std::string path = FindResource(std::string("scenarios/") + name);
     std::string error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
     ASSERT_TRUE(s.has_value()) << error;
@@ -175,7 +176,7 @@ TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
   }
   std::string error;
   const std::optional<Scenario> table1 =
-      LoadScenario((std::filesystem::path(SPATULA_SOURCE_DIR) / "scenarios" / "table1.yaml").string(), &error);
+      LoadScenario(FindResource("scenarios/table1.yaml"), &error);
   ASSERT_TRUE(table1.has_value());
   EXPECT_EQ(table1->locations.size(), 10u);
   EXPECT_EQ(DrawTrials(*table1).size(), 100u);

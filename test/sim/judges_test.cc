@@ -9,9 +9,9 @@
 #include "sim/contacts.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "sim/kitchen.h"
 #include "sim/tracker.h"
-#include "sim/trial.h"
+#include "sim/track_and_judge.h"
 #include "test/test_models.h"
 
 namespace spatula::sim {
@@ -113,14 +113,14 @@ class HandPlacedBurgerTest : public ::testing::Test {
   // Lays the burger at (x, y), upside down or not, and settles it for 0.5 s.
   void PlaceAndSettle(double x, double y, bool upside_down) {
     PlaceBurgerFlat(model_.get(), data_.get(), layout_, Eigen::Vector3d(x, y, layout_.grill_height_m),
-                    BurgerParamsFromModel(model_.get()).thickness_m);
+                    BurgerFromModel(model_.get()).thickness_m);
     if (upside_down) {
       mjtNum* quat = data_->qpos + model_->jnt_qposadr[layout_.burger_joint_id] + 3;
       quat[0] = 0;
       quat[1] = 1;  // half a turn about world x
       quat[2] = quat[3] = 0;
     }
-    planner::NodeTrajectory hold;
+    NodeTrajectory hold;
     hold.T = 0.5;
     hold.q.resize(2, 6);
     for (int j = 0; j < 6; ++j) hold.q.col(j).setConstant(data_->qpos[layout_.qpos_adr[j]]);

@@ -9,7 +9,7 @@
 
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "sim/kitchen.h"
 #include "test/test_models.h"
 
 namespace spatula::sim {
@@ -57,7 +57,7 @@ TEST_F(PerturbationTest, RescalesTheBurgerAsAUniformDisc) {
   p.burger_diameter_m = 0.104;
   std::string error;
   ASSERT_TRUE(ApplyWorldPerturbation(model_.get(), layout_, p, &error)) << error;
-  const planner::BurgerParams b = BurgerParamsFromModel(model_.get());
+  const BurgerSpec b = BurgerFromModel(model_.get());
   EXPECT_DOUBLE_EQ(b.diameter_m, 0.104);  // the judges see the true burger
   EXPECT_DOUBLE_EQ(b.mass_kg, 0.13);
   const int body = layout_.burger_body_id;

@@ -52,8 +52,8 @@ KitchenLayout SixHingesLayout(const mjModel* m) {
 }
 
 // A trajectory that holds q at rest for T seconds.
-planner::NodeTrajectory Constant(const planner::JointVec<double>& q, double T) {
-  planner::NodeTrajectory n;
+NodeTrajectory Constant(const JointVec<double>& q, double T) {
+  NodeTrajectory n;
   n.T = T;
   n.q = q.transpose().replicate(2, 1);
   n.qd.setZero(2, 6);
@@ -76,7 +76,7 @@ TEST(TrackerTest, PdStepResponseMatchesTheClosedForm) {
   options.kp_nm_per_rad.setConstant(kKp);
   options.kd_nm_s_per_rad.setConstant(kd);
   JointTrajectory traj;
-  traj.Append("hold", Constant(planner::JointVec<double>::Constant(kStep), 2.0));
+  traj.Append("hold", Constant(JointVec<double>::Constant(kStep), 2.0));
   Tracker tracker(model.get(), data.get(), layout, &traj, options);
 
   // Control computed once per 1 ms Euler step: errors of order w dt = 1 % of
@@ -106,7 +106,7 @@ TEST(TrackerTest, SaturationIsCountedAndControlsClamped) {
   }
   DataPtr data = MakeData(model.get());
   JointTrajectory traj;
-  traj.Append("hold", Constant(planner::JointVec<double>::Constant(1.0), 0.1));
+  traj.Append("hold", Constant(JointVec<double>::Constant(1.0), 0.1));
   Tracker tracker(model.get(), data.get(), SixHingesLayout(model.get()), &traj, TrackerOptions{});
   tracker.RunUntil(0.1);
   EXPECT_LE(std::abs(data->ctrl[0]), 1.0);
@@ -140,12 +140,12 @@ TEST(TrackerTest, TracksASmoothMoveWithTheBladeWithinHalfAMillimetre) {
   mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
   mj_forward(model.get(), data.get());
 
-  planner::JointVec<double> q0, delta;
+  JointVec<double> q0, delta;
   for (int j = 0; j < 6; ++j) q0[j] = data->qpos[layout.qpos_adr[j]];
   delta << 0.4, -0.1, 0.15, 0.3, 0.3, 0.5;
   constexpr int kNodes = 21;
   constexpr double kT = 1.0;
-  planner::NodeTrajectory n;
+  NodeTrajectory n;
   n.T = kT;
   n.q.resize(kNodes, 6);
   n.qd.resize(kNodes, 6);

@@ -7,8 +7,6 @@
 namespace spatula::sim {
 namespace {
 
-using planner::JointVec;
-using planner::NodeTrajectory;
 
 // Round-off of the Hermite basis evaluated in double precision.
 constexpr double kExactTol = 1e-12;

@@ -6,13 +6,11 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "planner/sequence_planner.h"
-#include "planner/world.h"
-#include "sim/judges.h"
 #include "sim/kitchen.h"
 #include "sim/tracker.h"
+#include "trials/trial_planner.h"
 
-namespace spatula::sim {
+namespace spatula::trials {
 
 /// Closing the flip's landing aim with a forward model. The planner aims a
 /// ballistic landing from the release (planner/burger_flight.h), but its
@@ -47,27 +45,28 @@ struct LandingAimReport {
   /// blade frame at the end of the pickup, m (the planner assumes
   /// PlannerOptions::flip_burger_on_blade_S, raised by the half thicknesses).
   Eigen::Vector3d p_SB_after_pickup = Eigen::Vector3d::Zero();
-  /// The aim offset (PlannerOptions::flip_aim_offset_W) of the final plan, m.
+  /// The aim offset (FlipRequest::aim_offset_W) of the final plan, m.
   Eigen::Vector2d aim_offset_W = Eigen::Vector2d::Zero();
-  double wall_time_s = 0;  ///< simulations and replans, s
+  double wall_time_s = 0;     ///< simulations and replans, s
+  double solve_time_s = 0;    ///< of the replans alone (flip and turn back), s
+  double forward_model_s = 0; ///< of the forward simulations alone, s
   std::string message;
 };
 
 /// Simulates `*plan` (go_to, scoop, pickup, flip, turn_back from the home
 /// keyframe) in `nominal_model`, the world as the planner believes it to be,
-/// with the burger flat at `p_b` (m, world, bottom centre); judges where the
-/// flip lands against p_b; while the miss exceeds the tolerance, replans flip
-/// and turn_back (from the pickup's end, warm-started from the previous
-/// solution) with the aim shifted by minus the accumulated miss, and
-/// simulates again. Does nothing more if the nominal pickup does not hold
-/// the burger on the blade (there is no flip to predict). Leaves `*plan` with the flip whose prediction misses
-/// least (unchanged if no replan helps or a replan fails). `options` are the
-/// planner options the plan was made with. `nominal_model` is not modified.
-LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const KitchenLayout& layout,
-                                            const planner::PlannerWorld& world,
-                                            const planner::PlannerOptions& options,
-                                            const planner::BurgerParams& burger, const Eigen::Vector3d& p_b,
-                                            const TrackerOptions& tracker, const LandingAimOptions& aim,
-                                            planner::Plan* plan);
+/// with the burger flat at request.p_b_W (m, world, bottom centre); judges
+/// where the flip lands against p_b; while the miss exceeds the tolerance,
+/// replans the flip through `planner` (from the pickup's end) with the aim
+/// shifted by minus the accumulated miss, and simulates again. Does nothing
+/// more if the nominal pickup does not hold the burger on the blade (there
+/// is no flip to predict). Leaves `*plan` with the flip whose prediction
+/// misses least and a turn back planned from its end (unchanged if no
+/// replan helps or a replan fails). `burger_thickness_m` is the believed
+/// burger's. `nominal_model` is not modified.
+LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const sim::KitchenLayout& layout,
+                                            TrialPlanner* planner, const FlipRequest& request,
+                                            double burger_thickness_m, const sim::TrackerOptions& tracker,
+                                            const LandingAimOptions& aim, PlannedMotion* plan);
 
-}  // namespace spatula::sim
+}  // namespace spatula::trials

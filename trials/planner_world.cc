@@ -1,18 +1,15 @@
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 
+#include <cmath>
 #include <optional>
 
 #include "common/demand.h"
 
-namespace spatula::sim {
-namespace {
-
-double Numeric(const mjModel* m, const char* name, double fallback) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
-  return (id >= 0 && m->numeric_size[id] >= 1) ? m->numeric_data[m->numeric_adr[id]] : fallback;
-}
-
-}  // namespace
+namespace spatula::trials {
+using sim::KitchenLayout;
+using sim::kMotorNames;
+using sim::kNumArmJoints;
+using sim::kSpatulaSiteName;
 
 bool MakePlannerWorld(const mjModel* m, const KitchenLayout& layout, planner::PlannerWorld* world,
                       std::string* error) {
@@ -41,11 +38,12 @@ bool MakePlannerWorld(const mjModel* m, const KitchenLayout& layout, planner::Pl
 }
 
 planner::BurgerParams BurgerParamsFromModel(const mjModel* m) {
+  const sim::BurgerSpec spec = sim::BurgerFromModel(m);
   planner::BurgerParams b;
-  b.diameter_m = Numeric(m, "burger_diameter", b.diameter_m);
-  b.thickness_m = Numeric(m, "burger_thickness", b.thickness_m);
-  b.mass_kg = Numeric(m, "burger_mass", b.mass_kg);
+  b.diameter_m = spec.diameter_m;
+  b.thickness_m = spec.thickness_m;
+  b.mass_kg = spec.mass_kg;
   return b;
 }
 
-}  // namespace spatula::sim
+}  // namespace spatula::trials

@@ -7,15 +7,15 @@
 #include "planner/world.h"
 #include "sim/kitchen.h"
 
-namespace spatula::sim {
+namespace spatula::trials {
 
 /// The planner's view of a kitchen world: robot model from the mjModel, limits
 /// (speeds from the custom numeric, torques from the motors' ctrlrange), the
 /// home keyframe, grill height and blade size. False with `*error` on failure.
-bool MakePlannerWorld(const mjModel* model, const KitchenLayout& layout,
-                      planner::PlannerWorld* world, std::string* error);
+bool MakePlannerWorld(const mjModel* model, const sim::KitchenLayout& layout, planner::PlannerWorld* world,
+                      std::string* error);
 
 /// The burger's size and mass from the model's custom numerics (defaults if absent).
 planner::BurgerParams BurgerParamsFromModel(const mjModel* model);
 
-}  // namespace spatula::sim
+}  // namespace spatula::trials

@@ -1,4 +1,4 @@
-#include "sim/trial.h"
+#include "sim/track_and_judge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,18 +8,8 @@
 
 #include "common/demand.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
 
 namespace spatula::sim {
-namespace {
-
-bool FrictionOk(double mu, const char* name, std::ostringstream* msg) {
-  if (std::isnan(mu) || (std::isfinite(mu) && mu >= 0 && mu <= 10)) return true;
-  *msg << name << " = " << mu << " must be in [0, 10]";
-  return false;
-}
-
-}  // namespace
 
 bool JudgeOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
@@ -30,22 +20,6 @@ bool JudgeOptions::IsValid(std::string* error) const {
   } else if (!(flip.landing_margin_m > 0)) {
     msg << "landing_margin_m = " << flip.landing_margin_m << " m must be > 0";
   }
-  if (error) *error = msg.str();
-  return msg.str().empty();
-}
-
-bool TrialOptions::IsValid(std::string* error) const {
-  std::ostringstream msg;
-  FrictionOk(blade_friction, "blade friction", &msg) && FrictionOk(grill_friction, "grill friction", &msg);
-  std::string sub;
-  if (msg.str().empty() && !perturbation.IsValid(&sub)) msg << "perturbation: " << sub;
-  if (msg.str().empty() && !(std::isnan(planner_grill_height_m) || std::isfinite(planner_grill_height_m))) {
-    msg << "planner_grill_height_m = " << planner_grill_height_m << " must be finite (or NaN)";
-  }
-  if (msg.str().empty() && !planner.IsValid(&sub)) msg << "planner: " << sub;
-  if (msg.str().empty() && !tracker.IsValid(&sub)) msg << sub;
-  if (msg.str().empty() && !judge.IsValid(&sub)) msg << sub;
-  if (msg.str().empty() && !landing_aim.IsValid(&sub)) msg << sub;
   if (error) *error = msg.str();
   return msg.str().empty();
 }
@@ -91,12 +65,12 @@ void SeatBurgerOnBlade(const mjModel* model, mjData* data, const KitchenLayout& 
   mj_forward(model, data);
 }
 
-TrialResult TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
+JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                           const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
                           const JudgeOptions& judge, const SegmentEndHook& on_segment_end) {
-  TrialResult out;
+  JudgedRun out;
   out.segments = trajectory.segments();
-  const planner::BurgerParams burger = BurgerParamsFromModel(model);
+  const BurgerSpec burger = BurgerFromModel(model);
   mj_forward(model, data);
   Eigen::Vector3d p_WB0;
   ReadBurgerPose(data, layout, &p_WB0, nullptr);
@@ -207,96 +181,6 @@ TrialResult TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayou
   out.tracking = tracker.Result();
   out.bad_contacts = bad.contacts();
   return out;
-}
-
-TrialResult RunTrial(const std::string& model_path, const TrialOptions& options) {
-  TrialResult out;
-  out.burger_true_W = options.burger_p_W;
-  std::string error;
-  auto bad_input = [&](const std::string& why) {
-    out.status = TrialResult::Status::kBadInput;
-    out.message = why;
-    return out;
-  };
-  if (!options.IsValid(&error)) return bad_input(error);
-  ModelPtr model = LoadModelFromFile(model_path, &error);
-  if (!model) return bad_input(error);
-  KitchenLayout layout;
-  if (!ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
-  // The world as the planner believes it to be, for the landing aim's
-  // forward model: copied before anything of the trial's is changed.
-  ModelPtr nominal(mj_copyModel(nullptr, model.get()));
-
-  // The planner's world and burger come from the nominal model: the robot
-  // knows its kitchen as designed, not this trial's variation of it.
-  planner::PlannerWorld world;
-  if (!MakePlannerWorld(model.get(), layout, &world, &error)) return bad_input(error);
-  const KitchenLayout nominal_layout = layout;
-  const planner::BurgerParams burger = BurgerParamsFromModel(model.get());
-  // The truth the simulator runs, before anything is planned or simulated.
-  WorldPerturbation truth = options.perturbation;
-  if (!std::isnan(options.blade_friction)) truth.blade_friction = options.blade_friction;
-  if (!std::isnan(options.grill_friction)) truth.grill_friction = options.grill_friction;
-  if (!ApplyWorldPerturbation(model.get(), layout, truth, &error)) return bad_input(error);
-  if (!ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
-
-  if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return bad_input(error);
-  planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = model->geom_friction[3 * layout.blade_geom_id];
-  if (!planner_options.IsValid(&error)) return bad_input(error);
-
-  // The arm at home, the burger flat at its true location, everything at rest.
-  DataPtr data = MakeData(model.get());
-  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W, BurgerParamsFromModel(model.get()).thickness_m);
-  mj_forward(model.get(), data.get());
-
-  // What the planner gets: the truth, or what locate_burger (the camera) says,
-  // in x-y; the grill height it is told in z.
-  out.burger_planned_W = options.burger_p_W;
-  if (options.locate_burger) {
-    Eigen::Vector3d located;
-    const bool found =
-        options.locate_burger(model.get(), data.get(), nominal_layout, &located, &out.locate_message);
-    mj_forward(model.get(), data.get());
-    if (!found || !planner::ValidateBurgerLocation(world, located, &error)) {
-      out.status = TrialResult::Status::kPlanFailed;
-      out.message = "locating the burger failed: " + (found ? error : out.locate_message);
-      return out;
-    }
-    out.burger_planned_W = located;
-  }
-  if (!std::isnan(options.planner_grill_height_m)) out.burger_planned_W.z() = options.planner_grill_height_m;
-  planner::SegmentStart start;
-  for (int j = 0; j < kNumArmJoints; ++j) start.q[j] = data->qpos[layout.qpos_adr[j]];
-  planner::Plan plan = planner::PlanPickupAndFlip(world, planner_options, burger, out.burger_planned_W, start);
-  // The planner is told the blade's friction (its cone uses it); the rest of
-  // the nominal world is the model's own.
-  nominal->geom_friction[3 * layout.blade_geom_id] = planner_options.mu;
-  const LandingAimReport aim = AimLandingWithForwardModel(nominal.get(), nominal_layout, world, planner_options, burger,
-                                                          out.burger_planned_W, options.tracker,
-                                                          options.landing_aim, &plan);
-  for (const planner::PlannedSegment& s : plan.segments) {
-    out.planning.push_back({s.name, s.result.status_name, s.result.success, s.result.solve_time_s, s.result.trajectory.T});
-  }
-  if (!plan.success) {
-    out.status = TrialResult::Status::kPlanFailed;
-    out.message = "planning failed: " + plan.message;
-    return out;
-  }
-
-  JointTrajectory trajectory;
-  for (const planner::PlannedSegment& s : plan.segments) trajectory.Append(s.name, s.result.trajectory);
-  TrialResult judged =
-      TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker, options.judge, options.on_segment_end);
-  judged.status = TrialResult::Status::kOk;
-  judged.burger_true_W = out.burger_true_W;
-  judged.burger_planned_W = out.burger_planned_W;
-  judged.locate_message = out.locate_message;
-  judged.planning = out.planning;
-  judged.landing_aim = aim;
-  judged.message = judged.tracking.message;
-  return judged;
 }
 
 }  // namespace spatula::sim

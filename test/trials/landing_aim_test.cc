@@ -1,4 +1,5 @@
-#include "sim/landing_aim.h"
+#include "trials/landing_aim.h"
+#include "trials/collocation_planner.h"
 
 #include <cmath>
 #include <string>
@@ -7,20 +8,22 @@
 #include <gtest/gtest.h>
 
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
-#include "sim/trial.h"
+#include "trials/planner_world.h"
+#include "trials/flip_trial.h"
+#include "sim/track_and_judge.h"
 #include "test/test_models.h"
 
-namespace spatula::sim {
+namespace spatula::trials {
 namespace {
+using namespace spatula::sim;
 
 using ::testing::HasSubstr;
 
 // Table I, row 2, at the nominal grill height (as in trial_test.cc).
 const Eigen::Vector3d kTableIBurger(0.75, 0.0, 0.072);
 
-void ExpectLandedUpsideDownWithinTheMargin(const TrialResult& r) {
-  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+void ExpectLandedUpsideDownWithinTheMargin(const FlipTrialResult& r) {
+  ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
   EXPECT_TRUE(r.scoop.success) << r.scoop.message;
   EXPECT_TRUE(r.pickup.success) << r.pickup.message;
   ASSERT_TRUE(r.judged_flip);
@@ -34,9 +37,9 @@ void ExpectLandedUpsideDownWithinTheMargin(const TrialResult& r) {
 // The whole loop as a trial runs it: plan, aim with the forward model, track
 // in MuJoCo, judge. Measured: lands 1-2 mm from the spot after one replan.
 TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = kTableIBurger;
-  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
   ExpectLandedUpsideDownWithinTheMargin(r);
 
   const LandingAimReport& aim = r.landing_aim;
@@ -45,6 +48,12 @@ TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
   ASSERT_EQ(aim.predicted_flipped.size(), aim.predicted_miss_W.size());
   EXPECT_LE(aim.replans, options.landing_aim.max_replans);
   EXPECT_GT(aim.wall_time_s, 0.0);
+  // Replans and forward simulations are timed apart, and the trial's total
+  // planning time counts the replans.
+  EXPECT_GT(aim.forward_model_s, 0.0);
+  EXPECT_NEAR(aim.forward_model_s + aim.solve_time_s, aim.wall_time_s, 1e-9);
+  if (aim.replans > 0) EXPECT_GT(aim.solve_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(r.total_solve_time_s(), r.plan_solve_time_s + aim.solve_time_s);
   // The nominal world is this trial's world (no perturbation): the miss of
   // the kept plan, predicted there, is within the tolerance, and the trial
   // lands near the prediction (the simulations differ only by solver warm
@@ -66,10 +75,10 @@ TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
 // The planner's ballistic aim alone (no forward model) already lands within
 // the margin here (measured 1.2 and 2.3 cm in x and y).
 TEST(LandingAimTest, PlannersBallisticAimAloneLandsWithinTheMargin) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = kTableIBurger;
   options.landing_aim.enabled = false;
-  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
   ExpectLandedUpsideDownWithinTheMargin(r);
   EXPECT_FALSE(r.landing_aim.ran);
   EXPECT_EQ(r.landing_aim.replans, 0);
@@ -84,17 +93,19 @@ TEST(LandingAimTest, DisabledOrWithoutAFlipLeavesThePlanAlone) {
   ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
   planner::PlannerWorld world;
   ASSERT_TRUE(MakePlannerWorld(model.get(), layout, &world, &error)) << error;
-  planner::Plan plan;  // failed: no segments
+  CollocationPlanner planner(world, planner::PlannerOptions{}, BurgerParamsFromModel(model.get()));
+  PlannedMotion plan;  // failed: no segments
+  FlipRequest request;
+  request.p_b_W = kTableIBurger;
+  const double thickness = BurgerParamsFromModel(model.get()).thickness_m;
   LandingAimOptions aim;
-  LandingAimReport report = AimLandingWithForwardModel(model.get(), layout, world, planner::PlannerOptions{},
-                                                       BurgerParamsFromModel(model.get()), kTableIBurger,
-                                                       TrackerOptions{}, aim, &plan);
+  LandingAimReport report =
+      AimLandingWithForwardModel(model.get(), layout, &planner, request, thickness, TrackerOptions{}, aim, &plan);
   EXPECT_FALSE(report.ran);
   EXPECT_THAT(report.message, HasSubstr("no pickup-and-flip plan"));
   EXPECT_TRUE(plan.segments.empty());
   aim.enabled = false;
-  report = AimLandingWithForwardModel(model.get(), layout, world, planner::PlannerOptions{},
-                                      BurgerParamsFromModel(model.get()), kTableIBurger, TrackerOptions{}, aim, &plan);
+  report = AimLandingWithForwardModel(model.get(), layout, &planner, request, thickness, TrackerOptions{}, aim, &plan);
   EXPECT_FALSE(report.ran);
   EXPECT_EQ(report.message, "off");
 }
@@ -112,12 +123,12 @@ TEST(LandingAimTest, BadOptionsAreRejectedWithTheValueAndTheBound) {
   EXPECT_THAT(error, HasSubstr("tolerance_m = 0 m must be in (0, 0.05)"));
 
   // And through a trial, before anything is planned.
-  TrialOptions options;
+  FlipTrialOptions options;
   options.landing_aim.max_replans = 9;
-  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
-  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
   EXPECT_THAT(r.message, HasSubstr("max_replans = 9 must be in [0, 5]"));
 }
 
 }  // namespace
-}  // namespace spatula::sim
+}  // namespace spatula::trials

@@ -1,4 +1,5 @@
-#include "sim/trial.h"
+#include "trials/flip_trial.h"
+#include "sim/track_and_judge.h"
 
 #include <cmath>
 #include <limits>
@@ -10,11 +11,12 @@
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "sim/planner_world.h"
+#include "trials/planner_world.h"
 #include "test/test_models.h"
 
-namespace spatula::sim {
+namespace spatula::trials {
 namespace {
+using namespace spatula::sim;
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
@@ -74,13 +76,13 @@ constexpr double kUntouchedDriftM = 0.001;
 // Before the scoop was made to advance steadily tip-first, the torque-optimal
 // scoop met the burger flat at 0.5-1.3 m/s and shoved it along the grill.
 TEST_F(PlannedTrialTest, PlannedScoopAndPickupAtTableILocationPass) {
-  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
+  const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
   EXPECT_TRUE(r.scoop.success) << r.scoop.message;
   EXPECT_TRUE(r.pickup.success) << r.pickup.message;
 }
 
 TEST_F(PlannedTrialTest, PlannedScoopIsJudgedAndTrackedClosely) {
-  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
+  const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
   ASSERT_TRUE(r.judged_scoop && r.judged_pickup);
   EXPECT_FALSE(r.judged_flip);
   // The verdicts agree with their measurements.
@@ -99,7 +101,7 @@ TEST_F(PlannedTrialTest, ScoopStoppedShortLeavesTheBurgerOnTheGrill) {
   JointTrajectory traj = FirstSegments(3);
   const TrajectorySegment& scoop = traj.segments()[traj.FindSegment("scoop")];
   traj.HoldFrom(scoop.start_s + 0.3 * scoop.duration_s);
-  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
+  const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
   ASSERT_TRUE(r.judged_scoop);
   EXPECT_FALSE(r.scoop.success);
   EXPECT_LT(r.scoop.overlap_fraction, 0.5) << r.scoop.message;
@@ -118,14 +120,14 @@ TEST_F(PlannedTrialTest, ScoopStoppedShortLeavesTheBurgerOnTheGrill) {
 TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
   // From home, a smooth move that lowers the wrist into the grill's front
   // edge (link5 ends 0.14 m deep in the grill if nothing stopped it).
-  planner::NodeTrajectory n;
+  NodeTrajectory n;
   constexpr int kNodes = 11;
   n.T = 1.5;
   n.q.resize(kNodes, 6);
   n.qd.resize(kNodes, 6);
   n.qdd.setZero(kNodes, 6);
   n.u.setZero(kNodes, 6);
-  planner::JointVec<double> q0, q1;
+  JointVec<double> q0, q1;
   for (int j = 0; j < 6; ++j) q0[j] = data_->qpos[layout_.qpos_adr[j]];
   q1 << 0, 1.1, 0.3, 0, 2.0, 0;
   for (int i = 0; i < kNodes; ++i) {
@@ -136,7 +138,7 @@ TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
   }
   JointTrajectory traj;
   traj.Append("go_to", n);
-  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
+  const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
   ASSERT_FALSE(r.bad_contacts.empty());
   bool link_on_grill = false;
   for (const BadContact& c : r.bad_contacts) {
@@ -151,7 +153,7 @@ TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
 TEST_F(PlannedTrialTest, SeatedFlipReportsContactReleaseAndLanding) {
   JudgeOptions judge;
   judge.seat_burger_before_flip = true;
-  const TrialResult r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(5), TrackerOptions{}, judge);
+  const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(5), TrackerOptions{}, judge);
   ASSERT_TRUE(r.judged_flip && r.burger_seated);
   // Seated on the blade, it rides the first part of the flip at least.
   EXPECT_GT(r.flip.contact_fraction, 0.3) << r.flip.paper_message;
@@ -170,10 +172,10 @@ TEST_F(PlannedTrialTest, SeatedFlipReportsContactReleaseAndLanding) {
 }
 
 TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = kTableIBurger;
-  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
   ASSERT_EQ(r.planning.size(), 5u);
   EXPECT_EQ(r.planning[3].name, "flip");
   EXPECT_TRUE(r.judged_scoop && r.judged_pickup && r.judged_flip);
@@ -190,14 +192,14 @@ TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
 // (0.72 / 0.35: the paper's scoop from rest slid under it only while the
 // grill gripped the patty about twice as hard as the blade did).
 TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
   options.perturbation.grill_friction = 0.72;
   options.perturbation.blade_friction = 0.35;
   options.perturbation.burger_mass_kg = 0.12;
   options.perturbation.burger_diameter_m = 0.102;
-  const TrialResult r = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(r.status, TrialResult::Status::kOk) << r.message;
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
   EXPECT_TRUE(r.scoop.success) << r.scoop.message;
   EXPECT_TRUE(r.pickup.success) << r.pickup.message;
   EXPECT_TRUE(r.flip.success) << r.flip.message;
@@ -213,20 +215,20 @@ void ExpectScoopSlidesUnderWithOneAndShovesWithTheOther(const Eigen::Vector3d& p
                                                         double blade_friction,
                                                         const planner::PlannerOptions& slides,
                                                         const planner::PlannerOptions& shoves, double min_shove_m) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = p_b;
   options.perturbation.grill_friction = grill_friction;
   options.perturbation.blade_friction = blade_friction;
   options.landing_aim.enabled = false;
   options.planner = slides;
-  const TrialResult under = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(under.status, TrialResult::Status::kOk) << under.message;
+  const FlipTrialResult under = RunFlipTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(under.status, FlipTrialResult::Status::kOk) << under.message;
   EXPECT_TRUE(under.scoop.success) << under.scoop.message;
   EXPECT_TRUE(under.pickup.success) << under.pickup.message;
 
   options.planner = shoves;
-  const TrialResult shoved = RunTrial(test::KitchenModelPath(), options);
-  ASSERT_EQ(shoved.status, TrialResult::Status::kOk) << shoved.message;
+  const FlipTrialResult shoved = RunFlipTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(shoved.status, FlipTrialResult::Status::kOk) << shoved.message;
   EXPECT_FALSE(shoved.scoop.success) << shoved.scoop.message;
   EXPECT_GT(shoved.scoop.p_SB.x(), under.scoop.p_SB.x() + min_shove_m);
 }
@@ -262,23 +264,23 @@ TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
 }
 
 TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
-  TrialOptions options;
+  FlipTrialOptions options;
   options.burger_p_W = Eigen::Vector3d(1.9, 0, 0.072);
-  TrialResult r = RunTrial(test::KitchenModelPath(), options);
-  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
   EXPECT_THAT(r.message, HasSubstr("x = 1.9 m is outside the grill"));
 
   options.burger_p_W = Eigen::Vector3d(0.75, std::numeric_limits<double>::quiet_NaN(), 0.072);
-  r = RunTrial(test::KitchenModelPath(), options);
-  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  r = RunFlipTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
   EXPECT_THAT(r.message, HasSubstr("y = nan is not a finite number"));
 
   options.burger_p_W = kTableIBurger;
   options.blade_friction = -1;
-  r = RunTrial(test::KitchenModelPath(), options);
-  EXPECT_EQ(r.status, TrialResult::Status::kBadInput);
+  r = RunFlipTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
   EXPECT_THAT(r.message, HasSubstr("blade friction = -1 must be in [0, 10]"));
 }
 
 }  // namespace
-}  // namespace spatula::sim
+}  // namespace spatula::trials

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "sim/contacts.h"
+#include "sim/judges.h"
+#include "sim/kitchen.h"
+#include "sim/tracker.h"
+#include "sim/trajectory.h"
+
+namespace spatula::sim {
+
+/// How to judge a tracked run (Section V).
+struct JudgeOptions {
+  /// Where the flipped burger should land, m, world; NaN: where it started.
+  Eigen::Vector2d landing_target_xy_W = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The flip is judged this long after the flip segment ends, s (the arm
+  /// meanwhile runs turn_back) ...
+  double flip_settle_s = 1.0;
+  /// ... or, if the burger still moves faster than this, m/s, when it is, up
+  /// to flip_settle_s more.
+  double settled_speed_m_s = 0.01;
+  FlipCriteria flip;
+  /// Diagnostic: at the end of pickup, lay the burger centred on the blade
+  /// (its z along the blade normal, moving with the blade) so that the flip
+  /// is judged on its own even when scoop or pickup failed. Writes only the
+  /// burger's qpos/qvel; the arm stays driven by its motors.
+  bool seat_burger_before_flip = false;
+  bool IsValid(std::string* error) const;
+};
+
+/// What the burger did after the flip started (times from the flip's start, s).
+struct FlipEvents {
+  double last_blade_contact_s = -1;  ///< last step with burger-blade contact; -1 never
+  double landing_s = -1;  ///< first contact with the grill or the world after that; -1 none (or never on the blade)
+  Eigen::Vector3d p_WB_landing = Eigen::Vector3d::Zero();  ///< burger centre then, m, world
+  double top_face_z_landing = 0;  ///< world z of the burger's z axis then
+  double max_height_m = 0;  ///< highest burger centre z during the flip and settling, m, world
+};
+
+/// The verdicts of a tracked run; a judge that did not run (its segment is
+/// absent) has judged_* false.
+struct JudgedRun {
+  bool judged_scoop = false, judged_pickup = false, judged_flip = false;
+  ScoopVerdict scoop;
+  PickupVerdict pickup;
+  FlipVerdict flip;
+  FlipEvents flip_events;
+  TrackingResult tracking;
+  std::vector<TrajectorySegment> segments;
+  std::vector<BadContact> bad_contacts;
+  bool burger_seated = false;  ///< JudgeOptions::seat_burger_before_flip was applied
+};
+
+/// Lays the burger of `data` centred on the blade, its bottom face on the
+/// blade's top face, with the blade's velocity at that point; then mj_forward.
+void SeatBurgerOnBlade(const mjModel* model, mjData* data, const KitchenLayout& layout, double burger_thickness_m);
+
+/// Lays the burger of `data` flat with its bottom centre at `p_W` (m, world), at rest.
+void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& layout, const Eigen::Vector3d& p_W,
+                     double burger_thickness_m);
+
+/// Called as each segment of the trajectory ends, e.g. to save a frame.
+using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
+
+/// Tracks `trajectory` in `data` from its current state and runs the judges
+/// at the ends of the segments named scoop, pickup and flip (those present),
+/// then holds the end state until the flip is judged, and tracks the rest.
+JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
+                        const JointTrajectory& trajectory, const TrackerOptions& tracker,
+                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {});
+
+}  // namespace spatula::sim

@@ -1,0 +1,19 @@
+# The closed loop: the only library that uses planner, sim and vision
+# together (locate, plan, aim, track, judge, record).
+add_library(spatula_trials
+  trial_planner.cc
+  collocation_planner.cc
+  planner_world.cc
+  landing_aim.cc
+  camera_locator.cc
+  frame_saver.cc
+  flip_trial.cc
+  translate_trial.cc
+  trial_record.cc
+  plots.cc
+)
+add_library(spatula::trials ALIAS spatula_trials)
+target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spatula_trials
+  PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
+  PRIVATE spatula::vision)

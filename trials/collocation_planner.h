@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+
+#include "planner/world.h"
+#include "trials/trial_planner.h"
+
+namespace spatula::trials {
+
+/// The paper's planner (planner/): direct collocation, one NLP per
+/// sub-behaviour, chained by end-point continuity. It plans in `world` with
+/// `options` (its friction cone uses options.mu) for a burger described by
+/// `burger`: all three are what the robot believes.
+class CollocationPlanner : public TrialPlanner {
+ public:
+  CollocationPlanner(planner::PlannerWorld world, planner::PlannerOptions options, planner::BurgerParams burger);
+
+  std::string name() const override { return "collocation"; }
+  bool ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, std::string* error) const override;
+  PlannedMotion PlanPickupAndFlip(const FlipRequest& request) override;
+  /// Warm-started from `plan`'s flip.
+  PlannedMotionSegment ReplanFlip(const FlipRequest& request, const PlannedMotion& plan) override;
+  PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) override;
+  PlannedMotionSegment PlanTranslate(const TranslateRequest& request) override;
+  bool FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const override;
+
+  const planner::PlannerWorld& world() const { return world_; }
+  const planner::PlannerOptions& options() const { return options_; }
+
+ private:
+  planner::PlannerOptions OptionsFor(const FlipRequest& request) const;
+  planner::PlannerWorld world_;
+  planner::PlannerOptions options_;
+  planner::BurgerParams burger_;
+};
+
+}  // namespace spatula::trials

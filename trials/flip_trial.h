@@ -1,0 +1,95 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "planner/world.h"
+#include "sim/kitchen.h"
+#include "sim/perturbation.h"
+#include "sim/track_and_judge.h"
+#include "sim/tracker.h"
+#include "trials/landing_aim.h"
+#include "trials/trial_planner.h"
+
+namespace spatula::trials {
+
+/// Where the robot is told the burger is (bottom centre, m, world): called
+/// once with the arm at home and the burger placed, e.g. to render the
+/// overhead camera and detect it. `layout` is the nominal kitchen's.
+using BurgerLocator = std::function<bool(const mjModel*, mjData*, const sim::KitchenLayout& layout,
+                                         Eigen::Vector3d* p_b_W, std::string* message)>;
+
+/// A flip trial (Section V): the burger flat on the grill, located, a
+/// pickup-and-flip planned for where it was located, aimed, tracked, judged.
+struct FlipTrialOptions {
+  /// Burger bottom centre, m, world (z = grill height).
+  Eigen::Vector3d burger_p_W = Eigen::Vector3d(0.75, 0.0, 0.072);
+  /// friction[0] of the blade and grill geoms; NaN keeps the model's. The
+  /// planner's cone uses the blade's.
+  double blade_friction = std::numeric_limits<double>::quiet_NaN();
+  double grill_friction = std::numeric_limits<double>::quiet_NaN();
+  /// The trial's world: the truth the simulator runs (applied after the
+  /// planner's world is built from the nominal model). blade_friction and
+  /// grill_friction above, when set, override its frictions.
+  sim::WorldPerturbation perturbation;
+  /// The grill height the planner is told, m: the z of the p_b it plans for
+  /// (Table I gives it per location). NaN: burger_p_W.z().
+  double planner_grill_height_m = std::numeric_limits<double>::quiet_NaN();
+  planner::PlannerOptions planner;  ///< its mu is overwritten by the blade friction
+  /// Empty: the planner gets the truth.
+  BurgerLocator locate_burger;
+  sim::TrackerOptions tracker;
+  sim::JudgeOptions judge;
+  /// Called as each planned segment ends, e.g. to save a frame.
+  sim::SegmentEndHook on_segment_end;
+  /// After planning, aim the flip's landing with a forward model of the
+  /// nominal world (trials/landing_aim.h).
+  LandingAimOptions landing_aim;
+  bool IsValid(std::string* error) const;
+};
+
+/// One planned segment as reported.
+struct PlanningReport {
+  std::string name;
+  std::string status;
+  bool success = false;
+  int iterations = 0;
+  double solve_time_s = 0;
+  double duration_s = 0;  ///< T of the segment, s
+};
+
+/// What a flip trial did: the judged run (sim/track_and_judge.h) and how it
+/// was located and planned.
+struct FlipTrialResult : sim::JudgedRun {
+  enum class Status { kOk, kBadInput, kPlanFailed };
+  Status status = Status::kOk;
+  std::string message;
+  Eigen::Vector3d burger_true_W = Eigen::Vector3d::Zero();  ///< m, world (bottom centre)
+  /// What the planner was given (the detection with locate_burger, else the
+  /// truth), m, world; unset when locating failed.
+  std::optional<Eigen::Vector3d> burger_planned_W;
+  bool located_by_camera = false;  ///< locate_burger ran
+  std::string locate_message;      ///< locate_burger's message, if it ran
+  /// The planned motion's segments (after the landing aim).
+  std::vector<PlanningReport> planning;
+  /// Wall time of the first plan, s; replans are in landing_aim.solve_time_s.
+  double plan_solve_time_s = 0;
+  LandingAimReport landing_aim;  ///< what the forward model predicted and replanned
+  /// Every solve the trial made (first plan and replans), s.
+  double total_solve_time_s() const { return plan_solve_time_s + landing_aim.solve_time_s; }
+};
+
+/// The whole trial on the world at `model_path`: frictions, burger placed,
+/// located, planned by the collocation planner from the home keyframe,
+/// aimed, tracked and judged. Bad input and failed plans are results, never
+/// crashes.
+FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptions& options);
+
+}  // namespace spatula::trials

@@ -1,0 +1,147 @@
+#include "trials/translate_trial.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/model_loader.h"
+#include "trials/collocation_planner.h"
+#include "trials/planner_world.h"
+
+namespace spatula::trials {
+
+bool TranslateTrialOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  std::string sub;
+  if (waypoints.size() < 2) {
+    msg << "a translate needs at least 2 waypoints, got " << waypoints.size();
+  } else if (!burger_offset_S.allFinite()) {
+    msg << "burger offset on the blade must be finite";
+  } else if (!(friction_safety > 0 && friction_safety <= 1)) {
+    msg << "friction_safety = " << friction_safety << " must be in (0, 1]";
+  } else if (!(settle_s >= 0 && settle_s <= 10)) {
+    msg << "settle_s = " << settle_s << " s must be in [0, 10]";
+  } else if (!perturbation.IsValid(&sub)) {
+    msg << "perturbation: " << sub;
+  } else if (!tracker.IsValid(&sub)) {
+    msg << sub;
+  }
+  for (size_t k = 0; k < waypoints.size() && msg.str().empty(); ++k) {
+    if (!waypoints[k].allFinite()) msg << "waypoint " << k << " must be finite";
+  }
+  if (error) *error = msg.str();
+  return msg.str().empty();
+}
+
+double TranslateTrialResult::total_solve_time_s() const {
+  double sum = 0;
+  for (const PlanningReport& p : planning) sum += p.solve_time_s;
+  return sum;
+}
+
+TranslateTrialResult RunTranslateTrial(const std::string& model_path, const TranslateTrialOptions& options) {
+  TranslateTrialResult out;
+  std::string error;
+  auto fail = [&](FlipTrialResult::Status status, const std::string& why) {
+    out.status = status;
+    out.message = why;
+    return out;
+  };
+  constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
+  constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
+  if (!options.IsValid(&error)) return fail(kBadInput, error);
+  sim::ModelPtr model = sim::LoadModelFromFile(model_path, &error);
+  sim::KitchenLayout layout;
+  if (!model || !sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
+  planner::PlannerWorld world;
+  if (!MakePlannerWorld(model.get(), layout, &world, &error)) return fail(kBadInput, error);
+  if (!sim::ApplyWorldPerturbation(model.get(), layout, options.perturbation, &error)) return fail(kBadInput, error);
+  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
+  planner::PlannerOptions planner_options = options.planner;
+  planner_options.mu = options.friction_safety * model->geom_friction[3 * layout.blade_geom_id];
+  out.planner_mu = planner_options.mu;
+  if (!planner_options.IsValid(&error)) return fail(kBadInput, error);
+  CollocationPlanner planner(world, planner_options, BurgerParamsFromModel(model.get()));
+
+  const std::vector<Eigen::Vector3d>& points = options.waypoints;
+  JointVec<double> q0;
+  if (!planner.FlatBladeAt(points[0], &q0, &error)) {
+    return fail(kPlanFailed, "no inverse kinematics for waypoint 0: " + error);
+  }
+
+  // Plan the legs, each from the previous one's end.
+  sim::JointTrajectory trajectory;
+  TranslateRequest request;
+  request.q_start = q0;
+  const size_t legs = points.size() - 1;
+  for (size_t k = 0; k < legs; ++k) {
+    request.name = "leg" + std::to_string(k + 1);
+    request.p_WS_goal = points[k + 1];
+    const PlannedMotionSegment leg = planner.PlanTranslate(request);
+    out.planning.push_back({leg.name, leg.status, leg.success, leg.iterations, leg.solve_time_s, leg.trajectory.T});
+    if (!leg.success) return fail(kPlanFailed, "planning leg " + std::to_string(k + 1) + " failed: " + leg.message);
+    trajectory.Append(leg.name, leg.trajectory);
+    const int last = leg.trajectory.num_nodes() - 1;
+    request.q_start = leg.trajectory.q.row(last).transpose();
+    request.qd_start = leg.trajectory.qd.row(last).transpose();
+  }
+
+  // The arm at the first key point, the burger on the blade (offset drawn).
+  sim::DataPtr data = sim::MakeData(model.get());
+  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
+  for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = q0[j];
+  mj_forward(model.get(), data.get());
+  sim::SeatBurgerOnBlade(model.get(), data.get(), layout, sim::BurgerFromModel(model.get()).thickness_m);
+  {
+    Eigen::Vector3d p_WS;
+    Eigen::Matrix3d R_WS;
+    sim::ReadSitePose(data.get(), layout, &p_WS, &R_WS);
+    const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(options.burger_offset_S.x(), options.burger_offset_S.y(), 0);
+    mjtNum* q = data->qpos + model->jnt_qposadr[layout.burger_joint_id];
+    for (int i = 0; i < 3; ++i) q[i] += shift[i];
+    mj_forward(model.get(), data.get());
+  }
+  if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
+
+  // Track the legs; judge each at its end (the last after settling), and
+  // book every contact of a robot link.
+  sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
+  const sim::ContactClassifier classifier(model.get(), layout);
+  sim::BadContactLog bad;
+  auto observe = [&](const mjData* d) { bad.Add(classifier.Classify(d, tracker.time_s()).bad); };
+  auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
+    mj_forward(model.get(), data.get());
+    sim::ReadSitePose(data.get(), layout, p_WS, R_WS);
+    sim::ReadBurgerPose(data.get(), layout, p_WB, nullptr);
+    return sim::BurgerInBlade(*p_WB, *p_WS, *R_WS);
+  };
+  Eigen::Vector3d p_WB, p_WS;
+  Eigen::Matrix3d R_WS;
+  Eigen::Vector3d p_SB_start = p_SB_now(&p_WB, &p_WS, &R_WS);
+  for (size_t k = 0; k < legs; ++k) {
+    const double end_s = trajectory.segments()[k].end_s() + (k + 1 == legs ? options.settle_s : 0.0);
+    tracker.RunUntil(end_s, observe);
+    const Eigen::Vector3d p_SB_end = p_SB_now(&p_WB, &p_WS, &R_WS);
+    // Where the burger's centre would be had it ridden the blade from where
+    // it sat at the leg's start.
+    const Eigen::Vector3d target = points[k + 1] + R_WS * p_SB_start;
+    TranslateLeg leg;
+    leg.from_W = points[k];
+    leg.to_W = points[k + 1];
+    leg.verdict = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
+    if (options.on_leg_end) options.on_leg_end(trajectory.segments()[k].name, model.get(), data.get());
+    out.legs_passed += leg.verdict.success ? 1 : 0;
+    out.legs.push_back(leg);
+    p_SB_start = p_SB_end;
+  }
+  out.tracking = tracker.Result();
+  out.segments = trajectory.segments();
+  out.bad_contacts = bad.contacts();
+  for (size_t k = 0; k < legs && k < out.tracking.per_segment.size(); ++k) {
+    out.legs[k].max_blade_error_m = out.tracking.per_segment[k].max_site_error_m;
+    out.legs[k].rms_blade_error_m = out.tracking.per_segment[k].rms_site_error_m;
+  }
+  out.message = out.tracking.message;
+  return out;
+}
+
+}  // namespace spatula::trials

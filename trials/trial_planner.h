@@ -1,0 +1,90 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/joints.h"
+#include "common/node_trajectory.h"
+
+namespace spatula::trials {
+
+/// The names of a pickup-and-flip's sub-behaviours, in order.
+inline constexpr const char* kGoTo = "go_to";
+inline constexpr const char* kScoop = "scoop";
+inline constexpr const char* kPickup = "pickup";
+inline constexpr const char* kFlip = "flip";
+inline constexpr const char* kTurnBack = "turn_back";
+
+/// One planned (or failed) sub-behaviour: a timed joint trajectory and how
+/// the planner got it.
+struct PlannedMotionSegment {
+  std::string name;    ///< go_to, scoop, pickup, flip, turn_back, or a translate leg
+  bool success = false;
+  std::string status;  ///< the solver's status name
+  int iterations = 0;
+  double solve_time_s = 0;  ///< wall time of every attempt at this segment, s
+  std::string message;
+  NodeTrajectory trajectory;  ///< its duration T is the segment's, s
+};
+
+/// A chain of sub-behaviours, each starting where the previous one ends.
+struct PlannedMotion {
+  bool success = false;
+  std::string message;
+  std::vector<PlannedMotionSegment> segments;
+  /// Sum of the segments' solve times, s.
+  double solve_time_s() const;
+  /// Index of the segment named `name`, -1 if none.
+  int Find(const std::string& name) const;
+};
+
+/// What a pickup-and-flip is planned for: what the robot believes, never the
+/// simulated truth.
+struct FlipRequest {
+  /// The burger's bottom centre as located (p_b of the paper), m, world.
+  Eigen::Vector3d p_b_W = Eigen::Vector3d::Zero();
+  /// The arm's joint angles at the start, rad (at rest).
+  JointVec<double> q_start = JointVec<double>::Zero();
+  /// Where the flip aims the landing relative to p_b, m, world (x, y): zero,
+  /// or a forward model's correction.
+  Eigen::Vector2d aim_offset_W = Eigen::Vector2d::Zero();
+};
+
+/// What a translate (a carry on the flat blade) is planned for.
+struct TranslateRequest {
+  JointVec<double> q_start = JointVec<double>::Zero();   ///< rad
+  JointVec<double> qd_start = JointVec<double>::Zero();  ///< rad/s
+  Eigen::Vector3d p_WS_goal = Eigen::Vector3d::Zero();   ///< blade centre at the goal, m, world (blade flat)
+  std::string name = "translate";                        ///< the segment's name
+};
+
+/// The planner a trial uses, behind a small interface so that another one
+/// (for example a task-space baseline) runs in the same harness and is judged
+/// the same way. Every call returns a result with a reason; none throws.
+class TrialPlanner {
+ public:
+  virtual ~TrialPlanner() = default;
+  /// A short name for records ("collocation").
+  virtual std::string name() const = 0;
+  /// Whether `p_b_W` is a burger location this planner can plan for; false
+  /// with a message naming the value and the bound.
+  virtual bool ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, std::string* error) const = 0;
+  /// Go to, scoop, pickup, flip, turn back (Section III).
+  virtual PlannedMotion PlanPickupAndFlip(const FlipRequest& request) = 0;
+  /// The flip again from the end of `plan`'s pickup, aimed as `request`
+  /// says, without its turn back (a landing aim tries several). The default
+  /// plans the whole pickup-and-flip again and returns its flip.
+  virtual PlannedMotionSegment ReplanFlip(const FlipRequest& request, const PlannedMotion& plan);
+  /// The turn back from the end state of `after` (a flip).
+  virtual PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) = 0;
+  /// One carry on the flat blade.
+  virtual PlannedMotionSegment PlanTranslate(const TranslateRequest& request) = 0;
+  /// Joint angles that put the blade centre flat at `p_WS` (m, world), from
+  /// the robot's home posture; false with a message when there are none.
+  virtual bool FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const = 0;
+};
+
+}  // namespace spatula::trials
