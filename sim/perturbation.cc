@@ -1,6 +1,8 @@
 #include "sim/perturbation.h"
 
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <sstream>
 
 #include "common/demand.h"
@@ -12,13 +14,107 @@ namespace {
 // NaN (keep the model's) or within [lo, hi].
 bool InRange(double value, double lo, double hi, const char* name, const char* unit, std::ostringstream* msg) {
   if (std::isnan(value) || (value >= lo && value <= hi)) return true;
-  *msg << name << " = " << value << " " << unit << " must be in [" << lo << ", " << hi << "]";
+  *msg << name << " = " << value << (*unit ? " " : "") << unit << " must be in [" << lo << ", " << hi << "]";
   return false;
 }
 
 void SetNumeric(mjModel* m, const char* name, double value) {
   const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
   if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = value;
+}
+
+// The patty is a core cylinder of radius R - t/2 and half-height t/2, ringed
+// by capsules of radius t/2 on that circle, with visual marks just inside its
+// faces: scale the circle and the thickness to the drawn diameter and
+// thickness, and its mass and inertia as a uniform disc.
+bool RescaleBurger(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p, std::string* error) {
+  const int b = layout.burger_body_id;
+  const BurgerSpec nominal = BurgerFromModel(m);
+  const double d = std::isnan(p.burger_diameter_m) ? nominal.diameter_m : p.burger_diameter_m;
+  const double t = std::isnan(p.burger_thickness_m) ? nominal.thickness_m : p.burger_thickness_m;
+  if (!std::isnan(p.burger_diameter_m) || !std::isnan(p.burger_thickness_m)) {
+    const double core0 = 0.5 * (nominal.diameter_m - nominal.thickness_m), core = 0.5 * (d - t);
+    if (!(core0 > 0 && core > 0)) {
+      *error = "burger_diameter_m = " + std::to_string(d) + " m must exceed the thickness " + std::to_string(t) + " m";
+      return false;
+    }
+    const double s = core / core0, h = t / nominal.thickness_m;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != b) continue;
+      mjtNum* size = m->geom_size + 3 * g;
+      mjtNum* pos = m->geom_pos + 3 * g;
+      if (m->geom_type[g] == mjGEOM_CYLINDER) {
+        // The core, and the marks whose faces sit just inside the patty's.
+        const double inset = 0.5 * nominal.thickness_m - std::abs(pos[2]);
+        size[0] *= s;
+        if (std::abs(pos[2]) > 0) {
+          pos[2] = std::copysign(0.5 * t - inset, pos[2]);
+        } else {
+          size[1] *= h;
+        }
+        m->geom_rbound[g] = std::sqrt(size[0] * size[0] + size[1] * size[1]);
+      } else if (m->geom_type[g] == mjGEOM_CAPSULE) {
+        pos[0] *= s;
+        pos[1] *= s;
+        size[0] *= h;  // radius: half the thickness
+        size[1] *= s;  // half-length: the ring stays closed
+        m->geom_rbound[g] = size[0] + size[1];
+      } else {
+        *error = std::string("burger geom ") + (mj_id2name(m, mjOBJ_GEOM, g) ? mj_id2name(m, mjOBJ_GEOM, g) : "?") +
+                 " is neither a cylinder nor a capsule; cannot rescale it";
+        return false;
+      }
+    }
+    SetNumeric(m, "burger_diameter", d);
+    SetNumeric(m, "burger_thickness", t);
+  }
+  if (!std::isnan(p.burger_mass_kg)) {
+    m->body_mass[b] = p.burger_mass_kg;
+    SetNumeric(m, "burger_mass", p.burger_mass_kg);
+  }
+  if (!std::isnan(p.burger_mass_kg) || !std::isnan(p.burger_diameter_m) || !std::isnan(p.burger_thickness_m)) {
+    const double r = 0.5 * d, mass = m->body_mass[b];
+    m->body_inertia[3 * b + 0] = m->body_inertia[3 * b + 1] = mass * (3 * r * r + t * t) / 12.0;
+    m->body_inertia[3 * b + 2] = 0.5 * mass * r * r;
+  }
+  return true;
+}
+
+// Each link's mass and inertia scaled together (the same shape, denser or
+// lighter), its centre of mass moved in its body frame; joint friction added.
+void PerturbArm(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p) {
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    const int body = m->jnt_bodyid[layout.joint_id[j]];
+    m->body_mass[body] *= p.link_mass_scale[j];
+    for (int i = 0; i < 3; ++i) {
+      m->body_inertia[3 * body + i] *= p.link_mass_scale[j];
+      m->body_ipos[3 * body + i] += p.link_com_offset_m[j][i];
+    }
+    m->dof_damping[layout.dof_adr[j]] += p.joint_viscous_nm_s_per_rad[j];
+    m->dof_frictionloss[layout.dof_adr[j]] += p.joint_coulomb_nm[j];
+  }
+}
+
+// The overhead camera moved and turned (its rotation in its own frame).
+bool MoveOverheadCamera(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p, std::string* error) {
+  if (p.camera_offset_m.isZero() && p.camera_rotation_rad.isZero()) return true;
+  const int c = layout.overhead_camera_id;
+  if (c < 0) {
+    *error = "the model has no overhead camera to move";
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) m->cam_pos[3 * c + i] += p.camera_offset_m[i];
+  mjtNum* q = m->cam_quat + 4 * c;
+  const Eigen::Quaterniond q0(q[0], q[1], q[2], q[3]);
+  const double angle = p.camera_rotation_rad.norm();
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, angle > 0 ? Eigen::Vector3d(p.camera_rotation_rad / angle)
+                                                                    : Eigen::Vector3d::UnitX()));
+  const Eigen::Quaterniond q1 = (q0 * turn).normalized();
+  q[0] = q1.w();
+  q[1] = q1.x();
+  q[2] = q1.y();
+  q[3] = q1.z();
+  return true;
 }
 
 }  // namespace
@@ -31,7 +127,20 @@ bool WorldPerturbation::IsValid(std::string* error) const {
     InRange(blade_friction, 0.01, 2.0, "blade_friction", "", &msg) &&
         InRange(grill_friction, 0.01, 2.0, "grill_friction", "", &msg) &&
         InRange(burger_mass_kg, 0.01, 1.0, "burger_mass_kg", "kg", &msg) &&
-        InRange(burger_diameter_m, 0.05, 0.15, "burger_diameter_m", "m", &msg);
+        InRange(burger_diameter_m, 0.05, 0.15, "burger_diameter_m", "m", &msg) &&
+        InRange(burger_thickness_m, 0.005, 0.03, "burger_thickness_m", "m", &msg);
+  }
+  for (int j = 0; j < kNumArmJoints && msg.str().empty(); ++j) {
+    const std::string k = "[" + std::to_string(j) + "]";
+    InRange(link_mass_scale[j], 0.5, 1.5, ("link_mass_scale" + k).c_str(), "", &msg) &&
+        InRange(link_com_offset_m[j].norm(), 0.0, 0.05, ("|link_com_offset_m" + k + "|").c_str(), "m", &msg) &&
+        InRange(joint_viscous_nm_s_per_rad[j], 0.0, 100.0, ("joint_viscous_nm_s_per_rad" + k).c_str(), "N m s/rad",
+                &msg) &&
+        InRange(joint_coulomb_nm[j], 0.0, 50.0, ("joint_coulomb_nm" + k).c_str(), "N m", &msg);
+  }
+  if (msg.str().empty()) {
+    InRange(camera_offset_m.norm(), 0.0, 0.05, "|camera_offset_m|", "m", &msg) &&
+        InRange(camera_rotation_rad.norm(), 0.0, 0.05, "|camera_rotation_rad|", "rad", &msg);
   }
   if (error) *error = msg.str();
   return msg.str().empty();
@@ -44,48 +153,9 @@ bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const World
   if (!std::isnan(p.blade_friction)) m->geom_friction[3 * layout.blade_geom_id] = p.blade_friction;
   if (!std::isnan(p.grill_friction)) m->geom_friction[3 * layout.grill_geom_id] = p.grill_friction;
 
-  const int b = layout.burger_body_id;
-  const double thickness_m = BurgerFromModel(m).thickness_m;
-  if (!std::isnan(p.burger_diameter_m)) {
-    // The patty is a core cylinder of radius R - t/2 ringed by capsules of
-    // radius t/2 on that circle: scale the circle, keep the thickness.
-    const double d0 = BurgerFromModel(m).diameter_m;
-    const double core0 = 0.5 * (d0 - thickness_m), core = 0.5 * (p.burger_diameter_m - thickness_m);
-    if (!(core0 > 0 && core > 0)) {
-      *error = "burger_diameter_m = " + std::to_string(p.burger_diameter_m) + " m must exceed the thickness";
-      return false;
-    }
-    const double s = core / core0;
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != b) continue;
-      mjtNum* size = m->geom_size + 3 * g;
-      mjtNum* pos = m->geom_pos + 3 * g;
-      if (m->geom_type[g] == mjGEOM_CYLINDER) {
-        size[0] *= s;  // the core and the visual marks
-        m->geom_rbound[g] = std::sqrt(size[0] * size[0] + size[1] * size[1]);
-      } else if (m->geom_type[g] == mjGEOM_CAPSULE) {
-        pos[0] *= s;
-        pos[1] *= s;
-        size[1] *= s;  // half-length: the ring stays closed
-        m->geom_rbound[g] = size[0] + size[1];
-      } else {
-        *error = std::string("burger geom ") + (mj_id2name(m, mjOBJ_GEOM, g) ? mj_id2name(m, mjOBJ_GEOM, g) : "?") +
-                 " is neither a cylinder nor a capsule; cannot rescale it";
-        return false;
-      }
-    }
-    SetNumeric(m, "burger_diameter", p.burger_diameter_m);
-  }
-  if (!std::isnan(p.burger_mass_kg)) {
-    m->body_mass[b] = p.burger_mass_kg;
-    SetNumeric(m, "burger_mass", p.burger_mass_kg);
-  }
-  if (!std::isnan(p.burger_mass_kg) || !std::isnan(p.burger_diameter_m)) {
-    // A uniform disc of the (new) radius, thickness and mass.
-    const double r = 0.5 * BurgerFromModel(m).diameter_m, h = thickness_m, mass = m->body_mass[b];
-    m->body_inertia[3 * b + 0] = m->body_inertia[3 * b + 1] = mass * (3 * r * r + h * h) / 12.0;
-    m->body_inertia[3 * b + 2] = 0.5 * mass * r * r;
-  }
+  if (!RescaleBurger(m, layout, p, error)) return false;
+  PerturbArm(m, layout, p);
+  if (!MoveOverheadCamera(m, layout, p, error)) return false;
   DataPtr data = MakeData(m);
   mj_setConst(m, data.get());
   return true;

@@ -22,6 +22,23 @@ bool TrackerOptions::IsValid(std::string* error) const {
   if (msg.str().empty() && !(record_period_s > 0 && std::isfinite(record_period_s))) {
     msg << "tracker record_period_s = " << record_period_s << " s must be > 0";
   }
+  std::string sub;
+  if (msg.str().empty() && !sensing.IsValid(&sub)) msg << "tracker sensing: " << sub;
+  if (error) *error = msg.str();
+  return msg.str().empty();
+}
+
+bool JointSensing::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (!(encoder_noise_rad >= 0 && encoder_noise_rad <= 0.01)) {
+    msg << "encoder_noise_rad = " << encoder_noise_rad << " rad must be in [0, 0.01]";
+  } else if (!(encoder_resolution_rad >= 0 && encoder_resolution_rad <= 0.01)) {
+    msg << "encoder_resolution_rad = " << encoder_resolution_rad << " rad must be in [0, 0.01]";
+  } else if (!(velocity_filter_hz > 0 && velocity_filter_hz <= 1e4)) {
+    msg << "velocity_filter_hz = " << velocity_filter_hz << " Hz must be in (0, 10000]";
+  } else if (control_delay_steps < 0 || control_delay_steps > 50) {
+    msg << "control_delay_steps = " << control_delay_steps << " must be in [0, 50]";
+  }
   if (error) *error = msg.str();
   return msg.str().empty();
 }
@@ -43,7 +60,7 @@ void ReadBurgerPose(const mjData* data, const KitchenLayout& layout, Eigen::Vect
 Tracker::Tracker(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory* trajectory,
                  TrackerOptions options)
     : model_(model), data_(data), layout_(layout), trajectory_(trajectory), options_(options),
-      scratch_(MakeData(model)), t0_s_(data->time) {
+      scratch_(MakeData(model)), t0_s_(data->time), noise_(MixSeed(options.sensing.seed)) {
   SPATULA_DEMAND(trajectory_ != nullptr && !trajectory_->empty());
   std::string error;
   SPATULA_DEMAND(options_.IsValid(&error));
@@ -63,15 +80,27 @@ void Tracker::Step() {
   const TrajectorySample desired = trajectory_->Sample(t);
   const int segment = trajectory_->SegmentAt(t);
 
-  // PD plus feed-forward per joint, clamped to the motor's ctrlrange.
+  // PD plus feed-forward per joint on what the controller reads, applied
+  // after the control delay, clamped to the motor's ctrlrange.
+  JointVec<double> q_read, qd_read;
+  Sense(&q_read, &qd_read);
+  JointVec<double> command;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    command[j] = options_.kp_nm_per_rad[j] * (desired.q[j] - q_read[j]) +
+                 options_.kd_nm_s_per_rad[j] * (desired.qd[j] - qd_read[j]);
+    if (options_.feed_forward) command[j] += desired.u[j];
+  }
+  pending_.push_back(command);
+  while (static_cast<int>(pending_.size()) > options_.sensing.control_delay_steps + 1) pending_.pop_front();
+  // Until the first delayed command is due, the motors hold the first one.
+  const JointVec<double> applied = pending_.front();
+  if (static_cast<int>(pending_.size()) > options_.sensing.control_delay_steps) pending_.pop_front();
+
   bool any_saturated = false;
   JointVec<double> error_q;
   for (int j = 0; j < kNumArmJoints; ++j) {
-    const double q = data_->qpos[layout_.qpos_adr[j]];
-    const double qd = data_->qvel[layout_.dof_adr[j]];
-    error_q[j] = desired.q[j] - q;
-    double u = options_.kp_nm_per_rad[j] * error_q[j] + options_.kd_nm_s_per_rad[j] * (desired.qd[j] - qd);
-    if (options_.feed_forward) u += desired.u[j];
+    error_q[j] = desired.q[j] - data_->qpos[layout_.qpos_adr[j]];  // the true error, for the statistics
+    double u = applied[j];
     const int a = layout_.actuator_id[j];
     const double lo = model_->actuator_ctrlrange[2 * a], hi = model_->actuator_ctrlrange[2 * a + 1];
     if (model_->actuator_ctrllimited[a] && (u <= lo || u >= hi)) {
@@ -106,6 +135,34 @@ void Tracker::Step() {
     next_record_s_ += options_.record_period_s;
   }
   mj_step2(model_, data_);
+}
+
+void Tracker::Sense(JointVec<double>* q, JointVec<double>* qd) {
+  const JointSensing& s = options_.sensing;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    double reading = data_->qpos[layout_.qpos_adr[j]];
+    if (s.encoder_noise_rad > 0) reading += s.encoder_noise_rad * noise_.Normal();
+    if (s.encoder_resolution_rad > 0) reading = s.encoder_resolution_rad * std::round(reading / s.encoder_resolution_rad);
+    (*q)[j] = reading;
+  }
+  if (!s.velocity_from_encoder) {
+    for (int j = 0; j < kNumArmJoints; ++j) (*qd)[j] = data_->qvel[layout_.dof_adr[j]];
+    return;
+  }
+  // Backward difference of successive readings through a first-order
+  // low-pass; the first reading starts the estimate at the true speed (the
+  // arm starts at rest in every trial).
+  const double dt = model_->opt.timestep;
+  if (!sensed_before_) {
+    for (int j = 0; j < kNumArmJoints; ++j) qd_estimate_[j] = data_->qvel[layout_.dof_adr[j]];
+    sensed_before_ = true;
+  } else {
+    const double a = 2 * M_PI * s.velocity_filter_hz * dt;
+    const double alpha = a / (1 + a);
+    qd_estimate_ += alpha * ((*q - q_read_last_) / dt - qd_estimate_);
+  }
+  q_read_last_ = *q;
+  *qd = qd_estimate_;
 }
 
 void Tracker::Record(const TrajectorySample& desired, int segment) {

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -9,11 +11,35 @@
 #include <mujoco/mujoco.h>
 
 #include "common/joints.h"
+#include "common/random.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "sim/trajectory.h"
 
 namespace spatula::sim {
+
+/// What the controller measures of the arm, and when: a real arm reads its
+/// joint encoders (noisy, quantised), estimates speeds from them, and applies
+/// a command a servo cycle or two after the reading it was computed from.
+/// Everything is off by default: the controller then reads the simulator's
+/// exact state and acts on it at once.
+struct JointSensing {
+  /// White noise on each joint angle reading, one sigma, rad.
+  double encoder_noise_rad = 0;
+  /// Quantisation step of the encoder, rad (0: none).
+  double encoder_resolution_rad = 0;
+  /// Speeds estimated from successive readings (backward difference through
+  /// a first-order low-pass of cutoff velocity_filter_hz) instead of read
+  /// exactly.
+  bool velocity_from_encoder = false;
+  double velocity_filter_hz = 250;
+  /// The command computed from one reading is applied this many simulator
+  /// steps later (1 ms steps: a 1 kHz loop with 1-2 ms of delay).
+  int control_delay_steps = 0;
+  /// Seed of the encoder noise.
+  uint64_t seed = 1;
+  bool IsValid(std::string* error) const;
+};
 
 /// Per-joint PD tracking with optional torque feed-forward:
 /// ctrl = u_ff(t) + Kp (q_d - q) + Kd (qd_d - qd), clamped to the motor's ctrlrange.
@@ -31,6 +57,7 @@ struct TrackerOptions {
       (JointVec<double>() << 72, 115, 50, 4.7, 4.8, 1.3).finished();
   bool feed_forward = true;       ///< add the planned torque u(t)
   double record_period_s = 0.01;  ///< one TrackRecord every this many seconds
+  JointSensing sensing;           ///< what the PD law reads (exact by default)
   bool IsValid(std::string* error) const;
 };
 
@@ -93,6 +120,8 @@ class Tracker {
 
  private:
   void Record(const TrajectorySample& desired, int segment);
+  /// The joint angles and speeds the controller reads now (JointSensing).
+  void Sense(JointVec<double>* q, JointVec<double>* qd);
   const mjModel* model_;
   mjData* data_;
   KitchenLayout layout_;
@@ -103,6 +132,11 @@ class Tracker {
   double next_record_s_ = 0;
   TrackingResult result_;
   std::vector<double> joint_sq_sum_, site_sq_sum_;  ///< per segment, for the RMS
+  RandomStream noise_;
+  bool sensed_before_ = false;
+  JointVec<double> q_read_last_ = JointVec<double>::Zero();  ///< previous reading, rad
+  JointVec<double> qd_estimate_ = JointVec<double>::Zero();  ///< filtered speed estimate, rad/s
+  std::deque<JointVec<double>> pending_;  ///< commands not yet applied, oldest first, N m
 };
 
 }  // namespace spatula::sim

@@ -81,6 +81,9 @@ spatula_test(trials_translate_trial_test
 spatula_test(vision_camera_model_test
   SOURCES vision/camera_model_test.cc
   LABELS unit LIBS spatula::vision_types)
+spatula_test(vision_sensor_noise_test
+  SOURCES vision/sensor_noise_test.cc
+  LABELS unit LIBS spatula::vision_types)
 spatula_test(vision_burger_detector_unit_test
   SOURCES vision/burger_detector_unit_test.cc
   LABELS unit LIBS spatula::vision opencv_imgproc)

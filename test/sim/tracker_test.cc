@@ -116,6 +116,116 @@ TEST(TrackerTest, SaturationIsCountedAndControlsClamped) {
   EXPECT_THAT(r.message, HasSubstr("100 steps with a saturated motor"));
 }
 
+// A feed-forward ramp u(t) = t N m with no feedback: the motors apply the
+// command computed `control_delay_steps` steps earlier.
+TEST(TrackerTest, ControlDelayAppliesTheCommandOfEarlierSteps) {
+  std::string error;
+  ModelPtr model = LoadModelFromString(kSixHingesXml, &error);
+  ASSERT_NE(model, nullptr) << error;
+  constexpr int kDelaySteps = 2;
+  constexpr double kDtS = 0.001;
+  for (int delay : {0, kDelaySteps}) {
+    DataPtr data = MakeData(model.get());
+    NodeTrajectory ramp = Constant(JointVec<double>::Zero(), 1.0);
+    ramp.u.row(1).setConstant(1.0);  // linear between the nodes: u = t
+    JointTrajectory traj;
+    traj.Append("ramp", ramp);
+    TrackerOptions options;
+    options.kp_nm_per_rad.setZero();
+    options.kd_nm_s_per_rad.setZero();
+    options.sensing.control_delay_steps = delay;
+    Tracker tracker(model.get(), data.get(), SixHingesLayout(model.get()), &traj, options);
+    for (int k = 0; k < 50; ++k) {
+      tracker.Step();
+      // Step k computed u(k dt) and applied the one from step k - delay (the
+      // first command until then).
+      const double expected = std::max(0, k - delay) * kDtS;
+      ASSERT_NEAR(data->ctrl[0], expected, 1e-12) << "step " << k << ", delay " << delay;
+    }
+  }
+}
+
+// Pure proportional control on a reading with white noise: the command's
+// spread about Kp times the true error is Kp times the encoder's sigma.
+TEST(TrackerTest, EncoderNoiseReachesTheCommandWithItsSigma) {
+  std::string error;
+  ModelPtr model = LoadModelFromString(kSixHingesXml, &error);
+  ASSERT_NE(model, nullptr) << error;
+  DataPtr data = MakeData(model.get());
+  const KitchenLayout layout = SixHingesLayout(model.get());
+  constexpr double kKp = 1000, kSigmaRad = 1e-4;
+  JointTrajectory traj;
+  traj.Append("hold", Constant(JointVec<double>::Zero(), 2.0));
+  TrackerOptions options;
+  options.kp_nm_per_rad.setConstant(kKp);
+  options.kd_nm_s_per_rad.setConstant(60);
+  options.feed_forward = false;
+  options.sensing.encoder_noise_rad = kSigmaRad;
+  options.sensing.seed = 7;
+  Tracker tracker(model.get(), data.get(), layout, &traj, options);
+  double sum = 0, sum_sq = 0;
+  constexpr int kSteps = 2000;
+  for (int k = 0; k < kSteps; ++k) {
+    const double q = data->qpos[0], qd = data->qvel[0];
+    tracker.Step();
+    // What the command would be on exact readings; the rest is noise.
+    const double noise = data->ctrl[0] - (kKp * (0 - q) + 60 * (0 - qd));
+    sum += noise;
+    sum_sq += noise * noise;
+  }
+  const double mean = sum / kSteps, sigma = std::sqrt(sum_sq / kSteps - mean * mean);
+  // 2000 samples: the sample sigma is within 5 % of the true one (3.2 sigma
+  // of its own spread), the mean within 4 standard errors of zero.
+  EXPECT_NEAR(sigma, kKp * kSigmaRad, 0.05 * kKp * kSigmaRad);
+  EXPECT_NEAR(mean, 0, 4 * kKp * kSigmaRad / std::sqrt(kSteps));
+}
+
+// Speeds from encoder differences follow the true speed of a moving joint
+// within the low-pass filter's lag.
+TEST(TrackerTest, VelocityFromTheEncoderFollowsTheTrueSpeed) {
+  std::string error;
+  ModelPtr model = LoadModelFromString(kSixHingesXml, &error);
+  ASSERT_NE(model, nullptr) << error;
+  const KitchenLayout layout = SixHingesLayout(model.get());
+  // Tracks a 1 rad ramp over 1 s with a stiff PD on exact, then on
+  // estimated speeds: the two runs end within a small fraction of each other.
+  NodeTrajectory ramp = Constant(JointVec<double>::Zero(), 1.0);
+  ramp.q.row(1).setConstant(1.0);
+  ramp.qd.setConstant(1.0);
+  JointTrajectory traj;
+  traj.Append("ramp", ramp);
+  // Run 0 reads exact speeds, run 1 estimates them through the default
+  // filter, run 2 through a 2 Hz one (so slow that the damping acts late).
+  double end_q[3] = {0, 0, 0};
+  for (int run = 0; run < 3; ++run) {
+    DataPtr data = MakeData(model.get());
+    TrackerOptions options;
+    options.kp_nm_per_rad.setConstant(400);
+    options.kd_nm_s_per_rad.setConstant(30);
+    options.sensing.velocity_from_encoder = run > 0;
+    if (run == 2) options.sensing.velocity_filter_hz = 2;
+    Tracker tracker(model.get(), data.get(), layout, &traj, options);
+    tracker.RunUntil(0.3);
+    end_q[run] = data->qpos[0];
+  }
+  constexpr double kLagTolRad = 0.002;
+  EXPECT_NEAR(end_q[1], end_q[0], kLagTolRad);
+  EXPECT_GT(std::abs(end_q[2] - end_q[0]), 5 * kLagTolRad);
+  EXPECT_GT(end_q[0], 0.2);
+}
+
+TEST(TrackerTest, BadSensingIsRejectedWithTheValue) {
+  TrackerOptions options;
+  std::string error;
+  options.sensing.control_delay_steps = -1;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("control_delay_steps = -1 must be in [0, 50]"));
+  options.sensing = JointSensing{};
+  options.sensing.encoder_noise_rad = 1;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("encoder_noise_rad = 1 rad must be in [0, 0.01]"));
+}
+
 TEST(TrackerTest, BadGainsAreRejectedWithTheValue) {
   TrackerOptions options;
   options.kp_nm_per_rad[2] = -5;
