@@ -11,9 +11,11 @@ add_library(spatula_trials
   translate_trial.cc
   trial_record.cc
   plots.cc
+  realism.cc
 )
 add_library(spatula::trials ALIAS spatula_trials)
 target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_trials
   PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
   PRIVATE spatula::vision)
+target_link_libraries(spatula_trials PUBLIC spatula::vision_types)

@@ -1,0 +1,91 @@
+#include "trials/realism.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace spatula::trials {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(RealismTest, TheIdealProfileDrawsThePerfectWorld) {
+  const RealismDraw d = DrawRealism(IdealProfile(), 42);
+  EXPECT_TRUE(d.world.camera_offset_m.isZero());
+  EXPECT_TRUE(d.world.camera_rotation_rad.isZero());
+  EXPECT_EQ(d.camera.exposure_gain, 1.0);
+  EXPECT_EQ(d.camera.noise_grey, 0.0);
+  EXPECT_EQ(d.sensing.encoder_noise_rad, 0.0);
+  EXPECT_FALSE(d.sensing.velocity_from_encoder);
+  EXPECT_EQ(d.sensing.control_delay_steps, 0);
+  for (int j = 0; j < kNumJoints; ++j) {
+    EXPECT_EQ(d.world.link_mass_scale[j], 1.0);
+    EXPECT_TRUE(d.world.link_com_offset_m[j].isZero());
+    EXPECT_EQ(d.world.joint_coulomb_nm[j], 0.0);
+  }
+  EXPECT_TRUE(std::isnan(d.world.burger_thickness_m));
+}
+
+TEST(RealismTest, PaperDrawsStayInTheirRangesAndAreFixedByTheSeed) {
+  const RealismProfile p = PaperProfile();
+  std::string error;
+  ASSERT_TRUE(p.IsValid(&error)) << error;
+  double max_camera_offset = 0;
+  int delays[3] = {0, 0, 0};
+  for (uint64_t seed = 1; seed <= 200; ++seed) {
+    const RealismDraw d = DrawRealism(p, seed);
+    ASSERT_TRUE(d.world.IsValid(&error)) << error;
+    ASSERT_TRUE(d.sensing.IsValid(&error)) << error;
+    ASSERT_TRUE(d.camera.IsValid(&error)) << error;
+    max_camera_offset = std::max(max_camera_offset, d.world.camera_offset_m.cwiseAbs().maxCoeff());
+    EXPECT_GE(d.camera.exposure_gain, 0.85);
+    EXPECT_LE(d.camera.exposure_gain, 1.15);
+    ASSERT_GE(d.sensing.control_delay_steps, 1);
+    ASSERT_LE(d.sensing.control_delay_steps, 2);
+    ++delays[d.sensing.control_delay_steps];
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_NEAR(d.world.link_mass_scale[j], 1.0, 0.10 + 1e-12);
+      EXPECT_LE(d.world.link_com_offset_m[j].cwiseAbs().maxCoeff(), 0.005);
+      EXPECT_GE(d.world.joint_coulomb_nm[j], 0.5 * p.joint_coulomb_nm[j] - 1e-12);
+      EXPECT_LE(d.world.joint_coulomb_nm[j], 1.5 * p.joint_coulomb_nm[j] + 1e-12);
+    }
+    EXPECT_GE(d.world.burger_thickness_m, 0.012);
+    EXPECT_LE(d.world.burger_thickness_m, 0.018);
+  }
+  // 200 normal draws of sigma 2 mm: the largest is a few sigma, not zero.
+  EXPECT_GT(max_camera_offset, 0.002);
+  EXPECT_LT(max_camera_offset, 0.012);
+  EXPECT_GT(delays[1], 50);
+  EXPECT_GT(delays[2], 50);
+  // The same seed, the same world; another seed, another.
+  const RealismDraw a = DrawRealism(p, 7), b = DrawRealism(p, 7), c = DrawRealism(p, 8);
+  EXPECT_EQ(RealismToJson(p, a), RealismToJson(p, b));
+  EXPECT_NE(RealismToJson(p, a), RealismToJson(p, c));
+}
+
+TEST(RealismTest, TheRecordNamesTheProfileAndEveryDraw) {
+  const nlohmann::json j = RealismToJson(PaperProfile(), DrawRealism(PaperProfile(), 3));
+  EXPECT_EQ(j["profile"], "paper");
+  for (const char* key : {"camera_offset_m", "camera_rotation_rad", "exposure_gain", "pixel_noise_grey",
+                          "encoder_noise_rad", "control_delay_steps", "link_mass_scale", "link_com_offset_m",
+                          "joint_viscous_nm_s_per_rad", "joint_coulomb_nm", "burger_thickness_m"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["link_mass_scale"].size(), 6u);
+}
+
+TEST(RealismTest, ProfilesAreFoundByNameAndBadOnesRejected) {
+  RealismProfile p;
+  EXPECT_TRUE(ProfileByName("paper", &p));
+  EXPECT_EQ(p.name, "paper");
+  EXPECT_FALSE(ProfileByName("perfect", &p));
+  p = PaperProfile();
+  p.link_mass_variation = 0.9;
+  std::string error;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("realism.link_mass_variation = 0.9 must be in [0, 0.3]"));
+}
+
+}  // namespace
+}  // namespace spatula::trials

@@ -1,0 +1,139 @@
+#include "trials/realism.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/random.h"
+
+namespace spatula::trials {
+namespace {
+
+nlohmann::json Array(const JointVec<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int j = 0; j < kNumJoints; ++j) out.push_back(v[j]);
+  return out;
+}
+
+template <typename Array6>
+nlohmann::json Array(const Array6& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& x : v) out.push_back(x);
+  return out;
+}
+
+}  // namespace
+
+bool RealismProfile::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  auto in = [&](double v, double lo, double hi, const char* field) {
+    if (msg.str().empty() && !(v >= lo && v <= hi)) msg << "realism." << field << " = " << v << " must be in [" << lo << ", " << hi << "]";
+  };
+  in(camera_position_sigma_m, 0, 0.01, "camera_position_sigma_m");
+  in(camera_rotation_sigma_rad, 0, 0.01, "camera_rotation_sigma_rad");
+  in(pixel_noise_grey, 0, 20, "pixel_noise_grey");
+  in(exposure_variation, 0, 0.5, "exposure_variation");
+  in(encoder_noise_rad, 0, 0.001, "encoder_noise_rad");
+  in(encoder_resolution_rad, 0, 0.001, "encoder_resolution_rad");
+  in(control_delay_min_steps, 0, 10, "control_delay_min_steps");
+  in(control_delay_max_steps, control_delay_min_steps, 10, "control_delay_max_steps");
+  in(link_mass_variation, 0, 0.3, "link_mass_variation");
+  in(link_com_offset_m, 0, 0.02, "link_com_offset_m");
+  in(joint_friction_scale_lo, 0, 3, "joint_friction_scale_lo");
+  in(joint_friction_scale_hi, joint_friction_scale_lo, 3, "joint_friction_scale_hi");
+  for (int j = 0; j < kNumJoints; ++j) {
+    in(joint_viscous_nm_s_per_rad[j], 0, 20, "joint_viscous_nm_s_per_rad");
+    in(joint_coulomb_nm[j], 0, 20, "joint_coulomb_nm");
+  }
+  if (!(burger_thickness_lo_m == 0 && burger_thickness_hi_m == 0)) {
+    in(burger_thickness_lo_m, 0.005, 0.03, "burger_thickness_m[0]");
+    in(burger_thickness_hi_m, burger_thickness_lo_m, 0.03, "burger_thickness_m[1]");
+  }
+  if (error) *error = msg.str();
+  return msg.str().empty();
+}
+
+RealismProfile IdealProfile() { return RealismProfile{}; }
+
+RealismProfile PaperProfile() {
+  RealismProfile p;
+  p.name = "paper";
+  p.camera_position_sigma_m = 0.002;
+  p.camera_rotation_sigma_rad = 0.2 * M_PI / 180;
+  p.pixel_noise_grey = 2;
+  p.exposure_variation = 0.15;
+  p.encoder_noise_rad = 1e-5;
+  p.encoder_resolution_rad = 2 * M_PI / (1 << 20);
+  p.velocity_from_encoder = true;
+  p.control_delay_min_steps = 1;
+  p.control_delay_max_steps = 2;
+  p.link_mass_variation = 0.10;
+  p.link_com_offset_m = 0.005;
+  p.joint_viscous_nm_s_per_rad << 2.0, 2.0, 1.0, 0.15, 0.15, 0.05;
+  p.joint_coulomb_nm << 3.0, 3.0, 1.5, 0.4, 0.4, 0.2;
+  p.joint_friction_scale_lo = 0.5;
+  p.joint_friction_scale_hi = 1.5;
+  p.burger_thickness_lo_m = 0.012;
+  p.burger_thickness_hi_m = 0.018;
+  return p;
+}
+
+bool ProfileByName(const std::string& name, RealismProfile* profile) {
+  if (name == "ideal") {
+    *profile = IdealProfile();
+  } else if (name == "paper") {
+    *profile = PaperProfile();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+RealismDraw DrawRealism(const RealismProfile& p, uint64_t seed) {
+  RandomStream r(MixSeed(seed ^ 0x5245414C49534Dull));  // its own stream, apart from the scenario's draws
+  RealismDraw d;
+  // Every value is drawn whatever the profile, so that one setting changed
+  // leaves the others' draws as they were.
+  for (int i = 0; i < 3; ++i) d.world.camera_offset_m[i] = p.camera_position_sigma_m * r.Normal();
+  for (int i = 0; i < 3; ++i) d.world.camera_rotation_rad[i] = p.camera_rotation_sigma_rad * r.Normal();
+  d.camera.exposure_gain = 1 + p.exposure_variation * (2 * r.Uniform01() - 1);
+  d.camera.noise_grey = p.pixel_noise_grey;
+  d.camera.seed = MixSeed(seed + 1);
+  d.sensing.encoder_noise_rad = p.encoder_noise_rad;
+  d.sensing.encoder_resolution_rad = p.encoder_resolution_rad;
+  d.sensing.velocity_from_encoder = p.velocity_from_encoder;
+  const int span = p.control_delay_max_steps - p.control_delay_min_steps + 1;
+  d.sensing.control_delay_steps = p.control_delay_min_steps + std::min(span - 1, static_cast<int>(span * r.Uniform01()));
+  d.sensing.seed = MixSeed(seed + 2);
+  for (int j = 0; j < kNumJoints; ++j) {
+    d.world.link_mass_scale[j] = 1 + p.link_mass_variation * (2 * r.Uniform01() - 1);
+    for (int i = 0; i < 3; ++i) d.world.link_com_offset_m[j][i] = p.link_com_offset_m * (2 * r.Uniform01() - 1);
+    const double scale = r.Uniform(p.joint_friction_scale_lo, p.joint_friction_scale_hi);
+    d.world.joint_viscous_nm_s_per_rad[j] = scale * p.joint_viscous_nm_s_per_rad[j];
+    d.world.joint_coulomb_nm[j] = scale * p.joint_coulomb_nm[j];
+  }
+  const double u = r.Uniform01();
+  if (p.burger_thickness_hi_m > 0) d.world.burger_thickness_m = p.burger_thickness_lo_m + u * (p.burger_thickness_hi_m - p.burger_thickness_lo_m);
+  return d;
+}
+
+nlohmann::json RealismToJson(const RealismProfile& p, const RealismDraw& d) {
+  const sim::WorldPerturbation& w = d.world;
+  nlohmann::json com = nlohmann::json::array();
+  for (const Eigen::Vector3d& c : w.link_com_offset_m) com.push_back({c.x(), c.y(), c.z()});
+  return {{"profile", p.name},
+          {"camera_offset_m", {w.camera_offset_m.x(), w.camera_offset_m.y(), w.camera_offset_m.z()}},
+          {"camera_rotation_rad", {w.camera_rotation_rad.x(), w.camera_rotation_rad.y(), w.camera_rotation_rad.z()}},
+          {"exposure_gain", d.camera.exposure_gain},
+          {"pixel_noise_grey", d.camera.noise_grey},
+          {"encoder_noise_rad", d.sensing.encoder_noise_rad},
+          {"encoder_resolution_rad", d.sensing.encoder_resolution_rad},
+          {"velocity_from_encoder", d.sensing.velocity_from_encoder},
+          {"control_delay_steps", d.sensing.control_delay_steps},
+          {"link_mass_scale", Array(w.link_mass_scale)},
+          {"link_com_offset_m", com},
+          {"joint_viscous_nm_s_per_rad", Array(w.joint_viscous_nm_s_per_rad)},
+          {"joint_coulomb_nm", Array(w.joint_coulomb_nm)},
+          {"burger_thickness_m", std::isnan(w.burger_thickness_m) ? nlohmann::json() : nlohmann::json(w.burger_thickness_m)}};
+}
+
+}  // namespace spatula::trials

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/joints.h"
+#include "sim/perturbation.h"
+#include "sim/tracker.h"
+#include "vision/sensor_noise.h"
+
+namespace spatula::trials {
+
+/// How far a cell is from the ideal world the planner assumes: the
+/// imperfections every real cell has, as distributions each trial draws from.
+/// The robot is never told a draw: the simulated world and sensors are built
+/// from it, the planner, the landing aim, the controller's model and the
+/// detector keep the nominal values.
+struct RealismProfile {
+  std::string name = "ideal";
+  // The overhead camera's calibration error (extrinsics), one sigma per axis.
+  double camera_position_sigma_m = 0;
+  double camera_rotation_sigma_rad = 0;
+  // Its sensor: read noise (one sigma) and exposure, uniform in 1 +- this.
+  double pixel_noise_grey = 0;
+  double exposure_variation = 0;
+  // Joint sensing and the servo loop.
+  double encoder_noise_rad = 0;
+  double encoder_resolution_rad = 0;
+  bool velocity_from_encoder = false;
+  int control_delay_min_steps = 0, control_delay_max_steps = 0;  ///< uniform integer, 1 ms steps
+  // The arm as built: each link's mass uniform in 1 +- this, its centre of
+  // mass uniform in +- this per axis (m); joint friction per joint, each
+  // drawn uniform in [lo, hi] times these nominal values.
+  double link_mass_variation = 0;
+  double link_com_offset_m = 0;
+  JointVec<double> joint_viscous_nm_s_per_rad = JointVec<double>::Zero();
+  JointVec<double> joint_coulomb_nm = JointVec<double>::Zero();
+  double joint_friction_scale_lo = 1, joint_friction_scale_hi = 1;
+  // The patty's thickness, uniform in [lo, hi], m (0, 0: the model's).
+  double burger_thickness_lo_m = 0, burger_thickness_hi_m = 0;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// The perfect world: exact sensing, no delay, the arm and camera as drawn.
+RealismProfile IdealProfile();
+/// A calibrated industrial cell (values and their reasons in
+/// scenarios/README.md, "Realism profiles").
+RealismProfile PaperProfile();
+/// The profile named `name` ("ideal", "paper"); false if there is none.
+bool ProfileByName(const std::string& name, RealismProfile* profile);
+
+/// One trial's draw from a profile.
+struct RealismDraw {
+  /// The arm, camera and burger-thickness parts of the true world (the rest
+  /// of sim::WorldPerturbation is left at its defaults).
+  sim::WorldPerturbation world;
+  sim::JointSensing sensing;
+  vision::SensorNoise camera;
+};
+
+/// Draws from `profile` with `seed`: the same seed gives the same draw.
+RealismDraw DrawRealism(const RealismProfile& profile, uint64_t seed);
+
+/// The profile's settings and the draw, as recorded under `realism` in a
+/// trial record.
+nlohmann::json RealismToJson(const RealismProfile& profile, const RealismDraw& draw);
+
+}  // namespace spatula::trials
