@@ -4,6 +4,7 @@ add_library(spatula_scenarios
   scenario.cc
   runner.cc
   run_pool.cc
+  process_pool.cc
   report.cc
 )
 add_library(spatula::scenarios ALIAS spatula_scenarios)
