@@ -12,11 +12,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/demand.h"
-#include "planner/inverse_kinematics.h"
-#include "planner/sequence_planner.h"
-#include "sim/kitchen.h"
-#include "sim/model_loader.h"
-#include "trials/planner_world.h"
+#include "sim/model_loader.h"  // kDefaultModelPath
+#include "trials/reachability.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -287,53 +284,39 @@ std::optional<Scenario> LoadScenario(const std::string& path, std::string* error
 
 bool CheckReachable(const Scenario& s, std::string* error) {
   SPATULA_DEMAND(error != nullptr);
-  sim::ModelPtr model = sim::LoadModelFromFile(s.model, error);
-  if (!model) return false;
-  sim::KitchenLayout layout;
-  if (!sim::ResolveKitchenLayout(model.get(), s.model, &layout, error)) return false;
-  planner::PlannerWorld world;
-  if (!trials::MakePlannerWorld(model.get(), layout, &world, error)) return false;
+  trials::ReachabilityQuery query;
+  query.burger_locations_W = s.locations;
+  query.placement_radius_m = s.perturb.position_m;
+  query.waypoints_W = s.waypoints;
+  const trials::ReachabilityReport report = trials::FindUnreachable(s.model, query);
+  if (!report.model_loaded) {
+    *error = report.message;
+    return false;
+  }
   auto where = [&](size_t i, const char* field) {
     return s.file + ":" + std::to_string(i < s.point_lines.size() ? s.point_lines[i] : 0) + ": " + field + "[" +
            std::to_string(i) + "]: ";
   };
-  for (size_t i = 0; i < s.locations.size(); ++i) {
-    const Eigen::Vector3d& p = s.locations[i];
-    const double r = s.perturb.position_m;
-    // The perturbed placements must be plannable too: the box shrunk by r.
-    const Eigen::Vector2d lo = world.grill_x_range_m, hi = world.grill_y_range_m;
-    std::ostringstream why;
-    if (p.x() - r < lo[0] || p.x() + r > lo[1] || p.y() - r < hi[0] || p.y() + r > hi[1]) {
-      why << "(" << p.x() << ", " << p.y() << ") m" << (r > 0 ? " grown by perturb.position_m" : "")
-          << " is not reachable; a burger must lie with x in [" << lo[0] << ", " << lo[1] << "] and y in ["
-          << hi[0] << ", " << hi[1] << "] m";
-    } else if (std::abs(p.z() - world.grill_height_m) > 0.005) {
-      why << "z = " << p.z() << " m is not the grill height; allowed: [" << world.grill_height_m - 0.005 << ", "
-          << world.grill_height_m + 0.005 << "] m";
+  // The first unreachable point, named by its file line, with the allowed region.
+  std::ostringstream what;
+  if (!report.locations.empty()) {
+    const trials::UnreachablePoint& u = report.locations.front();
+    const Eigen::Vector3d& p = s.locations[u.index];
+    if (u.problem == trials::UnreachablePoint::Problem::kNotAtGrillHeight) {
+      what << "z = " << p.z() << " m ";
+    } else {
+      what << "(" << p.x() << ", " << p.y() << ") m" << (s.perturb.position_m > 0 ? " grown by perturb.position_m" : "")
+           << " ";
     }
-    if (!why.str().empty()) {
-      *error = where(i, "locations") + why.str();
-      return false;
-    }
+    *error = where(u.index, "locations") + what.str() + u.reason;
+    return false;
   }
-  for (size_t i = 0; i < s.waypoints.size(); ++i) {
-    planner::SitePoseTarget goal;
-    goal.p_WS = s.waypoints[i];
-    goal.R_WS = Eigen::AngleAxisd(std::atan2(goal.p_WS.y(), goal.p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-    const planner::IkResult ik = planner::SolveInverseKinematics(world.robot, goal, world.q_home);
-    const Eigen::Vector3d& p = goal.p_WS;
-    std::ostringstream why;
-    if ((p.array() < world.site_lower_m.array()).any() || (p.array() > world.site_upper_m.array()).any()) {
-      why << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m is outside the spatula's workspace box ["
-          << world.site_lower_m.transpose() << "] .. [" << world.site_upper_m.transpose() << "] m";
-    } else if (!ik.success) {
-      why << "(" << p.x() << ", " << p.y() << ", " << p.z()
-          << ") m is not reachable with the blade flat (inverse kinematics: " << ik.message << ")";
-    }
-    if (!why.str().empty()) {
-      *error = where(i, "waypoints") + why.str();
-      return false;
-    }
+  if (!report.waypoints.empty()) {
+    const trials::UnreachablePoint& u = report.waypoints.front();
+    const Eigen::Vector3d& p = s.waypoints[u.index];
+    what << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m ";
+    *error = where(u.index, "waypoints") + what.str() + u.reason;
+    return false;
   }
   return true;
 }

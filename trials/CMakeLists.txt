@@ -4,6 +4,7 @@ add_library(spatula_trials
   trial_planner.cc
   collocation_planner.cc
   planner_world.cc
+  reachability.cc
   landing_aim.cc
   camera_locator.cc
   frame_saver.cc

@@ -140,6 +140,26 @@ TEST(ScenarioTest, UnreachableLocationsAreNamedWithTheirLine) {
   EXPECT_THAT(error, AllOf(HasSubstr("locations[1]: z = 0.2 m is not the grill height"), HasSubstr("allowed")));
 }
 
+TEST(ScenarioTest, UnreachableWaypointsAreNamedWithTheirLine) {
+  const std::string translate = R"(name: w
+behavior: translate
+waypoints:
+  - [0.70, -0.30, 0.13]
+  - WAYPOINT
+)";
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(Replace(translate, "WAYPOINT", "[1.2, 0.0, 0.1]"), "box.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_FALSE(CheckReachable(*s, &error));
+  EXPECT_THAT(error, StartsWith("box.yaml:5: waypoints[1]: (1.2, 0, 0.1) m is outside the spatula's workspace box ["));
+  // Inside the box, beyond the arm.
+  s = ParseScenario(Replace(translate, "WAYPOINT", "[1.0, 0.75, 0.95]"), "far.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_FALSE(CheckReachable(*s, &error));
+  EXPECT_THAT(error, StartsWith("far.yaml:5: waypoints[1]: (1, 0.75, 0.95) m is not reachable with the blade flat "
+                                "(inverse kinematics: "));
+}
+
 TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
   const std::string with = std::string(kGood) +
                            "planner:\n  flip_max_height_m: 0.3\n  flip_contact_fraction: 0.65\n  scoop_press_m: 0.0015\n";
