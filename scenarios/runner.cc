@@ -21,8 +21,8 @@
 #include <Eigen/Geometry>
 
 #include "common/demand.h"
-#include "sim/model_loader.h"
 #include "trials/camera_locator.h"
+#include "trials/flip_placement.h"
 #include "trials/flip_trial.h"
 #include "trials/frame_saver.h"
 #include "trials/trial_record.h"
@@ -77,22 +77,15 @@ std::string Fmt(const char* f, double a, double b, double c) {
 
 nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
   std::string error;
-  // The true placement: the location moved by the drawn offset, on the true grill.
-  sim::ModelPtr model = sim::LoadModelFromFile(s.model, &error);
-  sim::KitchenLayout layout;
-  if (!model || !sim::ResolveKitchenLayout(model.get(), s.model, &layout, &error)) {
-    return {{"status", "bad_input"}, {"failed_stage", "input"}, {"failure", error}};
-  }
   const Eigen::Vector3d& loc = s.locations[t.location_index];
   trials::FlipTrialOptions options;
   // The location's z is the grill's height there (Table I lists 0.072 and
-  // 0.073 m): the true grill is there, moved by the drawn offset, and the
-  // planner is told z itself.
+  // 0.073 m): the true grill is there, moved by the drawn offset, the burger
+  // on it moved by the drawn placement offset, and the planner is told z itself.
   options.perturbation = t.world;
-  options.perturbation.grill_height_offset_m += loc.z() - layout.grill_height_m;
-  options.burger_p_W = Eigen::Vector3d(loc.x() + t.offset_m.x(), loc.y() + t.offset_m.y(),
-                                       layout.grill_height_m + options.perturbation.grill_height_offset_m);
-  options.planner_grill_height_m = loc.z();
+  if (!trials::PlaceBurgerAtLocation(s.model, loc, t.offset_m, &options, &error)) {
+    return {{"status", "bad_input"}, {"failed_stage", "input"}, {"failure", error}};
+  }
   options.judge.flip.landing_margin_m = s.landing_margin_m;
   for (const PlannerSetting& k : PlannerSettings()) {
     if (s.planner.*k.spec) options.planner.*k.options = *(s.planner.*k.spec);

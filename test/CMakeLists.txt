@@ -75,6 +75,9 @@ spatula_test(trials_flip_trial_test
 spatula_test(trials_landing_aim_test
   SOURCES trials/landing_aim_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_flip_placement_test
+  SOURCES trials/flip_placement_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_reachability_test
   SOURCES trials/reachability_test.cc
   LABELS unit LIBS spatula::trials)

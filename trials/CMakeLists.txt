@@ -9,6 +9,7 @@ add_library(spatula_trials
   camera_locator.cc
   frame_saver.cc
   flip_trial.cc
+  flip_placement.cc
   translate_trial.cc
   trial_record.cc
   plots.cc
