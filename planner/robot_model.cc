@@ -58,6 +58,90 @@ Mat3<T> AxisAngle(const Eigen::Vector3d& axis, const T& angle) {
   return R;
 }
 
+std::string BodyName(const mjModel* m, int b) {
+  const char* n = mj_id2name(m, mjOBJ_BODY, b);
+  return std::string(n ? n : "(unnamed)");
+}
+
+// The bodies from the world (excluded) to `site`'s body, top down.
+std::vector<int> ChainToSite(const mjModel* m, int site) {
+  std::vector<int> chain;
+  for (int b = m->site_bodyid[site]; b != 0; b = m->body_parentid[b]) chain.push_back(b);
+  return std::vector<int>(chain.rbegin(), chain.rend());
+}
+
+// Why joint `j` of body `b` cannot be the hinge of link `link` (0-based)
+// of the arm that ends at `site_name`, or "": eq. (1) models one plain hinge
+// per link, six in all.
+std::string UnsupportedJoint(const mjModel* m, int b, int j, int link, const std::string& site_name) {
+  const char* jn = mj_id2name(m, mjOBJ_JOINT, j);
+  if (m->jnt_type[j] != mjJNT_HINGE) {
+    return "robot model: joint '" + std::string(jn ? jn : "?") + "' of body '" + BodyName(m, b) +
+           "' is not a hinge";
+  }
+  if (link >= kNumJoints) {
+    return "robot model: more than 6 joints between the world and site '" + site_name + "'";
+  }
+  const int dof = m->jnt_dofadr[j];
+  if (m->dof_frictionloss[dof] != 0 || m->jnt_stiffness[j] != 0) {
+    return "robot model: joint '" + std::string(jn ? jn : "?") +
+           "' has frictionloss or stiffness, which eq. (1) does not model";
+  }
+  return "";
+}
+
+// The link that body `b`'s hinge `j` moves, its frame at (R_PB, p_PB) in
+// the previous link's; its mass is added after (MergeBodyInertia).
+LinkParams LinkOfHinge(const mjModel* m, int b, int j, const Eigen::Matrix3d& R_PB, const Eigen::Vector3d& p_PB) {
+  const char* jn = mj_id2name(m, mjOBJ_JOINT, j);
+  const int dof = m->jnt_dofadr[j];
+  LinkParams L;
+  L.body_name = BodyName(m, b);
+  L.joint_name = jn ? jn : "";
+  L.p_PB = p_PB;
+  L.R_PB = R_PB;
+  L.axis_B = ToVec3(m->jnt_axis + 3 * j).normalized();
+  L.p_BJ = ToVec3(m->jnt_pos + 3 * j);
+  L.armature_kgm2 = m->dof_armature[dof];
+  L.damping_nms = m->dof_damping[dof];
+  const double inf = std::numeric_limits<double>::infinity();
+  L.q_min_rad = m->jnt_limited[j] ? m->jnt_range[2 * j] : -inf;
+  L.q_max_rad = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : inf;
+  L.qpos_adr = m->jnt_qposadr[j];
+  L.dof_adr = dof;
+  return L;
+}
+
+// Body `b`, at (R_body_in_link, p_body_in_link) in its link's frame, adds
+// its mass and inertia to the link.
+void MergeBodyInertia(const mjModel* m, int b, const Eigen::Matrix3d& R_body_in_link,
+                      const Eigen::Vector3d& p_body_in_link, LinkParams* link) {
+  const Eigen::Matrix3d R_inertia = R_body_in_link * QuatToMatrix(m->body_iquat + 4 * b);
+  const Eigen::Vector3d c = p_body_in_link + R_body_in_link * ToVec3(m->body_ipos + 3 * b);
+  const Eigen::Matrix3d I = R_inertia * ToVec3(m->body_inertia + 3 * b).asDiagonal() *
+                            R_inertia.transpose();
+  MergeInertia(m->body_mass[b], c, I, link);
+}
+
+// A body hanging off the moving part of the chain (from top_down[first_moving]
+// on) would be missed by RNEA: the message naming it, or "".
+std::string BranchOffTheArm(const mjModel* m, const std::vector<int>& top_down, int first_moving_index) {
+  for (int b = 1; b < m->nbody; ++b) {
+    bool on_chain = false, parent_moves = false;
+    for (size_t k = 0; k < top_down.size(); ++k) {
+      if (top_down[k] == b) on_chain = true;
+      if (top_down[k] == m->body_parentid[b] && static_cast<int>(k) >= first_moving_index) {
+        parent_moves = true;
+      }
+    }
+    if (parent_moves && !on_chain) {
+      return "robot model: body '" + BodyName(m, b) + "' branches off the arm at '" +
+             BodyName(m, m->body_parentid[b]) + "'; the arm must be a serial chain";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 template <typename T>
@@ -82,18 +166,13 @@ std::optional<RobotModel> RobotModel::FromMjModel(const mjModel* m,
     return std::nullopt;
   }
   // The chain from the world to the site's body, top down.
-  std::vector<int> chain;
-  for (int b = m->site_bodyid[site]; b != 0; b = m->body_parentid[b]) chain.push_back(b);
-  std::vector<int> top_down(chain.rbegin(), chain.rend());
-
-  auto body_name = [m](int b) {
-    const char* n = mj_id2name(m, mjOBJ_BODY, b);
-    return std::string(n ? n : "(unnamed)");
-  };
+  const std::vector<int> top_down = ChainToSite(m, site);
 
   RobotModel robot;
   robot.gravity_W_ = ToVec3(m->opt.gravity);
-  // Pose of the current body in frame F: the last jointed link, or the world.
+  // Walk the chain: each hinge starts a link; bodies without a joint are
+  // merged into the link they ride on. Pose of the current body in frame F:
+  // the last jointed link, or the world.
   Eigen::Matrix3d R_acc = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_acc = Eigen::Vector3d::Zero();
   int link = -1;
@@ -104,7 +183,7 @@ std::optional<RobotModel> RobotModel::FromMjModel(const mjModel* m,
     const Eigen::Vector3d p_Fb = p_acc + R_acc * ToVec3(m->body_pos + 3 * b);
     const int njnt = m->body_jntnum[b];
     if (njnt > 1) {
-      *error = "robot model: body '" + body_name(b) + "' has " + std::to_string(njnt) +
+      *error = "robot model: body '" + BodyName(m, b) + "' has " + std::to_string(njnt) +
                " joints; the arm needs one hinge per link";
       return std::nullopt;
     }
@@ -112,38 +191,13 @@ std::optional<RobotModel> RobotModel::FromMjModel(const mjModel* m,
     Eigen::Vector3d p_body_in_link = p_Fb;
     if (njnt == 1) {
       const int j = m->body_jntadr[b];
-      const char* jn = mj_id2name(m, mjOBJ_JOINT, j);
-      if (m->jnt_type[j] != mjJNT_HINGE) {
-        *error = "robot model: joint '" + std::string(jn ? jn : "?") + "' of body '" +
-                 body_name(b) + "' is not a hinge";
+      if (const std::string why = UnsupportedJoint(m, b, j, link + 1, site_name); !why.empty()) {
+        *error = why;
         return std::nullopt;
       }
-      if (++link >= kNumJoints) {
-        *error = "robot model: more than 6 joints between the world and site '" +
-                 site_name + "'";
-        return std::nullopt;
-      }
+      ++link;
       if (first_moving_index < 0) first_moving_index = static_cast<int>(k);
-      const int dof = m->jnt_dofadr[j];
-      if (m->dof_frictionloss[dof] != 0 || m->jnt_stiffness[j] != 0) {
-        *error = "robot model: joint '" + std::string(jn ? jn : "?") +
-                 "' has frictionloss or stiffness, which eq. (1) does not model";
-        return std::nullopt;
-      }
-      LinkParams& L = robot.links_[link];
-      L.body_name = body_name(b);
-      L.joint_name = jn ? jn : "";
-      L.p_PB = p_Fb;
-      L.R_PB = R_Fb;
-      L.axis_B = ToVec3(m->jnt_axis + 3 * j).normalized();
-      L.p_BJ = ToVec3(m->jnt_pos + 3 * j);
-      L.armature_kgm2 = m->dof_armature[dof];
-      L.damping_nms = m->dof_damping[dof];
-      const double inf = std::numeric_limits<double>::infinity();
-      L.q_min_rad = m->jnt_limited[j] ? m->jnt_range[2 * j] : -inf;
-      L.q_max_rad = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : inf;
-      L.qpos_adr = m->jnt_qposadr[j];
-      L.dof_adr = dof;
+      robot.links_[link] = LinkOfHinge(m, b, j, R_Fb, p_Fb);
       R_acc.setIdentity();
       p_acc.setZero();
       R_body_in_link.setIdentity();
@@ -153,13 +207,7 @@ std::optional<RobotModel> RobotModel::FromMjModel(const mjModel* m,
       p_acc = p_Fb;
     }
     // This body's inertia joins the current link (bodies before link 1 do not move).
-    if (link >= 0) {
-      const Eigen::Matrix3d R_inertia = R_body_in_link * QuatToMatrix(m->body_iquat + 4 * b);
-      const Eigen::Vector3d c = p_body_in_link + R_body_in_link * ToVec3(m->body_ipos + 3 * b);
-      const Eigen::Matrix3d I = R_inertia * ToVec3(m->body_inertia + 3 * b).asDiagonal() *
-                                R_inertia.transpose();
-      MergeInertia(m->body_mass[b], c, I, &robot.links_[link]);
-    }
+    if (link >= 0) MergeBodyInertia(m, b, R_body_in_link, p_body_in_link, &robot.links_[link]);
   }
   if (link != kNumJoints - 1) {
     *error = "robot model: found " + std::to_string(link + 1) +
@@ -167,20 +215,11 @@ std::optional<RobotModel> RobotModel::FromMjModel(const mjModel* m,
     return std::nullopt;
   }
   // Any body hanging off the moving part of the chain would be missed by RNEA.
-  for (int b = 1; b < m->nbody; ++b) {
-    bool on_chain = false, parent_moves = false;
-    for (size_t k = 0; k < top_down.size(); ++k) {
-      if (top_down[k] == b) on_chain = true;
-      if (top_down[k] == m->body_parentid[b] && static_cast<int>(k) >= first_moving_index) {
-        parent_moves = true;
-      }
-    }
-    if (parent_moves && !on_chain) {
-      *error = "robot model: body '" + body_name(b) + "' branches off the arm at '" +
-               body_name(m->body_parentid[b]) + "'; the arm must be a serial chain";
-      return std::nullopt;
-    }
+  if (const std::string why = BranchOffTheArm(m, top_down, first_moving_index); !why.empty()) {
+    *error = why;
+    return std::nullopt;
   }
+  // The site in the frame of link 6.
   robot.R_L6S_ = R_acc * QuatToMatrix(m->site_quat + 4 * site);
   robot.p_L6S_ = p_acc + R_acc * ToVec3(m->site_pos + 3 * site);
   return robot;

@@ -48,6 +48,120 @@ bool IsPickupAndFlip(const PlannedMotion& plan) {
          plan.Find(kTurnBack) == plan.Find(kFlip) + 1;
 }
 
+// The nominal world tracked to the end of the pickup (segment `k_pickup`):
+// the arm at home, the burger flat where the planner believes it is.
+sim::DataPtr SimulateThroughPickup(const mjModel* nominal_model, const sim::KitchenLayout& layout,
+                                   const PlannedMotion& plan, int k_pickup, const Eigen::Vector3d& p_b,
+                                   double burger_thickness_m, const sim::TrackerOptions& tracker) {
+  sim::DataPtr after_pickup = sim::MakeData(nominal_model);
+  mj_resetDataKeyframe(nominal_model, after_pickup.get(), layout.home_key_id);
+  sim::PlaceBurgerFlat(nominal_model, after_pickup.get(), layout, p_b, burger_thickness_m);
+  mj_forward(nominal_model, after_pickup.get());
+  {
+    sim::JointTrajectory prefix;
+    for (int k = 0; k <= k_pickup; ++k) prefix.Append(plan.segments[k].name, plan.segments[k].trajectory);
+    sim::Tracker prefix_tracker(nominal_model, after_pickup.get(), layout, &prefix, tracker);
+    prefix_tracker.RunUntil(prefix.duration_s());
+  }
+  return after_pickup;
+}
+
+// The burger's centre in the blade frame, m.
+Eigen::Vector3d BurgerOnBlade(const mjData* data, const sim::KitchenLayout& layout) {
+  Eigen::Vector3d p_WB, p_WS;
+  Eigen::Matrix3d R_WS;
+  sim::ReadBurgerPose(data, layout, &p_WB, nullptr);
+  sim::ReadSitePose(data, layout, &p_WS, &R_WS);
+  return sim::BurgerInBlade(p_WB, p_WS, R_WS);
+}
+
+// True if a burger whose centre is at `seat` (blade frame, m) lies on the blade.
+bool HeldOnBlade(const Eigen::Vector3d& seat, const sim::KitchenLayout& layout, double burger_thickness_m) {
+  constexpr double kOnBladeHeightM = 0.01;  // its centre sits 8 mm above the blade's mid-plane
+  return !(std::abs(seat.x()) > 0.5 * layout.blade_length_m || std::abs(seat.y()) > 0.5 * layout.blade_width_m ||
+           seat.z() < 0 || seat.z() > kOnBladeHeightM + 0.5 * burger_thickness_m);
+}
+
+// Where a flip lands, simulated from the end of the nominal pickup.
+struct ForwardModel {
+  const mjModel* model;
+  const mjData* after_pickup;
+  const sim::KitchenLayout& layout;
+  const Eigen::Vector3d& p_b;
+  const sim::TrackerOptions& tracker;
+  Prediction Predict(const NodeTrajectory& flip) const {
+    return PredictLanding(model, after_pickup, layout, flip, p_b, tracker);
+  }
+};
+
+// The best aim found: its prediction, its flip and its aim offset, m.
+struct Aim {
+  Prediction prediction;
+  PlannedMotionSegment flip;
+  Eigen::Vector2d offset_W = Eigen::Vector2d::Zero();
+};
+
+// Predicts the plan's flip (segment `k_flip`), then replans it with the aim
+// shifted by minus the last predicted miss while the miss exceeds the
+// tolerance and replans are left; records each prediction in `*report`.
+// Returns the best (flipped first, then the smaller miss); `*plan` keeps
+// the last replanned flip, the next replan's warm start.
+Aim SearchAim(const ForwardModel& forward, TrialPlanner* planner, const FlipRequest& request,
+              const LandingAimOptions& aim, int k_flip, PlannedMotion* plan, LandingAimReport* report,
+              std::ostringstream* msg) {
+  FlipRequest replan = request;
+  Aim best;
+  best.prediction = forward.Predict(plan->segments[k_flip].trajectory);
+  report->predicted_miss_W.push_back(best.prediction.miss_W);
+  report->predicted_flipped.push_back(best.prediction.flipped);
+  best.flip = plan->segments[k_flip];
+  best.offset_W = request.aim_offset_W;
+  Prediction last = best.prediction;
+  while (report->replans < aim.max_replans && Worst(last.miss_W) > aim.tolerance_m) {
+    // The landing moves with the aim almost one for one: shift the aim by
+    // minus the miss of the last simulated flip.
+    replan.aim_offset_W -= last.miss_W;
+    PlannedMotionSegment flip = planner->ReplanFlip(replan, *plan);
+    report->solve_time_s += flip.solve_time_s;
+    ++report->replans;
+    if (!flip.success) {
+      *msg << "replan " << report->replans << " failed (" << flip.message << "); ";
+      break;
+    }
+    last = forward.Predict(flip.trajectory);
+    report->predicted_miss_W.push_back(last.miss_W);
+    report->predicted_flipped.push_back(last.flipped);
+    plan->segments[k_flip] = flip;  // the next warm start
+    // Keep the best prediction: flipped first, then the smaller miss.
+    if ((last.flipped && !best.prediction.flipped) ||
+        (last.flipped == best.prediction.flipped && Worst(last.miss_W) < Worst(best.prediction.miss_W))) {
+      best.prediction = last;
+      best.flip = std::move(flip);
+      best.offset_W = replan.aim_offset_W;
+    }
+  }
+  return best;
+}
+
+// The turn back replanned from the end of the aimed flip (segment
+// `k_back`); if that fails, the original flip and turn back come back, and
+// `*best` predicts the original flip again.
+void ReplanTurnBack(TrialPlanner* planner, const FlipRequest& request, const PlannedMotionSegment& original_flip,
+                    int k_flip, int k_back, Aim* best, PlannedMotion* plan, LandingAimReport* report,
+                    std::ostringstream* msg) {
+  PlannedMotionSegment back = planner->PlanTurnBack(request, best->flip.trajectory);
+  report->solve_time_s += back.solve_time_s;
+  if (back.success) {
+    plan->segments[k_back] = std::move(back);
+  } else {
+    // Fall back to the original plan's flip and turn back.
+    *msg << "turn_back after the aimed flip failed (" << back.message << "); kept the original flip; ";
+    plan->segments[k_flip] = original_flip;
+    report->aim_offset_W = request.aim_offset_W;
+    best->prediction = Prediction{report->predicted_miss_W.front(), report->predicted_flipped.front()};
+  }
+}
+
 }  // namespace
 
 bool LandingAimOptions::IsValid(std::string* error) const {
@@ -76,88 +190,35 @@ LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const 
   const int k_pickup = plan->Find(kPickup), k_flip = plan->Find(kFlip), k_back = plan->Find(kTurnBack);
   const Eigen::Vector3d& p_b = request.p_b_W;
 
-  // The nominal world up to the end of the pickup, once: the arm at home,
-  // the burger flat where the planner believes it is.
-  sim::DataPtr after_pickup = sim::MakeData(nominal_model);
-  mj_resetDataKeyframe(nominal_model, after_pickup.get(), layout.home_key_id);
-  sim::PlaceBurgerFlat(nominal_model, after_pickup.get(), layout, p_b, burger_thickness_m);
-  mj_forward(nominal_model, after_pickup.get());
-  {
-    sim::JointTrajectory prefix;
-    for (int k = 0; k <= k_pickup; ++k) prefix.Append(plan->segments[k].name, plan->segments[k].trajectory);
-    sim::Tracker prefix_tracker(nominal_model, after_pickup.get(), layout, &prefix, tracker);
-    prefix_tracker.RunUntil(prefix.duration_s());
-  }
-  Eigen::Vector3d p_WB, p_WS;
-  Eigen::Matrix3d R_WS;
-  sim::ReadBurgerPose(after_pickup.get(), layout, &p_WB, nullptr);
-  sim::ReadSitePose(after_pickup.get(), layout, &p_WS, &R_WS);
-  report.p_SB_after_pickup = sim::BurgerInBlade(p_WB, p_WS, R_WS);
-  const Eigen::Vector3d& seat = report.p_SB_after_pickup;
-  constexpr double kOnBladeHeightM = 0.01;  // its centre sits 8 mm above the blade's mid-plane
-  if (std::abs(seat.x()) > 0.5 * layout.blade_length_m || std::abs(seat.y()) > 0.5 * layout.blade_width_m ||
-      seat.z() < 0 || seat.z() > kOnBladeHeightM + 0.5 * burger_thickness_m) {
+  // The nominal world up to the end of the pickup, once: every forward
+  // simulation of a flip starts there.
+  const sim::DataPtr after_pickup =
+      SimulateThroughPickup(nominal_model, layout, *plan, k_pickup, p_b, burger_thickness_m, tracker);
+  // A pickup that does not hold the burger leaves no flip to predict.
+  report.p_SB_after_pickup = BurgerOnBlade(after_pickup.get(), layout);
+  if (!HeldOnBlade(report.p_SB_after_pickup, layout, burger_thickness_m)) {
     report.wall_time_s = report.forward_model_s = SecondsSince(start);
     report.message = "the nominal pickup does not hold the burger on the blade; the flip is left as planned";
     return report;
   }
 
-  FlipRequest replan = request;
-  Prediction best = PredictLanding(nominal_model, after_pickup.get(), layout, plan->segments[k_flip].trajectory, p_b,
-                                   tracker);
-  report.predicted_miss_W.push_back(best.miss_W);
-  report.predicted_flipped.push_back(best.flipped);
+  // Aim by the forward model's misses, and keep the flip that misses least.
+  const ForwardModel forward{nominal_model, after_pickup.get(), layout, p_b, tracker};
   const PlannedMotionSegment original_flip = plan->segments[k_flip];
-  PlannedMotionSegment best_flip = original_flip;
-  Eigen::Vector2d best_offset = request.aim_offset_W;
-  Prediction last = best;
   std::ostringstream msg;
-  while (report.replans < aim.max_replans && Worst(last.miss_W) > aim.tolerance_m) {
-    // The landing moves with the aim almost one for one: shift the aim by
-    // minus the miss of the last simulated flip.
-    replan.aim_offset_W -= last.miss_W;
-    PlannedMotionSegment flip = planner->ReplanFlip(replan, *plan);
-    report.solve_time_s += flip.solve_time_s;
-    ++report.replans;
-    if (!flip.success) {
-      msg << "replan " << report.replans << " failed (" << flip.message << "); ";
-      break;
-    }
-    last = PredictLanding(nominal_model, after_pickup.get(), layout, flip.trajectory, p_b, tracker);
-    report.predicted_miss_W.push_back(last.miss_W);
-    report.predicted_flipped.push_back(last.flipped);
-    plan->segments[k_flip] = flip;  // the next warm start
-    // Keep the best prediction: flipped first, then the smaller miss.
-    if ((last.flipped && !best.flipped) || (last.flipped == best.flipped && Worst(last.miss_W) < Worst(best.miss_W))) {
-      best = last;
-      best_flip = std::move(flip);
-      best_offset = replan.aim_offset_W;
-    }
-  }
-  const bool changed = best_offset != request.aim_offset_W;
-  plan->segments[k_flip] = best_flip;
-  report.aim_offset_W = best_offset;
+  Aim best = SearchAim(forward, planner, request, aim, k_flip, plan, &report, &msg);
+  const bool changed = best.offset_W != request.aim_offset_W;
+  plan->segments[k_flip] = best.flip;
+  report.aim_offset_W = best.offset_W;
 
   // The turn back from the end of the flip kept, if it changed.
-  if (changed) {
-    PlannedMotionSegment back = planner->PlanTurnBack(request, best_flip.trajectory);
-    report.solve_time_s += back.solve_time_s;
-    if (back.success) {
-      plan->segments[k_back] = std::move(back);
-    } else {
-      // Fall back to the original plan's flip and turn back.
-      msg << "turn_back after the aimed flip failed (" << back.message << "); kept the original flip; ";
-      plan->segments[k_flip] = original_flip;
-      report.aim_offset_W = request.aim_offset_W;
-      best = Prediction{report.predicted_miss_W.front(), report.predicted_flipped.front()};
-    }
-  }
+  if (changed) ReplanTurnBack(planner, request, original_flip, k_flip, k_back, &best, plan, &report, &msg);
 
   report.wall_time_s = SecondsSince(start);
   report.forward_model_s = report.wall_time_s - report.solve_time_s;
-  msg << report.replans << " replan(s); predicted miss (" << best.miss_W.x() << ", " << best.miss_W.y() << ") m"
-      << (best.flipped ? "" : ", not flipped") << "; aim offset (" << report.aim_offset_W.x() << ", "
-      << report.aim_offset_W.y() << ") m";
+  msg << report.replans << " replan(s); predicted miss (" << best.prediction.miss_W.x() << ", "
+      << best.prediction.miss_W.y() << ") m" << (best.prediction.flipped ? "" : ", not flipped") << "; aim offset ("
+      << report.aim_offset_W.x() << ", " << report.aim_offset_W.y() << ") m";
   report.message = msg.str();
   return report;
 }

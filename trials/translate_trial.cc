@@ -38,70 +38,81 @@ double TranslateTrialResult::total_solve_time_s() const {
   return sum;
 }
 
-TranslateTrialResult RunTranslateTrial(const std::string& model_path, const TranslateTrialOptions& options) {
-  TranslateTrialResult out;
-  std::string error;
-  auto fail = [&](FlipTrialResult::Status status, const std::string& why) {
-    out.status = status;
-    out.message = why;
-    return out;
-  };
-  constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
-  constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
-  if (!options.IsValid(&error)) return fail(kBadInput, error);
-  sim::ModelPtr model = sim::LoadModelFromFile(model_path, &error);
+namespace {
+
+constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
+constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
+
+// The two worlds of the trial: the planner's, from the nominal model, and
+// the simulator's, the model perturbed (with its layout resolved again).
+bool LoadWorlds(const std::string& model_path, const sim::WorldPerturbation& perturbation, sim::ModelPtr* model_out,
+                sim::KitchenLayout* layout_out, planner::PlannerWorld* world_out, std::string* error) {
+  sim::ModelPtr model = sim::LoadModelFromFile(model_path, error);
   sim::KitchenLayout layout;
-  if (!model || !sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
+  if (!model || !sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
   planner::PlannerWorld world;
-  if (!MakePlannerWorld(model.get(), layout, &world, &error)) return fail(kBadInput, error);
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, options.perturbation, &error)) return fail(kBadInput, error);
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
-  planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = options.friction_safety * model->geom_friction[3 * layout.blade_geom_id];
-  out.planner_mu = planner_options.mu;
-  if (!planner_options.IsValid(&error)) return fail(kBadInput, error);
-  CollocationPlanner planner(world, planner_options, BurgerParamsFromModel(model.get()));
+  if (!MakePlannerWorld(model.get(), layout, &world, error)) return false;
+  if (!sim::ApplyWorldPerturbation(model.get(), layout, perturbation, error)) return false;
+  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
+  *model_out = std::move(model);
+  *layout_out = layout;
+  *world_out = world;
+  return true;
+}
 
-  const std::vector<Eigen::Vector3d>& points = options.waypoints;
-  JointVec<double> q0;
-  if (!planner.FlatBladeAt(points[0], &q0, &error)) {
-    return fail(kPlanFailed, "no inverse kinematics for waypoint 0: " + error);
-  }
-
-  // Plan the legs, each from the previous one's end.
-  sim::JointTrajectory trajectory;
+// Plans the legs between the key points, each from the previous one's end,
+// into one trajectory; every leg tried is reported in `*planning`. False with
+// the failed leg named in `*error`.
+bool PlanLegs(CollocationPlanner* planner, const std::vector<Eigen::Vector3d>& points, const JointVec<double>& q0,
+              sim::JointTrajectory* trajectory, std::vector<PlanningReport>* planning, std::string* error) {
   TranslateRequest request;
   request.q_start = q0;
   const size_t legs = points.size() - 1;
   for (size_t k = 0; k < legs; ++k) {
     request.name = "leg" + std::to_string(k + 1);
     request.p_WS_goal = points[k + 1];
-    const PlannedMotionSegment leg = planner.PlanTranslate(request);
-    out.planning.push_back({leg.name, leg.status, leg.success, leg.iterations, leg.solve_time_s, leg.trajectory.T});
-    if (!leg.success) return fail(kPlanFailed, "planning leg " + std::to_string(k + 1) + " failed: " + leg.message);
-    trajectory.Append(leg.name, leg.trajectory);
+    const PlannedMotionSegment leg = planner->PlanTranslate(request);
+    planning->push_back({leg.name, leg.status, leg.success, leg.iterations, leg.solve_time_s, leg.trajectory.T});
+    if (!leg.success) {
+      *error = "planning leg " + std::to_string(k + 1) + " failed: " + leg.message;
+      return false;
+    }
+    trajectory->Append(leg.name, leg.trajectory);
     const int last = leg.trajectory.num_nodes() - 1;
     request.q_start = leg.trajectory.q.row(last).transpose();
     request.qd_start = leg.trajectory.qd.row(last).transpose();
   }
+  return true;
+}
 
-  // The arm at the first key point, the burger on the blade (offset drawn).
-  sim::DataPtr data = sim::MakeData(model.get());
-  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
+// The arm at the first key point (joint angles `q0`, rad), the burger
+// seated on the blade and moved by `burger_offset_S` (m, blade frame x-y).
+sim::DataPtr StartOnBlade(const mjModel* model, const sim::KitchenLayout& layout, const JointVec<double>& q0,
+                          const Eigen::Vector2d& burger_offset_S) {
+  sim::DataPtr data = sim::MakeData(model);
+  mj_resetDataKeyframe(model, data.get(), layout.home_key_id);
   for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = q0[j];
-  mj_forward(model.get(), data.get());
-  sim::SeatBurgerOnBlade(model.get(), data.get(), layout, sim::BurgerFromModel(model.get()).thickness_m);
+  mj_forward(model, data.get());
+  sim::SeatBurgerOnBlade(model, data.get(), layout, sim::BurgerFromModel(model).thickness_m);
   {
     Eigen::Vector3d p_WS;
     Eigen::Matrix3d R_WS;
     sim::ReadSitePose(data.get(), layout, &p_WS, &R_WS);
-    const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(options.burger_offset_S.x(), options.burger_offset_S.y(), 0);
+    const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(burger_offset_S.x(), burger_offset_S.y(), 0);
     mjtNum* q = data->qpos + model->jnt_qposadr[layout.burger_joint_id];
     for (int i = 0; i < 3; ++i) q[i] += shift[i];
-    mj_forward(model.get(), data.get());
+    mj_forward(model, data.get());
   }
-  if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
+  return data;
+}
 
+// Tracks `trajectory` (the legs between `points`) from `data`'s state and
+// fills in `out`'s legs, tracking and contacts.
+TranslateTrialResult TrackAndJudgeLegs(const sim::ModelPtr& model, const sim::DataPtr& data,
+                                       const sim::KitchenLayout& layout, const sim::JointTrajectory& trajectory,
+                                       const std::vector<Eigen::Vector3d>& points,
+                                       const TranslateTrialOptions& options, TranslateTrialResult out) {
+  const size_t legs = points.size() - 1;
   // Track the legs; judge each at its end (the last after settling), and
   // book every contact of a robot link.
   sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
@@ -142,6 +153,47 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
   }
   out.message = out.tracking.message;
   return out;
+}
+
+}  // namespace
+
+TranslateTrialResult RunTranslateTrial(const std::string& model_path, const TranslateTrialOptions& options) {
+  TranslateTrialResult out;
+  std::string error;
+  auto fail = [&](FlipTrialResult::Status status, const std::string& why) {
+    out.status = status;
+    out.message = why;
+    return out;
+  };
+  // The planner's world from the nominal model, the simulator's perturbed.
+  if (!options.IsValid(&error)) return fail(kBadInput, error);
+  sim::ModelPtr model;
+  sim::KitchenLayout layout;
+  planner::PlannerWorld world;
+  if (!LoadWorlds(model_path, options.perturbation, &model, &layout, &world, &error)) return fail(kBadInput, error);
+  // The cone takes a share of the blade's true friction (friction_safety).
+  planner::PlannerOptions planner_options = options.planner;
+  planner_options.mu = options.friction_safety * model->geom_friction[3 * layout.blade_geom_id];
+  out.planner_mu = planner_options.mu;
+  if (!planner_options.IsValid(&error)) return fail(kBadInput, error);
+  CollocationPlanner planner(world, planner_options, BurgerParamsFromModel(model.get()));
+
+  const std::vector<Eigen::Vector3d>& points = options.waypoints;
+  JointVec<double> q0;
+  if (!planner.FlatBladeAt(points[0], &q0, &error)) {
+    return fail(kPlanFailed, "no inverse kinematics for waypoint 0: " + error);
+  }
+
+  // Plan the legs, each from the previous one's end.
+  sim::JointTrajectory trajectory;
+  if (!PlanLegs(&planner, points, q0, &trajectory, &out.planning, &error)) return fail(kPlanFailed, error);
+
+  // The arm at the first key point, the burger on the blade (offset drawn).
+  sim::DataPtr data = StartOnBlade(model.get(), layout, q0, options.burger_offset_S);
+  if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
+
+  // Track the legs and judge each.
+  return TrackAndJudgeLegs(model, data, layout, trajectory, points, options, std::move(out));
 }
 
 }  // namespace spatula::trials

@@ -129,6 +129,87 @@ bool AtOccluder(const Image& image, const cv::Mat& mask, const CameraModel& came
   return false;
 }
 
+// Why `blob` (moments `mu`) cannot be a top face from the image alone: too
+// small, cut by the image border (the patty partly out of view), or hollow
+// (a ring of this colour); "" for a speck too small to mention; nullopt if
+// none of these.
+std::optional<std::string> ImageProblem(const Blob& blob, const cv::Moments& mu, const Image& image,
+                                        const DetectorOptions& options) {
+  const std::vector<cv::Point>& contour = blob.contour;
+  if (mu.m00 < options.min_area_px) {
+    if (mu.m00 < 0.25 * options.min_area_px) return std::string();  // noise: not worth a word
+    return Printf("area %.0f px < %.0f px", mu.m00, options.min_area_px);
+  }
+  const cv::Rect box = cv::boundingRect(contour);
+  if (options.reject_at_border &&
+      (box.x <= 0 || box.y <= 0 || box.x + box.width >= image.width ||
+       box.y + box.height >= image.height)) {
+    return std::string("touches the image border (patty partly out of view)");
+  }
+  // Hollow blobs (a ring of this colour) are not a top face.
+  cv::Mat inside = cv::Mat::zeros(blob.mask.size(), CV_8U);
+  cv::drawContours(inside, std::vector<std::vector<cv::Point>>{contour}, 0, 255, cv::FILLED);
+  const double inside_px = cv::countNonZero(inside);
+  cv::bitwise_and(inside, blob.mask, inside);
+  const double fill = inside_px > 0 ? cv::countNonZero(inside) / inside_px : 0;
+  if (fill < options.min_fill) {
+    return Printf("fill %.2f < %.2f (hollow)", fill, options.min_fill);
+  }
+  return std::nullopt;
+}
+
+// The blob's outline on the plane z_W = `z`, m, world x-y, and the part of
+// it that no occluder borders (the points to fit). False if a point's ray
+// misses the plane.
+bool OutlineOnPlane(const Blob& blob, const Image& image, const CameraModel& camera, const DetectorOptions& options,
+                    double z, std::vector<Eigen::Vector2d>* outline_W, std::vector<Eigen::Vector2d>* visible_W) {
+  outline_W->reserve(blob.contour.size());
+  for (const cv::Point& p : blob.contour) {
+    const std::optional<Eigen::Vector3d> p_W =
+        camera.BackProjectToPlaneZ(Eigen::Vector2d(p.x, p.y), z);
+    if (!p_W) return false;
+    outline_W->emplace_back(p_W->x(), p_W->y());
+    if (!image.has_depth() || !AtOccluder(image, blob.mask, camera, p, options)) {
+      visible_W->push_back(outline_W->back());
+    }
+  }
+  return true;
+}
+
+// A pixel's footprint on the plane z_W = `z` at the point c_W, m (the mean
+// of its width and height there); 0 if c_W is not in view.
+double PixelFootprintM(const CameraModel& camera, const Eigen::Vector3d& c_W, double z) {
+  double m_per_px = 0;
+  if (std::optional<Eigen::Vector2d> c_px = camera.Project(c_W)) {
+    const auto a = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0.5, 0), z);
+    const auto b = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0.5, 0), z);
+    const auto c = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0, 0.5), z);
+    const auto d = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0, 0.5), z);
+    if (a && b && c && d) m_per_px = 0.5 * ((*a - *b).norm() + (*c - *d).norm());
+  }
+  return m_per_px;
+}
+
+// Why the fitted circle is not a patty's top face: its radius (m) outside
+// the allowed range, an unoccluded outline not round enough, or a poor fit;
+// nullopt if none.
+std::optional<std::string> FitProblem(const Circle& circle, double radius, double circularity, double occluded,
+                                      const DetectorOptions& options) {
+  if (radius < options.min_radius_m || radius > options.max_radius_m) {
+    return Printf("radius %.1f mm outside [%.1f, %.1f] mm", 1e3 * radius,
+                  1e3 * options.min_radius_m, 1e3 * options.max_radius_m);
+  }
+  // An occluded outline is not round; its visible arc still has to fit.
+  if (occluded == 0 && circularity < options.min_circularity) {
+    return Printf("circularity %.2f < %.2f", circularity, options.min_circularity);
+  }
+  if (circle.rms > options.max_fit_rms_ratio * circle.radius) {
+    return Printf("circle fit RMS %.1f mm > %.2f x radius", 1e3 * circle.rms,
+                  options.max_fit_rms_ratio);
+  }
+  return std::nullopt;
+}
+
 // The patty that `blob` shows, or empty with the reason in `*why` (left empty
 // for specks too small to mention).
 std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
@@ -143,24 +224,10 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
            "): " + reason;
     return std::nullopt;
   };
-  if (mu.m00 < options.min_area_px) {
-    if (mu.m00 < 0.25 * options.min_area_px) return std::nullopt;  // noise: not worth a word
-    return reject(Printf("area %.0f px < %.0f px", mu.m00, options.min_area_px));
-  }
-  const cv::Rect box = cv::boundingRect(contour);
-  if (options.reject_at_border &&
-      (box.x <= 0 || box.y <= 0 || box.x + box.width >= image.width ||
-       box.y + box.height >= image.height)) {
-    return reject("touches the image border (patty partly out of view)");
-  }
-  // Hollow blobs (a ring of this colour) are not a top face.
-  cv::Mat inside = cv::Mat::zeros(blob.mask.size(), CV_8U);
-  cv::drawContours(inside, std::vector<std::vector<cv::Point>>{contour}, 0, 255, cv::FILLED);
-  const double inside_px = cv::countNonZero(inside);
-  cv::bitwise_and(inside, blob.mask, inside);
-  const double fill = inside_px > 0 ? cv::countNonZero(inside) / inside_px : 0;
-  if (fill < options.min_fill) {
-    return reject(Printf("fill %.2f < %.2f (hollow)", fill, options.min_fill));
+  // Specks, blobs cut by the border and rings are ruled out in the image.
+  if (const std::optional<std::string> problem = ImageProblem(blob, mu, image, options)) {
+    if (problem->empty()) return std::nullopt;
+    return reject(*problem);
   }
 
   // The outline on the top-face plane, in world metres: a circle there
@@ -168,15 +235,8 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   // the outline is the occluder's edge: leave those points out of the fit.
   const double z = options.top_face_height_m;
   std::vector<Eigen::Vector2d> outline_W, visible_W;
-  outline_W.reserve(contour.size());
-  for (const cv::Point& p : contour) {
-    const std::optional<Eigen::Vector3d> p_W =
-        camera.BackProjectToPlaneZ(Eigen::Vector2d(p.x, p.y), z);
-    if (!p_W) return reject(Printf("outline does not meet the plane z = %.3f m", z));
-    outline_W.emplace_back(p_W->x(), p_W->y());
-    if (!image.has_depth() || !AtOccluder(image, blob.mask, camera, p, options)) {
-      visible_W.push_back(outline_W.back());
-    }
+  if (!OutlineOnPlane(blob, image, camera, options, z, &outline_W, &visible_W)) {
+    return reject(Printf("outline does not meet the plane z = %.3f m", z));
   }
   const double occluded = 1.0 - static_cast<double>(visible_W.size()) / outline_W.size();
   if (occluded > options.max_occluded_fraction) {
@@ -191,29 +251,12 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   if (!circle) return reject("no circle fits its outline");
 
   // Half a pixel back: the outline runs through the outermost pixels'
-  // centres. A pixel's footprint on the plane at the centre, m:
+  // centres.
   const Eigen::Vector3d c_W(circle->center.x(), circle->center.y(), z);
-  double m_per_px = 0;
-  if (std::optional<Eigen::Vector2d> c_px = camera.Project(c_W)) {
-    const auto a = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0.5, 0), z);
-    const auto b = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0.5, 0), z);
-    const auto c = camera.BackProjectToPlaneZ(*c_px + Eigen::Vector2d(0, 0.5), z);
-    const auto d = camera.BackProjectToPlaneZ(*c_px - Eigen::Vector2d(0, 0.5), z);
-    if (a && b && c && d) m_per_px = 0.5 * ((*a - *b).norm() + (*c - *d).norm());
-  }
-  const double radius = circle->radius + 0.5 * m_per_px;
-
-  if (radius < options.min_radius_m || radius > options.max_radius_m) {
-    return reject(Printf("radius %.1f mm outside [%.1f, %.1f] mm", 1e3 * radius,
-                         1e3 * options.min_radius_m, 1e3 * options.max_radius_m));
-  }
-  // An occluded outline is not round; its visible arc still has to fit.
-  if (occluded == 0 && circularity < options.min_circularity) {
-    return reject(Printf("circularity %.2f < %.2f", circularity, options.min_circularity));
-  }
-  if (circle->rms > options.max_fit_rms_ratio * circle->radius) {
-    return reject(Printf("circle fit RMS %.1f mm > %.2f x radius", 1e3 * circle->rms,
-                         options.max_fit_rms_ratio));
+  const double radius = circle->radius + 0.5 * PixelFootprintM(camera, c_W, z);
+  // A patty's size, roundness and a good fit.
+  if (const std::optional<std::string> problem = FitProblem(*circle, radius, circularity, occluded, options)) {
+    return reject(*problem);
   }
 
   BurgerDetection det;
