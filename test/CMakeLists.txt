@@ -78,6 +78,12 @@ spatula_test(trials_landing_aim_test
 spatula_test(trials_realism_test
   SOURCES trials/realism_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_flip_placement_test
+  SOURCES trials/flip_placement_test.cc
+  LABELS unit LIBS spatula::trials)
+spatula_test(trials_reachability_test
+  SOURCES trials/reachability_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_translate_trial_test
   SOURCES trials/translate_trial_test.cc
   LABELS integration LIBS spatula::trials)
@@ -183,6 +189,9 @@ set_tests_properties(cli.trial_saves_boundary_frames PROPERTIES LABELS integrati
 # The scenario runner (issue: scenario runner).
 spatula_test(scenarios_scenario_test
   SOURCES scenarios/scenario_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_process_pool_test
+  SOURCES scenarios/process_pool_test.cc
   LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_runner_test
   SOURCES scenarios/runner_test.cc

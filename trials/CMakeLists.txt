@@ -4,10 +4,12 @@ add_library(spatula_trials
   trial_planner.cc
   collocation_planner.cc
   planner_world.cc
+  reachability.cc
   landing_aim.cc
   camera_locator.cc
   frame_saver.cc
   flip_trial.cc
+  flip_placement.cc
   translate_trial.cc
   trial_record.cc
   plots.cc
