@@ -1,5 +1,6 @@
 #include "sim/contacts.h"
 
+#include <cstdio>
 #include <cstring>
 
 namespace spatula::sim {
@@ -14,6 +15,10 @@ std::string GeomName(const mjModel* m, int g) {
   const char* n = mj_id2name(m, mjOBJ_GEOM, g);
   return n ? n : "geom " + std::to_string(g);
 }
+
+// Robot geoms that must touch nothing.
+bool IsGuarded(GeomRole r) { return r == GeomRole::kRobotLink || r == GeomRole::kHandle; }
+bool IsRobot(GeomRole r) { return IsGuarded(r) || r == GeomRole::kBlade; }
 
 }  // namespace
 
@@ -57,23 +62,45 @@ ContactState ContactClassifier::Classify(const mjData* data, double t_s) const {
       out.burger_handle |= r2 == GeomRole::kHandle;
       out.burger_environment |= r2 == GeomRole::kEnvironment;
     }
-    // A link touching anything it can collide with (the world or the burger).
-    if (r1 == GeomRole::kRobotLink || r2 == GeomRole::kRobotLink) {
-      if (r2 == GeomRole::kRobotLink) std::swap(g1, g2);
-      out.bad.push_back({t_s, GeomName(model_, g1), GeomName(model_, g2)});
+    // A link or the handle touching anything it can collide with (the
+    // world or the burger); only the blade may. Robot geoms never collide
+    // with each other (collision bits, sim/models/kitchen.xml).
+    if (IsGuarded(r2)) {
+      std::swap(g1, g2);
+      std::swap(r1, r2);
     }
+    if (IsGuarded(r1) && !IsRobot(r2)) out.bad.push_back({t_s, GeomName(model_, g1), GeomName(model_, g2), ""});
   }
   return out;
 }
 
-void BadContactLog::Add(const std::vector<BadContact>& contacts) {
-  for (const BadContact& c : contacts) {
+std::string DescribeBadContact(const BadContact& c) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.3f", c.t_s);
+  return c.robot_geom + " touches " + c.other_geom + " at t = " + t + " s" +
+         (c.segment.empty() ? "" : " (" + c.segment + ")");
+}
+
+void BadContactLog::Add(const std::vector<BadContact>& contacts, const std::string& segment) {
+  for (BadContact c : contacts) {
+    c.segment = segment;
     bool seen = false;
     for (const BadContact& s : contacts_) {
-      seen |= s.robot_geom == c.robot_geom && s.other_geom == c.other_geom;
+      seen |= s.robot_geom == c.robot_geom && s.other_geom == c.other_geom && s.segment == c.segment;
     }
     if (!seen) contacts_.push_back(c);
   }
+}
+
+void BurgerContactWindow::Add(const ContactState& contacts, double t_s) {
+  if (contacts.burger_blade) last_blade_s_ = t_s;
+  if (contacts.burger_grill) last_grill_s_ = t_s;
+}
+
+bool BurgerContactWindow::Within(double last_s, double t_s, double window_s) {
+  // The window is (t - w, t]; step times carry rounding, hence the 1 ns.
+  constexpr double kTimeEpsS = 1e-9;
+  return last_s > t_s - window_s && last_s <= t_s + kTimeEpsS;
 }
 
 }  // namespace spatula::sim

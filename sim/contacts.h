@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,8 @@ namespace spatula::sim {
 
 /// What a geom is, for contact bookkeeping.
 enum class GeomRole {
-  kBlade,        ///< the spatula's blade
-  kHandle,       ///< the spatula's other geoms (shank, leg)
+  kBlade,        ///< the spatula's blade: the one robot geom that may touch the world and the burger
+  kHandle,       ///< the spatula's other geoms (handle_shank, handle_leg): must touch nothing
   kRobotLink,    ///< geoms of link1..link6: must touch nothing
   kBurger,       ///< any geom of the burger body
   kGrill,
@@ -20,12 +21,18 @@ enum class GeomRole {
   kOther,
 };
 
-/// A contact of a robot link with the world or the burger (fails a trial).
+/// A contact of a robot geom other than the blade (an arm link or the
+/// spatula's handle) with the world (grill, walls, tray, counter) or the
+/// burger. It fails the stage it happens in, and the trial.
 struct BadContact {
   double t_s = 0;          ///< first time seen, s
-  std::string robot_geom;  ///< name of the link geom
+  std::string robot_geom;  ///< name of the link or handle geom
   std::string other_geom;  ///< name of what it touched
+  std::string segment;     ///< the trajectory segment it was seen in ("hold" after the end); empty if unknown
 };
+
+/// One line: "handle_leg touches grill at t = 2.345 s (scoop)".
+std::string DescribeBadContact(const BadContact& contact);
 
 /// The burger's contacts in one simulator state.
 struct ContactState {
@@ -49,15 +56,33 @@ class ContactClassifier {
   std::vector<GeomRole> roles_;
 };
 
-/// Accumulates bad contacts over a run, one entry per distinct geom pair
-/// (the first time it was seen).
+/// Accumulates bad contacts over a run, one entry per distinct geom pair and
+/// segment (the first time it was seen in that segment).
 class BadContactLog {
  public:
-  void Add(const std::vector<BadContact>& contacts);
+  /// Books `contacts`, seen in `segment`.
+  void Add(const std::vector<BadContact>& contacts, const std::string& segment = "");
   const std::vector<BadContact>& contacts() const { return contacts_; }
 
  private:
   std::vector<BadContact> contacts_;
+};
+
+/// The burger's contacts over a sliding window: a body resting on another
+/// sits at the contact's zero distance and loses and regains its contacts
+/// from step to step, so "it touches" means "it touched in the last moment".
+class BurgerContactWindow {
+ public:
+  /// Books the contacts of the state at time `t_s`.
+  void Add(const ContactState& contacts, double t_s);
+  /// Whether the burger touched the blade (the grill) in (t_s - window_s, t_s].
+  bool TouchedBlade(double t_s, double window_s) const { return Within(last_blade_s_, t_s, window_s); }
+  bool TouchedGrill(double t_s, double window_s) const { return Within(last_grill_s_, t_s, window_s); }
+
+ private:
+  static bool Within(double last_s, double t_s, double window_s);
+  double last_blade_s_ = -std::numeric_limits<double>::infinity();  ///< never yet
+  double last_grill_s_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace spatula::sim

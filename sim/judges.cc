@@ -1,5 +1,6 @@
 #include "sim/judges.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -27,64 +28,116 @@ double BurgerOverBladeFraction(const Eigen::Vector3d& p_WB, const Eigen::Matrix3
   return inside_disc > 0 ? static_cast<double>(over_blade) / inside_disc : 0.0;
 }
 
-ScoopVerdict JudgeScoop(const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R_WB, double burger_diameter_m,
-                        const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS, double blade_length_m,
-                        double blade_width_m) {
-  ScoopVerdict v;
-  v.overlap_fraction =
-      BurgerOverBladeFraction(p_WB, R_WB, burger_diameter_m, p_WS, R_WS, blade_length_m, blade_width_m);
-  v.p_SB = BurgerInBlade(p_WB, p_WS, R_WS);
-  v.success = v.overlap_fraction >= v.threshold;
-  char line[200];
-  std::snprintf(line, sizeof line, "%.0f %% of the burger over the blade (needs %.0f %%); centre in blade frame (%.3f, %.3f, %.3f) m",
-                100 * v.overlap_fraction, 100 * v.threshold, v.p_SB.x(), v.p_SB.y(), v.p_SB.z());
-  v.message = line;
-  return v;
-}
-
-PickupVerdict JudgePickup(bool touches_blade, bool touches_grill, double burger_centre_z_m, double grill_height_m,
-                          double burger_thickness_m) {
-  PickupVerdict v;
-  v.touches_blade = touches_blade;
-  v.touches_grill = touches_grill;
-  v.bottom_above_grill_m = burger_centre_z_m - grill_height_m - 0.5 * burger_thickness_m;
-  v.success = touches_blade && !touches_grill;
-  char line[200];
-  std::snprintf(line, sizeof line, "burger %s the blade, %s the grill; centre %.1f mm above resting height",
-                touches_blade ? "touches" : "does not touch", touches_grill ? "touches" : "is off",
-                1e3 * v.bottom_above_grill_m);
-  v.message = line;
-  return v;
-}
-
-FlipVerdict JudgeFlip(const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R_WB, const Eigen::Vector2d& target_xy_W,
-                      double contact_fraction, double speed_m_s, const FlipCriteria& criteria) {
-  FlipVerdict v;
-  v.top_face_z = R_WB(2, 2);
-  v.offset_x_m = p_WB.x() - target_xy_W.x();
-  v.offset_y_m = p_WB.y() - target_xy_W.y();
-  v.contact_fraction = contact_fraction;
-  v.speed_m_s = speed_m_s;
-  const bool upside_down = v.top_face_z < criteria.max_top_face_z;
-  const bool in_area = std::abs(v.offset_x_m) <= criteria.landing_margin_m &&
-                       std::abs(v.offset_y_m) <= criteria.landing_margin_m;
-  v.success = upside_down && in_area;
-  v.paper_success = v.success && contact_fraction >= criteria.min_contact_fraction;
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "top face z = %+.2f (%s, needs < %.2f); landed (%+.3f, %+.3f) m from the target (%s, margin %.2f m); "
-                "speed %.3f m/s",
-                v.top_face_z, upside_down ? "upside down" : "not flipped", criteria.max_top_face_z, v.offset_x_m,
-                v.offset_y_m, in_area ? "inside" : "outside", criteria.landing_margin_m, speed_m_s);
-  v.message = line;
-  std::snprintf(line, sizeof line, "%s; burger touched the blade %.0f %% of the flip (needs %.0f %%)",
-                v.success ? "landed upside down in the area" : "flip judge failed", 100 * contact_fraction, 100 * criteria.min_contact_fraction);
-  v.paper_message = line;
-  return v;
-}
-
 Eigen::Vector3d BurgerInBlade(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS) {
   return R_WS.transpose() * (p_WB - p_WS);
+}
+
+double BurgerGapAboveBlade(const Eigen::Vector3d& p_SB, const JudgeGeometry& geometry) {
+  return p_SB.z() - 0.5 * geometry.blade_thickness_m - 0.5 * geometry.burger_thickness_m;
+}
+
+double BurgerTiltFromBladeDeg(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WS) {
+  const double c = std::clamp(R_WB.col(2).dot(R_WS.col(2)), -1.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+ScoopVerdict JudgeScoop(const BurgerAndBlade& m, const JudgeGeometry& g, const ScoopCriteria& criteria) {
+  ScoopVerdict v;
+  v.threshold = criteria.min_overlap_fraction;
+  v.overlap_fraction = BurgerOverBladeFraction(m.p_WB, m.R_WB, g.burger_diameter_m, m.p_WS, m.R_WS, g.blade_length_m,
+                                               g.blade_width_m);
+  v.p_SB = BurgerInBlade(m.p_WB, m.p_WS, m.R_WS);
+  v.touches_blade = m.touches_blade;
+  v.gap_above_blade_m = BurgerGapAboveBlade(v.p_SB, g);
+  // Over the blade is not enough: a patty shoved along above the blade's
+  // plane, or lying on the grill under a blade lifted over it, has not been
+  // scooped. It must lie on the blade.
+  const bool over = v.overlap_fraction >= v.threshold;
+  const bool on_blade = v.touches_blade && std::abs(v.gap_above_blade_m) <= criteria.max_gap_above_blade_m;
+  v.success = over && on_blade;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%.0f %% of the burger over the blade (needs %.0f %%); %s the blade, bottom %.1f mm above its top "
+                "face (needs within %.1f mm): %s; centre in blade frame (%.3f, %.3f, %.3f) m",
+                100 * v.overlap_fraction, 100 * v.threshold, v.touches_blade ? "touches" : "does not touch",
+                1e3 * v.gap_above_blade_m, 1e3 * criteria.max_gap_above_blade_m,
+                on_blade ? "resting on the blade" : "not resting on the blade", v.p_SB.x(), v.p_SB.y(), v.p_SB.z());
+  v.message = line;
+  return v;
+}
+
+PickupVerdict JudgePickup(const BurgerAndBlade& m, const JudgeGeometry& g, const PickupCriteria& criteria) {
+  PickupVerdict v;
+  v.touches_blade = m.touches_blade;
+  v.touches_grill = m.touches_grill;
+  v.bottom_above_grill_m = m.p_WB.z() - g.grill_height_m - 0.5 * g.burger_thickness_m;
+  v.tilt_deg = BurgerTiltFromBladeDeg(m.R_WB, m.R_WS);
+  const bool seated = v.tilt_deg < criteria.max_tilt_deg;
+  v.success = v.touches_blade && !v.touches_grill && seated;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "burger %s the blade, %s the grill, tilted %.1f deg from the blade normal (%s, needs < %.0f deg); "
+                "centre %.1f mm above resting height",
+                v.touches_blade ? "touches" : "does not touch", v.touches_grill ? "touches" : "is off", v.tilt_deg,
+                seated ? "seated" : "not seated", criteria.max_tilt_deg, 1e3 * v.bottom_above_grill_m);
+  v.message = line;
+  return v;
+}
+
+namespace {
+
+bool InMargin(const Eigen::Vector3d& p_WB, const Eigen::Vector2d& target_xy_W, double margin_m) {
+  return std::abs(p_WB.x() - target_xy_W.x()) <= margin_m && std::abs(p_WB.y() - target_xy_W.y()) <= margin_m;
+}
+
+}  // namespace
+
+FlipVerdict JudgeFlip(const BurgerOnGrill& settled, const BurgerOnGrill& later, const Eigen::Vector2d& target_xy_W,
+                      double contact_fraction, const JudgeGeometry& g, const FlipCriteria& criteria) {
+  FlipVerdict v;
+  v.top_face_z = settled.R_WB(2, 2);
+  v.offset_x_m = settled.p_WB.x() - target_xy_W.x();
+  v.offset_y_m = settled.p_WB.y() - target_xy_W.y();
+  v.contact_fraction = contact_fraction;
+  v.speed_m_s = settled.speed_m_s;
+  v.touches_grill = settled.touches_grill;
+  const double rest_z = g.grill_height_m + 0.5 * g.burger_thickness_m;
+  v.height_above_rest_m = settled.p_WB.z() - rest_z;
+  const bool upside_down = v.top_face_z < criteria.max_top_face_z;
+  const bool in_area = InMargin(settled.p_WB, target_xy_W, criteria.landing_margin_m);
+  // At rest on the grill: touching it, flat at its resting height (not on
+  // its rim, on the tray or counter, or on top of something), not sliding.
+  v.resting = v.touches_grill && std::abs(v.height_above_rest_m) <= criteria.max_height_above_rest_m &&
+              v.speed_m_s < criteria.max_speed_m_s;
+  // Still there a moment later: a person would not call a patty that then
+  // slides off or tips over flipped.
+  v.top_face_z_1s = later.R_WB(2, 2);
+  v.touches_grill_1s = later.touches_grill;
+  v.drift_1s_m = (later.p_WB - settled.p_WB).norm();
+  const bool later_in_area = InMargin(later.p_WB, target_xy_W, criteria.landing_margin_m);
+  v.still_there_1s = v.top_face_z_1s < criteria.max_top_face_z && v.touches_grill_1s && later_in_area &&
+                     v.drift_1s_m <= criteria.max_drift_m;
+  v.success = upside_down && in_area && v.resting && v.still_there_1s;
+  v.paper_success = v.success && contact_fraction >= criteria.min_contact_fraction;
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "top face z = %+.2f (%s, needs < %.2f); landed (%+.3f, %+.3f) m from the target (%s, margin %.2f m); "
+                "%s the grill, centre %+.1f mm from its resting height (needs within %.1f mm), speed %.3f m/s "
+                "(needs < %.3f): %s; %.1f s later %s (top face z %+.2f, %s the grill, %s the margin, moved %.1f mm, "
+                "needs <= %.1f mm)",
+                v.top_face_z, upside_down ? "upside down" : "not flipped", criteria.max_top_face_z, v.offset_x_m,
+                v.offset_y_m, in_area ? "inside" : "outside", criteria.landing_margin_m,
+                v.touches_grill ? "on" : "off", 1e3 * v.height_above_rest_m, 1e3 * criteria.max_height_above_rest_m,
+                v.speed_m_s, criteria.max_speed_m_s, v.resting ? "at rest" : "not at rest",
+                criteria.still_there_after_s, v.still_there_1s ? "still there" : "not still there", v.top_face_z_1s,
+                v.touches_grill_1s ? "on" : "off", later_in_area ? "inside" : "outside", 1e3 * v.drift_1s_m,
+                1e3 * criteria.max_drift_m);
+  v.message = line;
+  std::snprintf(line, sizeof line, "%s; burger touched the blade %.0f %% of the flip (needs %.0f %%)",
+                v.success ? "landed upside down at rest in the area" : "flip judge failed", 100 * contact_fraction,
+                100 * criteria.min_contact_fraction);
+  v.paper_message = line;
+  return v;
 }
 
 TranslateVerdict JudgeTranslate(const Eigen::Vector3d& p_SB_start, const Eigen::Vector3d& p_SB_end,
@@ -98,6 +151,32 @@ TranslateVerdict JudgeTranslate(const Eigen::Vector3d& p_SB_start, const Eigen::
                 1e3 * v.slip_m, 1e3 * v.max_slip_m, 1e3 * v.target_error_m, 1e3 * v.max_target_error_m);
   v.message = line;
   return v;
+}
+
+void FailForCollision(const std::string& contact, ScoopVerdict* v) {
+  v->success = false;
+  v->collision = true;
+  v->message += "; collision: " + contact;
+}
+
+void FailForCollision(const std::string& contact, PickupVerdict* v) {
+  v->success = false;
+  v->collision = true;
+  v->message += "; collision: " + contact;
+}
+
+void FailForCollision(const std::string& contact, FlipVerdict* v) {
+  v->success = false;
+  v->paper_success = false;
+  v->collision = true;
+  v->message += "; collision: " + contact;
+  v->paper_message += "; collision: " + contact;
+}
+
+void FailForCollision(const std::string& contact, TranslateVerdict* v) {
+  v->success = false;
+  v->collision = true;
+  v->message += "; collision: " + contact;
 }
 
 }  // namespace spatula::sim

@@ -6,16 +6,66 @@
 
 namespace spatula::sim {
 
-/// Success definitions of the paper's Section V, each a pure function of
-/// what the simulator measured. World frame W, blade (spatula site) frame S:
-/// x toward the tip, z the blade normal; burger body frame B: z the top face normal.
+/// Success definitions of the paper's Section V, made as strict as a person
+/// watching the trial would judge it; each a pure function of what the
+/// simulator measured. World frame W, blade (spatula site) frame S: x toward
+/// the tip, z the blade normal, origin at the blade's mid-thickness; burger
+/// body frame B: origin at its centre, z the top face normal.
 
-/// Scoop: at least half of the burger is over the spatula after the scoop.
+/// The sizes the judges need, m.
+struct JudgeGeometry {
+  double burger_diameter_m = 0;
+  double burger_thickness_m = 0;
+  double blade_length_m = 0;     ///< l_l, along S x
+  double blade_width_m = 0;      ///< l_w, along S y
+  double blade_thickness_m = 0;  ///< along S z
+  double grill_height_m = 0;     ///< world z of the grill's top face
+};
+
+/// The burger and the blade at the instant a judge looks, and the burger's
+/// contacts over the short window before it (a body resting on another
+/// loses and regains its contacts from step to step).
+struct BurgerAndBlade {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();      ///< burger centre, m, world
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< burger orientation
+  Eigen::Vector3d p_WS = Eigen::Vector3d::Zero();      ///< blade centre, m, world
+  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  ///< blade orientation
+  bool touches_blade = false;  ///< a burger geom touched the blade in the window
+  bool touches_grill = false;  ///< a burger geom touched the grill in the window
+};
+
+/// Burger centre in the blade frame, m: R_WS^T (p_WB - p_WS).
+Eigen::Vector3d BurgerInBlade(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS);
+
+/// Height of the burger's bottom face above the blade's top face along the
+/// blade normal, m: p_SB.z - blade_thickness / 2 - burger_thickness / 2
+/// (0 when it lies flat on the blade, negative when it sinks in or is below).
+double BurgerGapAboveBlade(const Eigen::Vector3d& p_SB, const JudgeGeometry& geometry);
+
+/// Angle between the burger's top face normal and the blade normal, degrees
+/// (0 lying flat on the blade, 180 upside down on it).
+double BurgerTiltFromBladeDeg(const Eigen::Matrix3d& R_WB, const Eigen::Matrix3d& R_WS);
+
+/// Scoop thresholds.
+struct ScoopCriteria {
+  double min_overlap_fraction = 0.5;  ///< Section V: at least half of the burger over the blade
+  /// The burger rests on the blade: its bottom face within this of the blade's
+  /// top face along the blade normal, m. A burger lying on the blade sits
+  /// within a fraction of a millimetre of it (soft contact); 3 mm allows a
+  /// patty slightly cupped over the blade's tip edge, not one hovering above it.
+  double max_gap_above_blade_m = 0.003;
+};
+
+/// Scoop: after the scoop at least half of the burger is over the blade and
+/// it rests on the blade (touching it, its bottom face on the blade's top face).
 struct ScoopVerdict {
   bool success = false;
   double overlap_fraction = 0;  ///< share of the burger's area over the blade, 0..1
-  double threshold = 0.5;
+  double threshold = 0.5;       ///< ScoopCriteria::min_overlap_fraction
   Eigen::Vector3d p_SB = Eigen::Vector3d::Zero();  ///< burger centre in the blade frame, m
+  bool touches_blade = false;   ///< in the window at the end of the scoop
+  double gap_above_blade_m = 0;  ///< BurgerGapAboveBlade, m
+  bool collision = false;  ///< a bad contact (sim/contacts.h) up to the end of the scoop failed it
   std::string message;
 };
 
@@ -27,33 +77,64 @@ double BurgerOverBladeFraction(const Eigen::Vector3d& p_WB, const Eigen::Matrix3
                                const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS, double blade_length_m,
                                double blade_width_m, int grid = 100);
 
-ScoopVerdict JudgeScoop(const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R_WB, double burger_diameter_m,
-                        const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS, double blade_length_m,
-                        double blade_width_m);
+ScoopVerdict JudgeScoop(const BurgerAndBlade& at_end, const JudgeGeometry& geometry,
+                        const ScoopCriteria& criteria = {});
 
-/// Pickup: the spatula separated the burger from the grill: over the last
-/// 0.1 s of the pickup (sim/trial.cc) the burger touched the blade and no
-/// grill geom.
+/// Pickup thresholds.
+struct PickupCriteria {
+  /// Seated: the burger's top face normal within this of the blade normal,
+  /// degrees. A burger lying on the blade is within a degree or two of it;
+  /// one propped on the blade's edge or leaning on the handle is not.
+  double max_tilt_deg = 30;
+};
+
+/// Pickup: the spatula separated the burger from the grill: over the window
+/// at the end of the pickup the burger touched the blade and no grill geom,
+/// and it sits on the blade (tilted less than max_tilt_deg from its normal).
 struct PickupVerdict {
   bool success = false;
   bool touches_grill = false;
   bool touches_blade = false;
   double bottom_above_grill_m = 0;  ///< burger centre height above the grill minus half its thickness, m
+  double tilt_deg = 0;              ///< BurgerTiltFromBladeDeg at the end of the pickup
+  bool collision = false;  ///< a bad contact during the pickup failed it
   std::string message;
 };
 
-PickupVerdict JudgePickup(bool touches_blade, bool touches_grill, double burger_centre_z_m, double grill_height_m,
-                          double burger_thickness_m);
+PickupVerdict JudgePickup(const BurgerAndBlade& at_end, const JudgeGeometry& geometry,
+                          const PickupCriteria& criteria = {});
 
-/// Flip thresholds (Section V; the 0.9 is ours: within 26 degrees of upside down).
+/// Flip thresholds (Section V, made strict; the 0.9 is ours: within 26
+/// degrees of upside down).
 struct FlipCriteria {
   double max_top_face_z = -0.9;       ///< world z of the burger's body z axis must be below this
   double landing_margin_m = 0.05;     ///< |x - x_target| and |y - y_target| at most this, m
   double min_contact_fraction = 0.6;  ///< paper's verdict only: share of the flip touching the blade
+  /// Resting on the grill: centre height within this of grill top + half the
+  /// thickness, m. A flat patty at rest sits within a fraction of a millimetre
+  /// of it (the grill is stiff); one on its rim (42 mm up), on the tray or the
+  /// counter, on another body or still in the air is far off.
+  double max_height_above_rest_m = 0.005;
+  /// ... and slower than this, m/s: at rest, not sliding or rolling.
+  double max_speed_m_s = 0.01;
+  /// Still there: judged again this long after, s ...
+  double still_there_after_s = 1.0;
+  /// ... having moved at most this, m (a patty at rest moves well under 1 mm).
+  double max_drift_m = 0.003;
 };
 
-/// Flip: once settled, the burger lies on its other side within the landing
-/// margins. `paper_success` also needs the contact fraction of Section V.
+/// The burger on (or off) the grill at one instant, as the flip judge sees it.
+struct BurgerOnGrill {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();      ///< burger centre, m, world
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< burger orientation
+  double speed_m_s = 0;        ///< burger centre speed, m/s
+  bool touches_grill = false;  ///< a burger geom touched the grill in the window before
+};
+
+/// Flip: once settled, the burger lies on its other side, at rest on the
+/// grill within the landing margins, and is still there (upside down, on the
+/// grill, in the margins, barely moved) `still_there_after_s` later.
+/// `paper_success` also needs the contact fraction of Section V.
 struct FlipVerdict {
   bool success = false;
   bool paper_success = false;
@@ -62,12 +143,22 @@ struct FlipVerdict {
   double offset_y_m = 0;
   double contact_fraction = 0;  ///< of the flip segment's duration, burger touching the blade, 0..1
   double speed_m_s = 0;         ///< burger centre speed when judged, m/s
+  bool touches_grill = false;   ///< in the window before the judgement
+  double height_above_rest_m = 0;  ///< centre z minus (grill top + half the thickness), m
+  bool resting = false;  ///< touches the grill, at resting height, slower than max_speed_m_s
+  bool still_there_1s = false;  ///< the re-check still_there_after_s later passed
+  double drift_1s_m = 0;        ///< how far the centre moved between the two checks, m
+  double top_face_z_1s = 0;     ///< top face z at the re-check
+  bool touches_grill_1s = false;
+  bool collision = false;  ///< a bad contact from the end of the pickup to the end of the run failed it
   std::string message;
   std::string paper_message;
 };
 
-FlipVerdict JudgeFlip(const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R_WB, const Eigen::Vector2d& target_xy_W,
-                      double contact_fraction, double speed_m_s, const FlipCriteria& criteria = {});
+/// `settled` is the burger when the flip is judged, `later` the same
+/// `still_there_after_s` later; target_xy_W is where it should land, m, world.
+FlipVerdict JudgeFlip(const BurgerOnGrill& settled, const BurgerOnGrill& later, const Eigen::Vector2d& target_xy_W,
+                      double contact_fraction, const JudgeGeometry& geometry, const FlipCriteria& criteria = {});
 
 /// Translate: the burger stays on the blade and arrives at the target.
 struct TranslateVerdict {
@@ -76,13 +167,19 @@ struct TranslateVerdict {
   double target_error_m = 0;  ///< |p_WB(end) - target|, m
   double max_slip_m = 0.01;
   double max_target_error_m = 0.02;
+  bool collision = false;  ///< a bad contact during the leg failed it
   std::string message;
 };
 
-/// Burger centre in the blade frame, m: R_WS^T (p_WB - p_WS).
-Eigen::Vector3d BurgerInBlade(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS);
-
 TranslateVerdict JudgeTranslate(const Eigen::Vector3d& p_SB_start, const Eigen::Vector3d& p_SB_end,
                                 const Eigen::Vector3d& p_WB_end, const Eigen::Vector3d& p_WB_target);
+
+/// Fails a verdict for a bad contact in its stage (sim/contacts.h): success
+/// (and the paper's flip) false, `collision` true, and `contact` (what
+/// touched what, when) appended to the message.
+void FailForCollision(const std::string& contact, ScoopVerdict* verdict);
+void FailForCollision(const std::string& contact, PickupVerdict* verdict);
+void FailForCollision(const std::string& contact, FlipVerdict* verdict);
+void FailForCollision(const std::string& contact, TranslateVerdict* verdict);
 
 }  // namespace spatula::sim

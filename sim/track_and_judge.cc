@@ -1,7 +1,10 @@
 #include "sim/track_and_judge.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -19,6 +22,10 @@ bool JudgeOptions::IsValid(std::string* error) const {
     msg << "settled_speed_m_s = " << settled_speed_m_s << " m/s must be > 0";
   } else if (!(flip.landing_margin_m > 0)) {
     msg << "landing_margin_m = " << flip.landing_margin_m << " m must be > 0";
+  } else if (!(contact_window_s > 0 && contact_window_s <= 1)) {
+    msg << "contact_window_s = " << contact_window_s << " s must be in (0, 1]";
+  } else if (!(flip.still_there_after_s > 0 && flip.still_there_after_s <= 10)) {
+    msg << "flip still_there_after_s = " << flip.still_there_after_s << " s must be in (0, 10]";
   }
   if (error) *error = msg.str();
   return msg.str().empty();
@@ -65,122 +72,229 @@ void SeatBurgerOnBlade(const mjModel* model, mjData* data, const KitchenLayout& 
   mj_forward(model, data);
 }
 
-JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
-                          const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
-                          const JudgeOptions& judge, const SegmentEndHook& on_segment_end) {
-  JudgedRun out;
-  out.segments = trajectory.segments();
-  const BurgerSpec burger = BurgerFromModel(model);
-  mj_forward(model, data);
-  Eigen::Vector3d p_WB0;
-  ReadBurgerPose(data, layout, &p_WB0, nullptr);
-  const Eigen::Vector2d target =
-      judge.landing_target_xy_W.allFinite() ? judge.landing_target_xy_W : Eigen::Vector2d(p_WB0.head<2>());
+JudgeGeometry JudgeGeometryOf(const KitchenLayout& layout, const BurgerSpec& burger) {
+  JudgeGeometry g;
+  g.burger_diameter_m = burger.diameter_m;
+  g.burger_thickness_m = burger.thickness_m;
+  g.blade_length_m = layout.blade_length_m;
+  g.blade_width_m = layout.blade_width_m;
+  g.blade_thickness_m = layout.blade_thickness_m;
+  g.grill_height_m = layout.grill_height_m;
+  return g;
+}
 
-  Tracker tracker(model, data, layout, &trajectory, tracker_options);
-  const ContactClassifier classifier(model, layout);
-  BadContactLog bad;
-  const int k_scoop = trajectory.FindSegment("scoop");
-  const int k_pickup = trajectory.FindSegment("pickup");
-  const int k_flip = trajectory.FindSegment("flip");
-  const double flip_start = k_flip >= 0 ? trajectory.segments()[k_flip].start_s : 1e300;
-  const double flip_end = k_flip >= 0 ? trajectory.segments()[k_flip].end_s() : 1e300;
-  int flip_steps = 0, flip_contact_steps = 0;
-  ContactState last;
-  // The pickup is judged over the last 0.1 s of its segment, not at one
-  // instant: a burger resting on the blade loses and regains its contacts
-  // from step to step (it sits at the contact's zero distance).
-  constexpr double kPickupWindowS = 0.1;
-  const double pickup_end = k_pickup >= 0 ? trajectory.segments()[k_pickup].end_s() : -1;
-  bool pickup_window_blade = false, pickup_window_grill = false;
+namespace {
 
-  // Every step: contacts, bad contacts, the hook at segment ends, and the
+constexpr double kNever = std::numeric_limits<double>::infinity();
+// Step times carry rounding; a time within this of a segment's end is at it.
+constexpr double kTimeEpsS = 1e-9;
+
+// The stages a bad contact can fail, in the order of the behaviour.
+enum Stage { kScoopStage, kPickupStage, kFlipStage, kNumStages };
+
+// One tracked run and its judges: Observe() after every simulator step books
+// contacts, bad contacts and the burger's flight; the Judge* steps run at
+// the ends of their segments.
+class RunJudge {
+ public:
+  RunJudge(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory& trajectory,
+           const TrackerOptions& tracker, const JudgeOptions& judge, const SegmentEndHook& on_segment_end)
+      : model_(model), data_(data), layout_(layout), trajectory_(trajectory), judge_(judge),
+        on_segment_end_(on_segment_end), geometry_(JudgeGeometryOf(layout, BurgerFromModel(model))),
+        tracker_(model, data, layout, &trajectory, tracker), classifier_(model, layout),
+        k_scoop_(trajectory.FindSegment("scoop")), k_pickup_(trajectory.FindSegment("pickup")),
+        k_flip_(trajectory.FindSegment("flip")) {
+    out_.segments = trajectory.segments();
+    flip_start_s_ = k_flip_ >= 0 ? out_.segments[k_flip_].start_s : kNever;
+    flip_end_s_ = k_flip_ >= 0 ? out_.segments[k_flip_].end_s() : kNever;
+    // Where each stage's window for bad contacts ends (the flip's: never).
+    stage_end_s_[kScoopStage] = k_scoop_ >= 0 ? out_.segments[k_scoop_].end_s() : -kNever;
+    stage_end_s_[kPickupStage] = k_pickup_ >= 0 ? out_.segments[k_pickup_].end_s() : -kNever;
+    stage_end_s_[kFlipStage] = k_flip_ >= 0 ? kNever : -kNever;
+  }
+
+  JudgedRun Run() {
+    mj_forward(model_, data_);
+    Eigen::Vector3d p_WB0;
+    ReadBurgerPose(data_, layout_, &p_WB0, nullptr);
+    target_xy_W_ = judge_.landing_target_xy_W.allFinite() ? judge_.landing_target_xy_W
+                                                          : Eigen::Vector2d(p_WB0.head<2>());
+    if (k_scoop_ >= 0) JudgeScoopStage();
+    if (k_pickup_ >= 0) JudgePickupStage();
+    if (judge_.seat_burger_before_flip && k_flip_ >= 0) {
+      RunUntil(flip_start_s_);
+      SeatBurgerOnBlade(model_, data_, layout_, geometry_.burger_thickness_m);
+      out_.burger_seated = true;
+    }
+    if (k_flip_ >= 0) JudgeFlipStage();
+    // The rest of the plan (turn_back), so that its bad contacts count too.
+    RunUntil(trajectory_.duration_s());
+    FailStagesForCollisions();
+    out_.tracking = tracker_.Result();
+    out_.bad_contacts = bad_.contacts();
+    return out_;
+  }
+
+ private:
+  void RunUntil(double t_s) {
+    tracker_.RunUntil(t_s, [this](const mjData* d) { Observe(d); });
+  }
+
+  // Every step: the hook at segment ends, contacts, bad contacts and the
   // burger's flight after the flip starts.
-  size_t next_end = 0;
-  auto observe = [&](const mjData* d) {
-    const double t = tracker.time_s();
-    if (on_segment_end) {
-      while (next_end < out.segments.size() && t >= out.segments[next_end].end_s() - 1e-9) {
-        on_segment_end(out.segments[next_end].name, model, data);
-        ++next_end;
+  void Observe(const mjData* d) {
+    const double t = tracker_.time_s();
+    while (on_segment_end_ && next_end_ < out_.segments.size() &&
+           t >= out_.segments[next_end_].end_s() - kTimeEpsS) {
+      on_segment_end_(out_.segments[next_end_].name, model_, data_);
+      ++next_end_;
+    }
+    last_ = classifier_.Classify(d, t);
+    window_.Add(last_, t);
+    bad_.Add(last_.bad, SegmentNameAt(t));
+    if (!last_.bad.empty()) {
+      for (int stage = 0; stage < kNumStages; ++stage) {
+        if (t <= stage_end_s_[stage] + kTimeEpsS) {
+          if (!first_bad_[stage]) {
+            first_bad_[stage] = last_.bad[0];
+            first_bad_[stage]->segment = SegmentNameAt(t);
+          }
+          break;
+        }
       }
     }
-    last = classifier.Classify(d, t);
-    bad.Add(last.bad);
-    if (t > pickup_end - kPickupWindowS && t <= pickup_end + 1e-9) {
-      pickup_window_blade = pickup_window_blade || last.burger_blade;
-      pickup_window_grill = pickup_window_grill || last.burger_grill;
-    }
-    if (t > flip_start) {
-      if (t <= flip_end + 1e-9) {
-        ++flip_steps;
-        if (last.burger_blade) ++flip_contact_steps;
-      }
-      FlipEvents& e = out.flip_events;
-      Eigen::Vector3d p;
-      Eigen::Matrix3d R;
-      ReadBurgerPose(d, layout, &p, &R);
-      e.max_height_m = std::max(e.max_height_m, p.z());
-      if (last.burger_blade) {
-        e.last_blade_contact_s = t - flip_start;
-        e.landing_s = -1;
-      } else if (e.last_blade_contact_s >= 0 && e.landing_s < 0 && (last.burger_grill || last.burger_environment)) {
-        e.landing_s = t - flip_start;
-        e.p_WB_landing = p;
-        e.top_face_z_landing = R(2, 2);
-      }
-    }
-  };
-  auto burger_now = [&](Eigen::Vector3d* p, Eigen::Matrix3d* R) {
-    mj_forward(model, data);  // kinematics and contacts of the current state
-    ReadBurgerPose(data, layout, p, R);
-    last = classifier.Classify(data, tracker.time_s());
-  };
+    if (t > flip_start_s_) ObserveFlight(d, t);
+  }
 
-  Eigen::Vector3d p_WB, p_WS;
-  Eigen::Matrix3d R_WB, R_WS;
-  if (k_scoop >= 0) {
-    tracker.RunUntil(trajectory.segments()[k_scoop].end_s(), observe);
-    burger_now(&p_WB, &R_WB);
-    ReadSitePose(data, layout, &p_WS, &R_WS);
-    out.scoop = JudgeScoop(p_WB, R_WB, burger.diameter_m, p_WS, R_WS, layout.blade_length_m, layout.blade_width_m);
-    out.judged_scoop = true;
-  }
-  if (k_pickup >= 0) {
-    tracker.RunUntil(trajectory.segments()[k_pickup].end_s(), observe);
-    burger_now(&p_WB, &R_WB);
-    out.pickup = JudgePickup(pickup_window_blade || last.burger_blade, pickup_window_grill || last.burger_grill,
-                             p_WB.z(), layout.grill_height_m, burger.thickness_m);
-    out.judged_pickup = true;
-  }
-  if (judge.seat_burger_before_flip && k_flip >= 0) {
-    tracker.RunUntil(flip_start, observe);
-    SeatBurgerOnBlade(model, data, layout, burger.thickness_m);
-    out.burger_seated = true;
-  }
-  if (k_flip >= 0) {
-    // Settle: the fixed time, then more while the burger still moves.
-    tracker.RunUntil(flip_end + judge.flip_settle_s, observe);
-    double speed = 0;
-    auto burger_speed = [&] {
-      const mjtNum* v = data->qvel + model->jnt_dofadr[layout.burger_joint_id];
-      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    };
-    const double deadline = flip_end + 2 * judge.flip_settle_s;
-    while ((speed = burger_speed()) > judge.settled_speed_m_s && tracker.time_s() < deadline) {
-      tracker.Step();
-      observe(data);
+  // The flip's blade-contact share and the burger's release and landing.
+  void ObserveFlight(const mjData* d, double t) {
+    if (t <= flip_end_s_ + kTimeEpsS) {
+      ++flip_steps_;
+      if (last_.burger_blade) ++flip_contact_steps_;
     }
-    burger_now(&p_WB, &R_WB);
-    const double fraction = flip_steps > 0 ? static_cast<double>(flip_contact_steps) / flip_steps : 0.0;
-    out.flip = JudgeFlip(p_WB, R_WB, target, fraction, speed, judge.flip);
-    out.judged_flip = true;
+    FlipEvents& e = out_.flip_events;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d R;
+    ReadBurgerPose(d, layout_, &p, &R);
+    e.max_height_m = std::max(e.max_height_m, p.z());
+    if (last_.burger_blade) {
+      e.last_blade_contact_s = t - flip_start_s_;
+      e.landing_s = -1;
+    } else if (e.last_blade_contact_s >= 0 && e.landing_s < 0 && (last_.burger_grill || last_.burger_environment)) {
+      e.landing_s = t - flip_start_s_;
+      e.p_WB_landing = p;
+      e.top_face_z_landing = R(2, 2);
+    }
   }
-  // The rest of the plan (turn_back), so that its bad contacts count too.
-  tracker.RunUntil(trajectory.duration_s(), observe);
-  out.tracking = tracker.Result();
-  out.bad_contacts = bad.contacts();
-  return out;
+
+  std::string SegmentNameAt(double t) const {
+    if (out_.segments.empty()) return "";
+    if (t > trajectory_.duration_s() + kTimeEpsS) return "hold";
+    return out_.segments[trajectory_.SegmentAt(t)].name;
+  }
+
+  // The current state's kinematics and contacts (the last step's are those
+  // of the state before it), booked in the contact window.
+  void Refresh() {
+    mj_forward(model_, data_);
+    last_ = classifier_.Classify(data_, tracker_.time_s());
+    window_.Add(last_, tracker_.time_s());
+  }
+
+  BurgerAndBlade MeasureOnBlade() {
+    Refresh();
+    BurgerAndBlade m;
+    ReadBurgerPose(data_, layout_, &m.p_WB, &m.R_WB);
+    ReadSitePose(data_, layout_, &m.p_WS, &m.R_WS);
+    const double t = tracker_.time_s();
+    m.touches_blade = window_.TouchedBlade(t, judge_.contact_window_s);
+    m.touches_grill = window_.TouchedGrill(t, judge_.contact_window_s);
+    return m;
+  }
+
+  BurgerOnGrill MeasureOnGrill() {
+    BurgerOnGrill m;
+    m.speed_m_s = BurgerSpeed();
+    Refresh();
+    ReadBurgerPose(data_, layout_, &m.p_WB, &m.R_WB);
+    m.touches_grill = window_.TouchedGrill(tracker_.time_s(), judge_.contact_window_s);
+    return m;
+  }
+
+  double BurgerSpeed() const {
+    const mjtNum* v = data_->qvel + model_->jnt_dofadr[layout_.burger_joint_id];
+    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+
+  void JudgeScoopStage() {
+    RunUntil(out_.segments[k_scoop_].end_s());
+    out_.scoop = JudgeScoop(MeasureOnBlade(), geometry_, judge_.scoop);
+    out_.judged_scoop = true;
+  }
+
+  void JudgePickupStage() {
+    RunUntil(out_.segments[k_pickup_].end_s());
+    out_.pickup = JudgePickup(MeasureOnBlade(), geometry_, judge_.pickup);
+    out_.judged_pickup = true;
+  }
+
+  // Settle (the fixed time, then more while the burger still moves), judge,
+  // and look again still_there_after_s later.
+  void JudgeFlipStage() {
+    RunUntil(flip_end_s_ + judge_.flip_settle_s);
+    const double deadline = flip_end_s_ + 2 * judge_.flip_settle_s;
+    while (BurgerSpeed() > judge_.settled_speed_m_s && tracker_.time_s() < deadline) {
+      tracker_.Step();
+      Observe(data_);
+    }
+    const BurgerOnGrill settled = MeasureOnGrill();
+    const double fraction = flip_steps_ > 0 ? static_cast<double>(flip_contact_steps_) / flip_steps_ : 0.0;
+    RunUntil(tracker_.time_s() + judge_.flip.still_there_after_s);
+    const BurgerOnGrill later = MeasureOnGrill();
+    out_.flip = JudgeFlip(settled, later, target_xy_W_, fraction, geometry_, judge_.flip);
+    out_.judged_flip = true;
+  }
+
+  void FailStagesForCollisions() {
+    if (first_bad_[kScoopStage] && out_.judged_scoop) {
+      FailForCollision(DescribeBadContact(*first_bad_[kScoopStage]), &out_.scoop);
+    }
+    if (first_bad_[kPickupStage] && out_.judged_pickup) {
+      FailForCollision(DescribeBadContact(*first_bad_[kPickupStage]), &out_.pickup);
+    }
+    if (first_bad_[kFlipStage] && out_.judged_flip) {
+      FailForCollision(DescribeBadContact(*first_bad_[kFlipStage]), &out_.flip);
+    }
+  }
+
+  const mjModel* model_;
+  mjData* data_;
+  const KitchenLayout& layout_;
+  const JointTrajectory& trajectory_;
+  const JudgeOptions& judge_;
+  const SegmentEndHook& on_segment_end_;
+  const JudgeGeometry geometry_;
+  Tracker tracker_;
+  const ContactClassifier classifier_;
+  const int k_scoop_, k_pickup_, k_flip_;
+  double flip_start_s_ = kNever, flip_end_s_ = kNever;
+  std::array<double, kNumStages> stage_end_s_{};
+  std::array<std::optional<BadContact>, kNumStages> first_bad_;
+  Eigen::Vector2d target_xy_W_ = Eigen::Vector2d::Zero();
+  JudgedRun out_;
+  BadContactLog bad_;
+  BurgerContactWindow window_;
+  ContactState last_;
+  size_t next_end_ = 0;
+  int flip_steps_ = 0, flip_contact_steps_ = 0;
+};
+
+}  // namespace
+
+JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
+                        const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
+                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end) {
+  return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end).Run();
 }
 
 }  // namespace spatula::sim

@@ -24,8 +24,16 @@ struct JudgeOptions {
   /// meanwhile runs turn_back) ...
   double flip_settle_s = 1.0;
   /// ... or, if the burger still moves faster than this, m/s, when it is, up
-  /// to flip_settle_s more.
+  /// to flip_settle_s more. Then it is judged, and judged again
+  /// flip.still_there_after_s later (the plan's last state is held if it
+  /// has ended by then).
   double settled_speed_m_s = 0.01;
+  /// "Touches" means "touched in the last contact_window_s", s: a burger
+  /// resting on the blade or the grill loses and regains its contacts from
+  /// step to step (it sits at the contact's zero distance).
+  double contact_window_s = 0.1;
+  ScoopCriteria scoop;
+  PickupCriteria pickup;
   FlipCriteria flip;
   /// Diagnostic: at the end of pickup, lay the burger centred on the blade
   /// (its z along the blade normal, moving with the blade) so that the flip
@@ -45,7 +53,10 @@ struct FlipEvents {
 };
 
 /// The verdicts of a tracked run; a judge that did not run (its segment is
-/// absent) has judged_* false.
+/// absent) has judged_* false. A bad contact fails the verdict of the stage
+/// it happens in: the scoop's from the start to the end of the scoop (go_to
+/// included), the pickup's to the end of the pickup, the flip's from then to
+/// the end of the run (turn_back and the hold after it included).
 struct JudgedRun {
   bool judged_scoop = false, judged_pickup = false, judged_flip = false;
   ScoopVerdict scoop;
@@ -54,9 +65,12 @@ struct JudgedRun {
   FlipEvents flip_events;
   TrackingResult tracking;
   std::vector<TrajectorySegment> segments;
-  std::vector<BadContact> bad_contacts;
+  std::vector<BadContact> bad_contacts;  ///< every one, per geom pair and segment
   bool burger_seated = false;  ///< JudgeOptions::seat_burger_before_flip was applied
 };
+
+/// The judges' sizes of the kitchen `layout` and the burger `burger`.
+JudgeGeometry JudgeGeometryOf(const KitchenLayout& layout, const BurgerSpec& burger);
 
 /// Lays the burger of `data` centred on the blade, its bottom face on the
 /// blade's top face, with the blade's velocity at that point; then mj_forward.
@@ -70,8 +84,10 @@ void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& la
 using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
 
 /// Tracks `trajectory` in `data` from its current state and runs the judges
-/// at the ends of the segments named scoop, pickup and flip (those present),
-/// then holds the end state until the flip is judged, and tracks the rest.
+/// at the ends of the segments named scoop, pickup and flip (those present;
+/// the flip after settling, and again flip.still_there_after_s later),
+/// holding the end state if the trajectory ends before, and tracks the rest.
+/// Every step's bad contacts are booked and fail their stage's verdict.
 JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                         const JointTrajectory& trajectory, const TrackerOptions& tracker,
                         const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {});
