@@ -49,25 +49,30 @@ void PrintVerdict(const char* name, bool judged, bool success, const std::string
   std::printf("  %-10s %-4s %s\n", name, success ? "PASS" : "FAIL", message.c_str());
 }
 
-int RunTrialCommand(const TrialArgs& args) {
-  std::vector<double> p;
-  // Name the coordinate that is not a finite number (NaN, inf, a typo).
-  {
-    std::stringstream ss(args.burger);
-    std::string item;
-    std::vector<double> one;
-    for (int i = 0; i < 3 && std::getline(ss, item, ','); ++i) {
-      if (!ParseNumberList(item, &one)) {
-        return Fail(std::string("--burger ") + "xyz"[i] + " = '" + item + "' is not a finite number, m", 2);
-      }
+// --burger X,Y,Z; names the coordinate that is not a finite number (NaN,
+// inf, a typo).
+bool ParseBurger(const std::string& text, Eigen::Vector3d* p_W, std::string* error) {
+  std::stringstream ss(text);
+  std::string item;
+  std::vector<double> one;
+  for (int i = 0; i < 3 && std::getline(ss, item, ','); ++i) {
+    if (!ParseNumberList(item, &one)) {
+      *error = std::string("--burger ") + "xyz"[i] + " = '" + item + "' is not a finite number, m";
+      return false;
     }
   }
-  if (!ParseNumberList(args.burger, &p) || p.size() != 3) {
-    return Fail("--burger '" + args.burger + "' must be X,Y,Z in m (the burger's bottom centre), e.g. 0.75,0,0.072",
-                2);
+  std::vector<double> p;
+  if (!ParseNumberList(text, &p) || p.size() != 3) {
+    *error = "--burger '" + text + "' must be X,Y,Z in m (the burger's bottom centre), e.g. 0.75,0,0.072";
+    return false;
   }
+  *p_W = Eigen::Vector3d(p[0], p[1], p[2]);
+  return true;
+}
+
+trials::FlipTrialOptions MakeTrialOptions(const TrialArgs& args, const Eigen::Vector3d& burger_p_W) {
   trials::FlipTrialOptions options;
-  options.burger_p_W = Eigen::Vector3d(p[0], p[1], p[2]);
+  options.burger_p_W = burger_p_W;
   options.blade_friction = args.blade_friction;
   options.grill_friction = args.grill_friction;
   options.judge.seat_burger_before_flip = args.seat;
@@ -76,29 +81,22 @@ int RunTrialCommand(const TrialArgs& args) {
   options.planner.scoop_press_m = args.scoop_press;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
-  if (!args.no_vision) {
-    options.locate_burger = trials::MakeCameraLocator(args.save_frames);
-  }
-  // Frames at each sub-behaviour boundary, beside the detection's.
-  trials::FrameSaver frames(args.save_frames);
-  options.on_segment_end = [&frames](const std::string& segment, const mjModel* m, mjData* d) {
-    frames.Save(segment, m, d);
-  };
-  const trials::FlipTrialResult r = trials::RunFlipTrial(args.model, options);
-  if (r.status == trials::FlipTrialResult::Status::kBadInput) return Fail(r.message, 2);
+  if (!args.no_vision) options.locate_burger = trials::MakeCameraLocator(args.save_frames);
+  return options;
+}
 
-  std::printf("trial, burger at (%.3f, %.3f, %.3f) m:\n", p[0], p[1], p[2]);
+void PrintLocatingAndPlanning(const TrialArgs& args, const trials::FlipTrialResult& r) {
+  const Eigen::Vector3d& p = r.burger_true_W;
+  std::printf("trial, burger at (%.3f, %.3f, %.3f) m:\n", p.x(), p.y(), p.z());
   if (args.no_vision) {
     std::printf("planned from the true location (--no-vision)\n");
+  } else if (r.burger_planned_W) {
+    const Eigen::Vector3d& p_b = *r.burger_planned_W;
+    const Eigen::Vector3d err = p_b - r.burger_true_W;
+    std::printf("vision: %s; planned from (%.4f, %.4f, %.4f) m, %.2f mm from the truth in x-y\n",
+                r.locate_message.c_str(), p_b.x(), p_b.y(), p_b.z(), 1e3 * err.head<2>().norm());
   } else {
-    if (r.burger_planned_W) {
-      const Eigen::Vector3d& p_b = *r.burger_planned_W;
-      const Eigen::Vector3d err = p_b - r.burger_true_W;
-      std::printf("vision: %s; planned from (%.4f, %.4f, %.4f) m, %.2f mm from the truth in x-y\n",
-                  r.locate_message.c_str(), p_b.x(), p_b.y(), p_b.z(), 1e3 * err.head<2>().norm());
-    } else {
-      std::printf("vision: %s\n", r.locate_message.c_str());
-    }
+    std::printf("vision: %s\n", r.locate_message.c_str());
   }
   std::printf("planning:\n");
   for (const trials::PlanningReport& s : r.planning) {
@@ -110,34 +108,42 @@ int RunTrialCommand(const TrialArgs& args) {
                 r.landing_aim.solve_time_s, r.landing_aim.forward_model_s);
   }
   std::printf("  planning total %.3f s\n", r.total_solve_time_s());
-  int code = 0;
-  if (r.status == trials::FlipTrialResult::Status::kPlanFailed) {
-    std::printf("%s\n", r.message.c_str());
-    code = 1;
-  } else {
-    std::printf("tracking: %s\n", r.tracking.message.c_str());
-    for (size_t k = 0; k < r.segments.size(); ++k) {
-      const sim::TrackingStats& s = r.tracking.per_segment[k];
-      std::printf("  %-10s blade error max %6.2f mm  RMS %6.2f mm  joint max %.4f rad  saturated %d steps\n",
-                  r.segments[k].name.c_str(), 1e3 * s.max_site_error_m, 1e3 * s.rms_site_error_m,
-                  s.max_joint_error_rad, s.saturated_steps);
-    }
-    std::printf("verdicts:\n");
-    PrintVerdict("scoop", r.judged_scoop, r.scoop.success, r.scoop.message);
-    PrintVerdict("pickup", r.judged_pickup, r.pickup.success, r.pickup.message);
-    PrintVerdict("flip", r.judged_flip, r.flip.success, r.flip.message);
-    PrintVerdict("flip_paper", r.judged_flip, r.flip.paper_success, r.flip.paper_message);
-    const sim::FlipEvents& e = r.flip_events;
-    if (r.burger_seated) std::printf("  (burger laid centred on the blade when the flip started)\n");
-    std::printf("  flip events: last blade contact %.3f s into the flip, landed at %.3f s at (%.3f, %.3f, %.3f) m "
-                "with top face z %+.2f; highest centre z %.3f m\n",
-                e.last_blade_contact_s, e.landing_s, e.p_WB_landing.x(), e.p_WB_landing.y(), e.p_WB_landing.z(),
-                e.top_face_z_landing, e.max_height_m);
-    std::printf("bad contacts: %zu\n", r.bad_contacts.size());
-    for (const sim::BadContact& c : r.bad_contacts) {
-      std::printf("  t = %.3f s: %s touches %s\n", c.t_s, c.robot_geom.c_str(), c.other_geom.c_str());
-    }
+}
+
+void PrintTracking(const trials::FlipTrialResult& r) {
+  std::printf("tracking: %s\n", r.tracking.message.c_str());
+  for (size_t k = 0; k < r.segments.size(); ++k) {
+    const sim::TrackingStats& s = r.tracking.per_segment[k];
+    std::printf("  %-10s blade error max %6.2f mm  RMS %6.2f mm  joint max %.4f rad  saturated %d steps\n",
+                r.segments[k].name.c_str(), 1e3 * s.max_site_error_m, 1e3 * s.rms_site_error_m,
+                s.max_joint_error_rad, s.saturated_steps);
   }
+}
+
+void PrintVerdicts(const trials::FlipTrialResult& r) {
+  std::printf("verdicts:\n");
+  PrintVerdict("scoop", r.judged_scoop, r.scoop.success, r.scoop.message);
+  PrintVerdict("pickup", r.judged_pickup, r.pickup.success, r.pickup.message);
+  PrintVerdict("flip", r.judged_flip, r.flip.success, r.flip.message);
+  PrintVerdict("flip_paper", r.judged_flip, r.flip.paper_success, r.flip.paper_message);
+  const sim::FlipEvents& e = r.flip_events;
+  if (r.burger_seated) std::printf("  (burger laid centred on the blade when the flip started)\n");
+  std::printf("  flip events: last blade contact %.3f s into the flip, landed at %.3f s at (%.3f, %.3f, %.3f) m "
+              "with top face z %+.2f; highest centre z %.3f m\n",
+              e.last_blade_contact_s, e.landing_s, e.p_WB_landing.x(), e.p_WB_landing.y(), e.p_WB_landing.z(),
+              e.top_face_z_landing, e.max_height_m);
+  std::printf("bad contacts: %zu\n", r.bad_contacts.size());
+  for (const sim::BadContact& c : r.bad_contacts) std::printf("  %s\n", sim::DescribeBadContact(c).c_str());
+  const trials::TrialFailure failure = trials::FirstFailure(r);
+  if (failure.stage.empty()) {
+    std::printf("result: every stage passed\n");
+  } else {
+    std::printf("result: failed stage %s: %s\n", failure.stage.c_str(), failure.why.c_str());
+  }
+}
+
+// --save-frames, --records and --json; 0, or 1 when a file could not be written.
+int WriteTrialOutputs(const TrialArgs& args, const trials::FrameSaver& frames, const trials::FlipTrialResult& r) {
   if (!args.save_frames.empty()) {
     if (frames.error().empty()) {
       std::printf("frames: %s\n", args.save_frames.c_str());
@@ -145,19 +151,44 @@ int RunTrialCommand(const TrialArgs& args) {
       std::printf("frames: not all saved: %s\n", frames.error().c_str());
     }
   }
+  std::string error;
   if (!args.records.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
-    std::string error;
-    if (!WriteFileAtomically(args.records, trials::TrackRecordsCsv(r.tracking, r.segments), &error)) return Fail(error, 1);
+    if (!WriteFileAtomically(args.records, trials::TrackRecordsCsv(r.tracking, r.segments), &error)) {
+      return Fail(error, 1);
+    }
     std::printf("wrote %s\n", args.records.c_str());
   }
   if (!args.json.empty()) {
-    std::string error;
-    if (!WriteFileAtomically(args.json, trials::TrialResultToJson(r).dump(2) + "\n", &error)) {
-      return Fail(error, 1);
-    }
+    if (!WriteFileAtomically(args.json, trials::TrialResultToJson(r).dump(2) + "\n", &error)) return Fail(error, 1);
     std::printf("wrote %s\n", args.json.c_str());
   }
-  return code;
+  return 0;
+}
+
+int RunTrialCommand(const TrialArgs& args) {
+  Eigen::Vector3d burger_p_W;
+  std::string error;
+  if (!ParseBurger(args.burger, &burger_p_W, &error)) return Fail(error, 2);
+  trials::FlipTrialOptions options = MakeTrialOptions(args, burger_p_W);
+  // Frames at each sub-behaviour boundary, beside the detection's.
+  trials::FrameSaver frames(args.save_frames);
+  options.on_segment_end = [&frames](const std::string& segment, const mjModel* m, mjData* d) {
+    frames.Save(segment, m, d);
+  };
+  const trials::FlipTrialResult r = trials::RunFlipTrial(args.model, options);
+  if (r.status == trials::FlipTrialResult::Status::kBadInput) return Fail(r.message, 2);
+
+  PrintLocatingAndPlanning(args, r);
+  int code = 0;
+  if (r.status == trials::FlipTrialResult::Status::kPlanFailed) {
+    std::printf("%s\n", r.message.c_str());
+    code = 1;
+  } else {
+    PrintTracking(r);
+    PrintVerdicts(r);
+  }
+  const int written = WriteTrialOutputs(args, frames, r);
+  return written != 0 ? written : code;
 }
 
 }  // namespace

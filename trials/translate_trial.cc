@@ -103,11 +103,21 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
   if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
 
   // Track the legs; judge each at its end (the last after settling), and
-  // book every contact of a robot link.
+  // book every bad contact (an arm link or the handle touching the world or
+  // the burger) in the leg it happens in (the settling is the last leg's).
   sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
   const sim::ContactClassifier classifier(model.get(), layout);
   sim::BadContactLog bad;
-  auto observe = [&](const mjData* d) { bad.Add(classifier.Classify(d, tracker.time_s()).bad); };
+  std::vector<std::string> first_bad(legs);
+  auto observe = [&](const mjData* d) {
+    const double t = tracker.time_s();
+    std::vector<sim::BadContact> now = classifier.Classify(d, t).bad;
+    if (now.empty()) return;
+    const int k = trajectory.SegmentAt(t);
+    now[0].segment = trajectory.segments()[k].name;
+    bad.Add(now, now[0].segment);
+    if (first_bad[k].empty()) first_bad[k] = sim::DescribeBadContact(now[0]);
+  };
   auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
     mj_forward(model.get(), data.get());
     sim::ReadSitePose(data.get(), layout, p_WS, R_WS);
@@ -129,13 +139,16 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
     leg.to_W = points[k + 1];
     leg.verdict = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
     if (options.on_leg_end) options.on_leg_end(trajectory.segments()[k].name, model.get(), data.get());
-    out.legs_passed += leg.verdict.success ? 1 : 0;
     out.legs.push_back(leg);
     p_SB_start = p_SB_end;
   }
   out.tracking = tracker.Result();
   out.segments = trajectory.segments();
   out.bad_contacts = bad.contacts();
+  for (size_t k = 0; k < legs; ++k) {
+    if (!first_bad[k].empty()) sim::FailForCollision(first_bad[k], &out.legs[k].verdict);
+    out.legs_passed += out.legs[k].verdict.success ? 1 : 0;
+  }
   for (size_t k = 0; k < legs && k < out.tracking.per_segment.size(); ++k) {
     out.legs[k].max_blade_error_m = out.tracking.per_segment[k].max_site_error_m;
     out.legs[k].rms_blade_error_m = out.tracking.per_segment[k].rms_site_error_m;

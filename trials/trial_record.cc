@@ -17,7 +17,8 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json BadContacts(const std::vector<sim::BadContact>& contacts) {
   nlohmann::json out = nlohmann::json::array();
   for (const sim::BadContact& c : contacts) {
-    out.push_back({{"t_s", c.t_s}, {"robot_geom", c.robot_geom}, {"other_geom", c.other_geom}});
+    out.push_back(
+        {{"t_s", c.t_s}, {"robot_geom", c.robot_geom}, {"other_geom", c.other_geom}, {"segment", c.segment}});
   }
   return out;
 }
@@ -46,7 +47,90 @@ nlohmann::json Stats(const sim::TrackingStats& s) {
           {"steps", s.steps},                             {"saturated_steps", s.saturated_steps}};
 }
 
+nlohmann::json ScoopJson(const sim::ScoopVerdict& v) {
+  return {{"success", v.success},
+          {"overlap_fraction", v.overlap_fraction},
+          {"p_SB_m", Vec(v.p_SB)},
+          {"touches_blade", v.touches_blade},
+          {"gap_above_blade_m", v.gap_above_blade_m},
+          {"collision", v.collision},
+          {"message", v.message}};
+}
+
+nlohmann::json PickupJson(const sim::PickupVerdict& v) {
+  return {{"success", v.success},
+          {"touches_blade", v.touches_blade},
+          {"touches_grill", v.touches_grill},
+          {"bottom_above_grill_m", v.bottom_above_grill_m},
+          {"tilt_deg", v.tilt_deg},
+          {"collision", v.collision},
+          {"message", v.message}};
+}
+
+nlohmann::json FlipJson(const sim::FlipVerdict& f, const sim::FlipEvents& e) {
+  return {{"success", f.success},
+          {"top_face_z", f.top_face_z},
+          {"offset_x_m", f.offset_x_m},
+          {"offset_y_m", f.offset_y_m},
+          {"speed_m_s", f.speed_m_s},
+          {"contact_fraction", f.contact_fraction},
+          {"touches_grill", f.touches_grill},
+          {"height_above_rest_m", f.height_above_rest_m},
+          {"resting", f.resting},
+          {"still_there_1s", f.still_there_1s},
+          {"drift_1s_m", f.drift_1s_m},
+          {"top_face_z_1s", f.top_face_z_1s},
+          {"touches_grill_1s", f.touches_grill_1s},
+          {"collision", f.collision},
+          {"message", f.message},
+          {"last_blade_contact_s", e.last_blade_contact_s},
+          {"landing_s", e.landing_s},
+          {"p_WB_landing_m", Vec(e.p_WB_landing)},
+          {"top_face_z_landing", e.top_face_z_landing},
+          {"max_height_m", e.max_height_m}};
+}
+
+TrialFailure StatusFailure(FlipTrialResult::Status status, const std::string& message) {
+  return {status == FlipTrialResult::Status::kBadInput ? "input" : "planning", message};
+}
+
 }  // namespace
+
+TrialFailure FirstFailure(const FlipTrialResult& r) {
+  if (r.status != FlipTrialResult::Status::kOk) return StatusFailure(r.status, r.message);
+  struct StageVerdict {
+    const char* name;
+    bool success, collision;
+    const std::string& message;
+  };
+  const StageVerdict stages[] = {{"scoop", r.scoop.success, r.scoop.collision, r.scoop.message},
+                                 {"pickup", r.pickup.success, r.pickup.collision, r.pickup.message},
+                                 {"flip", r.flip.success, r.flip.collision, r.flip.message}};
+  // No earlier stage had a bad contact, so the log's first (it is in time
+  // order) is the one that failed this stage.
+  for (const StageVerdict& s : stages) {
+    if (s.collision && !r.bad_contacts.empty()) {
+      return {"collision", std::string("in the ") + s.name + ": " + sim::DescribeBadContact(r.bad_contacts[0])};
+    }
+    if (!s.success) return {s.name, s.message};
+  }
+  if (!r.bad_contacts.empty()) return {"collision", sim::DescribeBadContact(r.bad_contacts[0])};
+  return {};
+}
+
+TrialFailure FirstFailure(const TranslateTrialResult& r) {
+  if (r.status != FlipTrialResult::Status::kOk) return StatusFailure(r.status, r.message);
+  for (size_t k = 0; k < r.legs.size(); ++k) {
+    const sim::TranslateVerdict& v = r.legs[k].verdict;
+    const std::string leg = "leg " + std::to_string(k + 1);
+    if (v.collision && !r.bad_contacts.empty()) {
+      return {"collision", "in " + leg + ": " + sim::DescribeBadContact(r.bad_contacts[0])};
+    }
+    if (!v.success) return {"translate", leg + ": " + v.message};
+  }
+  if (!r.bad_contacts.empty()) return {"collision", sim::DescribeBadContact(r.bad_contacts[0])};
+  return {};
+}
 
 nlohmann::json TrialResultToJson(const FlipTrialResult& r) {
   nlohmann::json j;
@@ -78,26 +162,12 @@ nlohmann::json TrialResultToJson(const FlipTrialResult& r) {
     }
     j["landing_aim"] = aim;
   }
-  if (r.judged_scoop) {
-    j["scoop"] = {{"success", r.scoop.success}, {"overlap_fraction", r.scoop.overlap_fraction},
-                  {"p_SB_m", Vec(r.scoop.p_SB)}, {"message", r.scoop.message}};
-  }
-  if (r.judged_pickup) {
-    j["pickup"] = {{"success", r.pickup.success}, {"touches_blade", r.pickup.touches_blade},
-                   {"touches_grill", r.pickup.touches_grill},
-                   {"bottom_above_grill_m", r.pickup.bottom_above_grill_m}, {"message", r.pickup.message}};
-  }
+  if (r.judged_scoop) j["scoop"] = ScoopJson(r.scoop);
+  if (r.judged_pickup) j["pickup"] = PickupJson(r.pickup);
   if (r.judged_flip) {
-    const sim::FlipVerdict& f = r.flip;
-    const sim::FlipEvents& e = r.flip_events;
-    j["flip"] = {{"success", f.success}, {"top_face_z", f.top_face_z}, {"offset_x_m", f.offset_x_m},
-                 {"offset_y_m", f.offset_y_m}, {"speed_m_s", f.speed_m_s},
-                 {"contact_fraction", f.contact_fraction}, {"message", f.message},
-                 {"last_blade_contact_s", e.last_blade_contact_s}, {"landing_s", e.landing_s},
-                 {"p_WB_landing_m", Vec(e.p_WB_landing)}, {"top_face_z_landing", e.top_face_z_landing},
-                 {"max_height_m", e.max_height_m}};
-    j["flip_paper"] = {{"success", f.paper_success}, {"contact_fraction", f.contact_fraction},
-                       {"message", f.paper_message}};
+    j["flip"] = FlipJson(r.flip, r.flip_events);
+    j["flip_paper"] = {{"success", r.flip.paper_success}, {"contact_fraction", r.flip.contact_fraction},
+                       {"message", r.flip.paper_message}};
   }
   if (r.status == FlipTrialResult::Status::kOk) {
     nlohmann::json t = Stats(r.tracking.overall);
@@ -113,20 +183,17 @@ nlohmann::json TrialResultToJson(const FlipTrialResult& r) {
     j["tracking"] = t;
   }
   j["bad_contacts"] = BadContacts(r.bad_contacts);
-  // The first thing that went wrong, in the order of the behaviour.
-  std::string failed, why;
-  if (r.status != FlipTrialResult::Status::kOk) {
-    failed = r.status == FlipTrialResult::Status::kBadInput ? "input" : "planning";
-    why = r.message;
-  } else if (!r.scoop.success) {
-    failed = "scoop", why = r.scoop.message;
-  } else if (!r.pickup.success) {
-    failed = "pickup", why = r.pickup.message;
-  } else if (!r.flip.success) {
-    failed = "flip", why = r.flip.message;
+  if (r.status == FlipTrialResult::Status::kOk) {
+    // Table I's count: each stage only after the one before it succeeded.
+    const bool scoop = r.judged_scoop && r.scoop.success;
+    const bool pickup = scoop && r.judged_pickup && r.pickup.success;
+    const bool flip = pickup && r.judged_flip && r.flip.success;
+    j["chain"] = {{"scoop", scoop}, {"pickup", pickup}, {"flip", flip},
+                  {"flip_paper", flip && r.flip.paper_success}};
   }
-  j["failed_stage"] = failed.empty() ? nlohmann::json() : nlohmann::json(failed);
-  j["failure"] = why.empty() ? nlohmann::json() : nlohmann::json(why);
+  const TrialFailure failure = FirstFailure(r);
+  j["failed_stage"] = failure.stage.empty() ? nlohmann::json() : nlohmann::json(failure.stage);
+  j["failure"] = failure.why.empty() ? nlohmann::json() : nlohmann::json(failure.why);
   return j;
 }
 
@@ -162,6 +229,7 @@ nlohmann::json TranslateTrialResultToJson(const TranslateTrialResult& r) {
                          {"from", Vec(leg.from_W)},
                          {"to", Vec(leg.to_W)},
                          {"success", leg.verdict.success},
+                         {"collision", leg.verdict.collision},
                          {"slip_m", leg.verdict.slip_m},
                          {"target_error_m", leg.verdict.target_error_m},
                          {"message", leg.verdict.message},
@@ -170,21 +238,9 @@ nlohmann::json TranslateTrialResultToJson(const TranslateTrialResult& r) {
   }
   j["legs_passed"] = r.legs_passed;
   j["bad_contacts"] = BadContacts(r.bad_contacts);
-  std::string failed, why;
-  if (r.status != FlipTrialResult::Status::kOk) {
-    failed = r.status == FlipTrialResult::Status::kBadInput ? "input" : "planning";
-    why = r.message;
-  } else {
-    for (size_t k = 0; k < r.legs.size(); ++k) {
-      if (!r.legs[k].verdict.success) {
-        failed = "translate";
-        why = "leg " + std::to_string(k + 1) + ": " + r.legs[k].verdict.message;
-        break;
-      }
-    }
-  }
-  j["failed_stage"] = failed.empty() ? nlohmann::json() : nlohmann::json(failed);
-  j["failure"] = why.empty() ? nlohmann::json() : nlohmann::json(why);
+  const TrialFailure failure = FirstFailure(r);
+  j["failed_stage"] = failure.stage.empty() ? nlohmann::json() : nlohmann::json(failure.stage);
+  j["failure"] = failure.why.empty() ? nlohmann::json() : nlohmann::json(failure.why);
   return j;
 }
 

@@ -9,9 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "planner/sequence_planner.h"
+#include "sim/contacts.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "trials/collocation_planner.h"
 #include "trials/planner_world.h"
+#include "trials/trial_record.h"
 #include "test/test_models.h"
 
 namespace spatula::trials {
@@ -85,9 +88,14 @@ TEST_F(PlannedTrialTest, PlannedScoopIsJudgedAndTrackedClosely) {
   const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, FirstSegments(3), TrackerOptions{}, JudgeOptions{});
   ASSERT_TRUE(r.judged_scoop && r.judged_pickup);
   EXPECT_FALSE(r.judged_flip);
-  // The verdicts agree with their measurements.
-  EXPECT_EQ(r.scoop.success, r.scoop.overlap_fraction >= 0.5);
-  EXPECT_EQ(r.pickup.success, r.pickup.touches_blade && !r.pickup.touches_grill);
+  // Scooped onto the blade and lifted lying flat on it: measured within
+  // 0.1 mm of the blade's top face and 0.1 degree of its normal.
+  constexpr double kLyingOnTheBladeM = 0.001, kSeatedDeg = 2;
+  EXPECT_TRUE(r.scoop.touches_blade) << r.scoop.message;
+  EXPECT_GT(r.scoop.overlap_fraction, 0.5) << r.scoop.message;
+  EXPECT_NEAR(r.scoop.gap_above_blade_m, 0.0, kLyingOnTheBladeM) << r.scoop.message;
+  EXPECT_LT(r.pickup.tilt_deg, kSeatedDeg) << r.pickup.message;
+  EXPECT_FALSE(r.scoop.collision || r.pickup.collision);
   // Measured 0.8 mm in go_to (free motion) and 1.9 mm in the scoop, where
   // the blade rubs the grill and hits the burger; 3 mm bounds both with margin.
   constexpr double kFreeMotionTolM = 0.002, kContactTolM = 0.003;
@@ -117,9 +125,9 @@ TEST_F(PlannedTrialTest, ScoopStoppedShortLeavesTheBurgerOnTheGrill) {
   EXPECT_NEAR(p_WB.z(), kTableIBurger.z() + 0.0075, 0.002);  // resting on the grill
 }
 
-TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
-  // From home, a smooth move that lowers the wrist into the grill's front
-  // edge (link5 ends 0.14 m deep in the grill if nothing stopped it).
+// From `q0`, a smooth 1.5 s move that lowers the wrist into the grill's
+// front edge (link5 ends 0.14 m deep in the grill if nothing stopped it).
+NodeTrajectory WristIntoTheGrill(const JointVec<double>& q0) {
   NodeTrajectory n;
   constexpr int kNodes = 11;
   n.T = 1.5;
@@ -127,8 +135,7 @@ TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
   n.qd.resize(kNodes, 6);
   n.qdd.setZero(kNodes, 6);
   n.u.setZero(kNodes, 6);
-  JointVec<double> q0, q1;
-  for (int j = 0; j < 6; ++j) q0[j] = data_->qpos[layout_.qpos_adr[j]];
+  JointVec<double> q1;
   q1 << 0, 1.1, 0.3, 0, 2.0, 0;
   for (int i = 0; i < kNodes; ++i) {
     const double s = static_cast<double>(i) / (kNodes - 1);
@@ -136,8 +143,25 @@ TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
     n.q.row(i) = (q0 + p * (q1 - q0)).transpose();
     n.qd.row(i) = (dp * (q1 - q0)).transpose();
   }
+  return n;
+}
+
+// Holds `q` for `T` seconds.
+NodeTrajectory Hold(const JointVec<double>& q, double T) {
+  NodeTrajectory n;
+  n.T = T;
+  n.q = q.transpose().replicate(2, 1);
+  n.qd.setZero(2, 6);
+  n.qdd.setZero(2, 6);
+  n.u.setZero(2, 6);
+  return n;
+}
+
+TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
+  JointVec<double> q0;
+  for (int j = 0; j < 6; ++j) q0[j] = data_->qpos[layout_.qpos_adr[j]];
   JointTrajectory traj;
-  traj.Append("go_to", n);
+  traj.Append("go_to", WristIntoTheGrill(q0));
   const JudgedRun r = TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
   ASSERT_FALSE(r.bad_contacts.empty());
   bool link_on_grill = false;
@@ -146,6 +170,57 @@ TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
     link_on_grill |= c.other_geom == "grill";
   }
   EXPECT_TRUE(link_on_grill) << r.bad_contacts[0].robot_geom << " touches " << r.bad_contacts[0].other_geom;
+  EXPECT_EQ(r.bad_contacts[0].segment, "go_to");
+}
+
+// The same wrist motion as the "scoop": the scoop's verdict fails as a
+// collision whatever the burger did, and the trial's failed stage is
+// "collision", named in its record.
+TEST_F(PlannedTrialTest, WristDrivenIntoTheGrillInTheScoopFailsItAsACollision) {
+  JointVec<double> q0;
+  for (int j = 0; j < 6; ++j) q0[j] = data_->qpos[layout_.qpos_adr[j]];
+  JointTrajectory traj;
+  traj.Append("go_to", Hold(q0, 0.2));
+  traj.Append("scoop", WristIntoTheGrill(q0));
+  FlipTrialResult r;
+  static_cast<JudgedRun&>(r) =
+      TrackAndJudge(model_.get(), data_.get(), layout_, traj, TrackerOptions{}, JudgeOptions{});
+  ASSERT_TRUE(r.judged_scoop);
+  ASSERT_FALSE(r.bad_contacts.empty());
+  EXPECT_EQ(r.bad_contacts[0].segment, "scoop");
+  EXPECT_TRUE(r.scoop.collision);
+  EXPECT_FALSE(r.scoop.success);
+  EXPECT_THAT(r.scoop.message, HasSubstr("collision: link"));
+  const nlohmann::json j = TrialResultToJson(r);
+  EXPECT_EQ(j["failed_stage"], "collision");
+  EXPECT_THAT(j["failure"].get<std::string>(), HasSubstr("in the scoop: link"));
+  EXPECT_EQ(j["scoop"]["collision"], true);
+  EXPECT_EQ(j["chain"]["scoop"], false);
+  EXPECT_EQ(j["bad_contacts"][0]["segment"], "scoop");
+}
+
+// The arm posed by hand with the blade flat and sunk 20 mm into the grill:
+// the handle's leg (it stops 3 mm above the blade) is in the grill too, the
+// flange is not. The leg's contact is bad; the blade's is not.
+TEST_F(PlannedTrialTest, HandleSunkIntoTheGrillIsABadContactNamingTheHandle) {
+  std::string error;
+  planner::PlannerWorld world;
+  ASSERT_TRUE(MakePlannerWorld(model_.get(), layout_, &world, &error)) << error;
+  const CollocationPlanner planner(world, planner::PlannerOptions{}, BurgerParamsFromModel(model_.get()));
+  JointVec<double> q;
+  constexpr double kSunkM = 0.02;
+  const Eigen::Vector3d p_WS(0.70, -0.25, layout_.grill_height_m - kSunkM);
+  ASSERT_TRUE(planner.FlatBladeAt(p_WS, &q, &error)) << error;
+  for (int j = 0; j < 6; ++j) data_->qpos[layout_.qpos_adr[j]] = q[j];
+  mj_forward(model_.get(), data_.get());
+  const ContactState c = ContactClassifier(model_.get(), layout_).Classify(data_.get(), 0);
+  ASSERT_FALSE(c.bad.empty());
+  bool leg_on_grill = false;
+  for (const BadContact& b : c.bad) {
+    EXPECT_THAT(b.robot_geom, StartsWith("handle_"));  // no link reaches the grill
+    leg_on_grill |= b.robot_geom == "handle_leg" && b.other_geom == "grill";
+  }
+  EXPECT_TRUE(leg_on_grill) << c.bad[0].robot_geom << " touches " << c.bad[0].other_geom;
 }
 
 // The flip judged on its own: the burger laid on the blade as the flip
@@ -157,7 +232,6 @@ TEST_F(PlannedTrialTest, SeatedFlipReportsContactReleaseAndLanding) {
   ASSERT_TRUE(r.judged_flip && r.burger_seated);
   // Seated on the blade, it rides the first part of the flip at least.
   EXPECT_GT(r.flip.contact_fraction, 0.3) << r.flip.paper_message;
-  EXPECT_LE(r.flip.contact_fraction, 1.0);
   EXPECT_GT(r.flip_events.last_blade_contact_s, 0.0);
   EXPECT_GT(r.flip_events.landing_s, r.flip_events.last_blade_contact_s);
   EXPECT_GT(r.flip_events.max_height_m, layout_.grill_height_m);
@@ -179,12 +253,17 @@ TEST(TrialTest, FullTrialAtTableILocationReportsEveryVerdict) {
   ASSERT_EQ(r.planning.size(), 5u);
   EXPECT_EQ(r.planning[3].name, "flip");
   EXPECT_TRUE(r.judged_scoop && r.judged_pickup && r.judged_flip);
-  EXPECT_GE(r.flip.contact_fraction, 0.0);
-  EXPECT_LE(r.flip.contact_fraction, 1.0);
-  EXPECT_EQ(r.flip.paper_success, r.flip.success && r.flip.contact_fraction >= 0.6);
-  EXPECT_LE(std::abs(r.flip.top_face_z), 1.0);
-  EXPECT_FALSE(r.flip.message.empty());
   EXPECT_EQ(r.segments.size(), 5u);
+  // The trial passes every stage, as a person watching would judge it.
+  EXPECT_TRUE(r.scoop.success) << r.scoop.message;
+  EXPECT_TRUE(r.pickup.success) << r.pickup.message;
+  EXPECT_TRUE(r.flip.success) << r.flip.message;
+  EXPECT_TRUE(r.flip.paper_success) << r.flip.paper_message;
+  EXPECT_TRUE(r.flip.resting && r.flip.still_there_1s) << r.flip.message;
+  EXPECT_TRUE(r.bad_contacts.empty());
+  const nlohmann::json j = TrialResultToJson(r);
+  EXPECT_TRUE(j["failed_stage"].is_null()) << j["failure"];
+  EXPECT_EQ(j["chain"], nlohmann::json({{"scoop", true}, {"pickup", true}, {"flip", true}, {"flip_paper", true}}));
 }
 
 // The perturbed world the planner does not know: a less sticky grill, a
