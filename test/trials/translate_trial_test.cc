@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "test/test_models.h"
+#include "trials/trial_record.h"
 
 namespace spatula::trials {
 namespace {
@@ -37,6 +38,7 @@ TEST(TranslateTrialTest, WithTheConeTheBurgerRidesToTheTarget) {
   EXPECT_LT(r.legs[0].verdict.slip_m, r.legs[0].verdict.max_slip_m) << r.legs[0].verdict.message;
   EXPECT_EQ(r.legs_passed, 1);
   EXPECT_TRUE(r.bad_contacts.empty());
+  EXPECT_TRUE(TranslateTrialResultToJson(r)["failed_stage"].is_null());
 }
 
 TEST(TranslateTrialTest, AFastCarryWithoutTheConeMakesTheBurgerSlip) {
@@ -49,6 +51,28 @@ TEST(TranslateTrialTest, AFastCarryWithoutTheConeMakesTheBurgerSlip) {
   EXPECT_FALSE(r.legs[0].verdict.success) << r.legs[0].verdict.message;
   EXPECT_GT(r.legs[0].verdict.slip_m, r.legs[0].verdict.max_slip_m) << r.legs[0].verdict.message;
   EXPECT_EQ(r.legs_passed, 0);
+}
+
+// Seated 2 cm back from the blade's centre, the patty's rim is against the
+// handle's leg (it comes down to 3 mm above the blade's back part): a bad
+// contact, in leg 1, and the trial fails as a collision.
+TEST(TranslateTrialTest, ABurgerAgainstTheHandleFailsTheLegAsACollision) {
+  TranslateTrialOptions options;
+  options.waypoints = {kFrom, kTo};
+  options.perturbation.blade_friction = 0.4;
+  options.burger_offset_S = Eigen::Vector2d(-0.02, 0);
+  const TranslateTrialResult r = RunTranslateTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
+  ASSERT_FALSE(r.bad_contacts.empty());
+  EXPECT_EQ(r.bad_contacts[0].robot_geom, "handle_leg");
+  EXPECT_EQ(r.bad_contacts[0].segment, "leg1");
+  ASSERT_EQ(r.legs.size(), 1u);
+  EXPECT_TRUE(r.legs[0].verdict.collision);
+  EXPECT_FALSE(r.legs[0].verdict.success);
+  EXPECT_EQ(r.legs_passed, 0);
+  const nlohmann::json j = TranslateTrialResultToJson(r);
+  EXPECT_EQ(j["failed_stage"], "collision");
+  EXPECT_THAT(j["failure"].get<std::string>(), HasSubstr("in leg 1: handle_leg touches burger_"));
 }
 
 TEST(TranslateTrialTest, BadInputIsAResultNamingTheValue) {
