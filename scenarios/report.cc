@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scenarios/runner.h"
+#include "sim/judges.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 
@@ -52,12 +53,24 @@ std::string Num(double v, const char* f = "%+.2f") {
   return buf;
 }
 
-}  // namespace
+void Increment(nlohmann::json* counts, const char* key) { (*counts)[key] = (*counts)[key].get<int>() + 1; }
 
-nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>& trials_in) {
-  std::vector<nlohmann::json> trials = trials_in;
-  std::sort(trials.begin(), trials.end(),
-            [](const nlohmann::json& a, const nlohmann::json& b) { return a["trial"].get<int>() < b["trial"].get<int>(); });
+const char* const kStages[] = {"scoop", "pickup", "flip", "flip_paper"};
+
+// Table I's chain: each stage of a trial counts only if the one before it
+// did (the paper's flip, like ours, only after the pickup). Computed from
+// each judge's own verdict, so that any record counts the same way.
+std::map<std::string, bool> Chain(const nlohmann::json& rec) {
+  std::map<std::string, bool> c;
+  c["scoop"] = Passed(rec, "scoop");
+  c["pickup"] = c["scoop"] && Passed(rec, "pickup");
+  c["flip"] = c["pickup"] && Passed(rec, "flip");
+  c["flip_paper"] = c["pickup"] && Passed(rec, "flip_paper");
+  return c;
+}
+
+// What the run was and how its trials were judged.
+nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
   nlohmann::json report;
   report["scenario"] = s.name;
   report["file"] = s.file;
@@ -72,15 +85,32 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   }
   report["planner"] = planner;
   report["trials_expected"] = DrawTrials(s).size();
-  report["trials_finished"] = trials.size();
-  // Planning times, per segment and per trial.
+  report["trials_finished"] = finished;
+  if (s.behavior == Behavior::kFlip) {
+    const sim::ScoopCriteria scoop;
+    const sim::PickupCriteria pickup;
+    sim::FlipCriteria flip;
+    flip.landing_margin_m = s.landing_margin_m;
+    report["criteria"] = {
+        {"scoop", {{"min_overlap_fraction", scoop.min_overlap_fraction},
+                   {"max_gap_above_blade_m", scoop.max_gap_above_blade_m}}},
+        {"pickup", {{"max_tilt_deg", pickup.max_tilt_deg}}},
+        {"flip", {{"max_top_face_z", flip.max_top_face_z}, {"landing_margin_m", flip.landing_margin_m},
+                  {"max_height_above_rest_m", flip.max_height_above_rest_m}, {"max_speed_m_s", flip.max_speed_m_s},
+                  {"still_there_after_s", flip.still_there_after_s}, {"max_drift_m", flip.max_drift_m},
+                  {"min_contact_fraction", flip.min_contact_fraction}}}};
+  }
+  return report;
+}
+
+// Planning times per segment and per trial, and the trials' wall times.
+void AddTimes(const std::vector<nlohmann::json>& trials, nlohmann::json* report) {
   std::map<std::string, std::vector<double>> per_segment;
   std::vector<std::string> segment_order;  // as the behaviour runs them
   std::vector<double> per_trial, wall;
-  std::map<std::string, int> failures_by_stage;
   for (const nlohmann::json& t : trials) {
-    double sum = 0;
     if (t.contains("planning")) {
+      double sum = 0;
       for (const nlohmann::json& p : t["planning"]) {
         const std::string name = p.value("name", "?");
         if (!per_segment.count(name)) segment_order.push_back(name);
@@ -90,100 +120,161 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
       per_trial.push_back(sum);
     }
     if (t.contains("wall_time_s")) wall.push_back(t["wall_time_s"].get<double>());
-    if (t.contains("failed_stage") && !t["failed_stage"].is_null()) ++failures_by_stage[t["failed_stage"].get<std::string>()];
   }
   nlohmann::json planning;
   for (const auto& [name, v] : per_segment) planning["segments"][name] = ToJson(Summarise(v));
   planning["per_trial"] = ToJson(Summarise(per_trial));
   planning["segment_order"] = segment_order;
-  report["planning_time_s"] = planning;
-  report["trial_wall_time_s"] = ToJson(Summarise(wall));
-  report["failures_by_stage"] = failures_by_stage;
+  (*report)["planning_time_s"] = planning;
+  (*report)["trial_wall_time_s"] = ToJson(Summarise(wall));
+}
 
-  if (s.behavior == Behavior::kFlip) {
-    nlohmann::json totals = {{"trials", 0}, {"scoop", 0}, {"pickup", 0}, {"flip", 0}, {"flip_paper", 0},
-                             {"plan_failed", 0}};
-    report["locations"] = nlohmann::json::array();
-    for (size_t l = 0; l < s.locations.size(); ++l) {
-      const Eigen::Vector3d& p = s.locations[l];
-      nlohmann::json row = {{"location", {p.x(), p.y(), p.z()}}, {"trials", 0}, {"scoop", 0}, {"pickup", 0},
-                            {"flip", 0}, {"flip_paper", 0}, {"plan_failed", 0}};
-      std::map<std::string, int> reasons;
-      std::vector<double> dx, dy;
-      for (const nlohmann::json& t : trials) {
-        if (t.value("location_index", -1) != static_cast<int>(l)) continue;
-        row["trials"] = row["trials"].get<int>() + 1;
-        for (const char* judge : {"scoop", "pickup", "flip"}) {
-          if (Passed(t, judge)) row[judge] = row[judge].get<int>() + 1;
-        }
-        if (Passed(t, "flip_paper")) row["flip_paper"] = row["flip_paper"].get<int>() + 1;
-        if (t.value("status", "") != "ok") row["plan_failed"] = row["plan_failed"].get<int>() + 1;
-        if (t.contains("failed_stage") && !t["failed_stage"].is_null()) ++reasons[t["failed_stage"].get<std::string>()];
-        if (t.contains("flip")) {
-          dx.push_back(t["flip"].value("offset_x_m", 0.0));
-          dy.push_back(t["flip"].value("offset_y_m", 0.0));
-        }
-      }
-      row["failures"] = reasons;
-      if (!dx.empty()) {
-        row["landing_offset_median_m"] = {Summarise(dx).median, Summarise(dy).median};
-      }
-      for (const char* k : {"trials", "scoop", "pickup", "flip", "flip_paper", "plan_failed"}) {
-        totals[k] = totals[k].get<int>() + row[k].get<int>();
-      }
-      report["locations"].push_back(row);
+std::map<std::string, int> FailuresByStage(const std::vector<nlohmann::json>& trials, int location = -1) {
+  std::map<std::string, int> out;
+  for (const nlohmann::json& t : trials) {
+    if (location >= 0 && t.value("location_index", -1) != location) continue;
+    if (t.contains("failed_stage") && !t["failed_stage"].is_null()) ++out[t["failed_stage"].get<std::string>()];
+  }
+  return out;
+}
+
+// One Table I row: the location's trials counted as a chain, each judge's
+// own count beside (`alone`), the failed stages and the landing offsets.
+nlohmann::json FlipRow(const Eigen::Vector3d& p, int location, const std::vector<nlohmann::json>& trials) {
+  nlohmann::json row = {{"location", {p.x(), p.y(), p.z()}}, {"trials", 0}, {"scoop", 0}, {"pickup", 0},
+                        {"flip", 0}, {"flip_paper", 0}, {"plan_failed", 0}};
+  nlohmann::json alone = {{"scoop", 0}, {"pickup", 0}, {"flip", 0}, {"flip_paper", 0}};
+  std::vector<double> dx, dy;
+  for (const nlohmann::json& t : trials) {
+    if (t.value("location_index", -1) != location) continue;
+    Increment(&row, "trials");
+    const std::map<std::string, bool> chain = Chain(t);
+    for (const char* stage : kStages) {
+      if (chain.at(stage)) Increment(&row, stage);
+      if (Passed(t, stage)) Increment(&alone, stage);
     }
-    report["totals"] = totals;
-  } else {
-    const size_t legs = s.waypoints.size() - 1;
-    nlohmann::json totals = {{"trials", trials.size()}, {"legs", 0}, {"legs_passed", 0}, {"runs_passed", 0},
-                             {"plan_failed", 0}};
-    report["legs"] = nlohmann::json::array();
-    for (size_t k = 0; k < legs; ++k) {
-      std::vector<double> slip, target, blade;
-      int passed = 0, judged = 0;
-      for (const nlohmann::json& t : trials) {
-        if (!t.contains("legs") || t["legs"].size() <= k) continue;
-        const nlohmann::json& leg = t["legs"][k];
-        ++judged;
-        passed += leg.value("success", false) ? 1 : 0;
-        slip.push_back(leg.value("slip_m", 0.0));
-        target.push_back(leg.value("target_error_m", 0.0));
-        if (leg.contains("max_blade_error_m")) blade.push_back(leg["max_blade_error_m"].get<double>());
-      }
-      const Eigen::Vector3d& a = s.waypoints[k];
-      const Eigen::Vector3d& b = s.waypoints[k + 1];
-      report["legs"].push_back({{"leg", k + 1},
-                                {"from", {a.x(), a.y(), a.z()}},
-                                {"to", {b.x(), b.y(), b.z()}},
-                                {"trials", trials.size()},
-                                {"judged", judged},
-                                {"success", passed},
-                                {"slip_m", ToJson(Summarise(slip))},
-                                {"target_error_m", ToJson(Summarise(target))},
-                                {"tracking_error_m", ToJson(Summarise(blade))}});
-      totals["legs"] = totals["legs"].get<int>() + static_cast<int>(trials.size());
-      totals["legs_passed"] = totals["legs_passed"].get<int>() + passed;
+    if (t.value("status", "") != "ok") Increment(&row, "plan_failed");
+    if (t.contains("flip")) {
+      dx.push_back(t["flip"].value("offset_x_m", 0.0));
+      dy.push_back(t["flip"].value("offset_y_m", 0.0));
     }
+  }
+  row["alone"] = alone;
+  row["failures"] = FailuresByStage(trials, location);
+  if (!dx.empty()) row["landing_offset_median_m"] = {Summarise(dx).median, Summarise(dy).median};
+  return row;
+}
+
+void AddFlipTable(const Scenario& s, const std::vector<nlohmann::json>& trials, nlohmann::json* report) {
+  nlohmann::json totals = {{"trials", 0}, {"scoop", 0}, {"pickup", 0}, {"flip", 0}, {"flip_paper", 0},
+                           {"plan_failed", 0}};
+  nlohmann::json alone = {{"scoop", 0}, {"pickup", 0}, {"flip", 0}, {"flip_paper", 0}};
+  (*report)["locations"] = nlohmann::json::array();
+  for (size_t l = 0; l < s.locations.size(); ++l) {
+    const nlohmann::json row = FlipRow(s.locations[l], static_cast<int>(l), trials);
+    for (const char* k : {"trials", "scoop", "pickup", "flip", "flip_paper", "plan_failed"}) {
+      totals[k] = totals[k].get<int>() + row[k].get<int>();
+    }
+    for (const char* k : kStages) alone[k] = alone[k].get<int>() + row["alone"][k].get<int>();
+    (*report)["locations"].push_back(row);
+  }
+  totals["alone"] = alone;
+  (*report)["totals"] = totals;
+}
+
+void AddTranslateTable(const Scenario& s, const std::vector<nlohmann::json>& trials, nlohmann::json* report) {
+  const size_t legs = s.waypoints.size() - 1;
+  nlohmann::json totals = {{"trials", trials.size()}, {"legs", 0}, {"legs_passed", 0}, {"runs_passed", 0},
+                           {"plan_failed", 0}};
+  (*report)["legs"] = nlohmann::json::array();
+  for (size_t k = 0; k < legs; ++k) {
+    std::vector<double> slip, target, blade;
+    int passed = 0, judged = 0;
     for (const nlohmann::json& t : trials) {
-      if (t.value("status", "") != "ok") totals["plan_failed"] = totals["plan_failed"].get<int>() + 1;
-      if (t.value("status", "") == "ok" && t["failed_stage"].is_null()) {
-        totals["runs_passed"] = totals["runs_passed"].get<int>() + 1;
-      }
+      if (!t.contains("legs") || t["legs"].size() <= k) continue;
+      const nlohmann::json& leg = t["legs"][k];
+      ++judged;
+      passed += leg.value("success", false) ? 1 : 0;
+      slip.push_back(leg.value("slip_m", 0.0));
+      target.push_back(leg.value("target_error_m", 0.0));
+      if (leg.contains("max_blade_error_m")) blade.push_back(leg["max_blade_error_m"].get<double>());
     }
-    report["totals"] = totals;
+    const Eigen::Vector3d& a = s.waypoints[k];
+    const Eigen::Vector3d& b = s.waypoints[k + 1];
+    (*report)["legs"].push_back({{"leg", k + 1},
+                                 {"from", {a.x(), a.y(), a.z()}},
+                                 {"to", {b.x(), b.y(), b.z()}},
+                                 {"trials", trials.size()},
+                                 {"judged", judged},
+                                 {"success", passed},
+                                 {"slip_m", ToJson(Summarise(slip))},
+                                 {"target_error_m", ToJson(Summarise(target))},
+                                 {"tracking_error_m", ToJson(Summarise(blade))}});
+    totals["legs"] = totals["legs"].get<int>() + static_cast<int>(trials.size());
+    totals["legs_passed"] = totals["legs_passed"].get<int>() + passed;
   }
-  // The grill's top face, for the map.
+  for (const nlohmann::json& t : trials) {
+    if (t.value("status", "") != "ok") Increment(&totals, "plan_failed");
+    if (t.value("status", "") == "ok" && t["failed_stage"].is_null()) Increment(&totals, "runs_passed");
+  }
+  (*report)["totals"] = totals;
+}
+
+// The grill's top face, for the map; null when the model does not load.
+nlohmann::json GrillExtent(const std::string& model_path) {
   std::string error;
-  if (sim::ModelPtr m = sim::LoadModelFromFile(s.model, &error)) {
-    const int g = mj_name2id(m.get(), mjOBJ_GEOM, sim::kGrillGeomName);
-    if (g >= 0) {
-      const mjtNum* pos = m->geom_pos + 3 * g;
-      const mjtNum* size = m->geom_size + 3 * g;
-      report["grill"] = {{"x_m", {pos[0] - size[0], pos[0] + size[0]}}, {"y_m", {pos[1] - size[1], pos[1] + size[1]}},
-                         {"top_z_m", pos[2] + size[2]}};
-    }
+  sim::ModelPtr m = sim::LoadModelFromFile(model_path, &error);
+  if (!m) return nlohmann::json();
+  const int g = mj_name2id(m.get(), mjOBJ_GEOM, sim::kGrillGeomName);
+  if (g < 0) return nlohmann::json();
+  const mjtNum* pos = m->geom_pos + 3 * g;
+  const mjtNum* size = m->geom_size + 3 * g;
+  return {{"x_m", {pos[0] - size[0], pos[0] + size[0]}}, {"y_m", {pos[1] - size[1], pos[1] + size[1]}},
+          {"top_z_m", pos[2] + size[2]}};
+}
+
+// The judges' rules, with the thresholds the run was judged by.
+std::string SuccessRules(const nlohmann::json& r) {
+  if (!r.contains("criteria")) return "Success as in Section V.";
+  const nlohmann::json& c = r["criteria"];
+  auto num = [](const nlohmann::json& j, const char* key, double scale, const char* f) {
+    return Num(scale * j.value(key, 0.0), f);
+  };
+  const nlohmann::json &scoop = c["scoop"], &pickup = c["pickup"], &flip = c["flip"];
+  return "Success as in Section V, judged as a person watching would: scoop, at least " +
+         num(scoop, "min_overlap_fraction", 100, "%.0f") +
+         " % of the burger over the blade and resting on it (touching it, its bottom within " +
+         num(scoop, "max_gap_above_blade_m", 1e3, "%.0f") + " mm of the blade's top face); pickup, the burger on "
+         "the blade, off the grill and seated (tilted less than " + num(pickup, "max_tilt_deg", 1, "%.0f") +
+         " degrees from the blade normal); flip, upside down (top face z below " +
+         num(flip, "max_top_face_z", 1, "%.1f") + ") and at rest on the grill (touching it, centre within " +
+         num(flip, "max_height_above_rest_m", 1e3, "%.0f") + " mm of its resting height, slower than " +
+         num(flip, "max_speed_m_s", 1e2, "%.0f") + " cm/s) within " + num(flip, "landing_margin_m", 1e3, "%.0f") +
+         " mm of the target in x and y, and still there " + num(flip, "still_there_after_s", 1, "%.0f") +
+         " s later (moved at most " + num(flip, "max_drift_m", 1e3, "%.0f") +
+         " mm). The paper's flip also needs blade contact for at least " +
+         num(flip, "min_contact_fraction", 100, "%.0f") +
+         " % of the flip. A contact of an arm link or the spatula's handle with the grill, a wall, the tray, the "
+         "counter or the burger fails the stage it happens in (the flip's lasts to the end of the run) and the "
+         "trial (failed stage `collision`).";
+}
+
+}  // namespace
+
+nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>& trials_in) {
+  std::vector<nlohmann::json> trials = trials_in;
+  std::sort(trials.begin(), trials.end(),
+            [](const nlohmann::json& a, const nlohmann::json& b) { return a["trial"].get<int>() < b["trial"].get<int>(); });
+  nlohmann::json report = ReportHeader(s, trials.size());
+  AddTimes(trials, &report);
+  report["failures_by_stage"] = FailuresByStage(trials);
+  if (s.behavior == Behavior::kFlip) {
+    AddFlipTable(s, trials, &report);
+  } else {
+    AddTranslateTable(s, trials, &report);
   }
+  const nlohmann::json grill = GrillExtent(s.model);
+  if (!grill.is_null()) report["grill"] = grill;
   return report;
 }
 
@@ -220,9 +311,10 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     const nlohmann::json& t = r["totals"];
     md << "| **total** | **" << Ratio(t, "scoop") << "** | **" << Ratio(t, "pickup") << "** | **" << Ratio(t, "flip")
        << "** | **" << Ratio(t, "flip_paper") << "** | |\n\n";
-    md << "Success as in Section V: scoop, at least half of the burger over the blade; pickup, the burger off the "
-          "grill and on the blade; flip, upside down within the landing margin in x and y. The paper's flip also "
-          "needs blade contact for at least 60 % of the flip.\n\n";
+    md << "Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if its scoop "
+          "succeeded, its flip (either rule) only if its pickup did. Each trial record in `trials.jsonl` keeps "
+          "every judge's own verdict; `report.json` counts those too, under `alone`.\n\n";
+    md << SuccessRules(r) << "\n\n";
   } else {
     md << "| leg | from (m) | to (m) | success | slip median / max (mm) | target error median / max (mm) | "
           "tracking error max (mm) |\n|---|---|---|---|---|---|---|\n";

@@ -1,0 +1,118 @@
+// The reports of a run from hand-made trial records: stages count as a
+// chain, as in the paper's Table I, while each judge's own count is kept
+// beside; collisions are failed stages of their own.
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/demand.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+
+namespace spatula::scenarios {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* kFlipScenario = R"(name: chain
+behavior: flip
+trials: 5
+seed: 2
+locations:
+  - [0.75, 0.0, 0.072]
+vision: false
+)";
+
+const char* kTranslateScenario = R"(name: carry
+behavior: translate
+trials: 2
+seed: 2
+waypoints:
+  - [0.70, -0.30, 0.13]
+  - [0.80,  0.00, 0.15]
+)";
+
+Scenario Parse(const char* text) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(text, "chain.yaml", &error);
+  SPATULA_DEMAND(s.has_value());
+  return *s;
+}
+
+// A finished flip trial with each judge's own verdict, and the failed stage
+// its record would name.
+nlohmann::json FlipRecord(int trial, bool scoop, bool pickup, bool flip, bool flip_paper, const char* failed_stage) {
+  nlohmann::json j = {{"trial", trial}, {"location_index", 0}, {"status", "ok"}};
+  j["scoop"]["success"] = scoop;
+  j["pickup"]["success"] = pickup;
+  j["flip"] = {{"success", flip}, {"offset_x_m", 0.0}, {"offset_y_m", 0.0}};
+  j["flip_paper"]["success"] = flip_paper;
+  j["failed_stage"] = failed_stage ? nlohmann::json(failed_stage) : nlohmann::json();
+  return j;
+}
+
+TEST(ReportChainTest, PickupAndFlipCountOnlyAfterTheStageBeforeThemSucceeded) {
+  const std::vector<nlohmann::json> trials = {
+      // The scoop failed (say, the patty was shoved ahead of the blade),
+      // though it was then carried and landed flipped: nothing after the
+      // scoop counts.
+      FlipRecord(0, false, true, true, true, "scoop"),
+      FlipRecord(1, true, true, true, true, nullptr),
+      // Picked up wrongly (still on the grill), flipped anyway: the flip
+      // does not count.
+      FlipRecord(2, true, false, true, true, "pickup"),
+      FlipRecord(3, true, true, false, false, "flip"),
+      // The arm hit the grill during the flip: its verdict failed.
+      FlipRecord(4, true, true, false, false, "collision")};
+  const nlohmann::json r = BuildReport(Parse(kFlipScenario), trials);
+  ASSERT_EQ(r["locations"].size(), 1u);
+  const nlohmann::json& row = r["locations"][0];
+  EXPECT_EQ(row["trials"], 5);
+  EXPECT_EQ(row["scoop"], 4);
+  EXPECT_EQ(row["pickup"], 3);  // trial 0's pickup does not count
+  EXPECT_EQ(row["flip"], 1);    // nor trial 0's or trial 2's flip
+  EXPECT_EQ(row["flip_paper"], 1);
+  // Each judge's own count, beside.
+  EXPECT_EQ(row["alone"], nlohmann::json({{"scoop", 4}, {"pickup", 4}, {"flip", 3}, {"flip_paper", 3}}));
+  EXPECT_EQ(r["totals"]["pickup"], 3);
+  EXPECT_EQ(r["totals"]["flip"], 1);
+  EXPECT_EQ(r["totals"]["alone"]["flip"], 3);
+  EXPECT_EQ(r["failures_by_stage"]["collision"], 1);
+  EXPECT_EQ(row["failures"]["scoop"], 1);
+
+  EXPECT_THAT(ReportCsv(r), HasSubstr("0,0.75,0,0.072,5,4,3,1,1,0\n"));
+  const std::string md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("| (+0.75, +0.00, 0.072) | 4/5 | 3/5 | 1/5 | 1/5 | collision 1, flip 1, pickup 1, "
+                            "scoop 1 |"));
+  EXPECT_THAT(md, HasSubstr("| **total** | **4/5** | **3/5** | **1/5** | **1/5** | |"));
+  EXPECT_THAT(md, HasSubstr("Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if "
+                            "its scoop succeeded, its flip (either rule) only if its pickup did."));
+}
+
+TEST(ReportChainTest, MarkdownStatesTheThresholdsTheRunWasJudgedBy) {
+  Scenario s = Parse(kFlipScenario);
+  s.landing_margin_m = 0.04;
+  const nlohmann::json r = BuildReport(s, {FlipRecord(0, true, true, true, true, nullptr)});
+  EXPECT_DOUBLE_EQ(r["criteria"]["flip"]["landing_margin_m"].get<double>(), 0.04);
+  const std::string md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("its bottom within 3 mm of the blade's top face"));
+  EXPECT_THAT(md, HasSubstr("tilted less than 30 degrees from the blade normal"));
+  EXPECT_THAT(md, HasSubstr("within 40 mm of the target in x and y, and still there 1 s later"));
+  EXPECT_THAT(md, HasSubstr("(failed stage `collision`)"));
+}
+
+TEST(ReportChainTest, ATranslateRunWithACollisionIsNotARunPassed) {
+  nlohmann::json clean = {{"trial", 0}, {"status", "ok"}, {"failed_stage", nullptr}};
+  clean["legs"] = {{{"success", true}, {"slip_m", 0.001}, {"target_error_m", 0.002}}};
+  nlohmann::json hit = {{"trial", 1}, {"status", "ok"}, {"failed_stage", "collision"}};
+  hit["legs"] = {{{"success", false}, {"collision", true}, {"slip_m", 0.001}, {"target_error_m", 0.002}}};
+  const nlohmann::json r = BuildReport(Parse(kTranslateScenario), {clean, hit});
+  EXPECT_EQ(r["totals"]["runs_passed"], 1);
+  EXPECT_EQ(r["totals"]["legs_passed"], 1);
+  EXPECT_EQ(r["failures_by_stage"]["collision"], 1);
+}
+
+}  // namespace
+}  // namespace spatula::scenarios
