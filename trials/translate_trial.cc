@@ -9,6 +9,84 @@
 
 namespace spatula::trials {
 
+namespace {
+
+// The arm at `q0` (at rest), the burger seated on the blade and moved by
+// `offset_S` (m, blade frame x-y).
+void SeatBurgerAtStart(const mjModel* model, mjData* data, const sim::KitchenLayout& layout,
+                       const JointVec<double>& q0, const Eigen::Vector2d& offset_S) {
+  mj_resetDataKeyframe(model, data, layout.home_key_id);
+  for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = q0[j];
+  mj_forward(model, data);
+  sim::SeatBurgerOnBlade(model, data, layout, sim::BurgerFromModel(model).thickness_m);
+  Eigen::Vector3d p_WS;
+  Eigen::Matrix3d R_WS;
+  sim::ReadSitePose(data, layout, &p_WS, &R_WS);
+  const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(offset_S.x(), offset_S.y(), 0);
+  mjtNum* q = data->qpos + model->jnt_qposadr[layout.burger_joint_id];
+  for (int i = 0; i < 3; ++i) q[i] += shift[i];
+  mj_forward(model, data);
+}
+
+// Tracks the legs; judges each at its end (the last after settling), and
+// books every bad contact (an arm link or the handle touching the world or
+// the burger) in the leg it happens in (the settling is the last leg's),
+// which fails that leg.
+void TrackAndJudgeLegs(const mjModel* model, mjData* data, const sim::KitchenLayout& layout,
+                       const sim::JointTrajectory& trajectory, const TranslateTrialOptions& options,
+                       TranslateTrialResult* out) {
+  const std::vector<Eigen::Vector3d>& points = options.waypoints;
+  const size_t legs = points.size() - 1;
+  sim::Tracker tracker(model, data, layout, &trajectory, options.tracker);
+  const sim::ContactClassifier classifier(model, layout);
+  sim::BadContactLog bad;
+  std::vector<std::string> first_bad(legs);
+  auto observe = [&](const mjData* d) {
+    const double t = tracker.time_s();
+    std::vector<sim::BadContact> now = classifier.Classify(d, t).bad;
+    if (now.empty()) return;
+    const int k = trajectory.SegmentAt(t);
+    now[0].segment = trajectory.segments()[k].name;
+    bad.Add(now, now[0].segment);
+    if (first_bad[k].empty()) first_bad[k] = sim::DescribeBadContact(now[0]);
+  };
+  auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
+    mj_forward(model, data);
+    sim::ReadSitePose(data, layout, p_WS, R_WS);
+    sim::ReadBurgerPose(data, layout, p_WB, nullptr);
+    return sim::BurgerInBlade(*p_WB, *p_WS, *R_WS);
+  };
+  Eigen::Vector3d p_WB, p_WS;
+  Eigen::Matrix3d R_WS;
+  Eigen::Vector3d p_SB_start = p_SB_now(&p_WB, &p_WS, &R_WS);
+  for (size_t k = 0; k < legs; ++k) {
+    const double end_s = trajectory.segments()[k].end_s() + (k + 1 == legs ? options.settle_s : 0.0);
+    tracker.RunUntil(end_s, observe);
+    const Eigen::Vector3d p_SB_end = p_SB_now(&p_WB, &p_WS, &R_WS);
+    // Where the burger's centre would be had it ridden the blade from where
+    // it sat at the leg's start.
+    const Eigen::Vector3d target = points[k + 1] + R_WS * p_SB_start;
+    TranslateLeg leg;
+    leg.from_W = points[k];
+    leg.to_W = points[k + 1];
+    leg.verdict = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
+    if (!first_bad[k].empty()) sim::FailForCollision(first_bad[k], &leg.verdict);
+    if (options.on_leg_end) options.on_leg_end(trajectory.segments()[k].name, model, data);
+    out->legs_passed += leg.verdict.success ? 1 : 0;
+    out->legs.push_back(leg);
+    p_SB_start = p_SB_end;
+  }
+  out->tracking = tracker.Result();
+  out->segments = trajectory.segments();
+  out->bad_contacts = bad.contacts();
+  for (size_t k = 0; k < legs && k < out->tracking.per_segment.size(); ++k) {
+    out->legs[k].max_blade_error_m = out->tracking.per_segment[k].max_site_error_m;
+    out->legs[k].rms_blade_error_m = out->tracking.per_segment[k].rms_site_error_m;
+  }
+}
+
+}  // namespace
+
 bool TranslateTrialOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   std::string sub;
@@ -87,72 +165,9 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
 
   // The arm at the first key point, the burger on the blade (offset drawn).
   sim::DataPtr data = sim::MakeData(model.get());
-  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = q0[j];
-  mj_forward(model.get(), data.get());
-  sim::SeatBurgerOnBlade(model.get(), data.get(), layout, sim::BurgerFromModel(model.get()).thickness_m);
-  {
-    Eigen::Vector3d p_WS;
-    Eigen::Matrix3d R_WS;
-    sim::ReadSitePose(data.get(), layout, &p_WS, &R_WS);
-    const Eigen::Vector3d shift = R_WS * Eigen::Vector3d(options.burger_offset_S.x(), options.burger_offset_S.y(), 0);
-    mjtNum* q = data->qpos + model->jnt_qposadr[layout.burger_joint_id];
-    for (int i = 0; i < 3; ++i) q[i] += shift[i];
-    mj_forward(model.get(), data.get());
-  }
+  SeatBurgerAtStart(model.get(), data.get(), layout, q0, options.burger_offset_S);
   if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
-
-  // Track the legs; judge each at its end (the last after settling), and
-  // book every bad contact (an arm link or the handle touching the world or
-  // the burger) in the leg it happens in (the settling is the last leg's).
-  sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
-  const sim::ContactClassifier classifier(model.get(), layout);
-  sim::BadContactLog bad;
-  std::vector<std::string> first_bad(legs);
-  auto observe = [&](const mjData* d) {
-    const double t = tracker.time_s();
-    std::vector<sim::BadContact> now = classifier.Classify(d, t).bad;
-    if (now.empty()) return;
-    const int k = trajectory.SegmentAt(t);
-    now[0].segment = trajectory.segments()[k].name;
-    bad.Add(now, now[0].segment);
-    if (first_bad[k].empty()) first_bad[k] = sim::DescribeBadContact(now[0]);
-  };
-  auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
-    mj_forward(model.get(), data.get());
-    sim::ReadSitePose(data.get(), layout, p_WS, R_WS);
-    sim::ReadBurgerPose(data.get(), layout, p_WB, nullptr);
-    return sim::BurgerInBlade(*p_WB, *p_WS, *R_WS);
-  };
-  Eigen::Vector3d p_WB, p_WS;
-  Eigen::Matrix3d R_WS;
-  Eigen::Vector3d p_SB_start = p_SB_now(&p_WB, &p_WS, &R_WS);
-  for (size_t k = 0; k < legs; ++k) {
-    const double end_s = trajectory.segments()[k].end_s() + (k + 1 == legs ? options.settle_s : 0.0);
-    tracker.RunUntil(end_s, observe);
-    const Eigen::Vector3d p_SB_end = p_SB_now(&p_WB, &p_WS, &R_WS);
-    // Where the burger's centre would be had it ridden the blade from where
-    // it sat at the leg's start.
-    const Eigen::Vector3d target = points[k + 1] + R_WS * p_SB_start;
-    TranslateLeg leg;
-    leg.from_W = points[k];
-    leg.to_W = points[k + 1];
-    leg.verdict = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
-    if (options.on_leg_end) options.on_leg_end(trajectory.segments()[k].name, model.get(), data.get());
-    out.legs.push_back(leg);
-    p_SB_start = p_SB_end;
-  }
-  out.tracking = tracker.Result();
-  out.segments = trajectory.segments();
-  out.bad_contacts = bad.contacts();
-  for (size_t k = 0; k < legs; ++k) {
-    if (!first_bad[k].empty()) sim::FailForCollision(first_bad[k], &out.legs[k].verdict);
-    out.legs_passed += out.legs[k].verdict.success ? 1 : 0;
-  }
-  for (size_t k = 0; k < legs && k < out.tracking.per_segment.size(); ++k) {
-    out.legs[k].max_blade_error_m = out.tracking.per_segment[k].max_site_error_m;
-    out.legs[k].rms_blade_error_m = out.tracking.per_segment[k].rms_site_error_m;
-  }
+  TrackAndJudgeLegs(model.get(), data.get(), layout, trajectory, options, &out);
   out.message = out.tracking.message;
   return out;
 }
