@@ -5,6 +5,19 @@
 #include <cstdio>
 
 namespace spatula::sim {
+namespace {
+
+// Millimetres for a "%.1f" in a message, without a "-0.0" for a tiny negative.
+double Mm(double m) {
+  const double mm = 1e3 * m;
+  return std::abs(mm) < 0.05 ? 0.0 : mm;
+}
+
+bool InMargin(const Eigen::Vector3d& p_WB, const Eigen::Vector2d& target_xy_W, double margin_m) {
+  return std::abs(p_WB.x() - target_xy_W.x()) <= margin_m && std::abs(p_WB.y() - target_xy_W.y()) <= margin_m;
+}
+
+}  // namespace
 
 double BurgerOverBladeFraction(const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R_WB, double burger_diameter_m,
                                const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS, double blade_length_m,
@@ -60,7 +73,7 @@ ScoopVerdict JudgeScoop(const BurgerAndBlade& m, const JudgeGeometry& g, const S
                 "%.0f %% of the burger over the blade (needs %.0f %%); %s the blade, bottom %.1f mm above its top "
                 "face (needs within %.1f mm): %s; centre in blade frame (%.3f, %.3f, %.3f) m",
                 100 * v.overlap_fraction, 100 * v.threshold, v.touches_blade ? "touches" : "does not touch",
-                1e3 * v.gap_above_blade_m, 1e3 * criteria.max_gap_above_blade_m,
+                Mm(v.gap_above_blade_m), 1e3 * criteria.max_gap_above_blade_m,
                 on_blade ? "resting on the blade" : "not resting on the blade", v.p_SB.x(), v.p_SB.y(), v.p_SB.z());
   v.message = line;
   return v;
@@ -83,14 +96,6 @@ PickupVerdict JudgePickup(const BurgerAndBlade& m, const JudgeGeometry& g, const
   v.message = line;
   return v;
 }
-
-namespace {
-
-bool InMargin(const Eigen::Vector3d& p_WB, const Eigen::Vector2d& target_xy_W, double margin_m) {
-  return std::abs(p_WB.x() - target_xy_W.x()) <= margin_m && std::abs(p_WB.y() - target_xy_W.y()) <= margin_m;
-}
-
-}  // namespace
 
 FlipVerdict JudgeFlip(const BurgerOnGrill& settled, const BurgerOnGrill& later, const Eigen::Vector2d& target_xy_W,
                       double contact_fraction, const JudgeGeometry& g, const FlipCriteria& criteria) {
@@ -127,7 +132,7 @@ FlipVerdict JudgeFlip(const BurgerOnGrill& settled, const BurgerOnGrill& later, 
                 "needs <= %.1f mm)",
                 v.top_face_z, upside_down ? "upside down" : "not flipped", criteria.max_top_face_z, v.offset_x_m,
                 v.offset_y_m, in_area ? "inside" : "outside", criteria.landing_margin_m,
-                v.touches_grill ? "on" : "off", 1e3 * v.height_above_rest_m, 1e3 * criteria.max_height_above_rest_m,
+                v.touches_grill ? "on" : "off", Mm(v.height_above_rest_m), 1e3 * criteria.max_height_above_rest_m,
                 v.speed_m_s, criteria.max_speed_m_s, v.resting ? "at rest" : "not at rest",
                 criteria.still_there_after_s, v.still_there_1s ? "still there" : "not still there", v.top_face_z_1s,
                 v.touches_grill_1s ? "on" : "off", later_in_area ? "inside" : "outside", 1e3 * v.drift_1s_m,
