@@ -34,6 +34,9 @@ Prediction PredictLanding(const mjModel* model, const mjData* after_pickup, cons
   trajectory.Append(kFlip, flip);
   sim::JudgeOptions judge;
   judge.landing_target_xy_W = p_b.head<2>();
+  // Only where it lands matters here, not whether it stays: skip the
+  // re-check a second later.
+  judge.flip.still_there_after_s = 0.001;
   const sim::JudgedRun r = sim::TrackAndJudge(model, data.get(), layout, trajectory, tracker, judge);
   Prediction p;
   p.miss_W = Eigen::Vector2d(r.flip.offset_x_m, r.flip.offset_y_m);

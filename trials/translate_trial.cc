@@ -114,11 +114,22 @@ TranslateTrialResult TrackAndJudgeLegs(const sim::ModelPtr& model, const sim::Da
                                        const TranslateTrialOptions& options, TranslateTrialResult out) {
   const size_t legs = points.size() - 1;
   // Track the legs; judge each at its end (the last after settling), and
-  // book every contact of a robot link.
+  // book every bad contact (an arm link or the handle touching the world or
+  // the burger) in the leg it happens in (the settling is the last leg's),
+  // which fails that leg.
   sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
   const sim::ContactClassifier classifier(model.get(), layout);
   sim::BadContactLog bad;
-  auto observe = [&](const mjData* d) { bad.Add(classifier.Classify(d, tracker.time_s()).bad); };
+  std::vector<std::string> first_bad(legs);
+  auto observe = [&](const mjData* d) {
+    const double t = tracker.time_s();
+    std::vector<sim::BadContact> now = classifier.Classify(d, t).bad;
+    if (now.empty()) return;
+    const int k = trajectory.SegmentAt(t);
+    now[0].segment = trajectory.segments()[k].name;
+    bad.Add(now, now[0].segment);
+    if (first_bad[k].empty()) first_bad[k] = sim::DescribeBadContact(now[0]);
+  };
   auto p_SB_now = [&](Eigen::Vector3d* p_WB, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS) {
     mj_forward(model.get(), data.get());
     sim::ReadSitePose(data.get(), layout, p_WS, R_WS);
@@ -139,6 +150,7 @@ TranslateTrialResult TrackAndJudgeLegs(const sim::ModelPtr& model, const sim::Da
     leg.from_W = points[k];
     leg.to_W = points[k + 1];
     leg.verdict = sim::JudgeTranslate(p_SB_start, p_SB_end, p_WB, target);
+    if (!first_bad[k].empty()) sim::FailForCollision(first_bad[k], &leg.verdict);
     if (options.on_leg_end) options.on_leg_end(trajectory.segments()[k].name, model.get(), data.get());
     out.legs_passed += leg.verdict.success ? 1 : 0;
     out.legs.push_back(leg);
