@@ -244,7 +244,11 @@ class Progress {
 
  private:
   void CountFlip(const nlohmann::json& rec) {
-    if (rec.contains("flip")) ++judged_, flips_ok_ += rec["flip"].value("success", false) ? 1 : 0;
+    // Flips as Table I counts them: after a good scoop and pickup.
+    if (rec.contains("chain") && rec["chain"].is_object()) {
+      ++judged_;
+      flips_ok_ += rec["chain"].value("flip", false) ? 1 : 0;
+    }
   }
   bool enabled_, tty_;
   std::chrono::steady_clock::time_point t0_;
