@@ -1,13 +1,16 @@
 # Plain C++ helpers every library may use: invariants, the joint types, the
-# timed joint trajectory, atomic file writes, child processes, data files.
+# timed joint trajectory, atomic file writes, child processes, data files,
+# the table of validated quantities, percentiles.
 add_library(spatula_common STATIC
   atomic_file.cc
   resources.cc
   subprocess.cc
+  quantities.cc
+  stats.cc
 )
 add_library(spatula::common ALIAS spatula_common)
 target_include_directories(spatula_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spatula_common PUBLIC Eigen3::Eigen)
+target_link_libraries(spatula_common PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 # The source tree, as the last place to look for data files; only
 # resources.cc is compiled with it.
 set_source_files_properties(resources.cc PROPERTIES

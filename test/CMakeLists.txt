@@ -24,6 +24,12 @@ function(spatula_test name)
   endif()
 endfunction()
 
+spatula_test(common_stats_test
+  SOURCES common/stats_test.cc
+  LABELS unit LIBS spatula::common)
+spatula_test(common_quantities_test
+  SOURCES common/quantities_test.cc
+  LABELS unit LIBS spatula::common)
 spatula_test(planner_robot_model_test
   SOURCES planner/robot_model_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <limits>
+#include <string>
+
+namespace spatula {
+
+/// A quantity whose value spatula validates, with the one range that every
+/// layer accepts: the scenario parser, the command line and the libraries'
+/// option checks all take it from here, so that the same value is rejected
+/// everywhere with the same message.
+struct Quantity {
+  const char* name;  ///< as messages name it, e.g. "blade_friction"
+  const char* unit;  ///< SI unit ("" for a plain number)
+  double lo, hi;     ///< the closed range [lo, hi] allowed; hi may be infinite
+  bool odd_integer = false;  ///< the value must moreover be an odd integer
+};
+
+// Friction coefficients, friction[0] of the geoms the patty touches. The
+// planner's friction cone uses the blade's (PlannerOptions::mu). Below 0.05
+// nothing holds the patty; above 2 no kitchen surface grips.
+inline constexpr Quantity kBladeFriction{"blade_friction", "", 0.05, 2.0};
+inline constexpr Quantity kGrillFriction{"grill_friction", "", 0.05, 2.0};
+
+// The patty (Section II-C): beef burgers from a slider to a large one.
+inline constexpr Quantity kBurgerMassKg{"burger_mass_kg", "kg", 0.02, 0.5};
+inline constexpr Quantity kBurgerDiameterM{"burger_diameter_m", "m", 0.06, 0.14};
+inline constexpr Quantity kBurgerThicknessM{"burger_thickness_m", "m", 0.005, 0.03};
+
+// How a trial's world differs from the model (sim/perturbation.h). The true
+// grill top moves by kGrillHeightOffsetM at most: a scenario location's z may
+// differ from the model's grill height by kLocationHeightOffsetM, and each
+// trial draws a further offset within +-kGrillHeightSpreadM.
+inline constexpr Quantity kGrillHeightOffsetM{"grill_height_offset_m", "m", -0.01, 0.01};
+inline constexpr Quantity kLocationHeightOffsetM{"location_height_offset_m", "m", -0.005, 0.005};
+inline constexpr Quantity kGrillHeightSpreadM{"grill_height_spread_m", "m", 0.0, 0.005};
+static_assert(kLocationHeightOffsetM.hi + kGrillHeightSpreadM.hi <= kGrillHeightOffsetM.hi &&
+                  kLocationHeightOffsetM.lo - kGrillHeightSpreadM.hi >= kGrillHeightOffsetM.lo,
+              "a location's height offset plus the drawn spread must be a valid grill height offset");
+/// Placement: a trial's burger lies uniformly within this radius of its location.
+inline constexpr Quantity kPlacementRadiusM{"placement_radius_m", "m", 0.0, 0.05};
+
+// Planner options (planner/world.h PlannerOptions).
+/// N + 1 collocation nodes; N even for Hermite-Simpson intervals (Fig. 5: 21).
+inline constexpr Quantity kNumNodes{"num_nodes", "", 5, 61, /*odd_integer=*/true};
+/// Constraint 7's output convergence rate epsilon.
+inline constexpr Quantity kOutputRate{"epsilon", "1/s", 0.1, 100.0};
+/// Cost weight on T besides sum u^2 (0: the paper's eq. (6)).
+inline constexpr Quantity kTimeWeight{"time_weight", "", 0.0, std::numeric_limits<double>::infinity()};
+/// o*_y of Constraint 10.
+inline constexpr Quantity kScoopPitchRad{"scoop_pitch_rad", "rad", 0.05, 1.2};
+inline constexpr Quantity kScoopMaxDurationS{"scoop_max_duration_s", "s", 0.25, 2.0};
+inline constexpr Quantity kScoopApproachM{"scoop_approach_m", "m", 0.0, 0.05};
+inline constexpr Quantity kScoopPressM{"scoop_press_m", "m", 0.0, 0.005};
+/// Share of the flip's nodes that keep the cone (Constraint 14: 0.6).
+inline constexpr Quantity kFlipContactFraction{"flip_contact_fraction", "", 0.3, 1.0};
+/// Cap on the blade's height above the grill in the flip; an infinite cap
+/// (no cap) is allowed besides this range.
+inline constexpr Quantity kFlipMaxHeightM{"flip_max_height_m", "m", 0.15, 1.0};
+
+// Scenario files (scenarios/scenario.h).
+inline constexpr Quantity kTrialsPerLocation{"trials", "", 1, 1000};
+inline constexpr Quantity kSeed{"seed", "", 0, 9007199254740992.0};  // 2^53: exact in a double
+/// A location's or waypoint's coordinate, m, world: the kitchen's scale.
+inline constexpr Quantity kPointCoordinateM{"coordinate", "m", -2.0, 2.0};
+/// Flip judge: landing margin in x and y (the paper: 5 cm).
+inline constexpr Quantity kLandingMarginM{"landing_margin_m", "m", 0.005, 0.5};
+inline constexpr Quantity kTrialTimeoutS{"trial_timeout_s", "s", 1.0, 3600.0};
+
+/// "[0.05, 2]", or "[0, 0.005] m" for a quantity with a unit.
+std::string RangeText(const Quantity& quantity);
+
+/// True when `value` is finite, within [lo, hi] and (if asked) an odd
+/// integer. Otherwise false and `*error` (if not null) names the quantity,
+/// the value and the range: "blade_friction = 5 is out of range [0.05, 2]",
+/// "scoop_press_m = 0.01 m is out of range [0, 0.005] m",
+/// "blade_friction = nan is not a finite number; allowed: [0.05, 2]",
+/// "num_nodes = 20 is not odd; allowed: odd integers in [5, 61]".
+bool CheckInRange(const Quantity& quantity, double value, std::string* error);
+
+}  // namespace spatula
