@@ -6,6 +6,7 @@
 #include "planner/robot_model.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "trials/planner_world.h"
 
 namespace spatula::cli {
 namespace {
@@ -69,7 +70,19 @@ int RunModel(const std::string& path) {
   for (int i = 0; i < sim::kNumArmJoints; ++i) std::printf("%s%.4f", i ? ", " : "", q_home[i]);
   std::printf("] rad\n");
 
-  std::printf("\ngrill: top face at h_g = %.4f m\n", layout.grill_height_m);
+  std::printf("\ngrill: top face at h_g = %.4f m, x [%.3f, %.3f], y [%.3f, %.3f] m\n", layout.grill_height_m,
+              layout.grill_x_m[0], layout.grill_x_m[1], layout.grill_y_m[0], layout.grill_y_m[1]);
+  planner::PlannerWorld world;
+  if (!trials::MakePlannerWorld(m, layout, &world, &error)) {
+    std::fprintf(stderr, "spatula model: %s: %s\n", path.c_str(), error.c_str());
+    return 2;
+  }
+  std::printf("  the planner's burger centre: x [%.3f, %.3f], y [%.3f, %.3f] m (on the grill, within %s, %s)\n",
+              world.grill_x_range_m[0], world.grill_x_range_m[1], world.grill_y_range_m[0], world.grill_y_range_m[1],
+              sim::kGrillReachXNumeric, sim::kGrillReachYNumeric);
+  std::printf("spatula workspace (Constraint 1): (%.2f, %.2f, %.2f) .. (%.2f, %.2f, %.2f) m\n", world.site_lower_m.x(),
+              world.site_lower_m.y(), world.site_lower_m.z(), world.site_upper_m.x(), world.site_upper_m.y(),
+              world.site_upper_m.z());
   const int burger = layout.burger_body_id;
   std::printf("burger: body '%s', mass %.3f kg\n", sim::kBurgerBodyName, m->body_mass[burger]);
 

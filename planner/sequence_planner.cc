@@ -16,6 +16,10 @@ SegmentStart EndOf(const NodeTrajectory& traj) {
 }
 
 bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error) {
+  if (!world.IsValid(error)) {
+    *error = "planner world: " + *error;
+    return false;
+  }
   std::ostringstream msg;
   const char* axis[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
@@ -117,6 +121,10 @@ Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options, con
   std::string error;
   if (!options.IsValid(&error)) {
     plan.message = "planner options: " + error;
+    return plan;
+  }
+  if (!world.IsValid(&error)) {
+    plan.message = "planner world: " + error;
     return plan;
   }
   PlannedSegment seg = SolveProblem(world, options, MakeTranslateProblem(world, options, start, goal));

@@ -5,6 +5,24 @@
 
 namespace spatula::planner {
 
+bool PlannerWorld::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  auto range = [&](const char* name, double lo, double hi) {
+    if (msg.str().empty() && !(std::isfinite(lo) && std::isfinite(hi) && lo <= hi)) {
+      msg << name << " = [" << lo << ", " << hi
+          << "] m is unset or empty (fill the world from the model: trials::MakePlannerWorld)";
+    }
+  };
+  range("grill_x_range_m", grill_x_range_m[0], grill_x_range_m[1]);
+  range("grill_y_range_m", grill_y_range_m[0], grill_y_range_m[1]);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = std::string("site box ") + "xyz"[i];
+    range(name.c_str(), site_lower_m[i], site_upper_m[i]);
+  }
+  *error = msg.str();
+  return error->empty();
+}
+
 bool PlannerOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   if (num_nodes < 3 || (num_nodes - 1) % 2 != 0) {

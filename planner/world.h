@@ -13,8 +13,9 @@
 namespace spatula::planner {
 
 /// What the planner knows of the world: the robot (built from the MJCF), its
-/// limits, the grill and the blade. sim/planner_world.h fills it from the
-/// kitchen model.
+/// limits, the grill and the blade. trials/planner_world.h fills it from the
+/// kitchen model, the one source of these facts: the grill ranges and the
+/// workspace box are unset (NaN) until then, and IsValid says so.
 struct PlannerWorld {
   RobotModel robot;
   JointVec<double> q_home = JointVec<double>::Zero();  ///< Constraint 15, rad
@@ -25,14 +26,19 @@ struct PlannerWorld {
   double blade_length_m = 0;  ///< l_l
   double blade_width_m = 0;   ///< l_w
   double blade_thickness_m = 0;
-  /// Where a burger may lie on the grill (its centre), m, world.
-  Eigen::Vector2d grill_x_range_m = Eigen::Vector2d(0.55, 0.95);
-  Eigen::Vector2d grill_y_range_m = Eigen::Vector2d(-0.55, 0.25);
-  /// Box the spatula centre must stay in (Constraint 1), m, world.
-  Eigen::Vector3d site_lower_m = Eigen::Vector3d(0.15, -0.80, 0.0);
-  Eigen::Vector3d site_upper_m = Eigen::Vector3d(1.05, 0.80, 1.0);
+  /// Where a burger may lie on the grill (its centre): x and y ranges
+  /// (lower, upper), m, world; unset (NaN) until filled from the model.
+  Eigen::Vector2d grill_x_range_m = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector2d grill_y_range_m = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// Box the spatula centre must stay in (Constraint 1), lower and upper
+  /// corners, m, world; unset (NaN) until filled from the model.
+  Eigen::Vector3d site_lower_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d site_upper_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   double site_speed_limit_m_s = 4.0;      ///< Constraint 1, |v|
   double site_accel_limit_m_s2 = 60.0;    ///< Constraint 1, |a|
+  /// False, naming the field, while the grill ranges or the workspace box
+  /// are unset, not finite or empty.
+  bool IsValid(std::string* error) const;
 };
 
 /// The burger as the planner models it (Section II-C).

@@ -78,6 +78,9 @@ spatula_test(sim_perturbation_test
 spatula_test(trials_flip_trial_test
   SOURCES trials/flip_trial_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_planner_world_test
+  SOURCES trials/planner_world_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_landing_aim_test
   SOURCES trials/landing_aim_test.cc
   LABELS integration LIBS spatula::trials)

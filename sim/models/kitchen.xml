@@ -34,6 +34,20 @@
     <numeric name="burger_diameter" data="0.10"/>
     <numeric name="burger_thickness" data="0.015"/>
     <numeric name="burger_mass" data="0.11"/>
+    <!-- Where the arm reaches a burger on the grill: the x and y ranges of
+         its centre, m, world (lower, upper). Inverse kinematics was checked
+         over this region (README.md). The planner lets a burger lie where
+         this overlaps the grill's top face shrunk by the burger's radius and
+         grill_edge_margin. -->
+    <numeric name="grill_reach_x" data="0.55 0.95"/>
+    <numeric name="grill_reach_y" data="-0.55 0.25"/>
+    <!-- How far inside the grill's edge a burger's rim stays, m. -->
+    <numeric name="grill_edge_margin" data="0.01"/>
+    <!-- Constraint 1: the box the spatula centre stays in, m, world (x y z of
+         its lower and upper corners): the grill, the tray and the air above
+         them, short of the robot's base. -->
+    <numeric name="workspace_lower" data="0.15 -0.80 0.0"/>
+    <numeric name="workspace_upper" data="1.05 0.80 1.0"/>
   </custom>
 
   <!-- Collision bits. Robot geoms: contype 2, conaffinity 1, so robot-robot

@@ -409,6 +409,10 @@ TEST_F(SegmentNlpTest, ExtraIpoptOptionsReachTheSolver) {
 TEST(BurgerLocationTest, RejectsNaNAndOffGrillLocationsWithTheBound) {
   PlannerWorld world;
   world.grill_height_m = 0.072;
+  world.grill_x_range_m = Eigen::Vector2d(0.55, 0.95);
+  world.grill_y_range_m = Eigen::Vector2d(-0.55, 0.25);
+  world.site_lower_m = Eigen::Vector3d(0.15, -0.80, 0.0);
+  world.site_upper_m = Eigen::Vector3d(1.05, 0.80, 1.0);
   std::string error;
   EXPECT_FALSE(ValidateBurgerLocation(world, Eigen::Vector3d(NAN, 0, 0.072), &error));
   EXPECT_THAT(error, HasSubstr("x = nan is not a finite number"));
