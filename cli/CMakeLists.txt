@@ -1,5 +1,6 @@
 add_executable(spatula
   main.cc
+  options.cc
   model_command.cc
   plan_command.cc
   bench_command.cc
@@ -8,6 +9,6 @@ add_executable(spatula
   trial_command.cc
   run_command.cc
 )
-target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 # Put the tool at the top of the build tree: build/<preset>/spatula.
 set_target_properties(spatula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,10 +30,6 @@ void AddTrialCommand(CLI::App* app, int* exit_code);
 /// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).
 void AddRunCommand(CLI::App* app, int* exit_code);
 
-/// Parses "a,b,c" into numbers; false on malformed text. "nan" and "inf"
-/// parse, so that validators can name the offending value and its bound.
-bool ParseNumberList(const std::string& text, std::vector<double>* values);
-
 /// Parses repeated "--ipopt NAME=VALUE" texts and checks them against
 /// Ipopt's registered options; false, with a message, on the first bad one.
 bool ParseIpoptOptions(const std::vector<std::string>& texts,
@@ -52,11 +49,12 @@ struct KitchenScene {
 
 /// Loads the world at `model_path`, resets it to the home keyframe, if `park`
 /// turns joint1 to the end of its range nearest pi (the arm behind its base,
-/// out of the overhead camera's view), and if `burger_xy` is not empty ("X,Y",
-/// m, world) lays the burger flat on the grill there; then mj_forward. On bad
+/// out of the overhead camera's view), and if `burger_xy` is not null (X, Y,
+/// m, world) lays the burger flat on the grill there, where it must lie
+/// wholly on the grill (sim::BurgerRangeOnGrill); then mj_forward. On bad
 /// input prints "spatula <command>: ..." and returns 2; otherwise 0.
 int LoadKitchenScene(const std::string& command, const std::string& model_path,
-                     const std::string& burger_xy, bool park, KitchenScene* scene);
+                     const std::array<double, 2>* burger_xy, bool park, KitchenScene* scene);
 
 /// p_W of the centre of the burger's top face now, m, world.
 Eigen::Vector3d BurgerTopCentre(const KitchenScene& scene);

@@ -1,8 +1,10 @@
 // spatula detect: render a camera, find the burgers, compare with the truth.
+#include <array>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "sim/renderer.h"
 #include "vision/burger_detector.h"
 #include "vision/overlay.h"
@@ -11,7 +13,7 @@ namespace spatula::cli {
 namespace {
 
 int RunDetect(const std::string& model_path, const std::string& camera,
-              const std::string& burger_xy, bool park, const std::string& overlay) {
+              const std::array<double, 2>* burger_xy, bool park, const std::string& overlay) {
   KitchenScene scene;
   if (const int code = LoadKitchenScene("detect", model_path, burger_xy, park, &scene);
       code != 0) {
@@ -80,19 +82,21 @@ void AddDetectCommand(CLI::App* app, int* exit_code) {
   struct Args {
     std::string model = sim::kDefaultModelPath;
     std::string camera = sim::kOverheadCameraName;
-    std::string burger;
+    std::array<double, 2> burger{};
     bool park = false;
     std::string overlay;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--model", args->model, "MJCF world file")->capture_default_str();
   cmd->add_option("--camera", args->camera, "model camera to render")->capture_default_str();
-  cmd->add_option("--burger", args->burger, "lay the burger flat on the grill at X,Y (m, world)");
+  CLI::Option* burger =
+      AddPointOption(cmd, "--burger", &args->burger, "lay the burger flat on the grill at X,Y (m, world)");
   cmd->add_flag("--park", args->park,
                 "turn the arm (joint1) behind its base, out of the overhead camera's view");
   cmd->add_option("--overlay", args->overlay, "also write the image with the detections (PNG)");
-  cmd->callback([args, exit_code] {
-    *exit_code = RunDetect(args->model, args->camera, args->burger, args->park, args->overlay);
+  cmd->callback([args, burger, exit_code] {
+    *exit_code = RunDetect(args->model, args->camera, burger->count() > 0 ? &args->burger : nullptr, args->park,
+                           args->overlay);
   });
 }
 

@@ -1,12 +1,13 @@
 // spatula plan: plans translate or pickup-and-flip and writes plan.json.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "planner/plan_io.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
@@ -19,9 +20,10 @@ namespace {
 struct PlanArgs {
   std::string model = sim::kDefaultModelPath;
   std::string behavior = "flip";
-  std::string burger;
-  std::string from = "home";
-  std::string to;
+  std::array<double, 3> burger{};
+  bool has_burger = false;
+  std::vector<std::string> from = {"home"};  ///< "home" or X, Y, Z (CLI11 checked each is a finite number)
+  std::vector<double> to;
   std::string out = "plan.json";
   std::string cone = "physical";
   double mu = 0.4;
@@ -71,15 +73,18 @@ int RunPlan(const PlanArgs& args) {
   // Where the arm starts: home, or the blade flat at a point (by IK).
   planner::SegmentStart start;
   start.q = world.q_home;
-  if (args.from != "home") {
-    std::vector<double> p;
-    if (!ParseNumberList(args.from, &p) || p.size() != 3 || !std::isfinite(p[0] + p[1] + p[2])) {
-      return Fail("--from " + args.from + " must be 'home' or X,Y,Z in m (finite numbers)");
+  if (args.from != std::vector<std::string>{"home"}) {
+    double p[3];
+    if (args.from.size() != 3 || !CLI::detail::lexical_cast(args.from[0], p[0]) ||
+        !CLI::detail::lexical_cast(args.from[1], p[1]) || !CLI::detail::lexical_cast(args.from[2], p[2])) {
+      return Fail("--from " + CLI::detail::join(args.from, ",") + " must be 'home' or X,Y,Z in m");
     }
     planner::SitePoseTarget t;
     t.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
     const planner::IkResult ik = planner::SolveInverseKinematics(world.robot, t, world.q_home);
-    if (!ik.success) return Fail("--from " + args.from + ": the blade cannot lie flat there, " + ik.message);
+    if (!ik.success) {
+      return Fail("--from " + CLI::detail::join(args.from, ",") + ": the blade cannot lie flat there, " + ik.message);
+    }
     start.q = ik.q;
   }
 
@@ -93,21 +98,16 @@ int RunPlan(const PlanArgs& args) {
 
   planner::Plan plan;
   if (args.behavior == "flip") {
-    std::vector<double> p;
-    if (!ParseNumberList(args.burger, &p) || p.size() != 3) {
-      return Fail("--burger '" + args.burger + "' must be X,Y,Z in m (the burger's bottom centre)");
-    }
-    const Eigen::Vector3d p_b(p[0], p[1], p[2]);
+    if (!args.has_burger) return Fail("--burger X,Y,Z (m, the burger's bottom centre) is required for a flip");
+    const Eigen::Vector3d p_b(args.burger[0], args.burger[1], args.burger[2]);
+    // The grill's ranges are the world's: checked now that it is loaded.
     if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
-    header.burger = p;
+    header.burger.assign(args.burger.begin(), args.burger.end());
     plan = planner::PlanPickupAndFlip(world, options, trials::BurgerParamsFromModel(model.get()), p_b, start);
   } else if (args.behavior == "translate") {
-    std::vector<double> p;
-    if (!ParseNumberList(args.to, &p) || (p.size() != 3 && p.size() != 6)) {
-      return Fail("--to '" + args.to + "' must be X,Y,Z or X,Y,Z,ox,oy,oz (m, rad)");
-    }
-    for (double v : p) {
-      if (!std::isfinite(v)) return Fail("--to '" + args.to + "' has a value that is not a finite number");
+    const std::vector<double>& p = args.to;
+    if (p.size() != 3 && p.size() != 6) {
+      return Fail("--to must be X,Y,Z or X,Y,Z,ox,oy,oz (m, rad); got " + std::to_string(p.size()) + " numbers");
     }
     planner::SitePoseTarget goal;
     goal.p_WS = Eigen::Vector3d(p[0], p[1], p[2]);
@@ -127,23 +127,6 @@ int RunPlan(const PlanArgs& args) {
 }
 
 }  // namespace
-
-bool ParseNumberList(const std::string& text, std::vector<double>* values) {
-  values->clear();
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size()) return false;
-      values->push_back(v);
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return !values->empty();
-}
 
 bool ParseIpoptOptions(const std::vector<std::string>& texts,
                        std::vector<std::pair<std::string, std::string>>* options, std::string* error) {
@@ -167,21 +150,35 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app->add_subcommand("plan", "Plan a behaviour by direct collocation and write plan.json");
   cmd->add_option("--behavior", args->behavior, "flip (pickup and flip) or translate")->capture_default_str();
-  cmd->add_option("--burger", args->burger, "flip: burger bottom centre X,Y,Z, m");
-  cmd->add_option("--from", args->from, "start: 'home' or the flat blade at X,Y,Z, m")->capture_default_str();
-  cmd->add_option("--to", args->to, "translate: goal X,Y,Z[,ox,oy,oz], m and rad");
+  CLI::Option* burger = AddPointOption(cmd, "--burger", &args->burger, "flip: burger bottom centre X,Y,Z, m");
+  cmd->add_option("--from", args->from, "start: 'home' or the flat blade at X,Y,Z, m")
+      ->delimiter(',')
+      ->expected(1, 3)
+      ->check(CLI::IsMember(std::vector<std::string>{"home"}) | FiniteNumber())
+      ->default_str("home");
+  AddNumberListOption(cmd, "--to", &args->to, 3, 6, "translate: goal X,Y,Z[,ox,oy,oz], m and rad");
   cmd->add_option("--out", args->out, "plan file to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
-  cmd->add_option("--mu", args->mu, "friction coefficient for the cone")->capture_default_str();
+  cmd->add_option("--mu", args->mu, "friction coefficient for the cone")
+      ->check(InRange(kBladeFriction))
+      ->capture_default_str();
   cmd->add_option("--cone", args->cone, "physical, pyramid (eq. 5) or paper (eq. 20)")->capture_default_str();
-  cmd->add_option("--time-weight", args->time_weight, "cost weight on T besides sum u^2")->capture_default_str();
-  cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")->capture_default_str();
-  cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->capture_default_str();
+  cmd->add_option("--time-weight", args->time_weight, "cost weight on T besides sum u^2")
+      ->check(InRange(kTimeWeight))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")
+      ->check(InRange(kOutputRate))
+      ->capture_default_str();
+  cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->check(InRange(kNumNodes))->capture_default_str();
   cmd->add_option("--flip-max-height", args->flip_max_height,
-                  "flip: cap on the blade centre's height above the grill at every node, m (default: none)");
+                  "flip: cap on the blade centre's height above the grill at every node, m (default: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true));
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
-  cmd->callback([args, exit_code] { *exit_code = RunPlan(*args); });
+  cmd->callback([args, burger, exit_code] {
+    args->has_burger = burger->count() > 0;
+    *exit_code = RunPlan(*args);
+  });
 }
 
 }  // namespace spatula::cli

@@ -1,13 +1,14 @@
 // spatula render: the kitchen, rendered off-screen (EGL), to a PNG.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "sim/renderer.h"
 
 namespace spatula::cli {
@@ -45,17 +46,8 @@ void BurgerExtent(const mjModel* m, int body, double* top, double* bottom) {
   }
 }
 
-bool ParseXY(const std::string& text, double* x, double* y) {
-  char* end = nullptr;
-  *x = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != ',') return false;
-  const char* second = end + 1;
-  *y = std::strtod(second, &end);
-  return end != second && *end == '\0' && std::isfinite(*x) && std::isfinite(*y);
-}
-
 int RunRender(const std::string& model_path, const std::string& camera, int width, int height,
-              const std::string& burger_xy, bool park, int repeat, const std::string& out) {
+              const std::array<double, 2>* burger_xy, bool park, int repeat, const std::string& out) {
   KitchenScene scene;
   if (const int code = LoadKitchenScene("render", model_path, burger_xy, park, &scene);
       code != 0) {
@@ -118,7 +110,7 @@ int RunRender(const std::string& model_path, const std::string& camera, int widt
 }  // namespace
 
 int LoadKitchenScene(const std::string& command, const std::string& model_path,
-                     const std::string& burger_xy, bool park, KitchenScene* scene) {
+                     const std::array<double, 2>* burger_xy, bool park, KitchenScene* scene) {
   std::string error;
   scene->model = sim::LoadModelFromFile(model_path, &error);
   if (!scene->model) {
@@ -142,23 +134,15 @@ int LoadKitchenScene(const std::string& command, const std::string& model_path,
     d->qpos[scene->layout.qpos_adr[0]] = std::abs(hi - M_PI) <= std::abs(lo + M_PI) ? hi : lo;
   }
 
-  if (!burger_xy.empty()) {
-    double x = 0, y = 0;
-    if (!ParseXY(burger_xy, &x, &y)) {
-      std::fprintf(stderr, "spatula %s: --burger '%s': expected X,Y in m, e.g. --burger 0.75,-0.15\n",
-                   command.c_str(), burger_xy.c_str());
-      return 2;
-    }
-    // The grill is an axis-aligned box in the world (ResolveKitchenLayout).
-    const int g = scene->layout.grill_geom_id;
-    const double* c = m->geom_pos + 3 * g;
-    const double* s = m->geom_size + 3 * g;
-    const double lo[2] = {c[0] - s[0], c[1] - s[1]}, hi[2] = {c[0] + s[0], c[1] + s[1]};
-    const double xy[2] = {x, y};
+  if (burger_xy != nullptr) {
+    const double x = (*burger_xy)[0], y = (*burger_xy)[1];
+    // The whole burger on the grill's top face (the world's ranges).
+    Eigen::Vector2d range[2];
+    sim::BurgerRangeOnGrill(scene->layout, 0.5 * sim::BurgerFromModel(m).diameter_m, &range[0], &range[1]);
     for (int i = 0; i < 2; ++i) {
-      if (xy[i] < lo[i] || xy[i] > hi[i]) {
+      if ((*burger_xy)[i] < range[i][0] || (*burger_xy)[i] > range[i][1]) {
         std::fprintf(stderr, "spatula %s: --burger %c = %.3f m is outside the grill [%.3f, %.3f] m\n",
-                     command.c_str(), "xy"[i], xy[i], lo[i], hi[i]);
+                     command.c_str(), "xy"[i], (*burger_xy)[i], range[i][0], range[i][1]);
         return 2;
       }
     }
@@ -191,7 +175,7 @@ void AddRenderCommand(CLI::App* app, int* exit_code) {
     std::string camera = sim::kOverheadCameraName;
     int width = 640;
     int height = 480;
-    std::string burger;
+    std::array<double, 2> burger{};
     bool park = false;
     int repeat = 0;
     std::string out;
@@ -201,16 +185,17 @@ void AddRenderCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--camera", args->camera, "model camera to render")->capture_default_str();
   cmd->add_option("--width", args->width, "image width, px")->capture_default_str();
   cmd->add_option("--height", args->height, "image height, px")->capture_default_str();
-  cmd->add_option("--burger", args->burger, "lay the burger flat on the grill at X,Y (m, world)");
+  CLI::Option* burger =
+      AddPointOption(cmd, "--burger", &args->burger, "lay the burger flat on the grill at X,Y (m, world)");
   cmd->add_flag("--park", args->park,
                 "turn the arm (joint1) behind its base, out of the overhead camera's view");
   cmd->add_option("--repeat", args->repeat,
                   "render this many more frames and print the median time per frame")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "PNG file to write")->required();
-  cmd->callback([args, exit_code] {
-    *exit_code = RunRender(args->model, args->camera, args->width, args->height, args->burger,
-                           args->park, args->repeat, args->out);
+  cmd->callback([args, burger, exit_code] {
+    *exit_code = RunRender(args->model, args->camera, args->width, args->height,
+                           burger->count() > 0 ? &args->burger : nullptr, args->park, args->repeat, args->out);
   });
 }
 

@@ -1,5 +1,6 @@
 // spatula trial: plan pickup-and-flip from the burger's true location, track
 // it in MuJoCo and judge scoop, pickup and flip (paper, Section V).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "common/atomic_file.h"
 #include "trials/camera_locator.h"
 #include "trials/flip_trial.h"
@@ -23,7 +25,7 @@ namespace {
 
 struct TrialArgs {
   std::string model = sim::kDefaultModelPath;
-  std::string burger;
+  std::array<double, 3> burger{};  ///< X, Y, Z, m (CLI11 checked each is finite)
   double blade_friction = std::nan("");
   double grill_friction = std::nan("");
   std::string json;
@@ -50,22 +52,7 @@ void PrintVerdict(const char* name, bool judged, bool success, const std::string
 }
 
 int RunTrialCommand(const TrialArgs& args) {
-  std::vector<double> p;
-  // Name the coordinate that is not a finite number (NaN, inf, a typo).
-  {
-    std::stringstream ss(args.burger);
-    std::string item;
-    std::vector<double> one;
-    for (int i = 0; i < 3 && std::getline(ss, item, ','); ++i) {
-      if (!ParseNumberList(item, &one)) {
-        return Fail(std::string("--burger ") + "xyz"[i] + " = '" + item + "' is not a finite number, m", 2);
-      }
-    }
-  }
-  if (!ParseNumberList(args.burger, &p) || p.size() != 3) {
-    return Fail("--burger '" + args.burger + "' must be X,Y,Z in m (the burger's bottom centre), e.g. 0.75,0,0.072",
-                2);
-  }
+  const std::array<double, 3>& p = args.burger;
   trials::FlipTrialOptions options;
   options.burger_p_W = Eigen::Vector3d(p[0], p[1], p[2]);
   options.blade_friction = args.blade_friction;
@@ -166,16 +153,20 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
   auto args = std::make_shared<TrialArgs>();
   CLI::App* cmd = app->add_subcommand(
       "trial", "Plan pickup-and-flip from the true burger location, track it in MuJoCo, judge it (Sec. V)");
-  cmd->add_option("--burger", args->burger, "burger bottom centre X,Y,Z, m (Z = grill height)")->required();
-  cmd->add_option("--blade-friction", args->blade_friction, "blade friction[0] (and the planner's mu)");
-  cmd->add_option("--grill-friction", args->grill_friction, "grill friction[0]");
+  AddPointOption(cmd, "--burger", &args->burger, "burger bottom centre X,Y,Z, m (Z = grill height)")->required();
+  cmd->add_option("--blade-friction", args->blade_friction, "blade friction[0] (and the planner's mu)")
+      ->check(InRange(kBladeFriction));
+  cmd->add_option("--grill-friction", args->grill_friction, "grill friction[0]")->check(InRange(kGrillFriction));
   cmd->add_option("--flip-max-height", args->flip_max_height,
-                  "cap on the blade centre's height above the grill during the flip, m (default: none)");
+                  "cap on the blade centre's height above the grill during the flip, m (default: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true));
   cmd->add_option("--flip-contact-fraction", args->flip_contact_fraction,
-                  "fraction of the flip's nodes that keep the friction cone (default 0.6, Constraint 14)");
+                  "fraction of the flip's nodes that keep the friction cone (default 0.6, Constraint 14)")
+      ->check(InRange(kFlipContactFraction));
   cmd->add_option("--scoop-press", args->scoop_press,
                   "plan the scoop's blade this far below the grill height it is told, m, so that it presses on "
-                  "the grill (default 0)");
+                  "the grill (default 0)")
+      ->check(InRange(kScoopPressM));
   cmd->add_option("--json", args->json, "write the verdicts and measurements to this JSON file");
   cmd->add_flag("--seat-burger-before-flip", args->seat,
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");

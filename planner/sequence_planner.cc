@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "common/quantities.h"
 #include "planner/initial_guess.h"
 
 namespace spatula::planner {
@@ -37,10 +38,11 @@ bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_
     }
     return true;
   };
-  constexpr double kHeightToleranceM = 0.01;  // grill height perturbations are millimetres
+  // The burger lies on the grill, which may be off the model's height by a
+  // trial's grill height offset.
   const bool ok = check(0, world.grill_x_range_m[0], world.grill_x_range_m[1]) &&
                   check(1, world.grill_y_range_m[0], world.grill_y_range_m[1]) &&
-                  check(2, world.grill_height_m - kHeightToleranceM, world.grill_height_m + kHeightToleranceM);
+                  check(2, world.grill_height_m + kGrillHeightOffsetM.lo, world.grill_height_m + kGrillHeightOffsetM.hi);
   *error = msg.str();
   return ok;
 }

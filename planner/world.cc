@@ -1,7 +1,10 @@
 #include "planner/world.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "common/quantities.h"
 
 namespace spatula::planner {
 
@@ -25,32 +28,25 @@ bool PlannerWorld::IsValid(std::string* error) const {
 
 bool PlannerOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
-  if (num_nodes < 3 || (num_nodes - 1) % 2 != 0) {
-    msg << "num_nodes = " << num_nodes << " must be odd and >= 3";
-  } else if (!(epsilon > 0)) {
-    msg << "epsilon = " << epsilon << " must be > 0";
-  } else if (!(time_weight >= 0)) {
-    msg << "time_weight = " << time_weight << " must be >= 0";
-  } else if (!(mu > 0 && mu <= 2)) {
-    msg << "mu = " << mu << " must be in (0, 2]";
-  } else if (!(scoop_pitch_rad > 0 && scoop_pitch_rad < 1.2)) {
-    msg << "scoop_pitch_rad = " << scoop_pitch_rad << " must be in (0, 1.2)";
-  } else if (!(scoop_max_duration_s >= 0.25 && scoop_max_duration_s <= 2.0)) {
-    msg << "scoop_max_duration_s = " << scoop_max_duration_s << " s must be in [0.25, 2]";
-  } else if (!(scoop_approach_m >= 0 && scoop_approach_m <= 0.05)) {
-    msg << "scoop_approach_m = " << scoop_approach_m << " m must be in [0, 0.05]";
-  } else if (!(scoop_press_m >= 0 && scoop_press_m <= 0.005)) {
-    msg << "scoop_press_m = " << scoop_press_m << " m must be in [0, 0.005]";
+  std::string range;  // a quantity's own message (common/quantities.h)
+  const bool in_ranges =
+      CheckInRange(kNumNodes, num_nodes, &range) && CheckInRange(kOutputRate, epsilon, &range) &&
+      CheckInRange(kTimeWeight, time_weight, &range) && CheckInRange(kBladeFriction, mu, &range) &&
+      CheckInRange(kScoopPitchRad, scoop_pitch_rad, &range) &&
+      CheckInRange(kScoopMaxDurationS, scoop_max_duration_s, &range) &&
+      CheckInRange(kScoopApproachM, scoop_approach_m, &range) && CheckInRange(kScoopPressM, scoop_press_m, &range) &&
+      CheckInRange(kFlipContactFraction, flip_contact_fraction, &range);
+  const bool capped = flip_max_height_m != std::numeric_limits<double>::infinity();
+  if (!in_ranges) {
+    msg << range;
+  } else if (capped && !CheckInRange(kFlipMaxHeightM, flip_max_height_m, &range)) {
+    msg << range << " (or infinite: no cap)";
   } else if (!std::isnan(scoop_contact_pitch_rad) &&
              !(scoop_contact_pitch_rad >= 0 && scoop_contact_pitch_rad <= scoop_pitch_rad)) {
     msg << "scoop_contact_pitch_rad = " << scoop_contact_pitch_rad << " must be NaN (o*_y) or in [0, scoop_pitch_rad = "
         << scoop_pitch_rad << "]";
-  } else if (!(flip_contact_fraction >= 0 && flip_contact_fraction <= 1)) {
-    msg << "flip_contact_fraction = " << flip_contact_fraction << " must be in [0, 1]";
   } else if (!(std::abs(flip_roll_rad) > 1.5 && std::abs(flip_roll_rad) < 3.5)) {
     msg << "flip_roll_rad = " << flip_roll_rad << " must have magnitude in (1.5, 3.5)";
-  } else if (!(flip_max_height_m >= 0.15)) {
-    msg << "flip_max_height_m = " << flip_max_height_m << " m must be >= 0.15 (infinite: no cap)";
   } else if (!flip_burger_on_blade_S.allFinite() || flip_burger_on_blade_S.norm() > 0.2) {
     msg << "flip_burger_on_blade_S must be finite and within 0.2 m of the blade centre";
   } else if (!std::isfinite(flip_aim_margin_m)) {

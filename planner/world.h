@@ -48,12 +48,13 @@ struct BurgerParams {
   double mass_kg = 0.11;
 };
 
-/// How to plan: the paper's choices are the defaults.
+/// How to plan: the paper's choices are the defaults. IsValid checks the
+/// ranges of common/quantities.h (kNumNodes, kBladeFriction for mu, ...).
 struct PlannerOptions {
   int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
   double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
   double time_weight = 0.0;     ///< cost on T besides sum u^2; 0 = the paper's eq. (6)
-  double mu = 0.4;              ///< friction coefficient the cone uses
+  double mu = 0.4;              ///< friction coefficient the cone uses (the blade's)
   ConeModel cone = ConeModel::kPhysical;
   double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10
   /// Upper bound on the scoop's duration, s (Constraint 6's T_max for the

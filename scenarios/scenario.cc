@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/demand.h"
+#include "common/quantities.h"
 #include "planner/inverse_kinematics.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
@@ -79,15 +80,9 @@ void CheckKeys(const YAML::Node& map, const std::string& prefix, const std::vect
   }
 }
 
-std::string G(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-double Number(const YAML::Node& node, const std::string& field, double lo, double hi, const std::string& unit) {
-  const std::string range = "[" + G(lo) + ", " + G(hi) + "]" +
-                            (unit.empty() ? "" : " " + unit);
+// A number within `q`'s range (common/quantities.h), with its message.
+double Number(const YAML::Node& node, const std::string& field, const Quantity& q) {
+  const std::string range = RangeText(q);
   if (!node.IsScalar()) Throw(node, field, "expected a number in " + range + ", got " + Show(node));
   const std::string& s = node.Scalar();
   double v = 0;
@@ -104,13 +99,13 @@ double Number(const YAML::Node& node, const std::string& field, double lo, doubl
       Throw(node, field, "expected a number in " + range + ", got " + Show(node));
     }
   }
-  if (!std::isfinite(v)) Throw(node, field, "is " + Show(node) + ", not a finite number; allowed: " + range);
-  if (v < lo || v > hi) Throw(node, field, "= " + s + " is out of range; allowed: " + range);
+  std::string why;
+  if (!CheckInRange(q, v, &why)) Throw(node, field, why);
   return v;
 }
 
-long long Integer(const YAML::Node& node, const std::string& field, long long lo, long long hi) {
-  const std::string range = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+long long Integer(const YAML::Node& node, const std::string& field, const Quantity& q) {
+  const std::string range = "an integer in " + RangeText(q);
   if (!node.IsScalar()) Throw(node, field, "expected " + range + ", got " + Show(node));
   const std::string& s = node.Scalar();
   char* end = nullptr;
@@ -119,7 +114,8 @@ long long Integer(const YAML::Node& node, const std::string& field, long long lo
   if (s.empty() || end != s.c_str() + s.size() || errno != 0) {
     Throw(node, field, "expected " + range + ", got " + Show(node));
   }
-  if (v < lo || v > hi) Throw(node, field, "= " + s + " is out of range; allowed: " + range);
+  std::string why;
+  if (!CheckInRange(q, static_cast<double>(v), &why)) Throw(node, field, why);
   return v;
 }
 
@@ -135,18 +131,17 @@ std::string Text(const YAML::Node& node, const std::string& field) {
   return node.Scalar();
 }
 
-// A number (a fixed value) or [lo, hi], both within [min, max].
-Range RangeOf(const YAML::Node& node, const std::string& field, double min, double max, const std::string& unit) {
+// A number (a fixed value) or [lo, hi], both within `q`'s range.
+Range RangeOf(const YAML::Node& node, const std::string& field, const Quantity& q) {
   if (node.IsScalar()) {
-    const double v = Number(node, field, min, max, unit);
+    const double v = Number(node, field, q);
     return {v, v};
   }
   if (!node.IsSequence() || node.size() != 2) {
-    Throw(node, field, "expected [lo, hi] (or one number) within [" + G(min) + ", " +
-                           G(max) + "]" + (unit.empty() ? "" : " " + unit) + ", got " +
+    Throw(node, field, "expected [lo, hi] (or one number) within " + RangeText(q) + ", got " +
                            (node.IsSequence() ? "a list of " + std::to_string(node.size()) : Show(node)));
   }
-  Range r{Number(node[0], field + "[0]", min, max, unit), Number(node[1], field + "[1]", min, max, unit)};
+  Range r{Number(node[0], field + "[0]", q), Number(node[1], field + "[1]", q)};
   if (r.lo > r.hi) {
     Throw(node, field, "[" + node[0].Scalar() + ", " + node[1].Scalar() + "] is inverted; need lo <= hi");
   }
@@ -163,7 +158,7 @@ std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& f
     const std::string f = field + "[" + std::to_string(i) + "]";
     if (!p.IsSequence() || p.size() != 3) Throw(p, f, "expected [x, y, z] in m, got " + Show(p));
     Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) v[k] = Number(p[k], f + "." + "xyz"[k], -2.0, 2.0, "m");
+    for (int k = 0; k < 3; ++k) v[k] = Number(p[k], f + "." + "xyz"[k], kPointCoordinateM);
     out.push_back(v);
     lines->push_back(p.Mark().line + 1);
   }
@@ -189,8 +184,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   } else {
     Throw(root["behavior"], "behavior", "'" + behavior + "' is not a behaviour; allowed: flip, translate");
   }
-  if (root["trials"]) s.trials = static_cast<int>(Integer(root["trials"], "trials", 1, 1000));
-  if (root["seed"]) s.seed = static_cast<uint64_t>(Integer(root["seed"], "seed", 0, (1LL << 53)));
+  if (root["trials"]) s.trials = static_cast<int>(Integer(root["trials"], "trials", kTrialsPerLocation));
+  if (root["seed"]) s.seed = static_cast<uint64_t>(Integer(root["seed"], "seed", kSeed));
   if (s.behavior == Behavior::kFlip) {
     if (root["waypoints"]) Throw(root["waypoints"], "waypoints", "is for translate; a flip scenario lists locations");
     if (!root["locations"]) Throw(root, "locations", "is required for behavior flip: a list of [x, y, z], m");
@@ -206,15 +201,13 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     CheckKeys(p, "perturb.", {"position_m", "grill_height_m", "blade_friction", "grill_friction", "burger_mass_kg",
                               "burger_diameter_m"});
     PerturbSpec& q = s.perturb;
-    if (p["position_m"]) q.position_m = Number(p["position_m"], "perturb.position_m", 0, 0.05, "m");
-    if (p["grill_height_m"]) q.grill_height_m = Number(p["grill_height_m"], "perturb.grill_height_m", 0, 0.005, "m");
-    if (p["blade_friction"]) q.blade_friction = RangeOf(p["blade_friction"], "perturb.blade_friction", 0.05, 2.0, "");
-    if (p["grill_friction"]) q.grill_friction = RangeOf(p["grill_friction"], "perturb.grill_friction", 0.05, 2.0, "");
-    if (p["burger_mass_kg"]) {
-      q.burger_mass_kg = RangeOf(p["burger_mass_kg"], "perturb.burger_mass_kg", 0.02, 0.5, "kg");
-    }
+    if (p["position_m"]) q.position_m = Number(p["position_m"], "perturb.position_m", kPlacementRadiusM);
+    if (p["grill_height_m"]) q.grill_height_m = Number(p["grill_height_m"], "perturb.grill_height_m", kGrillHeightSpreadM);
+    if (p["blade_friction"]) q.blade_friction = RangeOf(p["blade_friction"], "perturb.blade_friction", kBladeFriction);
+    if (p["grill_friction"]) q.grill_friction = RangeOf(p["grill_friction"], "perturb.grill_friction", kGrillFriction);
+    if (p["burger_mass_kg"]) q.burger_mass_kg = RangeOf(p["burger_mass_kg"], "perturb.burger_mass_kg", kBurgerMassKg);
     if (p["burger_diameter_m"]) {
-      q.burger_diameter_m = RangeOf(p["burger_diameter_m"], "perturb.burger_diameter_m", 0.06, 0.14, "m");
+      q.burger_diameter_m = RangeOf(p["burger_diameter_m"], "perturb.burger_diameter_m", kBurgerDiameterM);
     }
   }
   if (const YAML::Node p = root["planner"]) {
@@ -224,14 +217,14 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
     CheckKeys(p, "planner.", keys);
     for (const PlannerSetting& k : PlannerSettings()) {
-      if (p[k.key]) s.planner.*k.spec = Number(p[k.key], std::string("planner.") + k.key, k.lo, k.hi, k.unit);
+      if (p[k.key]) s.planner.*k.spec = Number(p[k.key], std::string("planner.") + k.key, *k.quantity);
     }
   }
   if (root["vision"]) s.vision = Bool(root["vision"], "vision");
   if (root["landing_margin_m"]) {
-    s.landing_margin_m = Number(root["landing_margin_m"], "landing_margin_m", 0.005, 0.5, "m");
+    s.landing_margin_m = Number(root["landing_margin_m"], "landing_margin_m", kLandingMarginM);
   }
-  if (root["trial_timeout_s"]) s.trial_timeout_s = Number(root["trial_timeout_s"], "trial_timeout_s", 1, 3600, "s");
+  if (root["trial_timeout_s"]) s.trial_timeout_s = Number(root["trial_timeout_s"], "trial_timeout_s", kTrialTimeoutS);
   if (root["model"]) {
     s.model = Text(root["model"], "model");
     // Relative to the scenario file's folder.
@@ -307,9 +300,10 @@ bool CheckReachable(const Scenario& s, std::string* error) {
       why << "(" << p.x() << ", " << p.y() << ") m" << (r > 0 ? " grown by perturb.position_m" : "")
           << " is not reachable; a burger must lie with x in [" << lo[0] << ", " << lo[1] << "] and y in ["
           << hi[0] << ", " << hi[1] << "] m";
-    } else if (std::abs(p.z() - world.grill_height_m) > 0.005) {
-      why << "z = " << p.z() << " m is not the grill height; allowed: [" << world.grill_height_m - 0.005 << ", "
-          << world.grill_height_m + 0.005 << "] m";
+    } else if (!(p.z() - world.grill_height_m >= kLocationHeightOffsetM.lo &&
+                 p.z() - world.grill_height_m <= kLocationHeightOffsetM.hi)) {
+      why << "z = " << p.z() << " m is not the grill height; allowed: [" << world.grill_height_m + kLocationHeightOffsetM.lo
+          << ", " << world.grill_height_m + kLocationHeightOffsetM.hi << "] m";
     }
     if (!why.str().empty()) {
       *error = where(i, "locations") + why.str();
@@ -340,11 +334,11 @@ bool CheckReachable(const Scenario& s, std::string* error) {
 
 const std::array<PlannerSetting, 3>& PlannerSettings() {
   static const std::array<PlannerSetting, 3> kSettings = {{
-      {"flip_max_height_m", &PlannerSpec::flip_max_height_m, &planner::PlannerOptions::flip_max_height_m, 0.15, 1.0,
-       "m"},
-      {"flip_contact_fraction", &PlannerSpec::flip_contact_fraction, &planner::PlannerOptions::flip_contact_fraction,
-       0.3, 1.0, ""},
-      {"scoop_press_m", &PlannerSpec::scoop_press_m, &planner::PlannerOptions::scoop_press_m, 0.0, 0.005, "m"},
+      {kFlipMaxHeightM.name, &PlannerSpec::flip_max_height_m, &planner::PlannerOptions::flip_max_height_m,
+       &kFlipMaxHeightM},
+      {kFlipContactFraction.name, &PlannerSpec::flip_contact_fraction,
+       &planner::PlannerOptions::flip_contact_fraction, &kFlipContactFraction},
+      {kScoopPressM.name, &PlannerSpec::scoop_press_m, &planner::PlannerOptions::scoop_press_m, &kScoopPressM},
   }};
   return kSettings;
 }

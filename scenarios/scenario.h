@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "common/quantities.h"
 #include "planner/world.h"
 
 namespace spatula::scenarios {
@@ -36,13 +37,13 @@ struct PlannerSpec {
 };
 
 /// One `planner:` key of a scenario file: the PlannerSpec field it fills, the
-/// PlannerOptions field it sets, and its allowed range.
+/// PlannerOptions field it sets, and its allowed range (the quantity that
+/// PlannerOptions::IsValid checks it against too).
 struct PlannerSetting {
   const char* key;
   std::optional<double> PlannerSpec::*spec;
   double planner::PlannerOptions::*options;
-  double lo, hi;
-  const char* unit;
+  const Quantity* quantity;
 };
 /// Every `planner:` key; parsing, the fingerprint, the reports and the runner
 /// all go through this list.

@@ -1,19 +1,18 @@
 #include "sim/perturbation.h"
 
 #include <cmath>
-#include <sstream>
+#include <string>
 
 #include "common/demand.h"
+#include "common/quantities.h"
 #include "sim/model_loader.h"
 
 namespace spatula::sim {
 namespace {
 
-// NaN (keep the model's) or within [lo, hi].
-bool InRange(double value, double lo, double hi, const char* name, const char* unit, std::ostringstream* msg) {
-  if (std::isnan(value) || (value >= lo && value <= hi)) return true;
-  *msg << name << " = " << value << " " << unit << " must be in [" << lo << ", " << hi << "]";
-  return false;
+// NaN (keep the model's value) or within the quantity's range.
+bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
+  return std::isnan(value) || CheckInRange(quantity, value, error);
 }
 
 void SetNumeric(mjModel* m, const char* name, double value) {
@@ -24,17 +23,12 @@ void SetNumeric(mjModel* m, const char* name, double value) {
 }  // namespace
 
 bool WorldPerturbation::IsValid(std::string* error) const {
-  std::ostringstream msg;
-  if (!(std::isfinite(grill_height_offset_m) && std::abs(grill_height_offset_m) <= 0.01)) {
-    msg << "grill_height_offset_m = " << grill_height_offset_m << " m must be in [-0.01, 0.01]";
-  } else {
-    InRange(blade_friction, 0.01, 2.0, "blade_friction", "", &msg) &&
-        InRange(grill_friction, 0.01, 2.0, "grill_friction", "", &msg) &&
-        InRange(burger_mass_kg, 0.01, 1.0, "burger_mass_kg", "kg", &msg) &&
-        InRange(burger_diameter_m, 0.05, 0.15, "burger_diameter_m", "m", &msg);
-  }
-  if (error) *error = msg.str();
-  return msg.str().empty();
+  std::string msg;
+  CheckInRange(kGrillHeightOffsetM, grill_height_offset_m, &msg) &&
+      NanOrInRange(kBladeFriction, blade_friction, &msg) && NanOrInRange(kGrillFriction, grill_friction, &msg) &&
+      NanOrInRange(kBurgerMassKg, burger_mass_kg, &msg) && NanOrInRange(kBurgerDiameterM, burger_diameter_m, &msg);
+  if (error) *error = msg;
+  return msg.empty();
 }
 
 bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p, std::string* error) {

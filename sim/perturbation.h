@@ -20,7 +20,8 @@ struct WorldPerturbation {
   double grill_friction = std::numeric_limits<double>::quiet_NaN();  ///< patty on grill, friction[0]
   double burger_mass_kg = std::numeric_limits<double>::quiet_NaN();
   double burger_diameter_m = std::numeric_limits<double>::quiet_NaN();
-  /// False with a message naming the field, its value and the allowed range.
+  /// False with a message naming the field, its value and the allowed range
+  /// (common/quantities.h: kGrillHeightOffsetM, kBladeFriction, ...).
   bool IsValid(std::string* error) const;
 };
 

@@ -126,13 +126,21 @@ add_test(NAME cli.trial_burger_off_the_grill
 add_test(NAME cli.trial_burger_not_a_number
   COMMAND bash ${expect} 2 "y = nan is not a finite number" $<TARGET_FILE:spatula> trial --burger 0.75,nan,0.072)
 add_test(NAME cli.trial_negative_friction
-  COMMAND bash ${expect} 2 "blade friction = -1 must be in [0, 10]" $<TARGET_FILE:spatula> trial
+  COMMAND bash ${expect} 2 "--blade-friction: blade_friction = -1 is out of range [0.05, 2]" $<TARGET_FILE:spatula> trial
           --burger 0.75,0,0.072 --blade-friction -1)
 add_test(NAME cli.trial_bad_flip_contact_fraction
-  COMMAND bash ${expect} 2 "planner: flip_contact_fraction = 2 must be in [0, 1]" $<TARGET_FILE:spatula> trial
+  COMMAND bash ${expect} 2 "--flip-contact-fraction: flip_contact_fraction = 2 is out of range [0.3, 1]" $<TARGET_FILE:spatula> trial
           --burger 0.75,0,0.072 --flip-contact-fraction 2)
+# The same value, the same range and message as the scenario parser and the
+# libraries (cli.run_rejects_friction, ValidatedQuantitiesTest).
+add_test(NAME cli.trial_blade_friction_out_of_range
+  COMMAND bash ${expect} 2 "--blade-friction: blade_friction = 5 is out of range [0.05, 2]" $<TARGET_FILE:spatula>
+          trial --burger 0.75,0,0.072 --blade-friction 5)
+add_test(NAME cli.trial_burger_not_three_numbers
+  COMMAND bash ${expect} 2 "--burger" $<TARGET_FILE:spatula> trial --burger 0.75,0)
 set_tests_properties(cli.trial_burger_off_the_grill cli.trial_burger_not_a_number cli.trial_negative_friction
-  cli.trial_bad_flip_contact_fraction PROPERTIES LABELS unit)
+  cli.trial_bad_flip_contact_fraction cli.trial_blade_friction_out_of_range cli.trial_burger_not_three_numbers
+  PROPERTIES LABELS unit)
 set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger PROPERTIES
   LABELS integration)
 add_test(NAME cli.plan_burger_off_the_grill
@@ -152,9 +160,24 @@ add_test(NAME cli.plan_bad_ipopt_option
           $<TARGET_FILE:spatula> plan --behavior flip --burger 0.75,0,0.072 --ipopt mu_init=0
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_bad_ipopt.json)
 add_test(NAME cli.plan_flip_height_cap_too_low
-  COMMAND bash ${expect} 2 "flip_max_height_m = 0.1 m must be >= 0.15" $<TARGET_FILE:spatula> plan
+  COMMAND bash ${expect} 2 "--flip-max-height: flip_max_height_m = 0.1 m is out of range [0.15, 1] m (or infinite: no cap)" $<TARGET_FILE:spatula> plan
           --behavior flip --burger 0.75,0,0.072 --flip-max-height 0.1
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_low_cap.json)
+add_test(NAME cli.plan_mu_out_of_range
+  COMMAND bash ${expect} 2 "--mu: blade_friction = 5 is out of range [0.05, 2]" $<TARGET_FILE:spatula> plan
+          --behavior flip --burger 0.75,0,0.072 --mu 5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_mu.json)
+add_test(NAME cli.plan_too_many_nodes
+  COMMAND bash ${expect} 2 "--nodes: num_nodes = 99999 is out of range [5, 61]" $<TARGET_FILE:spatula> plan
+          --behavior flip --burger 0.75,0,0.072 --nodes 99999 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_nodes.json)
+add_test(NAME cli.plan_even_nodes
+  COMMAND bash ${expect} 2 "--nodes: num_nodes = 22 is not odd; allowed: odd integers in [5, 61]"
+          $<TARGET_FILE:spatula> plan --behavior flip --burger 0.75,0,0.072 --nodes 22
+          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_nodes.json)
+add_test(NAME cli.plan_from_not_a_point
+  COMMAND bash ${expect} 2 "--from" $<TARGET_FILE:spatula> plan --behavior translate --from 0.65,inf,0.122
+          --to 0.80,-0.10,0.122 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_from.json)
+set_tests_properties(cli.plan_mu_out_of_range cli.plan_too_many_nodes cli.plan_even_nodes cli.plan_from_not_a_point
+  PROPERTIES LABELS unit)
 add_test(NAME cli.bench_quick_writes_its_figures
   COMMAND bash -c "$<TARGET_FILE:spatula> bench --quick --ipopt tol=1e-6 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bench.json && \
     python3 -c \"import json, sys; d = json.load(open(sys.argv[1])); \
@@ -196,11 +219,12 @@ foreach(case
     "misspelt|misspelt.yaml:3:1: trails: unknown key (did you mean 'trials'?)"
     "broken|broken.yaml:3:10: (YAML): not valid YAML: end of sequence flow not found"
     "wrong_type|wrong_type.yaml:3:9: trials: expected an integer in [1, 1000], got 'many'"
-    "nan|nan.yaml:6:19: perturb.grill_height_m: is '.nan', not a finite number; allowed: [0, 0.005] m"
+    "nan|nan.yaml:6:19: perturb.grill_height_m: grill_height_spread_m = nan is not a finite number; allowed: [0, 0.005] m"
     "inverted|inverted.yaml:6:19: perturb.burger_mass_kg: [0.13, 0.09] is inverted"
     "unreachable|unreachable.yaml:5: locations[1]: (1.4, 0) m is not reachable"
     "unknown_behavior|unknown_behavior.yaml:2:11: behavior: 'juggle' is not a behaviour; allowed: flip, translate"
-    "out_of_range|out_of_range.yaml:3:9: trials: = 5000 is out of range; allowed: an integer in [1, 1000]")
+    "out_of_range|out_of_range.yaml:3:9: trials: trials = 5000 is out of range [1, 1000]"
+    "friction|friction.yaml:6:26: perturb.blade_friction[1]: blade_friction = 5 is out of range [0.05, 2]")
   string(FIND "${case}" "|" bar)
   string(SUBSTRING "${case}" 0 ${bar} name)
   math(EXPR from "${bar} + 1")

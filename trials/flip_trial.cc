@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/quantities.h"
 #include "planner/sequence_planner.h"
 #include "sim/model_loader.h"
 #include "trials/collocation_planner.h"
@@ -11,10 +12,9 @@
 namespace spatula::trials {
 namespace {
 
-bool FrictionOk(double mu, const char* name, std::ostringstream* msg) {
-  if (std::isnan(mu) || (std::isfinite(mu) && mu >= 0 && mu <= 10)) return true;
-  *msg << name << " = " << mu << " must be in [0, 10]";
-  return false;
+// NaN (keep the model's value) or within the quantity's range.
+bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
+  return std::isnan(value) || CheckInRange(quantity, value, error);
 }
 
 std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
@@ -29,8 +29,10 @@ std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
 
 bool FlipTrialOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
-  FrictionOk(blade_friction, "blade friction", &msg) && FrictionOk(grill_friction, "grill friction", &msg);
   std::string sub;
+  if (!NanOrInRange(kBladeFriction, blade_friction, &sub) || !NanOrInRange(kGrillFriction, grill_friction, &sub)) {
+    msg << sub;
+  }
   if (msg.str().empty() && !perturbation.IsValid(&sub)) msg << "perturbation: " << sub;
   if (msg.str().empty() && !(std::isnan(planner_grill_height_m) || std::isfinite(planner_grill_height_m))) {
     msg << "planner_grill_height_m = " << planner_grill_height_m << " must be finite (or NaN)";

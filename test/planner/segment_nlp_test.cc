@@ -304,7 +304,7 @@ TEST(PlannerOptionsTest, ScoopOptionsOutOfRangeNameTheValue) {
   EXPECT_TRUE(options.IsValid(&error)) << error;
   options.scoop_approach_m = 0.08;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("scoop_approach_m = 0.08 m must be in [0, 0.05]"));
+  EXPECT_THAT(error, HasSubstr("scoop_approach_m = 0.08 m is out of range [0, 0.05] m"));
   options = PlannerOptions{};
   options.scoop_contact_pitch_rad = 0.5;
   EXPECT_FALSE(options.IsValid(&error));
@@ -314,7 +314,7 @@ TEST(PlannerOptionsTest, ScoopOptionsOutOfRangeNameTheValue) {
   options = PlannerOptions{};
   options.scoop_max_duration_s = 0.1;
   EXPECT_FALSE(options.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("scoop_max_duration_s = 0.1 s must be in [0.25, 2]"));
+  EXPECT_THAT(error, HasSubstr("scoop_max_duration_s = 0.1 s is out of range [0.25, 2] s"));
 }
 
 // Highest blade centre z over a plan's flip nodes, m.
@@ -348,7 +348,7 @@ TEST_F(SegmentNlpTest, FlipHeightCapHoldsAtEveryNode) {
   capped.flip_max_height_m = 0.1;
   std::string error;
   EXPECT_FALSE(capped.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("flip_max_height_m = 0.1 m must be >= 0.15"));
+  EXPECT_THAT(error, HasSubstr("flip_max_height_m = 0.1 m is out of range [0.15, 1] m (or infinite: no cap)"));
 }
 
 TEST_F(SegmentNlpTest, ScoopPressLowersEveryScoopTargetByItsDepth) {
@@ -367,7 +367,7 @@ TEST_F(SegmentNlpTest, ScoopPressLowersEveryScoopTargetByItsDepth) {
   pressed_options.scoop_press_m = 0.01;
   std::string error;
   EXPECT_FALSE(pressed_options.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("scoop_press_m = 0.01 m must be in [0, 0.005]"));
+  EXPECT_THAT(error, HasSubstr("scoop_press_m = 0.01 m is out of range [0, 0.005] m"));
 }
 
 TEST(IpoptOptionsTest, NamesTheBadOptionAndItsRange) {

@@ -10,8 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "common/demand.h"
+#include "common/quantities.h"
 #include "common/resources.h"
+#include "planner/world.h"
 #include "scenarios/runner.h"
+#include "sim/perturbation.h"
+#include "trials/flip_trial.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -99,17 +103,17 @@ TEST(ScenarioTest, BrokenYamlGivesItsPosition) {
 
 TEST(ScenarioTest, OutOfRangeNanAndInvertedRangesAreNamed) {
   EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: 0")),
-              AllOf(StartsWith("bad.yaml:3:9: trials: = 0 is out of range"), HasSubstr("[1, 1000]")));
+              StartsWith("bad.yaml:3:9: trials: trials = 0 is out of range [1, 1000]"));
   EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: 0.2")),
-              AllOf(StartsWith("bad.yaml:9:15: perturb.position_m: = 0.2 is out of range"), HasSubstr("[0, 0.05] m")));
+              StartsWith("bad.yaml:9:15: perturb.position_m: placement_radius_m = 0.2 m is out of range [0, 0.05] m"));
   EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: .nan")),
-              AllOf(HasSubstr("perturb.position_m: is '.nan', not a finite number"), HasSubstr("[0, 0.05] m")));
+              HasSubstr("perturb.position_m: placement_radius_m = nan is not a finite number; allowed: [0, 0.05] m"));
   EXPECT_THAT(ErrorOf(Replace(kGood, "0.75, 0.0, 0.072", "0.75, nan, 0.072")),
               AllOf(StartsWith("bad.yaml:7:"), HasSubstr("locations[1].y")));
   EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "[0.5, 0.35]")),
               AllOf(StartsWith("bad.yaml:11:19: perturb.blade_friction: [0.5, 0.35] is inverted")));
   EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "[0.35, 5]")),
-              AllOf(HasSubstr("perturb.blade_friction[1]: = 5 is out of range"), HasSubstr("[0.05, 2]")));
+              HasSubstr("perturb.blade_friction[1]: blade_friction = 5 is out of range [0.05, 2]"));
 }
 
 TEST(ScenarioTest, UnknownBehaviourAndMissingKeysAreNamed) {
@@ -156,14 +160,64 @@ TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
   // They decide the results, so --resume must tell the two apart.
   EXPECT_NE(ScenarioFingerprint(*s), ScenarioFingerprint(*plain));
   EXPECT_THAT(ErrorOf(Replace(with, "flip_max_height_m: 0.3", "flip_max_height_m: 0.05")),
-              AllOf(StartsWith("bad.yaml:15:22: planner.flip_max_height_m: = 0.05 is out of range"),
-                    HasSubstr("[0.15, 1] m")));
+              StartsWith("bad.yaml:15:22: planner.flip_max_height_m: flip_max_height_m = 0.05 m is out of range [0.15, 1] m"));
   EXPECT_THAT(ErrorOf(Replace(with, "flip_contact_fraction", "flip_contact_fractoin")),
               AllOf(HasSubstr("planner.flip_contact_fractoin: unknown key"),
                     HasSubstr("did you mean 'flip_contact_fraction'?")));
   EXPECT_THAT(ErrorOf(Replace(with, "scoop_press_m: 0.0015", "scoop_press_m: 0.01")),
-              AllOf(HasSubstr("planner.scoop_press_m: = 0.01 is out of range"), HasSubstr("[0, 0.005] m")));
+              HasSubstr("planner.scoop_press_m: scoop_press_m = 0.01 m is out of range [0, 0.005] m"));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "planner: 0.3\n"), HasSubstr("planner: expected a mapping"));
+}
+
+// One table of validated quantities: a scenario file, the world
+// perturbation, the flip trial's options and the planner's options reject the
+// same value with the same message (the command line's tests in
+// test/CMakeLists.txt pin it too).
+TEST(ValidatedQuantitiesTest, EveryLayerRejectsTheSameValueWithTheSameRange) {
+  std::string expected;
+  ASSERT_FALSE(CheckInRange(kBladeFriction, 5, &expected));
+  EXPECT_EQ(expected, "blade_friction = 5 is out of range [0.05, 2]");
+  EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "[0.35, 5]")), HasSubstr(expected));
+  std::string error;
+  sim::WorldPerturbation world;
+  world.blade_friction = 5;
+  EXPECT_FALSE(world.IsValid(&error));
+  EXPECT_EQ(error, expected);
+  trials::FlipTrialOptions trial;
+  trial.blade_friction = 5;
+  EXPECT_FALSE(trial.IsValid(&error));
+  EXPECT_EQ(error, expected);
+  planner::PlannerOptions planner;
+  planner.mu = 5;  // the cone's friction is the blade's
+  EXPECT_FALSE(planner.IsValid(&error));
+  EXPECT_EQ(error, expected);
+  // And a value every layer used to accept somewhere is now refused by all.
+  world.blade_friction = trial.blade_friction = planner.mu = 0.02;
+  EXPECT_FALSE(world.IsValid(&error));
+  EXPECT_FALSE(trial.IsValid(&error));
+  EXPECT_FALSE(planner.IsValid(&error));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "0.02")), HasSubstr("blade_friction = 0.02 is out of range"));
+
+  // The burger's mass: the scenario's draw range and the perturbation.
+  ASSERT_FALSE(CheckInRange(kBurgerMassKg, 0.6, &expected));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "grill_friction: 0.8", "grill_friction: 0.8\n  burger_mass_kg: [0.1, 0.6]")),
+              HasSubstr(expected));
+  world = {};
+  world.burger_mass_kg = 0.6;
+  EXPECT_FALSE(world.IsValid(&error));
+  EXPECT_EQ(error, expected);
+
+  // A planner setting: the scenario's planner key, the planner, the trial.
+  ASSERT_FALSE(CheckInRange(kFlipContactFraction, 0.2, &expected));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  flip_contact_fraction: 0.2\n"), HasSubstr(expected));
+  planner = {};
+  planner.flip_contact_fraction = 0.2;
+  EXPECT_FALSE(planner.IsValid(&error));
+  EXPECT_EQ(error, expected);
+  trial = {};
+  trial.planner.flip_contact_fraction = 0.2;
+  EXPECT_FALSE(trial.IsValid(&error));
+  EXPECT_EQ(error, "planner: " + expected);
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {

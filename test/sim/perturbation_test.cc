@@ -88,11 +88,11 @@ TEST_F(PerturbationTest, RejectsOutOfRangeValuesByName) {
   p.burger_mass_kg = -1;
   std::string error;
   EXPECT_FALSE(ApplyWorldPerturbation(model_.get(), layout_, p, &error));
-  EXPECT_THAT(error, HasSubstr("burger_mass_kg = -1 kg must be in [0.01, 1]"));
+  EXPECT_THAT(error, HasSubstr("burger_mass_kg = -1 kg is out of range [0.02, 0.5] kg"));
   p = {};
   p.grill_height_offset_m = std::nan("");
   EXPECT_FALSE(p.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("grill_height_offset_m = nan"));
+  EXPECT_THAT(error, HasSubstr("grill_height_offset_m = nan is not a finite number; allowed: [-0.01, 0.01] m"));
 }
 
 }  // namespace

@@ -279,7 +279,7 @@ TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
   options.blade_friction = -1;
   r = RunFlipTrial(test::KitchenModelPath(), options);
   EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
-  EXPECT_THAT(r.message, HasSubstr("blade friction = -1 must be in [0, 10]"));
+  EXPECT_THAT(r.message, HasSubstr("blade_friction = -1 is out of range [0.05, 2]"));
 }
 
 }  // namespace

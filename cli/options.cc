@@ -1,0 +1,66 @@
+#include "cli/options.h"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace spatula::cli {
+namespace {
+
+// CLI11's own number conversion; false if `text` is not a number.
+bool ToNumber(const std::string& text, double* value) { return CLI::detail::lexical_cast(text, *value); }
+
+// A check that the value at `index` (-1: every value) is a finite number,
+// naming it by `axis` ("x") or, without one, by its text.
+CLI::Validator Finite(const char* axis, int index) {
+  CLI::Validator finite(
+      [axis](std::string& text) -> std::string {
+        double v = 0;
+        const std::string what = axis ? fmt::format("{} = {}", axis, text) : fmt::format("'{}'", text);
+        if (!ToNumber(text, &v)) return what + " is not a number";
+        if (!std::isfinite(v)) return what + " is not a finite number";
+        return "";
+      },
+      "", axis ? fmt::format("finite {}", axis) : "finite");
+  finite.application_index(index);
+  return finite;
+}
+
+}  // namespace
+
+CLI::Validator FiniteNumber() { return Finite(nullptr, -1); }
+
+CLI::Validator InRange(const Quantity& quantity, bool allow_infinity) {
+  return CLI::Validator(
+      [quantity, allow_infinity](std::string& text) -> std::string {
+        double v = 0;
+        if (!ToNumber(text, &v)) return fmt::format("{} = '{}' is not a number", quantity.name, text);
+        if (allow_infinity && v == std::numeric_limits<double>::infinity()) return "";
+        std::string error;
+        if (CheckInRange(quantity, v, &error)) return "";
+        return allow_infinity ? error + " (or infinite: no cap)" : error;
+      },
+      RangeText(quantity), quantity.name);
+}
+
+template <std::size_t N>
+CLI::Option* AddPointOption(CLI::App* command, const std::string& name, std::array<double, N>* point,
+                            const std::string& help) {
+  static_assert(N >= 1 && N <= 3, "a point has x, y and at most z");
+  CLI::Option* option = command->add_option(name, *point, help)->delimiter(',');
+  for (std::size_t i = 0; i < N; ++i) option->check(Finite(&"x\0y\0z"[2 * i], static_cast<int>(i)));
+  return option;
+}
+template CLI::Option* AddPointOption<2>(CLI::App*, const std::string&, std::array<double, 2>*, const std::string&);
+template CLI::Option* AddPointOption<3>(CLI::App*, const std::string&, std::array<double, 3>*, const std::string&);
+
+CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std::vector<double>* values,
+                                 int min_count, int max_count, const std::string& help) {
+  return command->add_option(name, *values, help)
+      ->delimiter(',')
+      ->expected(min_count, max_count)
+      ->check(FiniteNumber());
+}
+
+}  // namespace spatula::cli

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common/quantities.h"
+
+namespace spatula::cli {
+
+/// A CLI11 check that an option's value lies in `quantity`'s range
+/// (common/quantities.h), failing with the same message as the libraries'
+/// checks: "--blade-friction: blade_friction = 5 is out of range [0.05, 2]".
+/// `allow_infinity`: +inf (no bound, e.g. no height cap) passes too.
+CLI::Validator InRange(const Quantity& quantity, bool allow_infinity = false);
+
+/// A CLI11 check that a value is a finite number ("'nan' is not a finite number").
+CLI::Validator FiniteNumber();
+
+/// Adds option `name` that CLI11 parses into `*point`: N comma-separated
+/// numbers (X,Y or X,Y,Z), each finite; a bad one is named by its axis
+/// ("--burger: y = nan is not a finite number"). Ranges that depend on the
+/// world (the grill) are checked where the world is loaded.
+template <std::size_t N>
+CLI::Option* AddPointOption(CLI::App* command, const std::string& name, std::array<double, N>* point,
+                            const std::string& help);
+
+/// Adds option `name` that CLI11 parses into `*values`: between `min_count`
+/// and `max_count` comma-separated finite numbers.
+CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std::vector<double>* values,
+                                 int min_count, int max_count, const std::string& help);
+
+}  // namespace spatula::cli
