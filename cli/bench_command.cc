@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "common/atomic_file.h"
+#include "common/stats.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -40,29 +41,20 @@ struct Samples {
   }
 };
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(pos);
-  const size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
+nlohmann::json ToJson(const Summary& s) { return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}}; }
 
-nlohmann::json Summary(const Samples& s) {
+nlohmann::json SummaryJson(const Samples& s) {
   return {{"runs", s.runs},
           {"converged", s.converged},
           {"convergence_rate", s.runs ? static_cast<double>(s.converged) / s.runs : 0.0},
-          {"solve_time_s", {{"median", Quantile(s.time_s, 0.5)}, {"p95", Quantile(s.time_s, 0.95)},
-                            {"max", Quantile(s.time_s, 1.0)}}},
-          {"iterations", {{"median", Quantile(s.iterations, 0.5)}, {"p95", Quantile(s.iterations, 0.95)},
-                          {"max", Quantile(s.iterations, 1.0)}}}};
+          {"solve_time_s", ToJson(Summarise(s.time_s))},
+          {"iterations", ToJson(Summarise(s.iterations))}};
 }
 
 void PrintRow(const std::string& name, const Samples& s) {
-  std::printf("  %-22s %5d/%-5d %9.3f %9.3f %9.3f %8.0f %8.0f %8.0f\n", name.c_str(), s.converged, s.runs,
-              Quantile(s.time_s, 0.5), Quantile(s.time_s, 0.95), Quantile(s.time_s, 1.0),
-              Quantile(s.iterations, 0.5), Quantile(s.iterations, 0.95), Quantile(s.iterations, 1.0));
+  const Summary t = Summarise(s.time_s), it = Summarise(s.iterations);
+  std::printf("  %-22s %5d/%-5d %9.3f %9.3f %9.3f %8.0f %8.0f %8.0f\n", name.c_str(), s.converged, s.runs, t.median,
+              t.p95, t.max, it.median, it.p95, it.max);
 }
 
 int RunBench(const BenchArgs& args) {
@@ -149,7 +141,7 @@ int RunBench(const BenchArgs& args) {
   nlohmann::json segments_json;
   for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
     PrintRow(name, per_segment[name]);
-    segments_json[name] = Summary(per_segment[name]);
+    segments_json[name] = SummaryJson(per_segment[name]);
   }
   PrintRow("translate", translate);
   PrintRow("pickup-and-flip (5)", full);
@@ -174,12 +166,10 @@ int RunBench(const BenchArgs& args) {
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
   nlohmann::json doc = {{"model", args.model},
                         {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
-                        {"segments", segments_json}, {"translate", Summary(translate)},
-                        {"pickup_and_flip", Summary(full)}, {"five_burgers", five}, {"runs", runs}};
-  const std::string tmp = args.out + ".tmp";
-  std::ofstream(tmp) << doc.dump(1) << "\n";
-  if (std::rename(tmp.c_str(), args.out.c_str()) != 0) {
-    std::fprintf(stderr, "spatula bench: cannot write %s\n", args.out.c_str());
+                        {"segments", segments_json}, {"translate", SummaryJson(translate)},
+                        {"pickup_and_flip", SummaryJson(full)}, {"five_burgers", five}, {"runs", runs}};
+  if (!WriteFileAtomically(args.out, doc.dump(1) + "\n", &error)) {
+    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
     return 1;
   }
   std::printf("wrote %s\n", args.out.c_str());

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "common/stats.h"
 #include "sim/renderer.h"
 
 namespace spatula::cli {
@@ -94,10 +95,9 @@ int RunRender(const std::string& model_path, const std::string& camera, int widt
     return 1;
   }
   if (!times_ms.empty()) {
-    std::sort(times_ms.begin(), times_ms.end());
+    const Summary t = Summarise(times_ms);
     std::printf("render %d x %d px, camera %s: median %.1f ms over %zu frames (min %.1f, max %.1f)\n",
-                width, height, camera.c_str(), times_ms[times_ms.size() / 2], times_ms.size(),
-                times_ms.front(), times_ms.back());
+                width, height, camera.c_str(), t.median, t.count, Quantile(times_ms, 0.0), t.max);
   }
   if (!sim::WritePng(frame.image, out, &error)) {
     std::fprintf(stderr, "spatula render: %s\n", error.c_str());

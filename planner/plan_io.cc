@@ -1,9 +1,10 @@
 #include "planner/plan_io.h"
 
-#include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
 
 namespace spatula::planner {
 namespace {
@@ -73,25 +74,7 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
     }
     doc["segments"].push_back(seg);
   }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) {
-      *error = "cannot write " + tmp;
-      return false;
-    }
-    out << doc.dump(1) << "\n";
-    if (!out) {
-      *error = "write failed: " + tmp;
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename " + tmp + " to " + path;
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return WriteFileAtomically(path, doc.dump(1) + "\n", error);
 }
 
 bool ReadPlanJson(const std::string& path, PlanFileHeader* header, std::vector<NodeTrajectory>* segments,

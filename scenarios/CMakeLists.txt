@@ -10,4 +10,4 @@ add_library(spatula::scenarios ALIAS spatula_scenarios)
 target_include_directories(spatula_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_scenarios
   PUBLIC spatula::trials nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp fmt::fmt)

@@ -5,6 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/printf.h>
+
+#include "common/stats.h"
 #include "scenarios/runner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -12,29 +15,7 @@
 namespace spatula::scenarios {
 namespace {
 
-struct Stats {
-  double median = 0, p95 = 0, max = 0;
-  size_t count = 0;
-};
-
-Stats Summarise(std::vector<double> v) {
-  Stats s;
-  s.count = v.size();
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  auto at = [&](double q) {
-    const double x = q * (v.size() - 1);
-    const size_t i = static_cast<size_t>(std::floor(x));
-    const size_t j = std::min(i + 1, v.size() - 1);
-    return v[i] + (x - i) * (v[j] - v[i]);
-  };
-  s.median = at(0.5);
-  s.p95 = at(0.95);
-  s.max = v.back();
-  return s;
-}
-
-nlohmann::json ToJson(const Stats& s) {
+nlohmann::json ToJson(const Summary& s) {
   return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}, {"count", s.count}};
 }
 
@@ -46,11 +27,8 @@ std::string Ratio(const nlohmann::json& j, const char* key, const char* of = "tr
   return std::to_string(j.value(key, 0)) + "/" + std::to_string(j.value(of, 0));
 }
 
-std::string Num(double v, const char* f = "%+.2f") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+// `v` in the printf-style format `f`, by fmt.
+std::string Num(double v, const char* f = "%+.2f") { return fmt::sprintf(f, v); }
 
 }  // namespace
 

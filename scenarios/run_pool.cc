@@ -17,6 +17,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "common/atomic_file.h"
 #include "trials/plots.h"
 #include "scenarios/runner.h"
@@ -74,10 +76,8 @@ std::vector<nlohmann::json> ReadFinished(const std::string& path, std::string* e
 }
 
 std::string Clock(double s) {
-  char buf[32];
   const int t = static_cast<int>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
-  return buf;
+  return fmt::format("{}:{:02d}", t / 60, t % 60);
 }
 
 }  // namespace

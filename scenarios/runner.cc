@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include "common/demand.h"
 #include "sim/model_loader.h"
@@ -69,12 +70,6 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", num(t.world.burger_diameter_m)}};
 }
 
-std::string Fmt(const char* f, double a, double b, double c) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
-}
-
 nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
   std::string error;
   // The true placement: the location moved by the drawn offset, on the true grill.
@@ -107,7 +102,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   if (!frames_dir.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
     trials::WriteTrialPlots(
         frames_dir, r.tracking, r.segments,
-        s.name + " trial " + std::to_string(t.index) + Fmt(", p_b (%.3f, %.3f, %.3f) m", loc.x(), loc.y(), loc.z()),
+        fmt::format("{} trial {}, p_b ({:.3f}, {:.3f}, {:.3f}) m", s.name, t.index, loc.x(), loc.y(), loc.z()),
         &rec);
   }
   if (!frames.error().empty()) rec["frames_error"] = frames.error();

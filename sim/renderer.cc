@@ -1,10 +1,7 @@
 #include "sim/renderer.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <exception>
-#include <fstream>
 
 // OpenCV only here, for the PNG encoder: libopencv-dev is already a project
 // dependency (vision/), so the PNG writer costs no new package; it stays out
@@ -12,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/atomic_file.h"
 #include "common/demand.h"
 
 namespace spatula::sim {
@@ -254,11 +252,9 @@ bool WritePng(const vision::Image& image, const std::string& path, std::string* 
     *error = "cannot write " + path + ": PNG encoding failed";
     return false;
   }
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-  if (!out) {
-    *error = "cannot write " + path + ": " + std::strerror(errno) +
-             " (does the folder exist and is it writable?)";
+  // Atomically: a reader (a report, a viewer) never sees half an image.
+  if (!WriteFileAtomically(path, std::string(png.begin(), png.end()), error)) {
+    *error += " (does the folder exist and is it writable?)";
     return false;
   }
   return true;

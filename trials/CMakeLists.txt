@@ -16,4 +16,4 @@ add_library(spatula::trials ALIAS spatula_trials)
 target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_trials
   PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
-  PRIVATE spatula::vision)
+  PRIVATE spatula::vision fmt::fmt)

@@ -1,7 +1,9 @@
 #include "trials/frame_saver.h"
 
-#include <cstdio>
+#include <string>
 #include <utility>
+
+#include <fmt/format.h>
 
 namespace spatula::trials {
 
@@ -20,8 +22,7 @@ void FrameSaver::Save(const std::string& segment, const mjModel* m, mjData* d) {
     renderer_ = std::move(made.renderer);
   }
   mj_forward(m, d);
-  char name[64];
-  std::snprintf(name, sizeof name, "%02d_after_%s", count_++, segment.c_str());
+  const std::string name = fmt::format("{:02d}_after_{}", count_++, segment);
   for (const char* camera : {"side", sim::kOverheadCameraName}) {
     if (mj_name2id(m, mjOBJ_CAMERA, camera) < 0) continue;
     const sim::RenderResult frame = renderer_->Render(m, d, camera);

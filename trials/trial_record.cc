@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "common/atomic_file.h"
 #include "sim/contacts.h"
 #include "sim/judges.h"
@@ -136,14 +138,13 @@ std::string TrackRecordsCsv(const sim::TrackingResult& tracking, const std::vect
            "burger_x,burger_y,burger_z,burger_zaxis_z,burger_vx,burger_vy,burger_vz,p_SB_x,p_SB_y,p_SB_z\n";
     for (const sim::TrackRecord& rec : tracking.records) {
       const Eigen::Vector3d p_SB = sim::BurgerInBlade(rec.p_WB, rec.p_WS, rec.R_WS);
-      char line[512];
-      std::snprintf(line, sizeof line,
-                    "%.3f,%s,%.5f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f\n",
-                    rec.t_s, segments[rec.segment].name.c_str(), (rec.q_desired - rec.q).cwiseAbs().maxCoeff(),
-                    rec.p_WS.x(), rec.p_WS.y(), rec.p_WS.z(), rec.p_WS_desired.x(), rec.p_WS_desired.y(),
-                    rec.p_WS_desired.z(), rec.R_WS(2, 2), rec.p_WB.x(), rec.p_WB.y(), rec.p_WB.z(), rec.R_WB(2, 2),
-                    rec.v_WB.x(), rec.v_WB.y(), rec.v_WB.z(), p_SB.x(), p_SB.y(), p_SB.z());
-      csv << line;
+      csv << fmt::format(
+          "{:.3f},{},{:.5f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},"
+          "{:.3f},{:.4f},{:.4f},{:.4f}\n",
+          rec.t_s, segments[rec.segment].name, (rec.q_desired - rec.q).cwiseAbs().maxCoeff(), rec.p_WS.x(),
+          rec.p_WS.y(), rec.p_WS.z(), rec.p_WS_desired.x(), rec.p_WS_desired.y(), rec.p_WS_desired.z(),
+          rec.R_WS(2, 2), rec.p_WB.x(), rec.p_WB.y(), rec.p_WB.z(), rec.R_WB(2, 2), rec.v_WB.x(), rec.v_WB.y(),
+          rec.v_WB.z(), p_SB.x(), p_SB.y(), p_SB.z());
     }
   return csv.str();
 }
