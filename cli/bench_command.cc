@@ -57,61 +57,74 @@ void PrintRow(const std::string& name, const Samples& s) {
               t.p95, t.max, it.median, it.p95, it.max);
 }
 
-int RunBench(const BenchArgs& args) {
-  std::string error;
-  sim::ModelPtr model = sim::LoadModelFromFile(args.model, &error);
-  sim::KitchenLayout layout;
+// The kitchen as the planner sees it, or a message.
+struct BenchWorld {
+  sim::ModelPtr model;
   planner::PlannerWorld world;
-  if (!model || !sim::ResolveKitchenLayout(model.get(), args.model, &layout, &error) ||
-      !trials::MakePlannerWorld(model.get(), layout, &world, &error)) {
-    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
-    return 2;
+  planner::BurgerParams burger;
+};
+bool LoadBenchWorld(const std::string& path, BenchWorld* out, std::string* error) {
+  out->model = sim::LoadModelFromFile(path, error);
+  sim::KitchenLayout layout;
+  if (!out->model || !sim::ResolveKitchenLayout(out->model.get(), path, &layout, error) ||
+      !trials::MakePlannerWorld(out->model.get(), layout, &out->world, error)) {
+    return false;
   }
-  const planner::BurgerParams burger = trials::BurgerParamsFromModel(model.get());
-  planner::PlannerOptions options;
-  if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) {
-    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
-    return 2;
-  }
-  const double h = world.grill_height_m;
+  out->burger = trials::BurgerParamsFromModel(out->model.get());
+  return true;
+}
 
-  // The paper's Table I, then a grid over the grill region.
+// The paper's Table I, then (unless quick) a 4 x 5 grid over the grill
+// region at height `h`, m.
+std::vector<std::pair<std::string, Eigen::Vector3d>> FlipLocations(bool quick, double h) {
   std::vector<std::pair<std::string, Eigen::Vector3d>> locations = {
       {"table1", {0.64, -0.33, 0.073}}, {"table1", {0.75, 0.00, 0.073}}, {"table1", {0.76, 0.09, 0.072}},
       {"table1", {0.64, -0.33, 0.072}}, {"table1", {0.68, -0.31, 0.072}}, {"table1", {0.69, -0.16, 0.072}},
       {"table1", {0.73, -0.13, 0.072}}, {"table1", {0.73, -0.18, 0.072}}, {"table1", {0.75, -0.45, 0.072}},
       {"table1", {0.84, 0.12, 0.072}}};
-  if (args.quick) locations.resize(2);
-  if (!args.quick) {
-    for (double x : {0.60, 0.70, 0.80, 0.90}) {
-      for (double y : {-0.50, -0.30, -0.10, 0.10, 0.20}) locations.push_back({"grid", {x, y, h}});
-    }
+  if (quick) {
+    locations.resize(2);
+    return locations;
   }
+  for (double x : {0.60, 0.70, 0.80, 0.90}) {
+    for (double y : {-0.50, -0.30, -0.10, 0.10, 0.20}) locations.push_back({"grid", {x, y, h}});
+  }
+  return locations;
+}
+
+// What the pickup-and-flip plans took, per segment and whole.
+struct FlipFigures {
   std::map<std::string, Samples> per_segment;
   Samples full;
   nlohmann::json runs = nlohmann::json::array();
-  const planner::SegmentStart home{world.q_home, planner::JointVec<double>::Zero()};
+};
+FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& options,
+                       const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations) {
+  FlipFigures out;
+  const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
-    const planner::Plan plan = planner::PlanPickupAndFlip(world, options, burger, p_b, home);
+    const planner::Plan plan = planner::PlanPickupAndFlip(w.world, options, w.burger, p_b, home);
     int iterations = 0;
     nlohmann::json segs = nlohmann::json::array();
     for (const planner::PlannedSegment& s : plan.segments) {
-      per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
+      out.per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
       iterations += s.result.iterations;
       segs.push_back({{"name", s.name}, {"status", s.result.status_name}, {"solve_time_s", s.result.solve_time_s},
                       {"iterations", s.result.iterations}, {"attempts", s.attempts}});
     }
-    full.Add(plan.success, plan.total_solve_time_s, iterations);
+    out.full.Add(plan.success, plan.total_solve_time_s, iterations);
     std::printf("  %-6s (%.2f, %+.2f, %.3f)  %-8s %6.3f s  %s\n", set.c_str(), p_b.x(), p_b.y(), p_b.z(),
-                plan.success ? "ok" : "FAILED", plan.total_solve_time_s,
-                plan.success ? "" : plan.message.c_str());
-    runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
-                    {"total_solve_time_s", plan.total_solve_time_s}, {"segments", segs}});
+                plan.success ? "ok" : "FAILED", plan.total_solve_time_s, plan.success ? "" : plan.message.c_str());
+    out.runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
+                        {"total_solve_time_s", plan.total_solve_time_s}, {"segments", segs}});
   }
+  return out;
+}
 
-  // Fig. 6: three key points over the grill, three over the tray; translate
-  // from each to the next with the burger on the flat blade.
+// Fig. 6: three key points over the grill (height `h`, m), three over the
+// tray; translate from each to the next with the burger on the flat blade.
+Samples BenchTranslates(const BenchWorld& w, const planner::PlannerOptions& options, bool quick, double h) {
   const std::vector<Eigen::Vector3d> key_points = {
       {0.65, -0.30, h + 0.05}, {0.80, -0.10, h + 0.05}, {0.70, 0.10, h + 0.05},
       {0.45, 0.50, 0.11},      {0.55, 0.62, 0.11},      {0.60, 0.48, 0.11}};
@@ -119,13 +132,13 @@ int RunBench(const BenchArgs& args) {
   std::printf("translate between the %zu key points of Fig. 6:\n", key_points.size());
   planner::SitePoseTarget first;
   first.p_WS = key_points[0];
-  const planner::IkResult ik0 = planner::SolveInverseKinematics(world.robot, first, world.q_home);
+  const planner::IkResult ik0 = planner::SolveInverseKinematics(w.world.robot, first, w.world.q_home);
   planner::SegmentStart at{ik0.q, planner::JointVec<double>::Zero()};
-  const int legs = args.quick ? 1 : static_cast<int>(key_points.size());
+  const int legs = quick ? 1 : static_cast<int>(key_points.size());
   for (int k = 0; k < legs; ++k) {
     planner::SitePoseTarget goal;
     goal.p_WS = key_points[(k + 1) % key_points.size()];
-    const planner::Plan plan = planner::PlanTranslate(world, options, at, goal);
+    const planner::Plan plan = planner::PlanTranslate(w.world, options, at, goal);
     const planner::PlannedSegment& s = plan.segments.front();
     translate.Add(plan.success, s.result.solve_time_s, s.result.iterations);
     std::printf("  leg %d -> %d  %-8s %6.3f s  %4d iterations\n", k, (k + 1) % 6, plan.success ? "ok" : "FAILED",
@@ -135,39 +148,68 @@ int RunBench(const BenchArgs& args) {
       at.q = tr.q.row(tr.num_nodes() - 1).transpose();
     }
   }
+  return translate;
+}
 
-  std::printf("\n  %-22s %11s %9s %9s %9s %8s %8s %8s\n", "segment", "converged", "median s", "p95 s",
-              "max s", "it med", "it p95", "it max");
+// The table of medians, p95 and maxima; returns the per-segment JSON.
+nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
+  std::printf("\n  %-22s %11s %9s %9s %9s %8s %8s %8s\n", "segment", "converged", "median s", "p95 s", "max s",
+              "it med", "it p95", "it max");
   nlohmann::json segments_json;
   for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
-    PrintRow(name, per_segment[name]);
-    segments_json[name] = SummaryJson(per_segment[name]);
+    const auto it = flips.per_segment.find(name);
+    const Samples none;
+    const Samples& s = it == flips.per_segment.end() ? none : it->second;
+    PrintRow(name, s);
+    segments_json[name] = SummaryJson(s);
   }
   PrintRow("translate", translate);
-  PrintRow("pickup-and-flip (5)", full);
-  // The paper's budget: trajectories for 5 burgers on the grill in 90 s. The
-  // first five Table I locations were planned back to back above; the five
-  // slowest plans of the whole run bound any five.
-  nlohmann::json five = nlohmann::json::object();
-  if (full.time_s.size() >= 5) {
-    std::vector<double> slowest = full.time_s;
-    std::sort(slowest.rbegin(), slowest.rend());
-    double first = 0, worst = 0;
-    for (int k = 0; k < 5; ++k) {
-      first += full.time_s[k];
-      worst += slowest[k];
-    }
-    std::printf("\n  five burgers (the paper: 90 s): %.2f s for the first five Table I locations, %.2f s for the "
-                "five slowest plans\n",
-                first, worst);
-    five = {{"first_five_s", first}, {"five_slowest_s", worst}, {"paper_budget_s", 90.0}};
+  PrintRow("pickup-and-flip (5)", flips.full);
+  return segments_json;
+}
+
+// The paper's budget: trajectories for 5 burgers on the grill in 90 s. The
+// first five Table I locations were planned back to back; the five slowest
+// plans of the whole run bound any five.
+nlohmann::json FiveBurgers(const Samples& full) {
+  if (full.time_s.size() < 5) return nlohmann::json::object();
+  std::vector<double> slowest = full.time_s;
+  std::sort(slowest.rbegin(), slowest.rend());
+  double first = 0, worst = 0;
+  for (int k = 0; k < 5; ++k) {
+    first += full.time_s[k];
+    worst += slowest[k];
   }
+  std::printf("\n  five burgers (the paper: 90 s): %.2f s for the first five Table I locations, %.2f s for the "
+              "five slowest plans\n",
+              first, worst);
+  return {{"first_five_s", first}, {"five_slowest_s", worst}, {"paper_budget_s", 90.0}};
+}
+
+int RunBench(const BenchArgs& args) {
+  std::string error;
+  BenchWorld w;
+  planner::PlannerOptions options;
+  if (!LoadBenchWorld(args.model, &w, &error) || !ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) {
+    std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
+    return 2;
+  }
+  const double h = w.world.grill_height_m;
+  const FlipFigures flips = BenchFlips(w, options, FlipLocations(args.quick, h));
+  const Samples translate = BenchTranslates(w, options, args.quick, h);
+  const nlohmann::json segments_json = PrintTable(flips, translate);
+  const nlohmann::json five = FiveBurgers(flips.full);
+
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
-  nlohmann::json doc = {{"model", args.model},
-                        {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
-                        {"segments", segments_json}, {"translate", SummaryJson(translate)},
-                        {"pickup_and_flip", SummaryJson(full)}, {"five_burgers", five}, {"runs", runs}};
+  const nlohmann::json doc = {
+      {"model", args.model},
+      {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
+      {"segments", segments_json},
+      {"translate", SummaryJson(translate)},
+      {"pickup_and_flip", SummaryJson(flips.full)},
+      {"five_burgers", five},
+      {"runs", flips.runs}};
   if (!WriteFileAtomically(args.out, doc.dump(1) + "\n", &error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
     return 1;
