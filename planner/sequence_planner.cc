@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "common/quantities.h"
 #include "planner/initial_guess.h"
 
 namespace spatula::planner {
@@ -16,6 +17,10 @@ SegmentStart EndOf(const NodeTrajectory& traj) {
 }
 
 bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error) {
+  if (!world.IsValid(error)) {
+    *error = "planner world: " + *error;
+    return false;
+  }
   std::ostringstream msg;
   const char* axis[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
@@ -33,10 +38,11 @@ bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_
     }
     return true;
   };
-  constexpr double kHeightToleranceM = 0.01;  // grill height perturbations are millimetres
+  // The burger lies on the grill, which may be off the model's height by a
+  // trial's grill height offset.
   const bool ok = check(0, world.grill_x_range_m[0], world.grill_x_range_m[1]) &&
                   check(1, world.grill_y_range_m[0], world.grill_y_range_m[1]) &&
-                  check(2, world.grill_height_m - kHeightToleranceM, world.grill_height_m + kHeightToleranceM);
+                  check(2, world.grill_height_m + kGrillHeightOffsetM.lo, world.grill_height_m + kGrillHeightOffsetM.hi);
   *error = msg.str();
   return ok;
 }
@@ -117,6 +123,10 @@ Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options, con
   std::string error;
   if (!options.IsValid(&error)) {
     plan.message = "planner options: " + error;
+    return plan;
+  }
+  if (!world.IsValid(&error)) {
+    plan.message = "planner world: " + error;
     return plan;
   }
   PlannedSegment seg = SolveProblem(world, options, MakeTranslateProblem(world, options, start, goal));

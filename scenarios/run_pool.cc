@@ -13,6 +13,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "common/atomic_file.h"
 #include "scenarios/process_pool.h"
 #include "scenarios/runner.h"
@@ -62,10 +64,8 @@ std::vector<nlohmann::json> ReadFinished(const std::string& path, std::string* e
 }
 
 std::string Clock(double s) {
-  char buf[32];
   const int t = static_cast<int>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
-  return buf;
+  return fmt::format("{}:{:02d}", t / 60, t % 60);
 }
 
 

@@ -1,21 +1,21 @@
 #include "sim/perturbation.h"
 
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include <Eigen/Geometry>
-#include <sstream>
 
 #include "common/demand.h"
+#include "common/quantities.h"
 #include "sim/model_loader.h"
 
 namespace spatula::sim {
 namespace {
 
-// NaN (keep the model's) or within [lo, hi].
-bool InRange(double value, double lo, double hi, const char* name, const char* unit, std::ostringstream* msg) {
-  if (std::isnan(value) || (value >= lo && value <= hi)) return true;
-  *msg << name << " = " << value << (*unit ? " " : "") << unit << " must be in [" << lo << ", " << hi << "]";
-  return false;
+// NaN (keep the model's value) or within the quantity's range.
+bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
+  return std::isnan(value) || CheckInRange(quantity, value, error);
 }
 
 void SetNumeric(mjModel* m, const char* name, double value) {
@@ -120,30 +120,25 @@ bool MoveOverheadCamera(mjModel* m, const KitchenLayout& layout, const WorldPert
 }  // namespace
 
 bool WorldPerturbation::IsValid(std::string* error) const {
-  std::ostringstream msg;
-  if (!(std::isfinite(grill_height_offset_m) && std::abs(grill_height_offset_m) <= 0.01)) {
-    msg << "grill_height_offset_m = " << grill_height_offset_m << " m must be in [-0.01, 0.01]";
-  } else {
-    InRange(blade_friction, 0.01, 2.0, "blade_friction", "", &msg) &&
-        InRange(grill_friction, 0.01, 2.0, "grill_friction", "", &msg) &&
-        InRange(burger_mass_kg, 0.01, 1.0, "burger_mass_kg", "kg", &msg) &&
-        InRange(burger_diameter_m, 0.05, 0.15, "burger_diameter_m", "m", &msg) &&
-        InRange(burger_thickness_m, 0.005, 0.03, "burger_thickness_m", "m", &msg);
+  std::string msg;
+  CheckInRange(kGrillHeightOffsetM, grill_height_offset_m, &msg) &&
+      NanOrInRange(kBladeFriction, blade_friction, &msg) && NanOrInRange(kGrillFriction, grill_friction, &msg) &&
+      NanOrInRange(kBurgerMassKg, burger_mass_kg, &msg) && NanOrInRange(kBurgerDiameterM, burger_diameter_m, &msg) &&
+      NanOrInRange(kBurgerThicknessM, burger_thickness_m, &msg);
+  // The arm, per link and joint; the error names the index.
+  for (int j = 0; j < kNumArmJoints && msg.empty(); ++j) {
+    CheckInRange(kLinkMassScale, link_mass_scale[j], &msg) &&
+        CheckInRange(kLinkComOffsetM, link_com_offset_m[j].norm(), &msg) &&
+        CheckInRange(kJointViscous, joint_viscous_nm_s_per_rad[j], &msg) &&
+        CheckInRange(kJointCoulomb, joint_coulomb_nm[j], &msg);
+    if (!msg.empty()) msg = "link/joint " + std::to_string(j + 1) + ": " + msg;
   }
-  for (int j = 0; j < kNumArmJoints && msg.str().empty(); ++j) {
-    const std::string k = "[" + std::to_string(j) + "]";
-    InRange(link_mass_scale[j], 0.5, 1.5, ("link_mass_scale" + k).c_str(), "", &msg) &&
-        InRange(link_com_offset_m[j].norm(), 0.0, 0.05, ("|link_com_offset_m" + k + "|").c_str(), "m", &msg) &&
-        InRange(joint_viscous_nm_s_per_rad[j], 0.0, 100.0, ("joint_viscous_nm_s_per_rad" + k).c_str(), "N m s/rad",
-                &msg) &&
-        InRange(joint_coulomb_nm[j], 0.0, 50.0, ("joint_coulomb_nm" + k).c_str(), "N m", &msg);
+  if (msg.empty()) {
+    CheckInRange(kCameraOffsetM, camera_offset_m.norm(), &msg) &&
+        CheckInRange(kCameraRotationRad, camera_rotation_rad.norm(), &msg);
   }
-  if (msg.str().empty()) {
-    InRange(camera_offset_m.norm(), 0.0, 0.05, "|camera_offset_m|", "m", &msg) &&
-        InRange(camera_rotation_rad.norm(), 0.0, 0.05, "|camera_rotation_rad|", "rad", &msg);
-  }
-  if (error) *error = msg.str();
-  return msg.str().empty();
+  if (error) *error = msg;
+  return msg.empty();
 }
 
 bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const WorldPerturbation& p, std::string* error) {

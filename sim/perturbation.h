@@ -41,7 +41,8 @@ struct WorldPerturbation {
   /// own frame. The detector keeps the calibrated pose.
   Eigen::Vector3d camera_offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d camera_rotation_rad = Eigen::Vector3d::Zero();
-  /// False with a message naming the field, its value and the allowed range.
+  /// False with a message naming the field, its value and the allowed range
+  /// (common/quantities.h: kGrillHeightOffsetM, kBladeFriction, ...).
   bool IsValid(std::string* error) const;
 };
 

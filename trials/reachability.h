@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <string>
+
+#include "common/quantities.h"
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,7 +50,7 @@ struct ReachabilityReport {
 
 /// The told grill height of a burger location may differ from the model's
 /// by this much, m (Table I stands its locations on 0.072 and 0.073 m).
-inline constexpr double kGrillHeightToleranceM = 0.005;
+inline constexpr double kGrillHeightToleranceM = kLocationHeightOffsetM.hi;
 
 /// Which points of `query` the planner cannot reach in the world at
 /// `model_path`, and why: the planner's world (trials/planner_world.h) gives

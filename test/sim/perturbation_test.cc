@@ -173,19 +173,19 @@ TEST_F(PerturbationTest, RejectsOutOfRangeValuesByName) {
   p.burger_mass_kg = -1;
   std::string error;
   EXPECT_FALSE(ApplyWorldPerturbation(model_.get(), layout_, p, &error));
-  EXPECT_THAT(error, HasSubstr("burger_mass_kg = -1 kg must be in [0.01, 1]"));
+  EXPECT_THAT(error, HasSubstr("burger_mass_kg = -1 kg is out of range [0.02, 0.5] kg"));
   p = {};
   p.grill_height_offset_m = std::nan("");
   EXPECT_FALSE(p.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("grill_height_offset_m = nan"));
+  EXPECT_THAT(error, HasSubstr("grill_height_offset_m = nan is not a finite number; allowed: [-0.01, 0.01] m"));
   p = {};
   p.link_mass_scale[3] = 3;
   EXPECT_FALSE(p.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("link_mass_scale[3] = 3 must be in [0.5, 1.5]"));
+  EXPECT_THAT(error, HasSubstr("link/joint 4: link_mass_scale = 3 is out of range [0.5, 1.5]"));
   p = {};
   p.burger_thickness_m = 0.1;
   EXPECT_FALSE(p.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("burger_thickness_m = 0.1 m must be in [0.005, 0.03]"));
+  EXPECT_THAT(error, HasSubstr("burger_thickness_m = 0.1 m is out of range [0.005, 0.03] m"));
 }
 
 }  // namespace
