@@ -1,9 +1,11 @@
 # Plain C++ helpers every library may use: invariants, the joint types, the
-# timed joint trajectory, atomic file writes, child processes, data files.
+# timed joint trajectory, atomic file writes, child processes, data files,
+# UTF-8 checks.
 add_library(spatula_common STATIC
   atomic_file.cc
   resources.cc
   subprocess.cc
+  utf8.cc
 )
 add_library(spatula::common ALIAS spatula_common)
 target_include_directories(spatula_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,6 +24,9 @@ function(spatula_test name)
   endif()
 endfunction()
 
+spatula_test(common_utf8_test
+  SOURCES common/utf8_test.cc
+  LABELS unit LIBS spatula::common nlohmann_json::nlohmann_json)
 spatula_test(planner_robot_model_test
   SOURCES planner/robot_model_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
