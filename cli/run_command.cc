@@ -32,16 +32,17 @@ int Fail(const std::string& message, int code) {
 
 int RunRunCommand(const RunArgs& args) {
   std::string error;
-  // Everything is checked before DIR is touched.
-  const std::optional<scenarios::Scenario> scenario = scenarios::LoadScenario(args.scenario, &error);
+  // Everything is checked before DIR is touched. The file is read once: the
+  // text checked is the text copied into DIR/scenario.json (and a pipe such
+  // as <(...) can be read only once).
+  const std::optional<std::string> text = scenarios::ReadScenarioText(args.scenario, &error);
+  if (!text) return Fail(error, 2);
+  const std::optional<scenarios::Scenario> scenario = scenarios::ParseScenario(*text, args.scenario, &error);
   if (!scenario) return Fail(error, 2);
   if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
   }
-  std::ifstream in(args.scenario);
-  std::stringstream text;
-  text << in.rdbuf();
   scenarios::RunOptions options;
   options.out_dir = args.out;
   options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -53,7 +54,7 @@ int RunRunCommand(const RunArgs& args) {
     std::fprintf(stderr, "spatula run: %s (%s): %zu trials, %d jobs -> %s\n", scenario->name.c_str(),
                  scenarios::BehaviorName(scenario->behavior), trials, options.jobs, args.out.c_str());
   }
-  const int code = scenarios::RunScenario(*scenario, text.str(), options, &error);
+  const int code = scenarios::RunScenario(*scenario, *text, options, &error);
   if (code != 0) return Fail(error, code);
   const std::filesystem::path dir(args.out);
   if (args.print_report) {

@@ -1,5 +1,6 @@
 #include "scenarios/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,9 +10,11 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "common/demand.h"
+#include "common/utf8.h"
 #include "planner/inverse_kinematics.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
@@ -23,9 +26,64 @@ namespace {
 
 // A problem with the file: where, which field, what.
 struct ScenarioError {
-  int line = 0, column = 0;  // 1-based; 0 = the whole file
+  int line = 0, column = 0;  // 1-based; 0 = not known (reported at the file's start)
   std::string field, what;
 };
+
+// Lists of points longer than this are refused: every location is checked
+// for reach (every waypoint by inverse kinematics) before a run starts.
+constexpr size_t kMaxPoints = 1000;
+// Values quoted in messages are cut to this many bytes.
+constexpr size_t kMaxQuotedBytes = 60;
+// Keys longer than this get no "did you mean" (the edit distance is quadratic).
+constexpr size_t kMaxSuggestedKeyBytes = 64;
+
+// The 1-based line and column (in bytes, as yaml-cpp counts) of byte `offset`.
+ScenarioError At(const std::string& text, size_t offset, const std::string& field, const std::string& what) {
+  ScenarioError e{1, 1, field, what};
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++e.line;
+      e.column = 1;
+    } else {
+      ++e.column;
+    }
+  }
+  return e;
+}
+
+// What yaml-cpp is given must be text a person wrote: at most
+// kMaxScenarioBytes, valid UTF-8 (anything else would be read by yaml-cpp,
+// then fail to serialise into DIR/scenario.json), and free of control
+// characters (YAML forbids them; yaml-cpp reads 0x04 as the end of the file).
+void CheckText(const std::string& text) {
+  if (text.size() > kMaxScenarioBytes) {
+    throw At(text, kMaxScenarioBytes, "(file)",
+             "the file is longer than " + std::to_string(kMaxScenarioBytes) +
+                 " bytes (it has " + std::to_string(text.size()) + "); a scenario file is a few kilobytes");
+  }
+  const size_t bad = FindInvalidUtf8(text);
+  if (bad != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw At(text, bad, "(file)",
+             std::string("the text is not valid UTF-8 (byte ") + byte +
+                 "); save the file as UTF-8 (YAML is Unicode text, and the file's text is copied into the run's "
+                 "scenario.json)");
+  }
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // C0 controls other than tab and line ends, DEL, and C1 controls (U+0080..U+009F, UTF-8 0xC2 0x80..0x9F).
+    const bool c1 = c == 0xC2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) <= 0x9F;
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F || c1) {
+      char code[16];
+      std::snprintf(code, sizeof code, "U+%04X", c1 ? static_cast<unsigned char>(text[i + 1]) : c);
+      throw At(text, i, "(file)",
+               std::string("control character ") + code + " is not allowed in a scenario file (YAML text is "
+               "printable characters, tabs and line breaks)");
+    }
+  }
+}
 
 [[noreturn]] void Throw(const YAML::Node& at, const std::string& field, const std::string& what) {
   const YAML::Mark m = at.Mark();
@@ -33,7 +91,12 @@ struct ScenarioError {
 }
 
 std::string Show(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) {
+    const std::string& s = node.Scalar();
+    const std::string_view quoted = Utf8Prefix(s, kMaxQuotedBytes);
+    if (quoted.size() == s.size()) return "'" + s + "'";
+    return "'" + std::string(quoted) + "...' (" + std::to_string(s.size()) + " bytes)";
+  }
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
   return "nothing";
@@ -67,13 +130,14 @@ void CheckKeys(const YAML::Node& map, const std::string& prefix, const std::vect
     int best_d = 1 << 20;
     for (const std::string& a : allowed) {
       if (a == k) known = true;
+      if (k.size() > kMaxSuggestedKeyBytes) continue;
       const int d = EditDistance(a, k);
       if (d < best_d) best_d = d, best = a;
     }
     if (!known) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      Throw(key, prefix + k,
+      Throw(key, prefix + std::string(Utf8Prefix(k, kMaxQuotedBytes)) + (k.size() > kMaxQuotedBytes ? "..." : ""),
             "unknown key" + (best_d <= 3 ? " (did you mean '" + best + "'?)" : std::string()) + "; allowed: " + list);
     }
   }
@@ -130,9 +194,23 @@ bool Bool(const YAML::Node& node, const std::string& field) {
   Throw(node, field, "expected true or false, got " + Show(node));
 }
 
-std::string Text(const YAML::Node& node, const std::string& field) {
+// Text on one line (or, with `multiline`, several), without control
+// characters; an escape such as "\x1b" or "\0" in a quoted string would
+// make one.
+std::string Text(const YAML::Node& node, const std::string& field, bool multiline = false) {
   if (!node.IsScalar()) Throw(node, field, "expected text, got " + Show(node));
-  return node.Scalar();
+  const std::string& s = node.Scalar();
+  if (FindInvalidUtf8(s) != std::string::npos) Throw(node, field, "is not valid UTF-8 text");
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && !(multiline && c == '\n')) || c == 0x7F) {
+      char code[16];
+      std::snprintf(code, sizeof code, "U+%04X", c);
+      Throw(node, field, std::string("contains the control character ") + code +
+                             (multiline ? "" : "; it is one line of text"));
+    }
+  }
+  return s;
 }
 
 // A number (a fixed value) or [lo, hi], both within [min, max].
@@ -157,6 +235,10 @@ std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& f
   if (!node.IsSequence() || node.size() == 0) {
     Throw(node, field, "expected a non-empty list of [x, y, z] in m, got " + Show(node));
   }
+  if (node.size() > kMaxPoints) {
+    Throw(node, field, "lists " + std::to_string(node.size()) + " points; allowed: at most " +
+                           std::to_string(kMaxPoints));
+  }
   std::vector<Eigen::Vector3d> out;
   for (size_t i = 0; i < node.size(); ++i) {
     const YAML::Node p = node[i];
@@ -173,13 +255,17 @@ std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& f
 Scenario Parse(const YAML::Node& root, const std::string& file) {
   Scenario s;
   s.file = file;
-  if (!root.IsMap()) Throw(root, "(file)", "a scenario is a mapping of keys (name, behavior, trials, ...)");
+  if (!root.IsMap()) {
+    Throw(root, "(file)",
+          std::string(root.IsNull() ? "holds no scenario (it is empty, all comments or null); " : "") +
+              "a scenario is a mapping of keys (name, behavior, trials, ...)");
+  }
   CheckKeys(root, "", {"name", "description", "behavior", "trials", "seed", "locations", "waypoints", "perturb",
                        "planner", "vision", "model", "landing_margin_m", "trial_timeout_s"});
   if (!root["name"]) Throw(root, "name", "is required (text)");
   s.name = Text(root["name"], "name");
   if (s.name.empty()) Throw(root["name"], "name", "must not be empty");
-  if (root["description"]) s.description = Text(root["description"], "description");
+  if (root["description"]) s.description = Text(root["description"], "description", /*multiline=*/true);
   if (!root["behavior"]) Throw(root, "behavior", "is required: flip or translate");
   const std::string behavior = Text(root["behavior"], "behavior");
   if (behavior == "flip") {
@@ -237,7 +323,12 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     // Relative to the scenario file's folder.
     std::filesystem::path m(s.model);
     if (m.is_relative()) m = std::filesystem::path(file).parent_path() / m;
-    if (!std::filesystem::exists(m)) Throw(root["model"], "model", "no such file: " + m.string());
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(m, ec);
+    if (!std::filesystem::exists(st)) {
+      Throw(root["model"], "model", "no such file: " + m.string() + (ec ? " (" + ec.message() + ")" : ""));
+    }
+    if (!std::filesystem::is_regular_file(st)) Throw(root["model"], "model", m.string() + " is not a regular file");
     s.model = m.string();
   } else {
     s.model = sim::kDefaultModelPath;
@@ -246,10 +337,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
 }
 
 std::string Format(const std::string& file, const ScenarioError& e) {
+  // Every message names a line; one about the whole file names its first.
   std::ostringstream out;
-  out << file;
-  if (e.line > 0) out << ":" << e.line << ":" << e.column;
-  out << ": " << e.field << ": " << e.what;
+  out << file << ":" << std::max(e.line, 1) << ":" << std::max(e.column, 1) << ": " << e.field << ": " << e.what;
   return out.str();
 }
 
@@ -260,10 +350,16 @@ const char* BehaviorName(Behavior b) { return b == Behavior::kFlip ? "flip" : "t
 std::optional<Scenario> ParseScenario(const std::string& text, const std::string& file, std::string* error) {
   SPATULA_DEMAND(error != nullptr);
   try {
+    CheckText(text);
     const YAML::Node root = YAML::Load(text);
     return Parse(root, file);
   } catch (const ScenarioError& e) {
     *error = Format(file, e);
+  } catch (const YAML::DeepRecursion& e) {
+    ScenarioError se{e.mark.line + 1, e.mark.column + 1, "(YAML)",
+                     "lists or mappings are nested " + std::to_string(e.depth()) +
+                         " deep, deeper than the YAML reader goes (a scenario nests three deep)"};
+    *error = Format(file, se);
   } catch (const YAML::Exception& e) {
     // yaml-cpp's own message carries its position; say it in our form.
     ScenarioError se{e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
@@ -273,16 +369,35 @@ std::optional<Scenario> ParseScenario(const std::string& text, const std::string
   return std::nullopt;
 }
 
-std::optional<Scenario> LoadScenario(const std::string& path, std::string* error) {
+std::optional<std::string> ReadScenarioText(const std::string& path, std::string* error) {
   SPATULA_DEMAND(error != nullptr);
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = path + ": cannot read the scenario file: it is a folder";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = path + ": cannot read the scenario file";
     return std::nullopt;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseScenario(text.str(), path, error);
+  // One byte past the limit is enough for ParseScenario to refuse a huge
+  // file, and a device such as /dev/zero is not read for ever.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) {
+    *error = path + ": cannot read the scenario file";
+    return std::nullopt;
+  }
+  text.resize(static_cast<size_t>(in.gcount()));
+  return text;
+}
+
+std::optional<Scenario> LoadScenario(const std::string& path, std::string* error) {
+  SPATULA_DEMAND(error != nullptr);
+  const std::optional<std::string> text = ReadScenarioText(path, error);
+  if (!text) return std::nullopt;
+  return ParseScenario(*text, path, error);
 }
 
 bool CheckReachable(const Scenario& s, std::string* error) {
@@ -377,7 +492,9 @@ std::string ScenarioFingerprint(const Scenario& s) {
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;
-  return j.dump();
+  // Replace, not throw: the parser admits only UTF-8, but a Scenario may be
+  // built by other code.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace spatula::scenarios

@@ -76,13 +76,24 @@ struct Scenario {
   double trial_timeout_s = 300;
 };
 
+/// The longest scenario file read, bytes; a longer one is refused.
+constexpr size_t kMaxScenarioBytes = 256 * 1024;
+
 /// Reads and validates a scenario. On any problem returns nullopt and sets
-/// `*error` to one message "FILE:LINE:COL: FIELD: what is wrong; allowed: ...".
-/// Checks types, unknown (misspelt) keys, ranges, NaN, inverted ranges and
-/// the behaviour name; reachability is checked by CheckReachable.
+/// `*error` to one message "FILE:LINE:COL: FIELD: what is wrong; allowed: ..."
+/// (a problem with the whole file names its line 1). Checks that the text is
+/// at most kMaxScenarioBytes of UTF-8 without control characters, then
+/// types, unknown (misspelt) keys, ranges, NaN, inverted ranges and the
+/// behaviour name; reachability is checked by CheckReachable. Never throws:
+/// any text gives a Scenario or a message.
 std::optional<Scenario> LoadScenario(const std::string& path, std::string* error);
-/// The same from text (`file` names it in messages).
+/// The same from text (`file` names it in messages). An accepted text, and
+/// every text field of the Scenario, is valid UTF-8.
 std::optional<Scenario> ParseScenario(const std::string& text, const std::string& file, std::string* error);
+/// A scenario file's bytes, at most kMaxScenarioBytes + 1 of them (so that
+/// ParseScenario refuses a longer file and a device is not read for ever);
+/// nullopt with "PATH: cannot read the scenario file..." in `*error`.
+std::optional<std::string> ReadScenarioText(const std::string& path, std::string* error);
 
 /// Every location (grown by the perturbation radius) lies where the planner
 /// can reach a burger, and every waypoint is reachable; false with a message

@@ -194,7 +194,15 @@ foreach(case
     "inverted|inverted.yaml:6:19: perturb.burger_mass_kg: [0.13, 0.09] is inverted"
     "unreachable|unreachable.yaml:5: locations[1]: (1.4, 0) m is not reachable"
     "unknown_behavior|unknown_behavior.yaml:2:11: behavior: 'juggle' is not a behaviour; allowed: flip, translate"
-    "out_of_range|out_of_range.yaml:3:9: trials: = 5000 is out of range; allowed: an integer in [1, 1000]")
+    "out_of_range|out_of_range.yaml:3:9: trials: = 5000 is out of range; allowed: an integer in [1, 1000]"
+    # Bytes and text no YAML file should hold (no ';' in these: CMake would split the case).
+    "not_utf8_comment|not_utf8_comment.yaml:1:52: (file): the text is not valid UTF-8 (byte 0xE9)"
+    "not_utf8_name|not_utf8_name.yaml:1:11: (file): the text is not valid UTF-8 (byte 0xE9)"
+    "nul_byte|nul_byte.yaml:3:10: (file): control character U+0000 is not allowed in a scenario file"
+    "truncated|truncated.yaml:6:1: (YAML): not valid YAML: end of sequence flow not found"
+    "huge_number|huge_number.yaml:7:15: perturb.position_m: is '1e400', not a finite number"
+    "empty|empty.yaml:1:1: (file): holds no scenario"
+    "deep|deep.yaml:3:1212: (YAML): lists or mappings are nested")
   string(FIND "${case}" "|" bar)
   string(SUBSTRING "${case}" 0 ${bar} name)
   math(EXPR from "${bar} + 1")

@@ -8,9 +8,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/demand.h"
 #include "common/resources.h"
+#include "common/utf8.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -164,6 +166,109 @@ TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
   EXPECT_THAT(ErrorOf(Replace(with, "scoop_press_m: 0.0015", "scoop_press_m: 0.01")),
               AllOf(HasSubstr("planner.scoop_press_m: = 0.01 is out of range"), HasSubstr("[0, 0.005] m")));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "planner: 0.3\n"), HasSubstr("planner: expected a mapping"));
+}
+
+TEST(ScenarioTest, TextThatIsNotUtf8IsRefusedWithItsLineEvenInAComment) {
+  // Latin-1 "é" (0xE9), as an editor in another encoding saves it.
+  EXPECT_THAT(ErrorOf(Replace(kGood, "vision: false\n", "vision: false\n# caf\xe9\n")),
+              AllOf(StartsWith("bad.yaml:14:6: (file): the text is not valid UTF-8 (byte 0xE9)"),
+                    HasSubstr("save the file as UTF-8")));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: t\xff")),
+              StartsWith("bad.yaml:1:8: (file): the text is not valid UTF-8 (byte 0xFF)"));
+  // An overlong "/" and a UTF-16 surrogate written as UTF-8.
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: \xc0\xaf")), HasSubstr("not valid UTF-8 (byte 0xC0)"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: \xed\xa0\x80")), HasSubstr("not valid UTF-8 (byte 0xED)"));
+  // A UTF-16 file (yaml-cpp would read it; scenario.json could not hold it as it is).
+  EXPECT_THAT(ErrorOf(std::string("\xff\xfen\0a\0", 6)),
+              StartsWith("bad.yaml:1:1: (file): the text is not valid UTF-8"));
+  // Real UTF-8 reads, and a byte-order mark in front is allowed.
+  std::string error;
+  const std::string text = "\xef\xbb\xbf" + Replace(kGood, "name: t", "name: Caf\xc3\xa9 grill \xe2\x9c\x93");
+  const std::optional<Scenario> s = ParseScenario(text, "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->name, "Caf\xc3\xa9 grill \xe2\x9c\x93");
+  EXPECT_NO_THROW(nlohmann::json({{"name", s->name}}).dump());
+}
+
+TEST(ScenarioTest, ControlCharactersAreRefusedInTheFileAndInQuotedText) {
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", std::string("name: t\0u", 9))),
+              StartsWith("bad.yaml:1:8: (file): control character U+0000 is not allowed"));
+  // yaml-cpp would take 0x04 for the end of the file and silently drop the rest.
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: 3\x04")),
+              StartsWith("bad.yaml:3:10: (file): control character U+0004"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: \xc2\x85" "3")), HasSubstr("control character U+0085"));
+  // Escapes in a quoted string make control characters too.
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: \"t\\e[2J\"")),
+              StartsWith("bad.yaml:1:7: name: contains the control character U+001B; it is one line of text"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: \"a\\0b\"")),
+              HasSubstr("name: contains the control character U+0000"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "name: t", "name: \"a\\nb\"")),
+              HasSubstr("name: contains the control character U+000A"));
+  // A description may have several lines and tabs; CRLF line ends read.
+  std::string error;
+  const std::optional<Scenario> s = ParseScenario(
+      Replace(Replace(kGood, "name: t\n", "name: t\r\ndescription: \"one\\n\\ttwo\"\r\n"), "trials: 3", "trials:\t3"),
+      "good.yaml", &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->description, "one\n\ttwo");
+}
+
+TEST(ScenarioTest, EmptyHugeAndDeeplyNestedFilesAreRefusedWithALine) {
+  for (const char* empty : {"", "\n\n", "# only a comment\n", "~\n"}) {
+    EXPECT_THAT(ErrorOf(empty), StartsWith("bad.yaml:1:1: (file): holds no scenario")) << empty;
+  }
+  EXPECT_THAT(ErrorOf("---\n"), StartsWith("bad.yaml:2:1: (file): holds no scenario"));  // where the document ends
+  EXPECT_THAT(ErrorOf("just text\n"), StartsWith("bad.yaml:1:1: (file): a scenario is a mapping"));
+  // A file past the limit is refused before yaml-cpp reads it (which takes
+  // about a second a megabyte).
+  const std::string huge = std::string(kGood) + "# " + std::string(kMaxScenarioBytes, 'x') + "\n";
+  EXPECT_THAT(ErrorOf(huge),
+              AllOf(StartsWith("bad.yaml:14:"), HasSubstr("(file): the file is longer than 262144 bytes")));
+  const std::string deep = Replace(kGood, "0.75, 0.0, 0.072", std::string(5000, '[') + "0" + std::string(5000, ']'));
+  // (yaml-cpp's mark is where its scanner has read to.)
+  EXPECT_THAT(ErrorOf(deep), AllOf(StartsWith("bad.yaml:8:"), HasSubstr("(YAML): lists or mappings are nested")));
+  // The numbers at the edge of a double.
+  EXPECT_THAT(ErrorOf(Replace(kGood, "position_m: 0.005", "position_m: 1e400")),
+              StartsWith("bad.yaml:9:15: perturb.position_m: is '1e400', not a finite number"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "seed: 5", "seed: 99999999999999999999999")),
+              StartsWith("bad.yaml:4:7: seed: expected an integer in [0, 9007199254740992]"));
+}
+
+TEST(ScenarioTest, LongValuesAreQuotedShortAndLongListsAreRefused) {
+  const std::string long_value(100000, 'a');
+  const std::string error = ErrorOf(Replace(kGood, "trials: 3", "trials: " + long_value));
+  EXPECT_THAT(error, AllOf(StartsWith("bad.yaml:3:9: trials: expected an integer"), HasSubstr("...' (100000 bytes)")));
+  EXPECT_LT(error.size(), 300u);
+  // Cut on a character, not inside one: 41 + 2k bytes never meets 60.
+  std::string accents = "trials: " + std::string(41, 'a');
+  for (int i = 0; i < 100; ++i) accents += "\xc3\xa9";
+  const std::string cut = ErrorOf(Replace(kGood, "trials: 3", accents));
+  EXPECT_THAT(cut, HasSubstr("...' (241 bytes)"));
+  EXPECT_EQ(FindInvalidUtf8(cut), std::string::npos) << cut;
+  std::string many = "name: t\nbehavior: flip\nlocations:\n";
+  for (int i = 0; i < 1001; ++i) many += "  - [0.75, 0.0, 0.072]\n";
+  EXPECT_THAT(ErrorOf(many), StartsWith("bad.yaml:4:3: locations: lists 1001 points; allowed: at most 1000"));
+}
+
+TEST(ScenarioTest, AModelThatIsNotAFileIsRefusedWithoutThrowing) {
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "model: .\n"), HasSubstr("model: . is not a regular file"));
+  // A path too long for the system is "no such file", not an exception.
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "model: " + std::string(5000, 'm') + "\n"),
+              AllOf(StartsWith("bad.yaml:14:8: model: no such file"), HasSubstr("File name too long")));
+}
+
+TEST(ScenarioTest, ReadingAFileStopsPastTheLimit) {
+  std::string error;
+  EXPECT_FALSE(ReadScenarioText(std::filesystem::temp_directory_path().string(), &error).has_value());
+  EXPECT_THAT(error, HasSubstr("cannot read the scenario file: it is a folder"));
+  EXPECT_FALSE(LoadScenario("no/such/file.yaml", &error).has_value());
+  EXPECT_THAT(error, StartsWith("no/such/file.yaml: cannot read the scenario file"));
+  // An endless device is read up to one byte past the limit, then refused.
+  const std::optional<std::string> zeros = ReadScenarioText("/dev/zero", &error);
+  ASSERT_TRUE(zeros.has_value()) << error;
+  EXPECT_EQ(zeros->size(), kMaxScenarioBytes + 1);
+  EXPECT_FALSE(LoadScenario("/dev/zero", &error).has_value());
+  EXPECT_THAT(error, StartsWith("/dev/zero:1:262145: (file): the file is longer than 262144 bytes"));
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {

@@ -1,0 +1,7 @@
+name: huge
+behavior: flip
+trials: 1
+locations:
+  - [0.75, 0.00, 0.072]
+perturb:
+  position_m: 1e400
