@@ -1,4 +1,7 @@
 // spatula: plans and tests nonprehensile burger manipulation.
+#include <cstdio>
+#include <exception>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
@@ -14,11 +17,20 @@ int main(int argc, char** argv) {
   spatula::cli::AddDetectCommand(&app, &exit_code);
   spatula::cli::AddTrialCommand(&app, &exit_code);
   spatula::cli::AddRunCommand(&app, &exit_code);
+  // The subcommands run inside parse(). Whatever they did not expect is a
+  // message and exit 1, never an abort that leaves a half-written folder
+  // without a word.
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "spatula: unexpected error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "spatula: unexpected error (not a std::exception)\n");
+    return 1;
   }
   return exit_code;
 }

@@ -113,7 +113,9 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
   }
   nlohmann::json m = {{"scenario", scenario.name}, {"file", scenario.file}, {"fingerprint", fingerprint},
                       {"text", scenario_text}};
-  if (!WriteFileAtomically(meta.string(), m.dump(2) + "\n", error)) return 1;
+  // Bytes that are not UTF-8 (the file's path comes from the command line) are replaced, not thrown on.
+  const auto kReplace = nlohmann::json::error_handler_t::replace;
+  if (!WriteFileAtomically(meta.string(), m.dump(2, ' ', false, kReplace) + "\n", error)) return 1;
 
   std::vector<nlohmann::json> finished = ReadFinished(jsonl.string(), error);
   if (!error->empty()) return 1;
@@ -167,7 +169,7 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
         }
         std::string text;
         try {
-          text = RunOneTrial(scenario, spec, frames).dump();
+          text = RunOneTrial(scenario, spec, frames).dump(-1, ' ', false, kReplace);
         } catch (const std::exception& e) {
           nlohmann::json j = {{"trial", spec.index}, {"status", "error"}, {"failure", e.what()}};
           text = j.dump();
@@ -260,7 +262,7 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
   report["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report["jobs"] = jobs;
   report["resumed_trials"] = resumed;
-  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2) + "\n", error) ||
+  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2, ' ', false, kReplace) + "\n", error) ||
       !WriteFileAtomically((dir / "report.csv").string(), ReportCsv(report), error) ||
       !WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(report), error)) {
     return 1;
