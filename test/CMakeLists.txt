@@ -181,6 +181,9 @@ set_tests_properties(cli.trial_saves_boundary_frames PROPERTIES LABELS integrati
 spatula_test(scenarios_scenario_test
   SOURCES scenarios/scenario_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_scenario_fuzz_test
+  SOURCES scenarios/scenario_fuzz_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_runner_test
   SOURCES scenarios/runner_test.cc
   LABELS "integration;scenarios" LIBS spatula::scenarios)
