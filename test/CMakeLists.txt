@@ -24,6 +24,9 @@ function(spatula_test name)
   endif()
 endfunction()
 
+spatula_test(common_subprocess_test
+  SOURCES common/subprocess_test.cc
+  LABELS unit LIBS spatula::common)
 spatula_test(common_utf8_test
   SOURCES common/utf8_test.cc
   LABELS unit LIBS spatula::common nlohmann_json::nlohmann_json)
