@@ -228,6 +228,22 @@ add_test(NAME cli.run_smoke_scenario
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" run \"$2\" --out \"$1\" --jobs 2 --save-frames && test -s \"$1/report.md\" && test -s \"$1/map.png\" && test -s \"$1/frames/trial_0000/fig7.png\" && test -s \"$1/frames/trial_0000/02_after_pickup_side.png\" && grep -q '| \\*\\*total\\*\\* | \\*\\*' \"$1/report.md\""
           $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_smoke ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml)
 set_tests_properties(cli.run_smoke_scenario PROPERTIES LABELS integration)
+# A scenario's name is text all the way to the plot scripts' titles: quotes,
+# semicolons and a command in it stay text, and a file name that is not
+# UTF-8 still gives reports (one trial each, about 15 s).
+set(name_is_text ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_name_is_text.sh)
+add_test(NAME cli.run_name_with_a_command_stays_text
+  COMMAND bash ${name_is_text} $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_name_command
+          "x'; touch pwned; echo '")
+add_test(NAME cli.run_name_with_an_apostrophe
+  COMMAND bash ${name_is_text} $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_name_apostrophe
+          "Bob's grill" "Bob's grill \\xff.yaml")
+set_tests_properties(cli.run_name_with_a_command_stays_text cli.run_name_with_an_apostrophe
+  PROPERTIES LABELS integration)
+add_test(NAME cli.plot_titles_are_plain_text
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_title_is_text.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_titles)
+set_tests_properties(cli.plot_titles_are_plain_text PROPERTIES LABELS unit)
 
 # The installed tool finds its data under PREFIX/share/spatula, not in the
 # source tree: install, move the tree elsewhere, run it from an empty folder.

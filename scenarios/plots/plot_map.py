@@ -55,7 +55,9 @@ def main(argv):
     ax.set_xlabel("y (m)")
     ax.set_ylabel("x (m)")
     totals = report.get("totals", {})
-    ax.set_title(f'{report.get("scenario", "")}: flips {totals.get("flip", 0)}/{totals.get("trials", 0)}')
+    # The scenario's name as written: "$" is not the start of a formula.
+    ax.set_title(f'{report.get("scenario", "")}: flips {totals.get("flip", 0)}/{totals.get("trials", 0)}',
+                 parse_math=False)
     fig.tight_layout()
     fig.savefig(argv[2], dpi=100)
     return 0

@@ -47,7 +47,9 @@ def main(argv):
                          xytext=(2, -10), textcoords="offset points")
     axes[0].legend(loc="lower right", fontsize=8)
     axes[-1].set_xlabel("time (s)")
-    fig.suptitle(f"Spatula centre, desired vs actual: {title}", fontsize=10)
+    # The title carries the scenario's name as written: "$" is a dollar sign,
+    # not the start of a formula (an unbalanced one would fail the figure).
+    fig.suptitle(f"Spatula centre, desired vs actual: {title}", fontsize=10, parse_math=False)
     fig.tight_layout()
     fig.savefig(out, dpi=100)
     return 0
