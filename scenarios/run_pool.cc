@@ -24,6 +24,10 @@ namespace spatula::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
+// Text from a scenario file or the command line is serialised with bytes
+// that are not UTF-8 replaced, never thrown on.
+constexpr auto kReplaceInvalidUtf8 = nlohmann::json::error_handler_t::replace;
+
 bool WriteAll(int fd, const std::string& text) {
   size_t done = 0;
   while (done < text.size()) {
@@ -109,7 +113,8 @@ int PrepareRunDir(const Scenario& scenario, const std::string& scenario_text, co
   }
   nlohmann::json m = {{"scenario", scenario.name}, {"file", scenario.file}, {"fingerprint", fingerprint},
                       {"text", scenario_text}};
-  if (!WriteFileAtomically(meta.string(), m.dump(2) + "\n", error)) return 1;
+  // Bytes that are not UTF-8 (the file's path comes from the command line) are replaced, not thrown on.
+  if (!WriteFileAtomically(meta.string(), m.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n", error)) return 1;
   return 0;
 }
 
@@ -141,7 +146,7 @@ PoolJob TrialJob(const Scenario& scenario, const TrialSpec& spec, const RunOptio
     }
     std::string text;
     try {
-      text = RunOneTrial(scenario, spec, frames).dump();
+      text = RunOneTrial(scenario, spec, frames).dump(-1, ' ', false, kReplaceInvalidUtf8);
     } catch (const std::exception& e) {
       nlohmann::json j = {{"trial", spec.index}, {"status", "error"}, {"failure", e.what()}};
       text = j.dump();
@@ -183,7 +188,7 @@ class TrialLog {
     return fd_ >= 0;
   }
   bool Append(const nlohmann::json& rec, std::string* error) {
-    if (!WriteAll(fd_, rec.dump() + "\n")) {
+    if (!WriteAll(fd_, rec.dump(-1, ' ', false, kReplaceInvalidUtf8) + "\n")) {
       *error = "cannot append to " + path_.string();
       return false;
     }
@@ -290,7 +295,7 @@ int WriteReports(const Scenario& scenario, const RunPaths& paths, const Progress
   report["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - progress.start()).count();
   report["jobs"] = jobs;
   report["resumed_trials"] = progress.resumed();
-  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2) + "\n", error) ||
+  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n", error) ||
       !WriteFileAtomically((dir / "report.csv").string(), ReportCsv(report), error) ||
       !WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(report), error)) {
     return 1;

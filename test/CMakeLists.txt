@@ -30,6 +30,12 @@ spatula_test(common_stats_test
 spatula_test(common_quantities_test
   SOURCES common/quantities_test.cc
   LABELS unit LIBS spatula::common)
+spatula_test(common_subprocess_test
+  SOURCES common/subprocess_test.cc
+  LABELS unit LIBS spatula::common)
+spatula_test(common_utf8_test
+  SOURCES common/utf8_test.cc
+  LABELS unit LIBS spatula::common nlohmann_json::nlohmann_json)
 spatula_test(planner_robot_model_test
   SOURCES planner/robot_model_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
@@ -228,6 +234,9 @@ spatula_test(scenarios_process_pool_test
 spatula_test(scenarios_report_test
   SOURCES scenarios/report_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_scenario_fuzz_test
+  SOURCES scenarios/scenario_fuzz_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_runner_test
   SOURCES scenarios/runner_test.cc
   LABELS "integration;scenarios" LIBS spatula::scenarios)
@@ -242,7 +251,15 @@ foreach(case
     "unreachable|unreachable.yaml:5: locations[1]: (1.4, 0) m is not reachable"
     "unknown_behavior|unknown_behavior.yaml:2:11: behavior: 'juggle' is not a behaviour; allowed: flip, translate"
     "out_of_range|out_of_range.yaml:3:9: trials: trials = 5000 is out of range [1, 1000]"
-    "friction|friction.yaml:6:26: perturb.blade_friction[1]: blade_friction = 5 is out of range [0.05, 2]")
+    "friction|friction.yaml:6:26: perturb.blade_friction[1]: blade_friction = 5 is out of range [0.05, 2]"
+    # Bytes and text no YAML file should hold (no ';' in these: CMake would split the case).
+    "not_utf8_comment|not_utf8_comment.yaml:1:52: (file): the text is not valid UTF-8 (byte 0xE9)"
+    "not_utf8_name|not_utf8_name.yaml:1:11: (file): the text is not valid UTF-8 (byte 0xE9)"
+    "nul_byte|nul_byte.yaml:3:10: (file): control character U+0000 is not allowed in a scenario file"
+    "truncated|truncated.yaml:6:1: (YAML): not valid YAML: end of sequence flow not found"
+    "huge_number|huge_number.yaml:7:15: perturb.position_m: placement_radius_m = inf is not a finite number"
+    "empty|empty.yaml:1:1: (file): holds no scenario"
+    "deep|deep.yaml:3:1212: (YAML): lists or mappings are nested")
   string(FIND "${case}" "|" bar)
   string(SUBSTRING "${case}" 0 ${bar} name)
   math(EXPR from "${bar} + 1")
@@ -262,6 +279,22 @@ add_test(NAME cli.run_smoke_scenario
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" run \"$2\" --out \"$1\" --jobs 2 --save-frames && test -s \"$1/report.md\" && test -s \"$1/map.png\" && test -s \"$1/frames/trial_0000/fig7.png\" && test -s \"$1/frames/trial_0000/02_after_pickup_side.png\" && grep -q '| \\*\\*total\\*\\* | \\*\\*' \"$1/report.md\""
           $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_smoke ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml)
 set_tests_properties(cli.run_smoke_scenario PROPERTIES LABELS integration)
+# A scenario's name is text all the way to the plot scripts' titles: quotes,
+# semicolons and a command in it stay text, and a file name that is not
+# UTF-8 still gives reports (one trial each, about 15 s).
+set(name_is_text ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_name_is_text.sh)
+add_test(NAME cli.run_name_with_a_command_stays_text
+  COMMAND bash ${name_is_text} $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_name_command
+          "x'; touch pwned; echo '")
+add_test(NAME cli.run_name_with_an_apostrophe
+  COMMAND bash ${name_is_text} $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_name_apostrophe
+          "Bob's grill" "Bob's grill \\xff.yaml")
+set_tests_properties(cli.run_name_with_a_command_stays_text cli.run_name_with_an_apostrophe
+  PROPERTIES LABELS integration)
+add_test(NAME cli.plot_titles_are_plain_text
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_title_is_text.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_titles)
+set_tests_properties(cli.plot_titles_are_plain_text PROPERTIES LABELS unit)
 
 # The installed tool finds its data under PREFIX/share/spatula, not in the
 # source tree: install, move the tree elsewhere, run it from an empty folder.
