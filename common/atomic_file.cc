@@ -1,5 +1,6 @@
 #include "common/atomic_file.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,17 @@ bool WriteFileAtomically(const std::string& path, const std::string& text, std::
     if (error) *error = "cannot rename " + tmp + " to " + path + ": " + ec.message();
     std::remove(tmp.c_str());
     return false;
+  }
+  return true;
+}
+
+bool WriteAllToFd(int fd, const std::string& text) {
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
   }
   return true;
 }

@@ -9,4 +9,8 @@ namespace spatula {
 /// naming the path on failure (and nothing left behind).
 bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error);
 
+/// Writes all of `text` to the file descriptor `fd`, retrying short writes
+/// and interrupted calls; false if the descriptor refuses it.
+bool WriteAllToFd(int fd, const std::string& text);
+
 }  // namespace spatula

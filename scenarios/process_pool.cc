@@ -19,6 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/atomic_file.h"
+
 namespace spatula::scenarios {
 namespace {
 
@@ -26,16 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-bool WriteAll(int fd, const std::string& text) {
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<size_t>(n);
-  }
-  return true;
-}
 
 pid_t WaitFor(pid_t pid, int* status) {
   pid_t r;
@@ -71,7 +63,7 @@ struct Child {
     std::fprintf(stderr, "process pool job threw\n");
     status = kJobThrewExitStatus;
   }
-  if (status == 0) WriteAll(write_fd, text);
+  if (status == 0) WriteAllToFd(write_fd, text);
   ::close(write_fd);
   std::fflush(nullptr);
   ::_exit(status);

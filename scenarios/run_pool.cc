@@ -28,16 +28,6 @@ namespace {
 // that are not UTF-8 replaced, never thrown on.
 constexpr auto kReplaceInvalidUtf8 = nlohmann::json::error_handler_t::replace;
 
-bool WriteAll(int fd, const std::string& text) {
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<size_t>(n);
-  }
-  return true;
-}
 
 // Reads DIR/trials.jsonl: every complete, parseable line. A line cut short by
 // a kill is dropped (and truncated away) so that the trial runs again.
@@ -188,7 +178,7 @@ class TrialLog {
     return fd_ >= 0;
   }
   bool Append(const nlohmann::json& rec, std::string* error) {
-    if (!WriteAll(fd_, rec.dump(-1, ' ', false, kReplaceInvalidUtf8) + "\n")) {
+    if (!WriteAllToFd(fd_, rec.dump(-1, ' ', false, kReplaceInvalidUtf8) + "\n")) {
       *error = "cannot append to " + path_.string();
       return false;
     }

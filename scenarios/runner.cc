@@ -22,6 +22,7 @@
 #include <fmt/format.h>
 
 #include "common/demand.h"
+#include "common/random.h"
 #include "trials/camera_locator.h"
 #include "trials/flip_placement.h"
 #include "trials/flip_trial.h"
@@ -33,30 +34,12 @@ namespace spatula::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
-// SplitMix64: a small, well-mixed generator whose stream is fixed by its
-// seed on every platform (std's distributions are not).
-uint64_t Mix(uint64_t z) {
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+// A drawn value in `r`, or NaN when the scenario leaves it to the model. The
+// number is drawn even when absent, so that the other draws keep their values.
+double DrawIn(RandomStream* draw, const std::optional<Range>& r) {
+  const double u = draw->Uniform01();
+  return r ? r->lo + u * (r->hi - r->lo) : std::nan("");
 }
-
-class Draws {
- public:
-  explicit Draws(uint64_t seed) : state_(seed) {}
-  double Uniform01() {  // [0, 1) with 53 random bits
-    state_ = Mix(state_);
-    return static_cast<double>(state_ >> 11) * 0x1.0p-53;
-  }
-  double In(const std::optional<Range>& r) {
-    const double u = Uniform01();  // drawn even when absent: the other draws keep their values
-    return r ? r->lo + u * (r->hi - r->lo) : std::nan("");
-  }
-
- private:
-  uint64_t state_;
-};
 
 nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -131,17 +114,17 @@ std::vector<TrialSpec> DrawTrials(const Scenario& s) {
       t.index = static_cast<int>(out.size());
       t.location_index = l;
       t.repeat = r;
-      t.seed = Mix(Mix(s.seed) ^ Mix(0x100000000ull * (l + 1) + static_cast<uint64_t>(r)));
-      Draws draw(t.seed);
+      t.seed = MixSeed(MixSeed(s.seed) ^ MixSeed(0x100000000ull * (l + 1) + static_cast<uint64_t>(r)));
+      RandomStream draw(t.seed);
       // Uniform over the disc: radius sqrt(u) R.
       const double radius = s.perturb.position_m * std::sqrt(draw.Uniform01());
       const double angle = 2 * M_PI * draw.Uniform01();
       t.offset_m = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
       t.world.grill_height_offset_m = s.perturb.grill_height_m * (2 * draw.Uniform01() - 1);
-      t.world.blade_friction = draw.In(s.perturb.blade_friction);
-      t.world.grill_friction = draw.In(s.perturb.grill_friction);
-      t.world.burger_mass_kg = draw.In(s.perturb.burger_mass_kg);
-      t.world.burger_diameter_m = draw.In(s.perturb.burger_diameter_m);
+      t.world.blade_friction = DrawIn(&draw, s.perturb.blade_friction);
+      t.world.grill_friction = DrawIn(&draw, s.perturb.grill_friction);
+      t.world.burger_mass_kg = DrawIn(&draw, s.perturb.burger_mass_kg);
+      t.world.burger_diameter_m = DrawIn(&draw, s.perturb.burger_diameter_m);
       if (s.behavior == Behavior::kTranslate) t.world.grill_height_offset_m = 0;
       out.push_back(t);
     }

@@ -359,6 +359,13 @@ TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
   ASSERT_TRUE(table1.has_value());
   EXPECT_EQ(table1->locations.size(), 10u);
   EXPECT_EQ(DrawTrials(*table1).size(), 100u);
+  // The draws are part of the results' contract: the same file and seed give
+  // the same trials on every machine and in every version (these are trial
+  // 0's of a recorded Table I run).
+  const TrialSpec first = DrawTrials(*table1).front();
+  EXPECT_EQ(first.seed, 11216985466959769550ull);
+  EXPECT_DOUBLE_EQ(first.world.blade_friction, 0.4726544161710534);
+  EXPECT_DOUBLE_EQ(first.offset_m.x(), -0.004469307221626786);
 }
 
 TEST(DrawTrialsTest, DrawsAreSeededWithinTheirRangesAndIndependentOfEachOther) {
