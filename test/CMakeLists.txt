@@ -166,6 +166,11 @@ add_test(NAME cli.bench_bad_ipopt_option
 set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
   cli.plan_bad_ipopt_option cli.plan_flip_height_cap_too_low cli.bench_bad_ipopt_option PROPERTIES LABELS unit)
 set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)
+# Whatever a command did not expect is a message and exit 1, not an abort.
+add_test(NAME cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_odd_model_path.sh $<TARGET_FILE:spatula>
+          ${PROJECT_SOURCE_DIR}/sim/models ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_odd_model_path)
+set_tests_properties(cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort PROPERTIES LABELS integration)
 # The closed loop with the camera: render, detect, plan from the detection, track, judge.
 add_test(NAME cli.trial_plans_from_the_camera
   COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.75" $<TARGET_FILE:spatula> trial
