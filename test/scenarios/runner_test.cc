@@ -96,7 +96,9 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
   const std::vector<nlohmann::json> records = Records(*one_job_);
   ASSERT_EQ(records.size(), 2u);
   for (const nlohmann::json& r : records) {
-    EXPECT_EQ(r["status"], "ok") << r.dump(2);
+    // A failed trial's record lacks the verdicts read below (and operator[]
+    // on a missing key of a const json is undefined behaviour).
+    ASSERT_EQ(r.value("status", std::string()), "ok") << r.dump(2);
     EXPECT_TRUE(r.contains("perturbation"));
     EXPECT_TRUE(r["scoop"].contains("success"));
     EXPECT_TRUE(r["flip"].contains("offset_x_m"));
