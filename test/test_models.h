@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "common/node_trajectory.h"
 #include "sim/model_loader.h"
 
 namespace spatula::test {
@@ -58,5 +59,17 @@ inline const char* kTestArmXml = R"(
 
 /// The kitchen world shipped in sim/models/.
 inline std::string KitchenModelPath() { return sim::ResolveRepoPath(sim::kDefaultModelPath); }
+
+/// A trajectory that holds the joint angles `q` (rad) at rest for `T` s:
+/// two nodes, zero speeds, accelerations and torques.
+inline NodeTrajectory Hold(const JointVec<double>& q, double T) {
+  NodeTrajectory n;
+  n.T = T;
+  n.q = q.transpose().replicate(2, 1);
+  n.qd.setZero(2, kNumJoints);
+  n.qdd.setZero(2, kNumJoints);
+  n.u.setZero(2, kNumJoints);
+  return n;
+}
 
 }  // namespace spatula::test

@@ -52,15 +52,7 @@ KitchenLayout SixHingesLayout(const mjModel* m) {
 }
 
 // A trajectory that holds q at rest for T seconds.
-NodeTrajectory Constant(const JointVec<double>& q, double T) {
-  NodeTrajectory n;
-  n.T = T;
-  n.q = q.transpose().replicate(2, 1);
-  n.qd.setZero(2, 6);
-  n.qdd.setZero(2, 6);
-  n.u.setZero(2, 6);
-  return n;
-}
+NodeTrajectory Constant(const JointVec<double>& q, double T) { return test::Hold(q, T); }
 
 TEST(TrackerTest, PdStepResponseMatchesTheClosedForm) {
   std::string error;

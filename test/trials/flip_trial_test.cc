@@ -146,16 +146,7 @@ NodeTrajectory WristIntoTheGrill(const JointVec<double>& q0) {
   return n;
 }
 
-// Holds `q` for `T` seconds.
-NodeTrajectory Hold(const JointVec<double>& q, double T) {
-  NodeTrajectory n;
-  n.T = T;
-  n.q = q.transpose().replicate(2, 1);
-  n.qd.setZero(2, 6);
-  n.qdd.setZero(2, 6);
-  n.u.setZero(2, 6);
-  return n;
-}
+using test::Hold;
 
 TEST_F(PlannedTrialTest, LinkDrivenIntoTheGrillIsReportedWithItsGeomNames) {
   JointVec<double> q0;
