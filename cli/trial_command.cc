@@ -18,6 +18,7 @@
 #include "trials/camera_locator.h"
 #include "trials/flip_trial.h"
 #include "trials/frame_saver.h"
+#include "trials/realism.h"
 #include "trials/trial_record.h"
 
 namespace spatula::cli {
@@ -28,6 +29,9 @@ struct TrialArgs {
   std::array<double, 3> burger{};  ///< X, Y, Z, m (CLI11 checked each is finite)
   double blade_friction = std::nan("");
   double grill_friction = std::nan("");
+  double believed_blade_friction = std::nan("");
+  std::string realism = "paper";
+  uint64_t seed = 1;
   std::string json;
   std::string records;
   bool seat = false;
@@ -54,15 +58,22 @@ void PrintVerdict(const char* name, bool judged, bool success, const std::string
 trials::FlipTrialOptions MakeTrialOptions(const TrialArgs& args, const Eigen::Vector3d& burger_p_W) {
   trials::FlipTrialOptions options;
   options.burger_p_W = burger_p_W;
-  options.blade_friction = args.blade_friction;
-  options.grill_friction = args.grill_friction;
+  // The world as it truly is; the robot is told only the belief.
+  options.perturbation.blade_friction = args.blade_friction;
+  options.perturbation.grill_friction = args.grill_friction;
+  options.belief.blade_friction = args.believed_blade_friction;
+  trials::RealismProfile profile;
+  trials::ProfileByName(args.realism, &profile);  // the option's check admits only known names
+  const trials::RealismDraw draw = trials::DrawRealism(profile, args.seed);
+  trials::AddToTruth(draw, &options.perturbation);
+  options.tracker.sensing = draw.sensing;
   options.judge.seat_burger_before_flip = args.seat;
   options.planner.flip_max_height_m = args.flip_max_height;
   if (!std::isnan(args.flip_contact_fraction)) options.planner.flip_contact_fraction = args.flip_contact_fraction;
   options.planner.scoop_press_m = args.scoop_press;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
-  if (!args.no_vision) options.locate_burger = trials::MakeCameraLocator(args.save_frames);
+  if (!args.no_vision) options.locate_burger = trials::MakeCameraLocator(args.save_frames, draw.camera);
   return options;
 }
 
@@ -178,9 +189,18 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
   CLI::App* cmd = app->add_subcommand(
       "trial", "Plan pickup-and-flip from the true burger location, track it in MuJoCo, judge it (Sec. V)");
   AddPointOption(cmd, "--burger", &args->burger, "burger bottom centre X,Y,Z, m (Z = grill height)")->required();
-  cmd->add_option("--blade-friction", args->blade_friction, "blade friction[0] (and the planner's mu)")
+  cmd->add_option("--blade-friction", args->blade_friction, "the world's blade friction[0] (default: the model's)")
       ->check(InRange(kBladeFriction));
-  cmd->add_option("--grill-friction", args->grill_friction, "grill friction[0]")->check(InRange(kGrillFriction));
+  cmd->add_option("--grill-friction", args->grill_friction, "the world's grill friction[0] (default: the model's)")
+      ->check(InRange(kGrillFriction));
+  cmd->add_option("--believed-blade-friction", args->believed_blade_friction,
+                  "the blade friction the robot is told, which its friction cone uses (default: the model's)")
+      ->check(InRange(kBladeFriction));
+  cmd->add_option("--realism", args->realism,
+                  "realism profile of the cell (sensor noise, delay, the arm and camera as built): paper or ideal")
+      ->check(CLI::IsMember({"paper", "ideal"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the realism draw")->capture_default_str();
   cmd->add_option("--flip-max-height", args->flip_max_height,
                   "cap on the blade centre's height above the grill during the flip, m (default: none)")
       ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true));

@@ -26,6 +26,9 @@ inline constexpr Quantity kGrillFriction{"grill_friction", "", 0.05, 2.0};
 inline constexpr Quantity kBurgerMassKg{"burger_mass_kg", "kg", 0.02, 0.5};
 inline constexpr Quantity kBurgerDiameterM{"burger_diameter_m", "m", 0.06, 0.14};
 inline constexpr Quantity kBurgerThicknessM{"burger_thickness_m", "m", 0.005, 0.03};
+/// The grill height a robot may be told (trials/belief.h), m, world; a
+/// scenario's is checked against the model's grill besides.
+inline constexpr Quantity kBeliefGrillHeightM{"grill_height_m", "m", 0.0, 1.0};
 
 // How a trial's world differs from the model (sim/perturbation.h). The true
 // grill top moves by kGrillHeightOffsetM at most: a scenario location's z may

@@ -87,8 +87,13 @@ struct PlannerOptions {
   /// and shove it (7 of 50 trials of scenarios/stress.yaml). Measured with
   /// 1.5 mm: stress scoops 42/50 instead of 35/50 and Table I stays 100/100,
   /// but in the hardest friction corner of Table I's draws one flip of 30
-  /// missed (the landing aim over-corrected), so the default stays 0.
-  double scoop_press_m = 0.0;
+  /// missed (the landing aim over-corrected). Under the `paper` realism
+  /// profile (the arm's masses and joint friction off the model's, the servo
+  /// delayed) the unpressed edge rides a millimetre or two high and shoves
+  /// thin patties (12-13 mm) off: 9 of Table I's 100 scoops failed so at 0,
+  /// none of location 1's ten at 1.5 mm; the default is therefore 2 mm (0:
+  /// the paper's scoop at the told height).
+  double scoop_press_m = 0.002;
   double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;

@@ -61,6 +61,8 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   // 0.073 m): the true grill is there, moved by the drawn offset, the burger
   // on it moved by the drawn placement offset, and the planner is told z itself.
   options.perturbation = t.world;
+  options.belief = TrialBelief(s, t.location_index);
+  options.tracker.sensing = t.realism.sensing;
   if (!trials::PlaceBurgerAtLocation(s.model, loc, t.offset_m, &options, &error)) {
     return {{"status", "bad_input"}, {"failed_stage", "input"}, {"failure", error}};
   }
@@ -68,7 +70,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   for (const PlannerSetting& k : PlannerSettings()) {
     if (s.planner.*k.spec) options.planner.*k.options = *(s.planner.*k.spec);
   }
-  if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir);
+  if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera);
   trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
     options.on_segment_end = [&frames](const std::string& seg, const mjModel* m, mjData* d) { frames.Save(seg, m, d); };
@@ -90,6 +92,8 @@ nlohmann::json RunTranslateTrial(const Scenario& s, const TrialSpec& t, const st
   options.waypoints = s.waypoints;
   options.burger_offset_S = t.offset_m;
   options.perturbation = t.world;
+  options.belief = TrialBelief(s, t.location_index);
+  options.tracker.sensing = t.realism.sensing;
   trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
     options.on_leg_end = [&frames](const std::string& leg, const mjModel* m, mjData* d) { frames.Save(leg, m, d); };
@@ -126,6 +130,10 @@ std::vector<TrialSpec> DrawTrials(const Scenario& s) {
       t.world.burger_mass_kg = DrawIn(&draw, s.perturb.burger_mass_kg);
       t.world.burger_diameter_m = DrawIn(&draw, s.perturb.burger_diameter_m);
       if (s.behavior == Behavior::kTranslate) t.world.grill_height_offset_m = 0;
+      // The realism draw has a stream of its own (trials/realism.cc), so
+      // that the scenario's draws above keep their values whatever the profile.
+      t.realism = trials::DrawRealism(s.realism, t.seed);
+      trials::AddToTruth(t.realism, &t.world);
       out.push_back(t);
     }
   }
@@ -146,6 +154,7 @@ nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::str
   head["seed"] = t.seed;
   if (s.behavior == Behavior::kFlip) head["location"] = Vec3(s.locations[t.location_index]);
   head["perturbation"] = PerturbationJson(t);
+  head["realism"] = trials::RealismToJson(s.realism, t.realism);
   head["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   head.update(rec);
   return head;

@@ -9,6 +9,7 @@
 
 #include "scenarios/scenario.h"
 #include "sim/perturbation.h"
+#include "trials/realism.h"
 
 namespace spatula::scenarios {
 
@@ -22,7 +23,11 @@ struct TrialSpec {
   /// Flip: placement offset from the location, m, world (x-y).
   /// Translate: the burger's offset on the blade from its centre, m, blade frame (x-y).
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
+  /// The truth the simulator runs: the scenario's perturbation and the
+  /// realism draw's arm, camera and patty thickness.
   sim::WorldPerturbation world;
+  /// This trial's draw from the scenario's realism profile.
+  trials::RealismDraw realism;
 };
 
 /// Every trial of `scenario`, in index order (location-major).

@@ -244,6 +244,81 @@ std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& f
   return out;
 }
 
+// belief: {blade_friction, grill_friction, burger_mass_kg, burger_diameter_m,
+// burger_thickness_m, grill_height_m}, each one number.
+void ParseBelief(const YAML::Node& b, BeliefSpec* belief) {
+  if (!b.IsMap()) Throw(b, "belief", "expected a mapping, got " + Show(b));
+  struct Key {
+    const Quantity* quantity;
+    std::optional<double> BeliefSpec::*field;
+  };
+  const Key keys[] = {{&kBladeFriction, &BeliefSpec::blade_friction},
+                      {&kGrillFriction, &BeliefSpec::grill_friction},
+                      {&kBurgerMassKg, &BeliefSpec::burger_mass_kg},
+                      {&kBurgerDiameterM, &BeliefSpec::burger_diameter_m},
+                      {&kBurgerThicknessM, &BeliefSpec::burger_thickness_m},
+                      {&kBeliefGrillHeightM, &BeliefSpec::grill_height_m}};
+  std::vector<std::string> names;
+  for (const Key& k : keys) names.push_back(k.quantity->name);
+  CheckKeys(b, "belief.", names);
+  for (const Key& k : keys) {
+    if (b[k.quantity->name]) {
+      belief->*k.field = Number(b[k.quantity->name], std::string("belief.") + k.quantity->name, *k.quantity);
+    }
+  }
+}
+
+// realism: a profile's name, or {profile: NAME, FIELD: value, ...}.
+trials::RealismProfile ParseRealism(const YAML::Node& r) {
+  auto by_name = [](const YAML::Node& node, const std::string& field) {
+    const std::string name = Text(node, field);
+    trials::RealismProfile profile;
+    if (!trials::ProfileByName(name, &profile)) {
+      Throw(node, field, "'" + name + "' is not a realism profile; allowed: paper, ideal");
+    }
+    return profile;
+  };
+  if (r.IsScalar()) return by_name(r, "realism");
+  if (!r.IsMap()) {
+    Throw(r, "realism", "expected a profile name (paper, ideal) or a mapping {profile: paper, ...}, got " + Show(r));
+  }
+  std::vector<std::string> keys = {"profile", "control_delay_steps", "velocity_from_encoder"};
+  for (const trials::RealismSetting& k : trials::RealismSettings()) keys.push_back(k.key);
+  CheckKeys(r, "realism.", keys);
+  trials::RealismProfile p = r["profile"] ? by_name(r["profile"], "realism.profile") : trials::PaperProfile();
+  for (const trials::RealismSetting& k : trials::RealismSettings()) {
+    const YAML::Node v = r[k.key];
+    if (!v) continue;
+    const Quantity q{k.key, k.unit, k.min, k.max};
+    const std::string field = std::string("realism.") + k.key;
+    if (k.hi == nullptr) {
+      p.*k.lo = Number(v, field, q);
+    } else {
+      const Range range = RangeOf(v, field, q);
+      p.*k.lo = range.lo;
+      p.*k.hi = range.hi;
+    }
+  }
+  if (const YAML::Node v = r["control_delay_steps"]) {
+    const Quantity q{"control_delay_steps", "", 0, static_cast<double>(trials::kMaxControlDelaySteps)};
+    if (v.IsSequence() && v.size() == 2) {
+      p.control_delay_min_steps = static_cast<int>(Integer(v[0], "realism.control_delay_steps[0]", q));
+      p.control_delay_max_steps = static_cast<int>(Integer(v[1], "realism.control_delay_steps[1]", q));
+      if (p.control_delay_min_steps > p.control_delay_max_steps) {
+        Throw(v, "realism.control_delay_steps", "[" + v[0].Scalar() + ", " + v[1].Scalar() + "] is inverted; need lo <= hi");
+      }
+    } else {
+      p.control_delay_min_steps = p.control_delay_max_steps =
+          static_cast<int>(Integer(v, "realism.control_delay_steps", q));
+    }
+  }
+  if (r["velocity_from_encoder"]) p.velocity_from_encoder = Bool(r["velocity_from_encoder"], "realism.velocity_from_encoder");
+  if (r.size() > (r["profile"] ? 1u : 0u)) p.name += "+overrides";
+  std::string why;
+  if (!p.IsValid(&why)) Throw(r, "realism", why);
+  return p;
+}
+
 Scenario Parse(const YAML::Node& root, const std::string& file) {
   Scenario s;
   s.file = file;
@@ -253,7 +328,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
               "a scenario is a mapping of keys (name, behavior, trials, ...)");
   }
   CheckKeys(root, "", {"name", "description", "behavior", "trials", "seed", "locations", "waypoints", "perturb",
-                       "planner", "vision", "model", "landing_margin_m", "trial_timeout_s"});
+                       "belief", "realism", "planner", "vision", "model", "landing_margin_m",
+                       "trial_timeout_s"});
   if (!root["name"]) Throw(root, "name", "is required (text)");
   s.name = Text(root["name"], "name");
   if (s.name.empty()) Throw(root["name"], "name", "must not be empty");
@@ -293,6 +369,8 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
       q.burger_diameter_m = RangeOf(p["burger_diameter_m"], "perturb.burger_diameter_m", kBurgerDiameterM);
     }
   }
+  if (const YAML::Node b = root["belief"]) ParseBelief(b, &s.belief);
+  if (const YAML::Node r = root["realism"]) s.realism = ParseRealism(r);
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) Throw(p, "planner", "expected a mapping, got " + Show(p));
     if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
@@ -440,6 +518,41 @@ const std::array<PlannerSetting, 3>& PlannerSettings() {
   return kSettings;
 }
 
+trials::Belief TrialBelief(const Scenario& s, int location_index) {
+  trials::Belief b;
+  auto set = [](const std::optional<double>& v, double* out) {
+    if (v) *out = *v;
+  };
+  if (s.perturb.blade_friction) b.blade_friction = s.perturb.blade_friction->lo;
+  set(s.belief.blade_friction, &b.blade_friction);
+  set(s.belief.grill_friction, &b.grill_friction);
+  set(s.belief.burger_mass_kg, &b.burger_mass_kg);
+  set(s.belief.burger_diameter_m, &b.burger_diameter_m);
+  set(s.belief.burger_thickness_m, &b.burger_thickness_m);
+  if (s.behavior == Behavior::kFlip && location_index >= 0 && location_index < static_cast<int>(s.locations.size())) {
+    b.grill_height_m = s.locations[location_index].z();
+  }
+  set(s.belief.grill_height_m, &b.grill_height_m);
+  return b;
+}
+
+nlohmann::json RealismProfileJson(const trials::RealismProfile& p) {
+  nlohmann::json j = {{"profile", p.name}};
+  for (const trials::RealismSetting& k : trials::RealismSettings()) {
+    j[k.key] = k.hi == nullptr ? nlohmann::json(p.*k.lo) : nlohmann::json{p.*k.lo, p.*k.hi};
+  }
+  j["control_delay_steps"] = {p.control_delay_min_steps, p.control_delay_max_steps};
+  j["velocity_from_encoder"] = p.velocity_from_encoder;
+  nlohmann::json viscous = nlohmann::json::array(), coulomb = nlohmann::json::array();
+  for (int i = 0; i < kNumJoints; ++i) {
+    viscous.push_back(p.joint_viscous_nm_s_per_rad[i]);
+    coulomb.push_back(p.joint_coulomb_nm[i]);
+  }
+  j["joint_viscous_nm_s_per_rad"] = viscous;
+  j["joint_coulomb_nm"] = coulomb;
+  return j;
+}
+
 std::string ScenarioFingerprint(const Scenario& s) {
   nlohmann::json j;
   j["name"] = s.name;
@@ -460,6 +573,14 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"grill_friction", range(s.perturb.grill_friction)},
                   {"burger_mass_kg", range(s.perturb.burger_mass_kg)},
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  j["belief"] = {{"blade_friction", opt(s.belief.blade_friction)},
+                 {"grill_friction", opt(s.belief.grill_friction)},
+                 {"burger_mass_kg", opt(s.belief.burger_mass_kg)},
+                 {"burger_diameter_m", opt(s.belief.burger_diameter_m)},
+                 {"burger_thickness_m", opt(s.belief.burger_thickness_m)},
+                 {"grill_height_m", opt(s.belief.grill_height_m)}};
+  j["realism"] = RealismProfileJson(s.realism);
   j["planner"] = nlohmann::json::object();
   for (const PlannerSetting& k : PlannerSettings()) {
     const std::optional<double>& v = s.planner.*k.spec;

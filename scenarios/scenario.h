@@ -7,9 +7,12 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "common/quantities.h"
 #include "planner/world.h"
+#include "trials/belief.h"
+#include "trials/realism.h"
 
 namespace spatula::scenarios {
 
@@ -26,6 +29,20 @@ struct PerturbSpec {
   std::optional<Range> grill_friction;  ///< patty on grill (stickiness)
   std::optional<Range> burger_mass_kg;
   std::optional<Range> burger_diameter_m;
+};
+
+/// What the robot is told (trials/belief.h); absent = the default: the
+/// model's nominal burger and grill friction, the row's grill height (each
+/// location's z), and for the blade friction the low end of
+/// perturb.blade_friction (the greasiest blade the scenario draws), else the
+/// model's.
+struct BeliefSpec {
+  std::optional<double> blade_friction;
+  std::optional<double> grill_friction;
+  std::optional<double> burger_mass_kg;
+  std::optional<double> burger_diameter_m;
+  std::optional<double> burger_thickness_m;
+  std::optional<double> grill_height_m;  ///< every location's told grill height, m
 };
 
 /// Planner settings a flip scenario may change (absent = the planner's
@@ -68,6 +85,10 @@ struct Scenario {
   std::vector<Eigen::Vector3d> waypoints;
   std::vector<int> point_lines;  ///< 1-based line of each location or waypoint in the file
   PerturbSpec perturb;
+  BeliefSpec belief;
+  /// How far the cell is from the ideal world: `realism: paper` (the
+  /// default), `ideal`, or a mapping {profile: NAME, FIELD: value, ...}.
+  trials::RealismProfile realism = trials::PaperProfile();
   PlannerSpec planner;
   bool vision = true;  ///< plan from the detected pose (flip), not the true one
   std::string model;   ///< MJCF world, resolved path (default: the kitchen)
@@ -100,6 +121,13 @@ std::optional<std::string> ReadScenarioText(const std::string& path, std::string
 /// can reach a burger, and every waypoint is reachable; false with a message
 /// naming the file, line, field and the allowed region. Loads the model.
 bool CheckReachable(const Scenario& scenario, std::string* error);
+
+/// The belief a trial of `scenario` at location `location_index` is given
+/// (the defaults of BeliefSpec resolved; the model's values stay NaN).
+trials::Belief TrialBelief(const Scenario& scenario, int location_index);
+
+/// The profile's settings as report.json and the fingerprint name them.
+nlohmann::json RealismProfileJson(const trials::RealismProfile& profile);
 
 /// Stable fingerprint of everything that decides the results (for --resume).
 std::string ScenarioFingerprint(const Scenario& scenario);

@@ -3,7 +3,10 @@
 # is put down, the grill height at the millimetre level, grease on the blade,
 # stickiness of the grill, and the patty's size and mass. The planner sees
 # the patty through the overhead camera and is told the grill height of the
-# row (z); it does not know the rest.
+# row (z); it does not know the rest: it plans for the nominal patty and
+# grill and the greasiest blade of the range (0.35), in a cell with the
+# imperfections of a calibrated industrial one (realism: paper, see
+# scenarios/README.md). table1_ideal.yaml is the same in a perfect world.
 name: table1
 description: "Table I of the paper: scoop, pickup and flip success at ten grill locations."
 behavior: flip
@@ -28,3 +31,4 @@ perturb:
   burger_mass_kg: [0.09, 0.13]
   burger_diameter_m: [0.095, 0.105]
 vision: true
+realism: paper

@@ -218,7 +218,7 @@ set_tests_properties(cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort 
 # The closed loop with the camera: render, detect, plan from the detection, track, judge.
 add_test(NAME cli.trial_plans_from_the_camera
   COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.75" $<TARGET_FILE:spatula> trial
-          --burger 0.75,0,0.073 --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
+          --burger 0.75,0,0.073 --realism ideal --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
           --json ${CMAKE_CURRENT_BINARY_DIR}/trial.json)
 set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration FIXTURES_SETUP trial_frames)
 # --save-frames: the detection overlay and both cameras at every sub-behaviour boundary.

@@ -14,6 +14,7 @@ add_library(spatula_trials
   trial_record.cc
   plots.cc
   realism.cc
+  belief.cc
 )
 add_library(spatula::trials ALIAS spatula_trials)
 target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})

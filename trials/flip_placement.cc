@@ -1,5 +1,7 @@
 #include "trials/flip_placement.h"
 
+#include <cmath>
+
 #include "common/demand.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -16,7 +18,8 @@ bool PlaceBurgerAtLocation(const std::string& model_path, const Eigen::Vector3d&
   options->perturbation.grill_height_offset_m += loc.z() - layout.grill_height_m;
   options->burger_p_W = Eigen::Vector3d(loc.x() + offset_W.x(), loc.y() + offset_W.y(),
                                         layout.grill_height_m + options->perturbation.grill_height_offset_m);
-  options->planner_grill_height_m = loc.z();
+  // The robot is told the location's grill height, not the drawn one.
+  if (std::isnan(options->belief.grill_height_m)) options->belief.grill_height_m = loc.z();
   return true;
 }
 

@@ -12,11 +12,6 @@
 namespace spatula::trials {
 namespace {
 
-// NaN (keep the model's value) or within the quantity's range.
-bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
-  return std::isnan(value) || CheckInRange(quantity, value, error);
-}
-
 std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
   std::vector<PlanningReport> out;
   for (const PlannedMotionSegment& s : plan.segments) {
@@ -30,13 +25,8 @@ std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
 bool FlipTrialOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   std::string sub;
-  if (!NanOrInRange(kBladeFriction, blade_friction, &sub) || !NanOrInRange(kGrillFriction, grill_friction, &sub)) {
-    msg << sub;
-  }
-  if (msg.str().empty() && !perturbation.IsValid(&sub)) msg << "perturbation: " << sub;
-  if (msg.str().empty() && !(std::isnan(planner_grill_height_m) || std::isfinite(planner_grill_height_m))) {
-    msg << "planner_grill_height_m = " << planner_grill_height_m << " must be finite (or NaN)";
-  }
+  if (!perturbation.IsValid(&sub)) msg << "perturbation: " << sub;
+  if (msg.str().empty() && !belief.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !planner.IsValid(&sub)) msg << "planner: " << sub;
   if (msg.str().empty() && !tracker.IsValid(&sub)) msg << sub;
   if (msg.str().empty() && !judge.IsValid(&sub)) msg << sub;
@@ -64,26 +54,29 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   if (!model) return bad_input(error);
   sim::KitchenLayout layout;
   if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
-  // The world as the planner believes it to be, for the landing aim's
-  // forward model: copied before anything of the trial's is changed.
-  sim::ModelPtr nominal(mj_copyModel(nullptr, model.get()));
 
-  // The planner's world and burger come from the nominal model: the robot
-  // knows its kitchen as designed, not this trial's variation of it.
+  // The world as the robot believes it to be: the nominal model (its kitchen
+  // as designed) changed by the belief alone, copied before anything of the
+  // trial's truth is applied. The planner's world, its burger and cone, the
+  // landing aim's forward model and the detector's camera come from it.
+  sim::ModelPtr believed(mj_copyModel(nullptr, model.get()));
+  Belief belief = options.belief;
+  if (std::isnan(belief.grill_height_m)) belief.grill_height_m = options.burger_p_W.z();
+  sim::KitchenLayout believed_layout;
+  if (!MakeBelievedModel(believed.get(), model_path, belief, &believed_layout, &out.belief, &error)) {
+    return bad_input(error);
+  }
   planner::PlannerWorld world;
-  if (!MakePlannerWorld(model.get(), layout, &world, &error)) return bad_input(error);
-  const sim::KitchenLayout nominal_layout = layout;
-  const planner::BurgerParams burger = BurgerParamsFromModel(model.get());
+  if (!MakePlannerWorld(believed.get(), believed_layout, &world, &error)) return bad_input(error);
+  const planner::BurgerParams burger = BurgerParamsFromModel(believed.get());
+
   // The truth the simulator runs, before anything is planned or simulated.
-  sim::WorldPerturbation truth = options.perturbation;
-  if (!std::isnan(options.blade_friction)) truth.blade_friction = options.blade_friction;
-  if (!std::isnan(options.grill_friction)) truth.grill_friction = options.grill_friction;
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, truth, &error)) return bad_input(error);
+  if (!sim::ApplyWorldPerturbation(model.get(), layout, options.perturbation, &error)) return bad_input(error);
   if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
 
   if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return bad_input(error);
   planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = model->geom_friction[3 * layout.blade_geom_id];
+  planner_options.mu = out.belief.blade_friction;
   if (!planner_options.IsValid(&error)) return bad_input(error);
   CollocationPlanner planner(world, planner_options, burger);
 
@@ -95,12 +88,13 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   mj_forward(model.get(), data.get());
 
   // What the planner gets: the truth, or what locate_burger (the camera) says,
-  // in x-y; the grill height it is told in z.
+  // in x-y; the believed grill height in z.
   Eigen::Vector3d p_b = options.burger_p_W;
   if (options.locate_burger) {
     out.located_by_camera = true;
     Eigen::Vector3d located;
-    const bool found = options.locate_burger(model.get(), data.get(), nominal_layout, &located, &out.locate_message);
+    const bool found = options.locate_burger(model.get(), data.get(), believed.get(), believed_layout, &located,
+                                             &out.locate_message);
     mj_forward(model.get(), data.get());
     if (!found) return failed("locating the burger failed: " + out.locate_message);
     if (!planner.ValidateBurgerLocation(located, &error)) {
@@ -109,7 +103,7 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
     }
     p_b = located;
   }
-  if (!std::isnan(options.planner_grill_height_m)) p_b.z() = options.planner_grill_height_m;
+  p_b.z() = out.belief.grill_height_m;
   out.burger_planned_W = p_b;
 
   FlipRequest request;
@@ -117,11 +111,14 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   for (int j = 0; j < sim::kNumArmJoints; ++j) request.q_start[j] = data->qpos[layout.qpos_adr[j]];
   PlannedMotion plan = planner.PlanPickupAndFlip(request);
   out.plan_solve_time_s = plan.solve_time_s();
-  // The planner is told the blade's friction (its cone uses it); the rest of
-  // the nominal world is the model's own.
-  nominal->geom_friction[3 * layout.blade_geom_id] = planner_options.mu;
-  out.landing_aim = AimLandingWithForwardModel(nominal.get(), nominal_layout, &planner, request, burger.thickness_m,
-                                               options.tracker, options.landing_aim, &plan);
+  // The forward model rehearses the plan in the believed world, with the
+  // controller as designed (exact sensing, no delay): the robot's model of
+  // itself, not the servo the trial then runs.
+  sim::TrackerOptions forward_tracker = options.tracker;
+  forward_tracker.sensing = sim::JointSensing{};
+  out.landing_aim = AimLandingWithForwardModel(believed.get(), believed_layout, &planner, request,
+                                               out.belief.burger_thickness_m, forward_tracker, options.landing_aim,
+                                               &plan);
   out.planning = Reports(plan);
   if (!plan.success) return failed("planning failed: " + plan.message);
 

@@ -15,6 +15,7 @@
 #include "sim/perturbation.h"
 #include "sim/track_and_judge.h"
 #include "sim/tracker.h"
+#include "trials/belief.h"
 #include "trials/landing_aim.h"
 #include "trials/trial_planner.h"
 
@@ -22,29 +23,32 @@ namespace spatula::trials {
 
 /// Where the robot is told the burger is (bottom centre, m, world): called
 /// once with the arm at home and the burger placed, e.g. to render the
-/// overhead camera and detect it. `layout` is the nominal kitchen's.
-using BurgerLocator = std::function<bool(const mjModel*, mjData*, const sim::KitchenLayout& layout,
-                                         Eigen::Vector3d* p_b_W, std::string* message)>;
+/// overhead camera and detect it. `truth` and `truth_data` are the simulated
+/// world (what a camera images); `believed` and `believed_layout` are the
+/// world as the robot believes it to be (the calibrated camera, the
+/// believed grill height and burger), the only facts a detector may use.
+using BurgerLocator = std::function<bool(const mjModel* truth, mjData* truth_data, const mjModel* believed,
+                                         const sim::KitchenLayout& believed_layout, Eigen::Vector3d* p_b_W,
+                                         std::string* message)>;
 
 /// A flip trial (Section V): the burger flat on the grill, located, a
 /// pickup-and-flip planned for where it was located, aimed, tracked, judged.
 struct FlipTrialOptions {
   /// Burger bottom centre, m, world (z = grill height).
   Eigen::Vector3d burger_p_W = Eigen::Vector3d(0.75, 0.0, 0.072);
-  /// friction[0] of the blade and grill geoms; NaN keeps the model's. The
-  /// planner's cone uses the blade's.
-  double blade_friction = std::numeric_limits<double>::quiet_NaN();
-  double grill_friction = std::numeric_limits<double>::quiet_NaN();
-  /// The trial's world: the truth the simulator runs (applied after the
-  /// planner's world is built from the nominal model). blade_friction and
-  /// grill_friction above, when set, override its frictions.
+  /// The trial's world: the truth the simulator runs (frictions, burger,
+  /// grill height, the arm and camera as built). Nothing of it reaches the
+  /// planner, the landing aim, the controller or the detector.
   sim::WorldPerturbation perturbation;
-  /// The grill height the planner is told, m: the z of the p_b it plans for
-  /// (Table I gives it per location). NaN: burger_p_W.z().
-  double planner_grill_height_m = std::numeric_limits<double>::quiet_NaN();
-  planner::PlannerOptions planner;  ///< its mu is overwritten by the blade friction
+  /// What the robot believes (trials/belief.h): the planner's cone, its
+  /// burger and grill, the landing aim's forward model and the detector use
+  /// only this. Its grill height NaN: burger_p_W.z() (Table I's row).
+  Belief belief;
+  planner::PlannerOptions planner;  ///< its mu is overwritten by the believed blade friction
   /// Empty: the planner gets the truth.
   BurgerLocator locate_burger;
+  /// The controller; its sensing (encoder noise, delay) is the real
+  /// servo's, while the landing aim's forward model senses ideally.
   sim::TrackerOptions tracker;
   sim::JudgeOptions judge;
   /// Called as each planned segment ends, e.g. to save a frame.
@@ -77,6 +81,9 @@ struct FlipTrialResult : sim::JudgedRun {
   std::optional<Eigen::Vector3d> burger_planned_W;
   bool located_by_camera = false;  ///< locate_burger ran
   std::string locate_message;      ///< locate_burger's message, if it ran
+  /// The belief the trial planned with, every value resolved (none NaN once
+  /// the model loaded).
+  Belief belief;
   /// The planned motion's segments (after the landing aim).
   std::vector<PlanningReport> planning;
   /// Wall time of the first plan, s; replans are in landing_aim.solve_time_s.

@@ -23,30 +23,45 @@ nlohmann::json Array(const Array6& v) {
 
 }  // namespace
 
+const std::vector<RealismSetting>& RealismSettings() {
+  using P = RealismProfile;
+  static const std::vector<RealismSetting> kSettings = {
+      {"camera_position_sigma_m", &P::camera_position_sigma_m, nullptr, 0, 0.01, "m"},
+      {"camera_rotation_sigma_rad", &P::camera_rotation_sigma_rad, nullptr, 0, 0.01, "rad"},
+      {"pixel_noise_grey", &P::pixel_noise_grey, nullptr, 0, 20, "grey levels"},
+      {"exposure_variation", &P::exposure_variation, nullptr, 0, 0.5, ""},
+      {"encoder_noise_rad", &P::encoder_noise_rad, nullptr, 0, 0.001, "rad"},
+      {"encoder_resolution_rad", &P::encoder_resolution_rad, nullptr, 0, 0.001, "rad"},
+      {"link_mass_variation", &P::link_mass_variation, nullptr, 0, 0.3, ""},
+      {"link_com_offset_m", &P::link_com_offset_m, nullptr, 0, 0.02, "m"},
+      {"joint_friction_scale", &P::joint_friction_scale_lo, &P::joint_friction_scale_hi, 0, 3, ""},
+      {"burger_thickness_m", &P::burger_thickness_lo_m, &P::burger_thickness_hi_m, 0.005, 0.03, "m"},
+  };
+  return kSettings;
+}
+
 bool RealismProfile::IsValid(std::string* error) const {
   std::ostringstream msg;
-  auto in = [&](double v, double lo, double hi, const char* field) {
-    if (msg.str().empty() && !(v >= lo && v <= hi)) msg << "realism." << field << " = " << v << " must be in [" << lo << ", " << hi << "]";
+  auto in = [&](double v, double lo, double hi, const std::string& field) {
+    if (msg.str().empty() && !(v >= lo && v <= hi)) {
+      msg << "realism." << field << " = " << v << " must be in [" << lo << ", " << hi << "]";
+    }
   };
-  in(camera_position_sigma_m, 0, 0.01, "camera_position_sigma_m");
-  in(camera_rotation_sigma_rad, 0, 0.01, "camera_rotation_sigma_rad");
-  in(pixel_noise_grey, 0, 20, "pixel_noise_grey");
-  in(exposure_variation, 0, 0.5, "exposure_variation");
-  in(encoder_noise_rad, 0, 0.001, "encoder_noise_rad");
-  in(encoder_resolution_rad, 0, 0.001, "encoder_resolution_rad");
-  in(control_delay_min_steps, 0, 10, "control_delay_min_steps");
-  in(control_delay_max_steps, control_delay_min_steps, 10, "control_delay_max_steps");
-  in(link_mass_variation, 0, 0.3, "link_mass_variation");
-  in(link_com_offset_m, 0, 0.02, "link_com_offset_m");
-  in(joint_friction_scale_lo, 0, 3, "joint_friction_scale_lo");
-  in(joint_friction_scale_hi, joint_friction_scale_lo, 3, "joint_friction_scale_hi");
+  for (const RealismSetting& k : RealismSettings()) {
+    if (k.hi == nullptr) {
+      in(this->*k.lo, k.min, k.max, k.key);
+      continue;
+    }
+    // burger_thickness_m (0, 0): the model's.
+    if (std::string(k.key) == "burger_thickness_m" && this->*k.lo == 0 && this->*k.hi == 0) continue;
+    in(this->*k.lo, k.min, k.max, std::string(k.key) + "[0]");
+    in(this->*k.hi, this->*k.lo, k.max, std::string(k.key) + "[1]");
+  }
+  in(control_delay_min_steps, 0, kMaxControlDelaySteps, "control_delay_steps[0]");
+  in(control_delay_max_steps, control_delay_min_steps, kMaxControlDelaySteps, "control_delay_steps[1]");
   for (int j = 0; j < kNumJoints; ++j) {
     in(joint_viscous_nm_s_per_rad[j], 0, 20, "joint_viscous_nm_s_per_rad");
     in(joint_coulomb_nm[j], 0, 20, "joint_coulomb_nm");
-  }
-  if (!(burger_thickness_lo_m == 0 && burger_thickness_hi_m == 0)) {
-    in(burger_thickness_lo_m, 0.005, 0.03, "burger_thickness_m[0]");
-    in(burger_thickness_hi_m, burger_thickness_lo_m, 0.03, "burger_thickness_m[1]");
   }
   if (error) *error = msg.str();
   return msg.str().empty();
@@ -114,6 +129,17 @@ RealismDraw DrawRealism(const RealismProfile& p, uint64_t seed) {
   const double u = r.Uniform01();
   if (p.burger_thickness_hi_m > 0) d.world.burger_thickness_m = p.burger_thickness_lo_m + u * (p.burger_thickness_hi_m - p.burger_thickness_lo_m);
   return d;
+}
+
+void AddToTruth(const RealismDraw& draw, sim::WorldPerturbation* truth) {
+  const sim::WorldPerturbation& w = draw.world;
+  truth->link_mass_scale = w.link_mass_scale;
+  truth->link_com_offset_m = w.link_com_offset_m;
+  truth->joint_viscous_nm_s_per_rad = w.joint_viscous_nm_s_per_rad;
+  truth->joint_coulomb_nm = w.joint_coulomb_nm;
+  truth->camera_offset_m = w.camera_offset_m;
+  truth->camera_rotation_rad = w.camera_rotation_rad;
+  if (!std::isnan(w.burger_thickness_m)) truth->burger_thickness_m = w.burger_thickness_m;
 }
 
 nlohmann::json RealismToJson(const RealismProfile& p, const RealismDraw& d) {

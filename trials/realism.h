@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,21 @@ struct RealismProfile {
   bool IsValid(std::string* error) const;
 };
 
+/// One number (or [lo, hi] range) of a profile that a scenario's `realism:`
+/// mapping may set, with its allowed range; RealismProfile::IsValid checks
+/// the same table. The integer delay and the velocity switch are set apart
+/// (control_delay_steps, velocity_from_encoder).
+struct RealismSetting {
+  const char* key;
+  double RealismProfile::*lo;
+  double RealismProfile::*hi;  ///< nullptr: one number; else a range [lo, hi]
+  double min, max;             ///< allowed values
+  const char* unit;            ///< SI unit ("" for a plain number)
+};
+const std::vector<RealismSetting>& RealismSettings();
+/// The allowed control delay, 1 ms steps.
+inline constexpr int kMaxControlDelaySteps = 10;
+
 /// The perfect world: exact sensing, no delay, the arm and camera as drawn.
 RealismProfile IdealProfile();
 /// A calibrated industrial cell (values and their reasons in
@@ -63,6 +79,11 @@ struct RealismDraw {
 
 /// Draws from `profile` with `seed`: the same seed gives the same draw.
 RealismDraw DrawRealism(const RealismProfile& profile, uint64_t seed);
+
+/// Adds the draw's part of the true world (the arm as built, the camera
+/// where it truly is, the patty's thickness when drawn) to `*truth`, leaving
+/// its other fields (placement, frictions, mass, diameter, grill) as they are.
+void AddToTruth(const RealismDraw& draw, sim::WorldPerturbation* truth);
 
 /// The profile's settings and the draw, as recorded under `realism` in a
 /// trial record.

@@ -22,6 +22,8 @@ bool TranslateTrialOptions::IsValid(std::string* error) const {
     msg << "settle_s = " << settle_s << " s must be in [0, 10]";
   } else if (!perturbation.IsValid(&sub)) {
     msg << "perturbation: " << sub;
+  } else if (!belief.IsValid(&sub)) {
+    msg << sub;
   } else if (!tracker.IsValid(&sub)) {
     msg << sub;
   }
@@ -43,15 +45,21 @@ namespace {
 constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
 constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
 
-// The two worlds of the trial: the planner's, from the nominal model, and
-// the simulator's, the model perturbed (with its layout resolved again).
-bool LoadWorlds(const std::string& model_path, const sim::WorldPerturbation& perturbation, sim::ModelPtr* model_out,
-                sim::KitchenLayout* layout_out, planner::PlannerWorld* world_out, std::string* error) {
+// The two worlds of the trial: the planner's, the nominal model changed by
+// the belief alone (its burger too), and the simulator's, the model
+// perturbed (with its layout resolved again).
+bool LoadWorlds(const std::string& model_path, const sim::WorldPerturbation& perturbation, const Belief& belief,
+                sim::ModelPtr* model_out, sim::KitchenLayout* layout_out, planner::PlannerWorld* world_out,
+                planner::BurgerParams* burger_out, Belief* resolved, std::string* error) {
   sim::ModelPtr model = sim::LoadModelFromFile(model_path, error);
   sim::KitchenLayout layout;
   if (!model || !sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
+  sim::ModelPtr believed(mj_copyModel(nullptr, model.get()));
+  sim::KitchenLayout believed_layout;
+  if (!MakeBelievedModel(believed.get(), model_path, belief, &believed_layout, resolved, error)) return false;
   planner::PlannerWorld world;
-  if (!MakePlannerWorld(model.get(), layout, &world, error)) return false;
+  if (!MakePlannerWorld(believed.get(), believed_layout, &world, error)) return false;
+  *burger_out = BurgerParamsFromModel(believed.get());
   if (!sim::ApplyWorldPerturbation(model.get(), layout, perturbation, error)) return false;
   if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
   *model_out = std::move(model);
@@ -177,18 +185,22 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
     out.message = why;
     return out;
   };
-  // The planner's world from the nominal model, the simulator's perturbed.
+  // The planner's world from the belief, the simulator's from the truth.
   if (!options.IsValid(&error)) return fail(kBadInput, error);
   sim::ModelPtr model;
   sim::KitchenLayout layout;
   planner::PlannerWorld world;
-  if (!LoadWorlds(model_path, options.perturbation, &model, &layout, &world, &error)) return fail(kBadInput, error);
-  // The cone takes a share of the blade's true friction (friction_safety).
+  planner::BurgerParams burger;
+  if (!LoadWorlds(model_path, options.perturbation, options.belief, &model, &layout, &world, &burger, &out.belief,
+                  &error)) {
+    return fail(kBadInput, error);
+  }
+  // The cone takes a share of the blade's believed friction (friction_safety).
   planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = options.friction_safety * model->geom_friction[3 * layout.blade_geom_id];
+  planner_options.mu = options.friction_safety * out.belief.blade_friction;
   out.planner_mu = planner_options.mu;
   if (!planner_options.IsValid(&error)) return fail(kBadInput, error);
-  CollocationPlanner planner(world, planner_options, BurgerParamsFromModel(model.get()));
+  CollocationPlanner planner(world, planner_options, burger);
 
   const std::vector<Eigen::Vector3d>& points = options.waypoints;
   JointVec<double> q0;

@@ -11,6 +11,7 @@
 #include "sim/perturbation.h"
 #include "sim/track_and_judge.h"
 #include "sim/tracker.h"
+#include "trials/belief.h"
 #include "trials/flip_trial.h"
 
 namespace spatula::trials {
@@ -25,12 +26,14 @@ struct TranslateTrialOptions {
   Eigen::Vector2d burger_offset_S = Eigen::Vector2d::Zero();
   /// The trial's world (the truth the simulator runs).
   sim::WorldPerturbation perturbation;
-  /// The planner's cone uses this share of the blade's friction: at the
+  /// What the robot believes (trials/belief.h; its grill height is unused).
+  Belief belief;
+  /// The planner's cone uses this share of the believed blade friction: at the
   /// friction itself the carry rides the cone's boundary and the burger
   /// creeps about 17 mm over a carry in MuJoCo's soft contact; at 85 % it
   /// stays within a few mm.
   double friction_safety = 0.85;
-  planner::PlannerOptions planner;  ///< its mu is set from the blade's friction
+  planner::PlannerOptions planner;  ///< its mu is set from the believed blade friction
   sim::TrackerOptions tracker;
   /// After the last leg the arm holds still this long before that leg is
   /// judged, s, so that a burger still sliding off counts.
@@ -51,6 +54,7 @@ struct TranslateTrialResult {
   FlipTrialResult::Status status = FlipTrialResult::Status::kOk;
   std::string message;
   double planner_mu = 0;  ///< the friction coefficient the cone was planned with
+  Belief belief;          ///< the belief planned with, resolved
   std::vector<PlanningReport> planning;
   std::vector<TranslateLeg> legs;
   int legs_passed = 0;

@@ -141,6 +141,7 @@ nlohmann::json TrialResultToJson(const FlipTrialResult& r) {
   // --no-vision); null when the camera found no burger.
   j["detected"] = r.burger_planned_W ? Vec(*r.burger_planned_W) : nlohmann::json();
   j["located_by_camera"] = r.located_by_camera;
+  j["belief"] = BeliefToJson(r.belief);
   j["vision"] = r.locate_message;
   j["status"] = StatusName(r.status);
   j["message"] = r.message;
@@ -221,6 +222,7 @@ nlohmann::json TranslateTrialResultToJson(const TranslateTrialResult& r) {
   j["status"] = StatusName(r.status);
   j["message"] = r.message;
   j["planner_mu"] = r.planner_mu;
+  j["belief"] = BeliefToJson(r.belief);
   j["planning"] = Planning(r.planning);
   j["planning_time_s"] = {{"plan_s", r.total_solve_time_s()}, {"total_s", r.total_solve_time_s()}};
   j["legs"] = nlohmann::json::array();

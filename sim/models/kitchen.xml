@@ -234,6 +234,12 @@
   </actuator>
 
   <keyframe>
-    <key name="home" qpos="0 0.11 0.92 0 -1.03 0  0.75 0 0.0795 1 0 0 0"/>
+    <!-- home: the arm parked with the blade flat at (0.38, 0, 0.27) m, in
+         front of the grill's near edge and out of the overhead camera's view
+         of it, so that the camera sees every burger on the grill before the
+         arm moves (the former home, 0 0.11 0.92 0 -1.03 0, held the blade
+         over the grill and hid a burger near (0.62, 0.03)). Every trial
+         starts here and turn_back returns here. -->
+    <key name="home" qpos="0 -0.6 1.4 0 -0.8 0  0.75 0 0.0795 1 0 0 0"/>
   </keyframe>
 </mujoco>

@@ -292,7 +292,7 @@ TEST_F(SegmentNlpTest, SolvedScoopFlattensToTheContactPitchAcrossTheGap) {
     prev_tip_x = tip_x;
     prev_pitch = pitch;
   }
-  EXPECT_NEAR(first_pitch, options_.scoop_pitch_rad, 1e-6);
+  EXPECT_NEAR(first_pitch, options_.scoop_pitch_rad, 1e-5);  // go_to's goal, by inverse kinematics
   EXPECT_NEAR(last_pitch, 0.0, 1e-3);
   ASSERT_FALSE(std::isnan(pitch_at_edge)) << "the tip never reached the burger's edge";
   EXPECT_NEAR(pitch_at_edge, options_.scoop_contact_pitch_rad, 0.05);
@@ -353,7 +353,9 @@ TEST_F(SegmentNlpTest, FlipHeightCapHoldsAtEveryNode) {
 
 TEST_F(SegmentNlpTest, ScoopPressLowersEveryScoopTargetByItsDepth) {
   const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
-  const BurgerTargets told = ComputeBurgerTargets(kitchen_.world, options_, kitchen_.burger, p_b);
+  PlannerOptions told_options = options_;
+  told_options.scoop_press_m = 0;  // the paper's scoop, at the told height
+  const BurgerTargets told = ComputeBurgerTargets(kitchen_.world, told_options, kitchen_.burger, p_b);
   PlannerOptions pressed_options = options_;
   pressed_options.scoop_press_m = 0.0015;
   const BurgerTargets pressed = ComputeBurgerTargets(kitchen_.world, pressed_options, kitchen_.burger, p_b);

@@ -114,9 +114,17 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
     } else {
       EXPECT_EQ(aim["predicted_miss_m"].size(), aim["replans"].get<size_t>() + 1) << aim.dump();
     }
-    // The planner was given the camera's estimate, close to the truth but not it.
+    // The planner was given the camera's estimate, close to the truth but not
+    // it: under the paper profile the camera's calibration is off by about
+    // 2 mm and 0.2 degrees (one sigma), a few millimetres on the grill.
     const double dx = r["detected"][0].get<double>() - r["true"][0].get<double>();
-    EXPECT_LT(std::abs(dx), 0.002);
+    EXPECT_LT(std::abs(dx), 0.012);
+    EXPECT_NE(dx, 0.0);
+    // Truth and belief apart: the record carries both, and the realism draw.
+    ASSERT_TRUE(r.contains("belief") && r.contains("realism")) << r.dump(2);
+    EXPECT_EQ(r["realism"]["profile"], "paper");
+    EXPECT_EQ(r["belief"]["blade_friction"], 0.38);  // the low end of the range
+    EXPECT_NE(r["belief"]["blade_friction"], r["perturbation"]["blade_friction"]);
   }
   EXPECT_NE(records[0]["perturbation"], records[1]["perturbation"]);
   for (const char* f : {"report.json", "report.csv", "report.md", "map.png", "scenario.json"}) {

@@ -205,18 +205,18 @@ TEST(ValidatedQuantitiesTest, EveryLayerRejectsTheSameValueWithTheSameRange) {
   world.blade_friction = 5;
   EXPECT_FALSE(world.IsValid(&error));
   EXPECT_EQ(error, expected);
-  trials::FlipTrialOptions trial;
-  trial.blade_friction = 5;
-  EXPECT_FALSE(trial.IsValid(&error));
-  EXPECT_EQ(error, expected);
+  trials::Belief belief;  // what the robot is told
+  belief.blade_friction = 5;
+  EXPECT_FALSE(belief.IsValid(&error));
+  EXPECT_EQ(error, "belief: " + expected);
   planner::PlannerOptions planner;
   planner.mu = 5;  // the cone's friction is the blade's
   EXPECT_FALSE(planner.IsValid(&error));
   EXPECT_EQ(error, expected);
   // And a value every layer used to accept somewhere is now refused by all.
-  world.blade_friction = trial.blade_friction = planner.mu = 0.02;
+  world.blade_friction = belief.blade_friction = planner.mu = 0.02;
   EXPECT_FALSE(world.IsValid(&error));
-  EXPECT_FALSE(trial.IsValid(&error));
+  EXPECT_FALSE(belief.IsValid(&error));
   EXPECT_FALSE(planner.IsValid(&error));
   EXPECT_THAT(ErrorOf(Replace(kGood, "[0.35, 0.5]", "0.02")), HasSubstr("blade_friction = 0.02 is out of range"));
 
@@ -236,7 +236,7 @@ TEST(ValidatedQuantitiesTest, EveryLayerRejectsTheSameValueWithTheSameRange) {
   planner.flip_contact_fraction = 0.2;
   EXPECT_FALSE(planner.IsValid(&error));
   EXPECT_EQ(error, expected);
-  trial = {};
+  trials::FlipTrialOptions trial;
   trial.planner.flip_contact_fraction = 0.2;
   EXPECT_FALSE(trial.IsValid(&error));
   EXPECT_EQ(error, "planner: " + expected);

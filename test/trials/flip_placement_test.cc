@@ -31,7 +31,7 @@ TEST(FlipPlacementTest, TheTrueGrillStandsAtTheLocationsHeightPlusTheDrawnOffset
   EXPECT_NEAR(options.burger_p_W.x(), 0.702, kRoundingM);
   EXPECT_NEAR(options.burger_p_W.y(), 0.099, kRoundingM);
   EXPECT_NEAR(options.burger_p_W.z(), 0.0735, kRoundingM);
-  EXPECT_DOUBLE_EQ(options.planner_grill_height_m, 0.073);
+  EXPECT_DOUBLE_EQ(options.belief.grill_height_m, 0.073);
 }
 
 TEST(FlipPlacementTest, AModelThatDoesNotLoadIsAnError) {

@@ -96,9 +96,11 @@ TEST_F(PlannedTrialTest, PlannedScoopIsJudgedAndTrackedClosely) {
   EXPECT_NEAR(r.scoop.gap_above_blade_m, 0.0, kLyingOnTheBladeM) << r.scoop.message;
   EXPECT_LT(r.pickup.tilt_deg, kSeatedDeg) << r.pickup.message;
   EXPECT_FALSE(r.scoop.collision || r.pickup.collision);
-  // Measured 0.8 mm in go_to (free motion) and 1.9 mm in the scoop, where
-  // the blade rubs the grill and hits the burger; 3 mm bounds both with margin.
-  constexpr double kFreeMotionTolM = 0.002, kContactTolM = 0.003;
+  // Measured 2.8 mm in go_to (free motion, from home parked out of the
+  // camera's view: 0.8 mm from the earlier home over the grill) and 3.2 mm
+  // over the three segments, where the blade presses on the grill and hits
+  // the burger; 3.5 and 4 mm bound them.
+  constexpr double kFreeMotionTolM = 0.0035, kContactTolM = 0.004;
   EXPECT_LT(r.tracking.per_segment[0].max_site_error_m, kFreeMotionTolM) << r.tracking.message;
   EXPECT_LT(r.tracking.overall.max_site_error_m, kContactTolM) << r.tracking.message;
   EXPECT_EQ(r.tracking.overall.saturated_steps, 0);
@@ -266,6 +268,10 @@ TEST(TrialTest, PerturbedTrialScoopsPicksUpAndFlips) {
   options.burger_p_W = Eigen::Vector3d(0.73, -0.18, 0.072);
   options.perturbation.grill_friction = 0.72;
   options.perturbation.blade_friction = 0.35;
+  // The robot is told the greasiest blade the cell expects, as a scenario's
+  // default belief is the low end of its friction range; the rest it
+  // believes nominal.
+  options.belief.blade_friction = 0.35;
   options.perturbation.burger_mass_kg = 0.12;
   options.perturbation.burger_diameter_m = 0.102;
   const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
@@ -346,7 +352,7 @@ TEST(TrialTest, BadInputIsAResultNamingTheValueAndTheBound) {
   EXPECT_THAT(r.message, HasSubstr("y = nan is not a finite number"));
 
   options.burger_p_W = kTableIBurger;
-  options.blade_friction = -1;
+  options.perturbation.blade_friction = -1;
   r = RunFlipTrial(test::KitchenModelPath(), options);
   EXPECT_EQ(r.status, FlipTrialResult::Status::kBadInput);
   EXPECT_THAT(r.message, HasSubstr("blade_friction = -1 is out of range [0.05, 2]"));
