@@ -7,7 +7,7 @@ PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: demo test deps build clean
+.PHONY: demo test deps build clean asan-test
 
 deps:
 	@bash scripts/install_deps.sh
@@ -27,6 +27,13 @@ demo: build
 
 test: build
 	@ctest --preset $(PRESET) -j $(JOBS)
+
+# The sanitizer build (address, undefined behaviour) and its tests, without
+# the slow label; see README "Other builds".
+asan-test: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS) -LE slow
 
 clean:
 	rm -rf build

@@ -58,6 +58,8 @@ inline constexpr Quantity kNumNodes{"num_nodes", "", 5, 61, /*odd_integer=*/true
 inline constexpr Quantity kOutputRate{"epsilon", "1/s", 0.1, 100.0};
 /// Cost weight on T besides sum u^2 (0: the paper's eq. (6)).
 inline constexpr Quantity kTimeWeight{"time_weight", "", 0.0, std::numeric_limits<double>::infinity()};
+/// Cost weight on joint speed squared besides sum u^2 (0: the paper's eq. (6)).
+inline constexpr Quantity kVelocityWeight{"velocity_weight", "", 0.0, 1e6};
 /// o*_y of Constraint 10.
 inline constexpr Quantity kScoopPitchRad{"scoop_pitch_rad", "rad", 0.05, 1.2};
 inline constexpr Quantity kScoopMaxDurationS{"scoop_max_duration_s", "s", 0.25, 2.0};

@@ -170,17 +170,23 @@ void SegmentNlp::HessianStructure(int* rows, int* cols) const {
 }
 
 double SegmentNlp::Cost(const double* x) const {
-  double sum = 0;
+  double sum = 0, speed = 0;
   for (int i = 0; i < spec_.num_nodes; ++i) {
-    for (int j = 0; j < kNumJoints; ++j) sum += x[u_index(i, j)] * x[u_index(i, j)];
+    for (int j = 0; j < kNumJoints; ++j) {
+      sum += x[u_index(i, j)] * x[u_index(i, j)];
+      speed += x[qd_index(i, j)] * x[qd_index(i, j)];
+    }
   }
-  return spec_.torque_weight * sum + spec_.time_weight * x[T_index()];
+  return spec_.torque_weight * sum + spec_.velocity_weight * speed + spec_.time_weight * x[T_index()];
 }
 
 void SegmentNlp::CostGradient(const double* x, double* grad) const {
   std::fill(grad, grad + num_vars_, 0.0);
   for (int i = 0; i < spec_.num_nodes; ++i) {
-    for (int j = 0; j < kNumJoints; ++j) grad[u_index(i, j)] = 2 * spec_.torque_weight * x[u_index(i, j)];
+    for (int j = 0; j < kNumJoints; ++j) {
+      grad[u_index(i, j)] = 2 * spec_.torque_weight * x[u_index(i, j)];
+      grad[qd_index(i, j)] = 2 * spec_.velocity_weight * x[qd_index(i, j)];
+    }
   }
   grad[T_index()] = spec_.time_weight;
 }
@@ -411,6 +417,13 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   const double T = x[T_index()];
   // Cost.
   for (int i = 0; i < n * kNumJoints; ++i) values[u_diag_slot_[i]] += sigma * 2 * spec_.torque_weight;
+  if (spec_.velocity_weight != 0) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < kNumJoints; ++j) {
+        values[node_hess_slot_[i][NodeJet::Packed(kNumJoints + j, kNumJoints + j)]] += sigma * 2 * spec_.velocity_weight;
+      }
+    }
+  }
   // Node blocks: the Hessian of sum_r lambda_r f_r(q_i, qd_i, qdd_i) over the
   // dynamics and behaviour rows, by sweeping each node's tape back with the
   // multipliers (forward-over-reverse).

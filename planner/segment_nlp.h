@@ -29,6 +29,9 @@ struct SegmentSpec {
   double epsilon = 10.0;  ///< output convergence rate of Constraint 7, 1/s
   double torque_weight = 1.0;  ///< cost weight on sum of u_i^2 (eq. 6)
   double time_weight = 0.0;    ///< optional cost weight on T, (N m)^2 / s
+  /// Optional cost weight on each joint's speed squared at every node,
+  /// (N m s / rad)^2: sum_i sum_j w_j qd_ij^2 beside the torque term.
+  double velocity_weight = 0.0;
   /// Constraint 4 and 5 bounds.
   JointVec<double> q_lower, q_upper, qd_limit, qdd_limit, u_limit;
   bool end_at_rest = false;  ///< qd_N = 0

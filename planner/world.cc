@@ -31,7 +31,8 @@ bool PlannerOptions::IsValid(std::string* error) const {
   std::string range;  // a quantity's own message (common/quantities.h)
   const bool in_ranges =
       CheckInRange(kNumNodes, num_nodes, &range) && CheckInRange(kOutputRate, epsilon, &range) &&
-      CheckInRange(kTimeWeight, time_weight, &range) && CheckInRange(kBladeFriction, mu, &range) &&
+      CheckInRange(kTimeWeight, time_weight, &range) && CheckInRange(kVelocityWeight, velocity_weight, &range) &&
+      CheckInRange(kBladeFriction, mu, &range) &&
       CheckInRange(kScoopPitchRad, scoop_pitch_rad, &range) &&
       CheckInRange(kScoopMaxDurationS, scoop_max_duration_s, &range) &&
       CheckInRange(kScoopApproachM, scoop_approach_m, &range) && CheckInRange(kScoopPressM, scoop_press_m, &range) &&

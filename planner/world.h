@@ -54,6 +54,16 @@ struct PlannerOptions {
   int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
   double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
   double time_weight = 0.0;     ///< cost on T besides sum u^2; 0 = the paper's eq. (6)
+  /// Cost on joint speed besides sum u^2, (N m s / rad)^2 per (rad/s)^2 at
+  /// each node: w sum_i |qd_i|^2. The torque cost alone barely sees the
+  /// light wrist, so its optimum is flat there and the wrist wandered (joints
+  /// 4-6 travelled 7-14 rad in go_to for a net 0.1-1.7 rad, and at the
+  /// grill's far corner (0.91, 0.22) swept the blade into the right wall).
+  /// A small speed term makes the optimum unique and direct: at 5, go_to's
+  /// wrist travels 1.5-1.7 rad for a net 0.9-1.4 rad and turn_back's 3.3-4.0
+  /// for 2.9-3.6 (at 0: 11.3 and 11.2), and Ipopt needs fewer iterations.
+  /// 0 is the paper's eq. (6).
+  double velocity_weight = 5.0;
   double mu = 0.4;              ///< friction coefficient the cone uses (the blade's)
   ConeModel cone = ConeModel::kPhysical;
   double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10

@@ -62,6 +62,30 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
     if (s.planner.*k.spec) planner[k.key] = *(s.planner.*k.spec);
   }
   report["planner"] = planner;
+  report["realism"] = RealismProfileJson(s.realism);
+  // What the robot is told: the scenario's belief with its defaults named.
+  {
+    const trials::Belief b = TrialBelief(s, 0);
+    auto told = [](const std::optional<double>& set, double resolved, const char* by_default) {
+      nlohmann::json j;
+      if (set) {
+        j = {{"value", *set}, {"source", "belief"}};
+      } else if (!std::isnan(resolved)) {
+        j = {{"value", resolved}, {"source", by_default}};
+      } else {
+        j = {{"value", nullptr}, {"source", by_default}};
+      }
+      return j;
+    };
+    report["belief"] = {
+        {"blade_friction", told(s.belief.blade_friction, b.blade_friction,
+                                s.perturb.blade_friction ? "the low end of perturb.blade_friction" : "the model's")},
+        {"grill_friction", told(s.belief.grill_friction, NAN, "the model's")},
+        {"burger_mass_kg", told(s.belief.burger_mass_kg, NAN, "the model's")},
+        {"burger_diameter_m", told(s.belief.burger_diameter_m, NAN, "the model's")},
+        {"burger_thickness_m", told(s.belief.burger_thickness_m, NAN, "the model's")},
+        {"grill_height_m", told(s.belief.grill_height_m, NAN, "each location's z")}};
+  }
   report["trials_expected"] = DrawTrials(s).size();
   report["trials_finished"] = finished;
   if (s.behavior == Behavior::kFlip) {
@@ -256,6 +280,41 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   return report;
 }
 
+// The realism profile and the belief, as stated under the table.
+static std::string WorldAndBelief(const nlohmann::json& r) {
+  std::ostringstream md;
+  if (r.contains("realism")) {
+    const nlohmann::json& p = r["realism"];
+    md << "Realism profile `" << p.value("profile", "?") << "`";
+    if (p.value("profile", "") != "ideal") {
+      md << " (per trial: camera calibration off by " << 1e3 * p.value("camera_position_sigma_m", 0.0) << " mm and "
+         << p.value("camera_rotation_sigma_rad", 0.0) * 180 / M_PI << " deg one sigma, pixel noise "
+         << p.value("pixel_noise_grey", 0.0) << " grey levels, exposure +-" << 100 * p.value("exposure_variation", 0.0)
+         << " %; encoder noise " << p.value("encoder_noise_rad", 0.0) << " rad, servo delay "
+         << p["control_delay_steps"][0].dump() << "-" << p["control_delay_steps"][1].dump()
+         << " ms; link masses +-" << 100 * p.value("link_mass_variation", 0.0) << " %, centres of mass +-"
+         << 1e3 * p.value("link_com_offset_m", 0.0) << " mm, joint friction; patty thickness "
+         << 1e3 * p["burger_thickness_m"][0].get<double>() << "-" << 1e3 * p["burger_thickness_m"][1].get<double>()
+         << " mm; each trial's draw is under `realism` in `trials.jsonl`)";
+    } else {
+      md << " (exact sensing without delay, the arm, camera and patty as the MJCF draws them)";
+    }
+    md << ". ";
+  }
+  if (r.contains("belief")) {
+    md << "The robot is told:";
+    const char* sep = " ";
+    for (const auto& [key, v] : r["belief"].items()) {
+      md << sep << key << " " << (v["value"].is_null() ? std::string() : v["value"].dump() + " ")
+         << "(" << v.value("source", "") << ")";
+      sep = "; ";
+    }
+    md << "; the simulated world is each trial's draw, which the planner, the landing aim, the controller and the "
+          "detector never see.";
+  }
+  return md.str();
+}
+
 std::string ReportMarkdown(const nlohmann::json& r) {
   std::ostringstream md;
   md << "# " << r.value("scenario", "?") << "\n\n";
@@ -293,6 +352,7 @@ std::string ReportMarkdown(const nlohmann::json& r) {
           "succeeded, its flip (either rule) only if its pickup did. Each trial record in `trials.jsonl` keeps "
           "every judge's own verdict; `report.json` counts those too, under `alone`.\n\n";
     md << SuccessRules(r) << "\n\n";
+    md << WorldAndBelief(r) << "\n\n";
   } else {
     md << "| leg | from (m) | to (m) | success | slip median / max (mm) | target error median / max (mm) | "
           "tracking error max (mm) |\n|---|---|---|---|---|---|---|\n";

@@ -90,6 +90,9 @@ spatula_test(trials_planner_world_test
 spatula_test(trials_landing_aim_test
   SOURCES trials/landing_aim_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_belief_test
+  SOURCES trials/belief_test.cc
+  LABELS integration LIBS spatula::trials)
 spatula_test(trials_realism_test
   SOURCES trials/realism_test.cc
   LABELS unit LIBS spatula::trials)

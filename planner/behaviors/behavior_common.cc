@@ -17,6 +17,7 @@ SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, s
   spec.t_max_s = t_max_s;
   spec.epsilon = options.epsilon;
   spec.time_weight = options.time_weight;
+  spec.velocity_weight = options.velocity_weight;
   spec.q_lower = world.robot.q_min();
   spec.q_upper = world.robot.q_max();
   spec.qd_limit = world.qd_limit_rad_s;

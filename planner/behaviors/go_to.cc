@@ -1,9 +1,19 @@
 // Go to burger (Section II-D2, Constraint 10): from the start configuration to
 // the scoop-ready pose, blade pitched by o*_y with its tip at the burger's edge.
+#include <algorithm>
+
 #include "planner/behaviors/behavior_common.h"
 #include "planner/constraints.h"
 
 namespace spatula::planner {
+namespace {
+
+// Height above the grill top the blade keeps until it comes down onto the
+// patty, m: above the grill's side walls (the lowest, wall_right, stands 5 cm
+// above the grill top) with 5 mm to spare.
+constexpr double kGrillClearanceM = 0.055;
+
+}  // namespace
 
 BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptions& options,
                                    const BurgerParams& burger, const Eigen::Vector3d& p_b) {
@@ -45,6 +55,15 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
   // Keep the blade out of the grill on the way (its tip touches it at the end).
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                targets.grill_height_m, world.blade_length_m,
+                                               world.blade_width_m));
+  // A corridor: from home, in front of the grill, the blade first rises
+  // clear of the grill's front edge and side walls and comes down onto the
+  // patty only over the last quarter of the motion. Without it the direct
+  // path (PlannerOptions::velocity_weight) cut low across the front edge and
+  // the blade caught on it at locations near the front (x 0.58-0.69 m).
+  const int descent_nodes = std::max(2, spec.num_nodes / 4);
+  spec.constraints.push_back(BladeCornersAbove("blade clear of the grill's edges", NodeRange(1, last - descent_nodes),
+                                               targets.grill_height_m + kGrillClearanceM, world.blade_length_m,
                                                world.blade_width_m));
   internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
   return problem;

@@ -91,6 +91,29 @@ TEST(ReportChainTest, PickupAndFlipCountOnlyAfterTheStageBeforeThemSucceeded) {
                             "its scoop succeeded, its flip (either rule) only if its pickup did."));
 }
 
+TEST(ReportChainTest, ReportsNameTheRealismProfileAndTheBelief) {
+  const std::string base = std::string(kFlipScenario) + "perturb:\n  blade_friction: [0.3, 0.5]\n";
+  std::string error;
+  std::optional<Scenario> paper = ParseScenario(base, "p.yaml", &error);
+  ASSERT_TRUE(paper) << error;
+  nlohmann::json r = BuildReport(*paper, {FlipRecord(0, true, true, true, true, nullptr)});
+  EXPECT_EQ(r["realism"]["profile"], "paper");
+  EXPECT_EQ(r["belief"]["blade_friction"]["value"], 0.3);
+  EXPECT_EQ(r["belief"]["blade_friction"]["source"], "the low end of perturb.blade_friction");
+  EXPECT_EQ(r["belief"]["grill_height_m"]["source"], "each location's z");
+  std::string md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("Realism profile `paper` (per trial: camera calibration off by 2 mm"));
+  EXPECT_THAT(md, HasSubstr("The robot is told: blade_friction 0.3 (the low end of perturb.blade_friction)"));
+
+  std::optional<Scenario> ideal = ParseScenario(base + "realism: ideal\nbelief:\n  grill_friction: 0.6\n", "i.yaml",
+                                                &error);
+  ASSERT_TRUE(ideal) << error;
+  r = BuildReport(*ideal, {FlipRecord(0, true, true, true, true, nullptr)});
+  md = ReportMarkdown(r);
+  EXPECT_THAT(md, HasSubstr("Realism profile `ideal` (exact sensing without delay"));
+  EXPECT_THAT(md, HasSubstr("grill_friction 0.6 (belief)"));
+}
+
 TEST(ReportChainTest, MarkdownStatesTheThresholdsTheRunWasJudgedBy) {
   Scenario s = Parse(kFlipScenario);
   s.landing_margin_m = 0.04;

@@ -441,3 +441,119 @@ TEST(ReportTest, CountsEachJudgePerLocationLikeTableI) {
 
 }  // namespace
 }  // namespace spatula::scenarios
+
+namespace spatula::scenarios {
+namespace {
+
+std::optional<Scenario> Parse(const std::string& text) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(text, "s.yaml", &error);
+  EXPECT_TRUE(s.has_value()) << error;
+  return s;
+}
+
+TEST(ScenarioBeliefTest, TheDefaultBeliefIsTheLowEndOfTheBladeRangeAndTheRowsGrill) {
+  const std::optional<Scenario> s = Parse(kGood);
+  ASSERT_TRUE(s);
+  const trials::Belief b0 = TrialBelief(*s, 0), b1 = TrialBelief(*s, 1);
+  EXPECT_DOUBLE_EQ(b0.blade_friction, 0.35);  // perturb.blade_friction: [0.35, 0.5]
+  EXPECT_DOUBLE_EQ(b0.grill_height_m, 0.073);
+  EXPECT_DOUBLE_EQ(b1.grill_height_m, 0.072);
+  // The rest: the model's (NaN until a trial resolves it).
+  EXPECT_TRUE(std::isnan(b0.grill_friction));
+  EXPECT_TRUE(std::isnan(b0.burger_mass_kg));
+  EXPECT_TRUE(std::isnan(b0.burger_thickness_m));
+  // A scenario without a blade range believes the model's blade.
+  const std::optional<Scenario> none = Parse(Replace(kGood, "  blade_friction: [0.35, 0.5]\n", ""));
+  ASSERT_TRUE(none);
+  EXPECT_TRUE(std::isnan(TrialBelief(*none, 0).blade_friction));
+}
+
+TEST(ScenarioBeliefTest, ABeliefSectionSetsEachValue) {
+  const std::optional<Scenario> s =
+      Parse(std::string(kGood) + "belief:\n  blade_friction: 0.3\n  grill_friction: 0.6\n  burger_mass_kg: 0.1\n"
+                                 "  burger_diameter_m: 0.1\n  burger_thickness_m: 0.014\n  grill_height_m: 0.0725\n");
+  ASSERT_TRUE(s);
+  const trials::Belief b = TrialBelief(*s, 0);
+  EXPECT_DOUBLE_EQ(b.blade_friction, 0.3);
+  EXPECT_DOUBLE_EQ(b.grill_friction, 0.6);
+  EXPECT_DOUBLE_EQ(b.burger_mass_kg, 0.1);
+  EXPECT_DOUBLE_EQ(b.burger_diameter_m, 0.1);
+  EXPECT_DOUBLE_EQ(b.burger_thickness_m, 0.014);
+  EXPECT_DOUBLE_EQ(b.grill_height_m, 0.0725);  // for every row
+  EXPECT_DOUBLE_EQ(TrialBelief(*s, 1).grill_height_m, 0.0725);
+  // It is part of what --resume checks.
+  EXPECT_NE(ScenarioFingerprint(*s), ScenarioFingerprint(*Parse(kGood)));
+
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "belief:\n  blade_friction: 7\n"),
+              StartsWith("bad.yaml:15:19: belief.blade_friction: blade_friction = 7 is out of range [0.05, 2]"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "belief:\n  blade_fricton: 0.3\n"),
+              AllOf(HasSubstr("belief.blade_fricton: unknown key (did you mean 'blade_friction'?)"),
+                    HasSubstr("allowed: blade_friction, grill_friction")));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "belief: 0.3\n"), HasSubstr("belief: expected a mapping, got '0.3'"));
+}
+
+TEST(ScenarioRealismTest, ProfilesByNameAndOverrides) {
+  const std::optional<Scenario> by_default = Parse(kGood);
+  ASSERT_TRUE(by_default);
+  EXPECT_EQ(by_default->realism.name, "paper");
+  const std::optional<Scenario> ideal = Parse(std::string(kGood) + "realism: ideal\n");
+  ASSERT_TRUE(ideal);
+  EXPECT_EQ(ideal->realism.name, "ideal");
+  EXPECT_EQ(ideal->realism.pixel_noise_grey, 0);
+  EXPECT_NE(ScenarioFingerprint(*ideal), ScenarioFingerprint(*by_default));
+
+  const std::optional<Scenario> mixed = Parse(std::string(kGood) +
+                                              "realism:\n  profile: ideal\n  pixel_noise_grey: 4\n"
+                                              "  control_delay_steps: [1, 3]\n  burger_thickness_m: [0.013, 0.017]\n"
+                                              "  velocity_from_encoder: true\n");
+  ASSERT_TRUE(mixed);
+  EXPECT_EQ(mixed->realism.name, "ideal+overrides");
+  EXPECT_EQ(mixed->realism.pixel_noise_grey, 4);
+  EXPECT_EQ(mixed->realism.control_delay_min_steps, 1);
+  EXPECT_EQ(mixed->realism.control_delay_max_steps, 3);
+  EXPECT_DOUBLE_EQ(mixed->realism.burger_thickness_lo_m, 0.013);
+  EXPECT_DOUBLE_EQ(mixed->realism.burger_thickness_hi_m, 0.017);
+  EXPECT_TRUE(mixed->realism.velocity_from_encoder);
+  EXPECT_EQ(mixed->realism.camera_position_sigma_m, 0);  // the rest is ideal's
+  // Without `profile:` the overrides start from paper.
+  const std::optional<Scenario> paper = Parse(std::string(kGood) + "realism:\n  pixel_noise_grey: 1\n");
+  ASSERT_TRUE(paper);
+  EXPECT_EQ(paper->realism.pixel_noise_grey, 1);
+  EXPECT_EQ(paper->realism.camera_position_sigma_m, trials::PaperProfile().camera_position_sigma_m);
+
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "realism: perfect\n"),
+              HasSubstr("realism: 'perfect' is not a realism profile; allowed: paper, ideal"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  pixel_noise_grey: 50\n"),
+              HasSubstr("realism.pixel_noise_grey: pixel_noise_grey = 50 grey levels is out of range [0, 20]"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  control_delay_steps: [3, 1]\n"),
+              HasSubstr("realism.control_delay_steps: [3, 1] is inverted"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  control_delay_steps: 11\n"),
+              HasSubstr("realism.control_delay_steps: control_delay_steps = 11 is out of range [0, 10]"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  pixel_nose_grey: 1\n"),
+              HasSubstr("unknown key (did you mean 'pixel_noise_grey'?)"));
+}
+
+TEST(ScenarioRealismTest, EachTrialDrawsFromTheProfileIntoItsTruth) {
+  const std::optional<Scenario> paper = Parse(kGood);
+  const std::optional<Scenario> ideal = Parse(std::string(kGood) + "realism: ideal\n");
+  ASSERT_TRUE(paper && ideal);
+  const std::vector<TrialSpec> p = DrawTrials(*paper), i = DrawTrials(*ideal);
+  ASSERT_EQ(p.size(), i.size());
+  // The scenario's own draws are the same whatever the profile...
+  EXPECT_EQ(p[0].offset_m, i[0].offset_m);
+  EXPECT_EQ(p[0].world.blade_friction, i[0].world.blade_friction);
+  // ...and the paper profile's arm, camera and patty are in the truth.
+  EXPECT_NE(p[0].world.link_mass_scale[0], 1.0);
+  EXPECT_NE(p[0].world.camera_offset_m, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(std::isnan(p[0].world.burger_thickness_m));
+  EXPECT_GE(p[0].realism.sensing.control_delay_steps, 1);
+  EXPECT_EQ(i[0].world.link_mass_scale[0], 1.0);
+  EXPECT_EQ(i[0].world.camera_offset_m, Eigen::Vector3d::Zero());
+  EXPECT_EQ(i[0].realism.sensing.control_delay_steps, 0);
+  // Deterministic: the same scenario draws the same.
+  EXPECT_EQ(DrawTrials(*paper)[1].world.link_mass_scale, p[1].world.link_mass_scale);
+}
+
+}  // namespace
+}  // namespace spatula::scenarios

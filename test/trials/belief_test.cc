@@ -1,0 +1,209 @@
+// Truth and belief apart: what the planner, the landing aim, the controller
+// and the detector are given does not depend on the simulated world, and the
+// harness still fails a plan made for the wrong world.
+#include "trials/belief.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "sim/perturbation.h"
+#include "test/test_models.h"
+#include "trials/camera_locator.h"
+#include "trials/flip_trial.h"
+#include "trials/realism.h"
+#include "trials/trial_record.h"
+#include "trials/translate_trial.h"
+
+namespace spatula::trials {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Table I, row 8.
+const Eigen::Vector3d kBurger(0.73, -0.18, 0.072);
+
+TEST(BeliefTest, TheBelievedModelTakesTheBeliefAndResolvesTheRest) {
+  std::string error;
+  sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  Belief belief;
+  belief.blade_friction = 0.3;
+  belief.burger_thickness_m = 0.012;
+  belief.grill_height_m = 0.074;
+  sim::KitchenLayout layout;
+  Belief resolved;
+  ASSERT_TRUE(MakeBelievedModel(model.get(), "kitchen.xml", belief, &layout, &resolved, &error)) << error;
+  EXPECT_DOUBLE_EQ(resolved.blade_friction, 0.3);
+  EXPECT_DOUBLE_EQ(resolved.burger_thickness_m, 0.012);
+  EXPECT_NEAR(resolved.grill_height_m, 0.074, 1e-12);
+  EXPECT_NEAR(layout.grill_height_m, 0.074, 1e-12);
+  // The rest is the model's own.
+  const sim::BurgerSpec nominal = sim::BurgerFromModel(sim::LoadModelFromFile(test::KitchenModelPath(), &error).get());
+  EXPECT_DOUBLE_EQ(resolved.burger_mass_kg, nominal.mass_kg);
+  EXPECT_DOUBLE_EQ(resolved.burger_diameter_m, nominal.diameter_m);
+  EXPECT_FALSE(std::isnan(resolved.grill_friction));
+
+  belief.blade_friction = 7;
+  EXPECT_FALSE(MakeBelievedModel(model.get(), "kitchen.xml", belief, &layout, &resolved, &error));
+  EXPECT_EQ(error, "belief: blade_friction = 7 is out of range [0.05, 2]");
+}
+
+// The planner, the landing aim and the controller get no true value: two
+// trials whose true worlds are wildly apart (a blade of ice against one of
+// rubber, a patty of 40 g against one of 400 g, a grill 4 mm off, the arm as
+// built 20 % heavier or lighter) but whose belief is the same plan the very
+// same motion; the simulated worlds, told apart by what the burger did,
+// are not the same.
+TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
+  auto trial = [](double blade_friction, double grill_friction, double mass_kg, double grill_offset_m, double link_scale) {
+    FlipTrialOptions options;
+    options.burger_p_W = kBurger + Eigen::Vector3d(0, 0, grill_offset_m);
+    options.belief.grill_height_m = kBurger.z();
+    options.belief.blade_friction = 0.35;
+    options.perturbation.grill_height_offset_m = grill_offset_m;
+    options.perturbation.blade_friction = blade_friction;
+    options.perturbation.grill_friction = grill_friction;
+    options.perturbation.burger_mass_kg = mass_kg;
+    options.perturbation.link_mass_scale.fill(link_scale);
+    return RunFlipTrial(test::KitchenModelPath(), options);
+  };
+  const FlipTrialResult a = trial(0.05, 1.5, 0.04, -0.004, 0.8);
+  const FlipTrialResult b = trial(2.0, 0.1, 0.40, 0.004, 1.2);
+  ASSERT_EQ(a.status, FlipTrialResult::Status::kOk) << a.message;
+  ASSERT_EQ(b.status, FlipTrialResult::Status::kOk) << b.message;
+  // The same belief, resolved.
+  EXPECT_EQ(BeliefToJson(a.belief), BeliefToJson(b.belief));
+  EXPECT_DOUBLE_EQ(a.belief.blade_friction, 0.35);
+  // The same plan: every segment's solve, duration and iterations, the same
+  // landing aim (its forward model runs in the believed world), the same
+  // trajectory the controller was given.
+  ASSERT_EQ(a.planning.size(), b.planning.size());
+  for (size_t k = 0; k < a.planning.size(); ++k) {
+    EXPECT_EQ(a.planning[k].name, b.planning[k].name);
+    EXPECT_EQ(a.planning[k].iterations, b.planning[k].iterations) << a.planning[k].name;
+    EXPECT_EQ(a.planning[k].duration_s, b.planning[k].duration_s) << a.planning[k].name;
+  }
+  EXPECT_EQ(a.landing_aim.aim_offset_W, b.landing_aim.aim_offset_W);
+  EXPECT_EQ(a.landing_aim.predicted_miss_W, b.landing_aim.predicted_miss_W);
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  ASSERT_FALSE(a.tracking.records.empty());
+  ASSERT_FALSE(b.tracking.records.empty());
+  ASSERT_EQ(a.tracking.records.size(), b.tracking.records.size());
+  for (size_t k = 0; k < a.tracking.records.size(); k += 25) {
+    EXPECT_EQ(a.tracking.records[k].q_desired, b.tracking.records[k].q_desired) << "record " << k;
+  }
+  // ...and two different worlds under it.
+  EXPECT_NE(a.scoop.p_SB, b.scoop.p_SB);
+}
+
+// A flip planned for a burger 6 cm from where it lies (a detector gone
+// wrong) misses, in the paper's imperfect cell as in the ideal one: the
+// harness can still fail a bad plan.
+TEST(BeliefTest, AFlipPlannedForTheWrongLocationFails) {
+  FlipTrialOptions options;
+  options.burger_p_W = kBurger;
+  options.belief.blade_friction = 0.35;
+  const RealismDraw draw = DrawRealism(PaperProfile(), 5);
+  AddToTruth(draw, &options.perturbation);
+  options.tracker.sensing = draw.sensing;
+  options.locate_burger = [](const mjModel*, mjData*, const mjModel*, const sim::KitchenLayout&, Eigen::Vector3d* p_b,
+                             std::string* message) {
+    *p_b = kBurger + Eigen::Vector3d(0.06, 0.0, 0.0);
+    *message = "a detector 6 cm off";
+    return true;
+  };
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
+  ASSERT_TRUE(r.burger_planned_W.has_value());
+  EXPECT_NEAR((*r.burger_planned_W - kBurger).head<2>().norm(), 0.06, 1e-12);
+  const nlohmann::json j = TrialResultToJson(r);
+  EXPECT_FALSE(j["chain"]["flip"].get<bool>()) << j.dump(2);
+  EXPECT_FALSE(j["failed_stage"].is_null());
+}
+
+// The robot can see every burger: with the arm at home (parked out of the
+// camera's view of the grill) a patty lying where the former home's blade
+// hung over the grill, near (0.62, 0.03), is found; with the arm held in
+// that former pose it is not.
+TEST(BeliefTest, ABurgerUnderTheFormerHomeBladeIsDetectedFromHome) {
+  std::string error;
+  sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  sim::KitchenLayout layout;
+  ASSERT_TRUE(sim::ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
+  const Eigen::Vector3d p_b(0.62, 0.03, layout.grill_height_m);
+  sim::DataPtr data = sim::MakeData(model.get());
+  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
+  sim::PlaceBurgerFlat(model.get(), data.get(), layout, p_b, sim::BurgerFromModel(model.get()).thickness_m);
+  const BurgerLocator locate = MakeCameraLocator("");
+  Eigen::Vector3d found;
+  std::string message;
+  ASSERT_TRUE(locate(model.get(), data.get(), model.get(), layout, &found, &message)) << message;
+  EXPECT_LT((found - p_b).norm(), 0.002) << message;
+
+  const double former_home[] = {0, 0.11, 0.92, 0, -1.03, 0};
+  for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = former_home[j];
+  EXPECT_FALSE(locate(model.get(), data.get(), model.get(), layout, &found, &message));
+  EXPECT_THAT(message, HasSubstr("no burger found"));
+}
+
+// The detector uses the calibrated camera (the believed world's), not where
+// the camera truly is: a camera truly 1 cm off its calibration moves the
+// detection by about that much.
+TEST(BeliefTest, TheDetectorDoesNotKnowWhereTheCameraTrulyIs) {
+  std::string error;
+  sim::ModelPtr truth = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(truth, nullptr) << error;
+  sim::ModelPtr believed(mj_copyModel(nullptr, truth.get()));
+  sim::KitchenLayout layout;
+  ASSERT_TRUE(sim::ResolveKitchenLayout(truth.get(), "kitchen.xml", &layout, &error)) << error;
+  sim::WorldPerturbation p;
+  p.camera_offset_m = Eigen::Vector3d(0.01, 0, 0);
+  ASSERT_TRUE(sim::ApplyWorldPerturbation(truth.get(), layout, p, &error)) << error;
+  const Eigen::Vector3d p_b(0.75, -0.15, layout.grill_height_m);
+  sim::DataPtr data = sim::MakeData(truth.get());
+  mj_resetDataKeyframe(truth.get(), data.get(), layout.home_key_id);
+  sim::PlaceBurgerFlat(truth.get(), data.get(), layout, p_b, sim::BurgerFromModel(truth.get()).thickness_m);
+  Eigen::Vector3d found;
+  std::string message;
+  ASSERT_TRUE(MakeCameraLocator("")(truth.get(), data.get(), believed.get(), layout, &found, &message)) << message;
+  // Seen by a camera moved +1 cm in x, the patty appears 1 cm further in -x.
+  EXPECT_NEAR(found.x() - p_b.x(), -0.01, 0.002) << message;
+  EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
+}
+
+// Under the paper profile too, a fast carry planned without the cone makes
+// the burger slip, and one planned with it holds.
+TEST(BeliefTest, UnderThePaperProfileAFastCarryWithoutTheConeSlips) {
+  auto carry = [](bool cone) {
+    TranslateTrialOptions options;
+    options.waypoints = {Eigen::Vector3d(0.65, -0.30, 0.122), Eigen::Vector3d(0.80, -0.10, 0.122)};
+    options.perturbation.blade_friction = 0.4;
+    options.belief.blade_friction = 0.4;
+    const RealismDraw draw = DrawRealism(PaperProfile(), 3);
+    AddToTruth(draw, &options.perturbation);
+    options.tracker.sensing = draw.sensing;
+    options.planner.translate_cone = cone;
+    if (!cone) {
+      options.planner.time_weight = 1e6;  // as fast as the arm allows
+      options.friction_safety = 1.0;
+    }
+    return RunTranslateTrial(test::KitchenModelPath(), options);
+  };
+  const TranslateTrialResult fast = carry(false);
+  ASSERT_EQ(fast.status, FlipTrialResult::Status::kOk) << fast.message;
+  ASSERT_EQ(fast.legs.size(), 1u);
+  EXPECT_FALSE(fast.legs[0].verdict.success) << fast.legs[0].verdict.message;
+  EXPECT_GT(fast.legs[0].verdict.slip_m, fast.legs[0].verdict.max_slip_m) << fast.legs[0].verdict.message;
+  const TranslateTrialResult held = carry(true);
+  ASSERT_EQ(held.status, FlipTrialResult::Status::kOk) << held.message;
+  ASSERT_EQ(held.legs.size(), 1u);
+  EXPECT_TRUE(held.legs[0].verdict.success) << held.legs[0].verdict.message;
+}
+
+}  // namespace
+}  // namespace spatula::trials
