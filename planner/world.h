@@ -75,8 +75,11 @@ struct PlannerOptions {
   /// a 2 cm approach, below) succeeded 21/30 at 0.8 s (the earlier default),
   /// 29/30 at 0.6 s and 30/30 at 0.5 and 0.4 s, and the patty ended 6.3,
   /// 4.9, 4.2 and 3.8 cm ahead of the blade centre (median). Table I:
-  /// 100/100 at 0.5 s.
-  double scoop_max_duration_s = 0.5;
+  /// 100/100 at 0.5 s. Under the paper realism profile, scenarios/stress.yaml
+  /// (which draws grills barely stickier than the blade, friction ratio down
+  /// to about 1) scooped 44/50 at 0.5 s, the six failures all at a grill /
+  /// blade ratio of 1.3 or less, and 49/50 at 0.35 s (flips 42 -> 45/50).
+  double scoop_max_duration_s = 0.35;
   /// Scoop approach, m: the scoop-ready tip stops this far short of the
   /// burger's edge (0, the default, is Constraint 10: tip at the edge), so
   /// that the blade meets the patty already moving. It mattered for the slow

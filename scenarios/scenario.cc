@@ -507,13 +507,15 @@ bool CheckReachable(const Scenario& s, std::string* error) {
   return true;
 }
 
-const std::array<PlannerSetting, 3>& PlannerSettings() {
-  static const std::array<PlannerSetting, 3> kSettings = {{
+const std::array<PlannerSetting, 4>& PlannerSettings() {
+  static const std::array<PlannerSetting, 4> kSettings = {{
       {kFlipMaxHeightM.name, &PlannerSpec::flip_max_height_m, &planner::PlannerOptions::flip_max_height_m,
        &kFlipMaxHeightM},
       {kFlipContactFraction.name, &PlannerSpec::flip_contact_fraction,
        &planner::PlannerOptions::flip_contact_fraction, &kFlipContactFraction},
       {kScoopPressM.name, &PlannerSpec::scoop_press_m, &planner::PlannerOptions::scoop_press_m, &kScoopPressM},
+      {kScoopMaxDurationS.name, &PlannerSpec::scoop_max_duration_s, &planner::PlannerOptions::scoop_max_duration_s,
+       &kScoopMaxDurationS},
   }};
   return kSettings;
 }

@@ -51,6 +51,7 @@ struct PlannerSpec {
   std::optional<double> flip_max_height_m;      ///< cap on the blade's height above the grill in the flip, m
   std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
   std::optional<double> scoop_press_m;          ///< blade planned this far below the told grill, m
+  std::optional<double> scoop_max_duration_s;   ///< upper bound on the scoop's duration, s
 };
 
 /// One `planner:` key of a scenario file: the PlannerSpec field it fills, the
@@ -64,7 +65,7 @@ struct PlannerSetting {
 };
 /// Every `planner:` key; parsing, the fingerprint, the reports and the runner
 /// all go through this list.
-const std::array<PlannerSetting, 3>& PlannerSettings();
+const std::array<PlannerSetting, 4>& PlannerSettings();
 
 enum class Behavior { kFlip, kTranslate };
 const char* BehaviorName(Behavior b);

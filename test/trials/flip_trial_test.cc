@@ -118,13 +118,14 @@ TEST_F(PlannedTrialTest, ScoopStoppedShortLeavesTheBurgerOnTheGrill) {
   EXPECT_FALSE(r.pickup.success);
   EXPECT_TRUE(r.pickup.touches_grill);
   // At 30 % the tip has just slid under the rim (the scoop advances from the
-  // burger's edge): the burger is nudged but stays on the grill, in place.
+  // burger's edge): the burger is nudged but stays on the grill, in place,
+  // its rim propped on the tip (measured 2.0 mm up with the 0.35 s scoop).
   constexpr double kNudgeM = 0.02;
   Eigen::Vector3d p_WB;
   ReadBurgerPose(data_.get(), layout_, &p_WB, nullptr);
   EXPECT_NEAR(p_WB.x(), kTableIBurger.x(), kNudgeM);
   EXPECT_NEAR(p_WB.y(), kTableIBurger.y(), kNudgeM);
-  EXPECT_NEAR(p_WB.z(), kTableIBurger.z() + 0.0075, 0.002);  // resting on the grill
+  EXPECT_NEAR(p_WB.z(), kTableIBurger.z() + 0.0075, 0.003);  // on the grill
 }
 
 // From `q0`, a smooth 1.5 s move that lowers the wrist into the grill's
