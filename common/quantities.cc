@@ -25,4 +25,8 @@ bool CheckInRange(const Quantity& q, double value, std::string* error) {
   return why.empty();
 }
 
+bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
+  return std::isnan(value) || CheckInRange(quantity, value, error);
+}
+
 }  // namespace spatula

@@ -90,5 +90,7 @@ std::string RangeText(const Quantity& quantity);
 /// "blade_friction = nan is not a finite number; allowed: [0.05, 2]",
 /// "num_nodes = 20 is not odd; allowed: odd integers in [5, 61]".
 bool CheckInRange(const Quantity& quantity, double value, std::string* error);
+/// NaN (an optional value left unset: "the model's") or CheckInRange.
+bool NanOrInRange(const Quantity& quantity, double value, std::string* error);
 
 }  // namespace spatula

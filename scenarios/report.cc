@@ -66,25 +66,21 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
   // What the robot is told: the scenario's belief with its defaults named.
   {
     const trials::Belief b = TrialBelief(s, 0);
-    auto told = [](const std::optional<double>& set, double resolved, const char* by_default) {
-      nlohmann::json j;
-      if (set) {
-        j = {{"value", *set}, {"source", "belief"}};
-      } else if (!std::isnan(resolved)) {
-        j = {{"value", resolved}, {"source", by_default}};
-      } else {
-        j = {{"value", nullptr}, {"source", by_default}};
-      }
-      return j;
+    // The file's value, else the default TrialBelief filled in (grill height:
+    // per location), else the model's.
+    auto told = [](double set, double by_default, const char* source) -> nlohmann::json {
+      if (!std::isnan(set)) return {{"value", set}, {"source", "belief"}};
+      return {{"value", std::isnan(by_default) ? nlohmann::json() : nlohmann::json(by_default)}, {"source", source}};
     };
+    const trials::Belief& f = s.belief;
     report["belief"] = {
-        {"blade_friction", told(s.belief.blade_friction, b.blade_friction,
+        {"blade_friction", told(f.blade_friction, b.blade_friction,
                                 s.perturb.blade_friction ? "the low end of perturb.blade_friction" : "the model's")},
-        {"grill_friction", told(s.belief.grill_friction, NAN, "the model's")},
-        {"burger_mass_kg", told(s.belief.burger_mass_kg, NAN, "the model's")},
-        {"burger_diameter_m", told(s.belief.burger_diameter_m, NAN, "the model's")},
-        {"burger_thickness_m", told(s.belief.burger_thickness_m, NAN, "the model's")},
-        {"grill_height_m", told(s.belief.grill_height_m, NAN, "each location's z")}};
+        {"grill_friction", told(f.grill_friction, NAN, "the model's")},
+        {"burger_mass_kg", told(f.burger_mass_kg, NAN, "the model's")},
+        {"burger_diameter_m", told(f.burger_diameter_m, NAN, "the model's")},
+        {"burger_thickness_m", told(f.burger_thickness_m, NAN, "the model's")},
+        {"grill_height_m", told(f.grill_height_m, NAN, "each location's z")}};
   }
   report["trials_expected"] = DrawTrials(s).size();
   report["trials_finished"] = finished;

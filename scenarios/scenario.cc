@@ -246,18 +246,16 @@ std::vector<Eigen::Vector3d> Points(const YAML::Node& node, const std::string& f
 
 // belief: {blade_friction, grill_friction, burger_mass_kg, burger_diameter_m,
 // burger_thickness_m, grill_height_m}, each one number.
-void ParseBelief(const YAML::Node& b, BeliefSpec* belief) {
+void ParseBelief(const YAML::Node& b, trials::Belief* belief) {
   if (!b.IsMap()) Throw(b, "belief", "expected a mapping, got " + Show(b));
   struct Key {
     const Quantity* quantity;
-    std::optional<double> BeliefSpec::*field;
+    double trials::Belief::*field;
   };
-  const Key keys[] = {{&kBladeFriction, &BeliefSpec::blade_friction},
-                      {&kGrillFriction, &BeliefSpec::grill_friction},
-                      {&kBurgerMassKg, &BeliefSpec::burger_mass_kg},
-                      {&kBurgerDiameterM, &BeliefSpec::burger_diameter_m},
-                      {&kBurgerThicknessM, &BeliefSpec::burger_thickness_m},
-                      {&kBeliefGrillHeightM, &BeliefSpec::grill_height_m}};
+  using B = trials::Belief;
+  const Key keys[] = {{&kBladeFriction, &B::blade_friction},       {&kGrillFriction, &B::grill_friction},
+                      {&kBurgerMassKg, &B::burger_mass_kg},        {&kBurgerDiameterM, &B::burger_diameter_m},
+                      {&kBurgerThicknessM, &B::burger_thickness_m}, {&kBeliefGrillHeightM, &B::grill_height_m}};
   std::vector<std::string> names;
   for (const Key& k : keys) names.push_back(k.quantity->name);
   CheckKeys(b, "belief.", names);
@@ -521,20 +519,12 @@ const std::array<PlannerSetting, 4>& PlannerSettings() {
 }
 
 trials::Belief TrialBelief(const Scenario& s, int location_index) {
-  trials::Belief b;
-  auto set = [](const std::optional<double>& v, double* out) {
-    if (v) *out = *v;
-  };
-  if (s.perturb.blade_friction) b.blade_friction = s.perturb.blade_friction->lo;
-  set(s.belief.blade_friction, &b.blade_friction);
-  set(s.belief.grill_friction, &b.grill_friction);
-  set(s.belief.burger_mass_kg, &b.burger_mass_kg);
-  set(s.belief.burger_diameter_m, &b.burger_diameter_m);
-  set(s.belief.burger_thickness_m, &b.burger_thickness_m);
-  if (s.behavior == Behavior::kFlip && location_index >= 0 && location_index < static_cast<int>(s.locations.size())) {
+  trials::Belief b = s.belief;
+  if (std::isnan(b.blade_friction) && s.perturb.blade_friction) b.blade_friction = s.perturb.blade_friction->lo;
+  if (std::isnan(b.grill_height_m) && s.behavior == Behavior::kFlip && location_index >= 0 &&
+      location_index < static_cast<int>(s.locations.size())) {
     b.grill_height_m = s.locations[location_index].z();
   }
-  set(s.belief.grill_height_m, &b.grill_height_m);
   return b;
 }
 
@@ -575,13 +565,7 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"grill_friction", range(s.perturb.grill_friction)},
                   {"burger_mass_kg", range(s.perturb.burger_mass_kg)},
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
-  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
-  j["belief"] = {{"blade_friction", opt(s.belief.blade_friction)},
-                 {"grill_friction", opt(s.belief.grill_friction)},
-                 {"burger_mass_kg", opt(s.belief.burger_mass_kg)},
-                 {"burger_diameter_m", opt(s.belief.burger_diameter_m)},
-                 {"burger_thickness_m", opt(s.belief.burger_thickness_m)},
-                 {"grill_height_m", opt(s.belief.grill_height_m)}};
+  j["belief"] = trials::BeliefToJson(s.belief);
   j["realism"] = RealismProfileJson(s.realism);
   j["planner"] = nlohmann::json::object();
   for (const PlannerSetting& k : PlannerSettings()) {

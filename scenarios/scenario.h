@@ -31,20 +31,6 @@ struct PerturbSpec {
   std::optional<Range> burger_diameter_m;
 };
 
-/// What the robot is told (trials/belief.h); absent = the default: the
-/// model's nominal burger and grill friction, the row's grill height (each
-/// location's z), and for the blade friction the low end of
-/// perturb.blade_friction (the greasiest blade the scenario draws), else the
-/// model's.
-struct BeliefSpec {
-  std::optional<double> blade_friction;
-  std::optional<double> grill_friction;
-  std::optional<double> burger_mass_kg;
-  std::optional<double> burger_diameter_m;
-  std::optional<double> burger_thickness_m;
-  std::optional<double> grill_height_m;  ///< every location's told grill height, m
-};
-
 /// Planner settings a flip scenario may change (absent = the planner's
 /// defaults, planner/world.h).
 struct PlannerSpec {
@@ -86,7 +72,12 @@ struct Scenario {
   std::vector<Eigen::Vector3d> waypoints;
   std::vector<int> point_lines;  ///< 1-based line of each location or waypoint in the file
   PerturbSpec perturb;
-  BeliefSpec belief;
+  /// What the robot is told, as the file's `belief:` section sets it (NaN:
+  /// absent). TrialBelief fills the defaults: the low end of
+  /// perturb.blade_friction (the greasiest blade the scenario draws) for the
+  /// blade friction, each location's z for the grill height, the model's for
+  /// the rest.
+  trials::Belief belief;
   /// How far the cell is from the ideal world: `realism: paper` (the
   /// default), `ideal`, or a mapping {profile: NAME, FIELD: value, ...}.
   trials::RealismProfile realism = trials::PaperProfile();
@@ -124,7 +115,7 @@ std::optional<std::string> ReadScenarioText(const std::string& path, std::string
 bool CheckReachable(const Scenario& scenario, std::string* error);
 
 /// The belief a trial of `scenario` at location `location_index` is given
-/// (the defaults of BeliefSpec resolved; the model's values stay NaN).
+/// (Scenario::belief with its defaults filled in; the model's values stay NaN).
 trials::Belief TrialBelief(const Scenario& scenario, int location_index);
 
 /// The profile's settings as report.json and the fingerprint name them.

@@ -13,11 +13,6 @@
 namespace spatula::sim {
 namespace {
 
-// NaN (keep the model's value) or within the quantity's range.
-bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
-  return std::isnan(value) || CheckInRange(quantity, value, error);
-}
-
 void SetNumeric(mjModel* m, const char* name, double value) {
   const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
   if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = value;

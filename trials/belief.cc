@@ -8,10 +8,6 @@
 namespace spatula::trials {
 namespace {
 
-bool NanOrInRange(const Quantity& quantity, double value, std::string* error) {
-  return std::isnan(value) || CheckInRange(quantity, value, error);
-}
-
 nlohmann::json Number(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
 
 }  // namespace
