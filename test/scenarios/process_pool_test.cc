@@ -85,6 +85,9 @@ std::vector<PoolJob> MixedJobs() {
       []() -> std::string { ::_exit(3); },
       []() -> std::string {
         NoCoreDump();
+        // Die by the signal itself, as an unhandled crash does, even where a
+        // runtime (a sanitizer's) has installed a handler for it.
+        std::signal(SIGSEGV, SIG_DFL);
         std::raise(SIGSEGV);
         return "survived SIGSEGV";
       },
