@@ -12,8 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "common/atomic_file.h"
 #include "common/stats.h"
+#include "planner/motion_metrics.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -27,6 +29,7 @@ struct BenchArgs {
   std::string out = "bench.json";
   bool quick = false;
   std::vector<std::string> ipopt;
+  planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
 };
 
 struct Samples {
@@ -93,8 +96,49 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> FlipLocations(bool quick, d
 }
 
 // What the pickup-and-flip plans took, per segment and whole.
+struct MotionSamples {
+  std::vector<double> duration_s, wrist_path_rad, wrist_net_rad, wrist_excess_rad, arm_path_rad, arm_net_rad,
+      blade_path_m, blade_straight_m, blade_excess_m, blade_min_x_m, max_height_m;
+  void Add(const planner::SegmentMotion& m, double grill_height_m) {
+    duration_s.push_back(m.duration_s);
+    wrist_path_rad.push_back(m.wrist_path_rad);
+    wrist_net_rad.push_back(m.wrist_net_rad);
+    wrist_excess_rad.push_back(m.WristExcessRad());
+    arm_path_rad.push_back(m.arm_path_rad);
+    arm_net_rad.push_back(m.arm_net_rad);
+    blade_path_m.push_back(m.blade_path_m);
+    blade_straight_m.push_back(m.blade_straight_m);
+    blade_excess_m.push_back(m.BladeExcessM());
+    blade_min_x_m.push_back(m.blade_min_x_m);
+    max_height_m.push_back(m.blade_max_z_m - grill_height_m);
+  }
+};
+
+nlohmann::json MotionJson(const planner::SegmentMotion& m, double grill_height_m) {
+  nlohmann::json path = nlohmann::json::array(), net = nlohmann::json::array();
+  for (int j = 0; j < kNumJoints; ++j) {
+    path.push_back(m.joint_path_rad[j]);
+    net.push_back(m.joint_net_rad[j]);
+  }
+  return {{"duration_s", m.duration_s},
+          {"joint_path_rad", path},
+          {"joint_net_rad", net},
+          {"wrist_path_rad", m.wrist_path_rad},
+          {"wrist_net_rad", m.wrist_net_rad},
+          {"wrist_excess_rad", m.WristExcessRad()},
+          {"arm_path_rad", m.arm_path_rad},
+          {"arm_net_rad", m.arm_net_rad},
+          {"blade_path_m", m.blade_path_m},
+          {"blade_straight_m", m.blade_straight_m},
+          {"blade_excess_m", m.BladeExcessM()},
+          {"blade_min_x_m", m.blade_min_x_m},
+          {"max_height_above_grill_m", m.blade_max_z_m - grill_height_m}};
+}
+
 struct FlipFigures {
   std::map<std::string, Samples> per_segment;
+  std::map<std::string, MotionSamples> motion;
+  std::vector<double> motion_time_s;  ///< total motion of each full plan
   Samples full;
   nlohmann::json runs = nlohmann::json::array();
 };
@@ -106,18 +150,29 @@ FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& optio
   for (const auto& [set, p_b] : locations) {
     const planner::Plan plan = planner::PlanPickupAndFlip(w.world, options, w.burger, p_b, home);
     int iterations = 0;
+    double motion_s = 0;
     nlohmann::json segs = nlohmann::json::array();
     for (const planner::PlannedSegment& s : plan.segments) {
       out.per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
       iterations += s.result.iterations;
-      segs.push_back({{"name", s.name}, {"status", s.result.status_name}, {"solve_time_s", s.result.solve_time_s},
-                      {"iterations", s.result.iterations}, {"attempts", s.attempts}});
+      nlohmann::json seg = {{"name", s.name}, {"status", s.result.status_name}, {"solve_time_s", s.result.solve_time_s},
+                            {"iterations", s.result.iterations}, {"attempts", s.attempts}};
+      if (s.result.success) {
+        const planner::SegmentMotion m = planner::MeasureSegmentMotion(w.world.robot, s.result.trajectory);
+        out.motion[s.name].Add(m, p_b.z());
+        seg["motion"] = MotionJson(m, p_b.z());
+        motion_s += m.duration_s;
+      }
+      segs.push_back(seg);
     }
     out.full.Add(plan.success, plan.total_solve_time_s, iterations);
-    std::printf("  %-6s (%.2f, %+.2f, %.3f)  %-8s %6.3f s  %s\n", set.c_str(), p_b.x(), p_b.y(), p_b.z(),
-                plan.success ? "ok" : "FAILED", plan.total_solve_time_s, plan.success ? "" : plan.message.c_str());
+    if (plan.success) out.motion_time_s.push_back(motion_s);
+    std::printf("  %-6s (%.2f, %+.2f, %.3f)  %-8s %6.3f s  %4.2f s of motion  %s\n", set.c_str(), p_b.x(), p_b.y(),
+                p_b.z(), plan.success ? "ok" : "FAILED", plan.total_solve_time_s, motion_s,
+                plan.success ? "" : plan.message.c_str());
     out.runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
-                        {"total_solve_time_s", plan.total_solve_time_s}, {"segments", segs}});
+                        {"total_solve_time_s", plan.total_solve_time_s}, {"motion_time_s", motion_s},
+                        {"segments", segs}});
   }
   return out;
 }
@@ -168,6 +223,52 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
   return segments_json;
 }
 
+// How direct the motions are, per segment over the locations: medians, and
+// the worst margin against issue 12's review limits (<= 0 meets them: wrist
+// joints 4-6 travel at most 1.5x their net change + 0.5 rad, the blade's path
+// at most 1.5x its straight line + 0.1 m).
+nlohmann::json PrintMotionTable(const FlipFigures& flips) {
+  std::printf("\n  %-10s %7s %17s %11s %17s %11s %8s %9s\n", "motion", "T med s", "wrist path/net", "wrist exc",
+              "blade path/line", "blade exc", "min x m", "max h m");
+  std::printf("  %-10s %7s %17s %11s %17s %11s %8s %9s\n", "", "", "med rad", "max rad", "med m", "max m", "min",
+              "max");
+  nlohmann::json j;
+  for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
+    const auto it = flips.motion.find(name);
+    if (it == flips.motion.end()) continue;
+    const MotionSamples& m = it->second;
+    const double min_x = *std::min_element(m.blade_min_x_m.begin(), m.blade_min_x_m.end());
+    std::printf("  %-10s %7.2f %8.2f / %6.2f %11.2f %8.3f / %6.3f %11.3f %8.3f %9.3f\n", name,
+                Summarise(m.duration_s).median, Summarise(m.wrist_path_rad).median, Summarise(m.wrist_net_rad).median,
+                Summarise(m.wrist_excess_rad).max, Summarise(m.blade_path_m).median,
+                Summarise(m.blade_straight_m).median, Summarise(m.blade_excess_m).max, min_x,
+                Summarise(m.max_height_m).max);
+    j[name] = {{"duration_s", ToJson(Summarise(m.duration_s))},
+               {"wrist_path_rad", ToJson(Summarise(m.wrist_path_rad))},
+               {"wrist_net_rad", ToJson(Summarise(m.wrist_net_rad))},
+               {"wrist_excess_rad", ToJson(Summarise(m.wrist_excess_rad))},
+               {"arm_path_rad", ToJson(Summarise(m.arm_path_rad))},
+               {"arm_net_rad", ToJson(Summarise(m.arm_net_rad))},
+               {"blade_path_m", ToJson(Summarise(m.blade_path_m))},
+               {"blade_straight_m", ToJson(Summarise(m.blade_straight_m))},
+               {"blade_excess_m", ToJson(Summarise(m.blade_excess_m))},
+               {"blade_min_x_m", min_x},
+               {"max_height_above_grill_m", ToJson(Summarise(m.max_height_m))}};
+  }
+  const auto flip = flips.motion.find(planner::kFlip);
+  if (flip != flips.motion.end()) {
+    const Summary h = Summarise(flip->second.max_height_m);
+    std::printf("  flip: the blade rises at most %.3f m above the grill (median of the plans' maxima %.3f m)\n", h.max,
+                h.median);
+  }
+  if (!flips.motion_time_s.empty()) {
+    const Summary t = Summarise(flips.motion_time_s);
+    std::printf("  motion per pickup-and-flip: median %.2f s, max %.2f s\n", t.median, t.max);
+    j["pickup_and_flip_motion_s"] = ToJson(t);
+  }
+  return j;
+}
+
 // The paper's budget: trajectories for 5 burgers on the grill in 90 s. The
 // first five Table I locations were planned back to back; the five slowest
 // plans of the whole run bound any five.
@@ -189,8 +290,9 @@ nlohmann::json FiveBurgers(const Samples& full) {
 int RunBench(const BenchArgs& args) {
   std::string error;
   BenchWorld w;
-  planner::PlannerOptions options;
-  if (!LoadBenchWorld(args.model, &w, &error) || !ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) {
+  planner::PlannerOptions options = args.planner;
+  if (!LoadBenchWorld(args.model, &w, &error) || !ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error) ||
+      !options.IsValid(&error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
     return 2;
   }
@@ -198,14 +300,23 @@ int RunBench(const BenchArgs& args) {
   const FlipFigures flips = BenchFlips(w, options, FlipLocations(args.quick, h));
   const Samples translate = BenchTranslates(w, options, args.quick, h);
   const nlohmann::json segments_json = PrintTable(flips, translate);
+  const nlohmann::json motion_json = PrintMotionTable(flips);
   const nlohmann::json five = FiveBurgers(flips.full);
 
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
   const nlohmann::json doc = {
       {"model", args.model},
-      {"options", {{"num_nodes", options.num_nodes}, {"mu", options.mu}, {"ipopt", ipopt_json}}},
+      {"options",
+       {{"num_nodes", options.num_nodes},
+        {"mu", options.mu},
+        {"cost", planner::CostModelName(options.cost)},
+        {"velocity_weight", options.velocity_weight},
+        {"time_weight", options.time_weight},
+        {"flip_max_height_m", options.flip_max_height_m},
+        {"ipopt", ipopt_json}}},
       {"segments", segments_json},
+      {"motion", motion_json},
       {"translate", SummaryJson(translate)},
       {"pickup_and_flip", SummaryJson(flips.full)},
       {"five_burgers", five},
@@ -227,6 +338,14 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "JSON summary to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   cmd->add_flag("--quick", args->quick, "two locations and one translate leg (a smoke run)");
+  AddCostOptions(cmd, &args->planner);
+  cmd->add_option("--time-weight", args->planner.time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
+      ->check(InRange(kTimeWeight))
+      ->capture_default_str();
+  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
+                  "flip: cap on the blade centre's height above the grill at every node, m (inf: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
+      ->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -61,6 +62,21 @@ CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std
       ->delimiter(',')
       ->expected(min_count, max_count)
       ->check(FiniteNumber());
+}
+
+void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
+  const std::map<std::string, planner::CostModel> costs = {{"natural", planner::CostModel::kNatural},
+                                                           {"paper", planner::CostModel::kPaper}};
+  command
+      ->add_option("--cost", options->cost,
+                   "natural: sum u^2 + a joint-speed term (direct, unique motions), or paper: eq. (6), sum u^2 alone")
+      ->transform(CLI::CheckedTransformer(costs, CLI::ignore_case))
+      ->default_str(planner::CostModelName(options->cost));
+  command
+      ->add_option("--velocity-weight", options->velocity_weight,
+                   "weight of the joint-speed term of the natural cost, (N m s/rad)^2")
+      ->check(InRange(kVelocityWeight))
+      ->capture_default_str();
 }
 
 }  // namespace spatula::cli

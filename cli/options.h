@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/quantities.h"
+#include "planner/world.h"
 
 namespace spatula::cli {
 
@@ -32,5 +33,9 @@ CLI::Option* AddPointOption(CLI::App* command, const std::string& name, std::arr
 /// and `max_count` comma-separated finite numbers.
 CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std::vector<double>* values,
                                  int min_count, int max_count, const std::string& help);
+
+/// Adds `--cost natural|paper` (the planner's CostModel, default natural)
+/// and `--velocity-weight W` (its joint-speed term), both into `*options`.
+void AddCostOptions(CLI::App* command, planner::PlannerOptions* options);
 
 }  // namespace spatula::cli

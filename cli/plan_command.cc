@@ -27,11 +27,8 @@ struct PlanArgs {
   std::string out = "plan.json";
   std::string cone = "physical";
   double mu = 0.4;
-  double time_weight = 0;
-  double epsilon = 10;
-  int nodes = 21;
+  planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
   int print_level = 0;
-  double flip_max_height = INFINITY;
   std::vector<std::string> ipopt;
 };
 
@@ -57,13 +54,9 @@ int RunPlan(const PlanArgs& args) {
   planner::PlannerWorld world;
   if (!trials::MakePlannerWorld(model.get(), layout, &world, &error)) return Fail(error);
 
-  planner::PlannerOptions options;
+  planner::PlannerOptions options = args.planner;
   options.mu = args.mu;
-  options.num_nodes = args.nodes;
-  options.epsilon = args.epsilon;
-  options.time_weight = args.time_weight;
   options.solver.print_level = args.print_level;
-  options.flip_max_height_m = args.flip_max_height;
   if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) return Fail(error);
   if (!planner::ParseConeModel(args.cone, &options.cone)) {
     return Fail("--cone " + args.cone + " is not one of physical, pyramid, paper");
@@ -163,16 +156,20 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
       ->check(InRange(kBladeFriction))
       ->capture_default_str();
   cmd->add_option("--cone", args->cone, "physical, pyramid (eq. 5) or paper (eq. 20)")->capture_default_str();
-  cmd->add_option("--time-weight", args->time_weight, "cost weight on T besides sum u^2")
+  AddCostOptions(cmd, &args->planner);
+  cmd->add_option("--time-weight", args->planner.time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
       ->check(InRange(kTimeWeight))
       ->capture_default_str();
-  cmd->add_option("--epsilon", args->epsilon, "output convergence rate of Constraint 7, 1/s")
+  cmd->add_option("--epsilon", args->planner.epsilon, "output convergence rate of Constraint 7, 1/s")
       ->check(InRange(kOutputRate))
       ->capture_default_str();
-  cmd->add_option("--nodes", args->nodes, "collocation nodes N+1 (odd)")->check(InRange(kNumNodes))->capture_default_str();
-  cmd->add_option("--flip-max-height", args->flip_max_height,
-                  "flip: cap on the blade centre's height above the grill at every node, m (default: none)")
-      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true));
+  cmd->add_option("--nodes", args->planner.num_nodes, "collocation nodes N+1 (odd)")
+      ->check(InRange(kNumNodes))
+      ->capture_default_str();
+  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
+                  "flip: cap on the blade centre's height above the grill at every node, m (inf: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
+      ->capture_default_str();
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, burger, exit_code] {

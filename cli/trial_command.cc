@@ -37,9 +37,7 @@ struct TrialArgs {
   bool seat = false;
   bool no_vision = false;
   std::string save_frames;
-  double flip_max_height = INFINITY;
-  double flip_contact_fraction = std::nan("");
-  double scoop_press = 0;
+  planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
 };
 
 int Fail(const std::string& message, int code) {
@@ -68,9 +66,7 @@ trials::FlipTrialOptions MakeTrialOptions(const TrialArgs& args, const Eigen::Ve
   trials::AddToTruth(draw, &options.perturbation);
   options.tracker.sensing = draw.sensing;
   options.judge.seat_burger_before_flip = args.seat;
-  options.planner.flip_max_height_m = args.flip_max_height;
-  if (!std::isnan(args.flip_contact_fraction)) options.planner.flip_contact_fraction = args.flip_contact_fraction;
-  options.planner.scoop_press_m = args.scoop_press;
+  options.planner = args.planner;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
   if (!args.no_vision) options.locate_burger = trials::MakeCameraLocator(args.save_frames, draw.camera);
@@ -201,16 +197,20 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::IsMember({"paper", "ideal"}))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the realism draw")->capture_default_str();
-  cmd->add_option("--flip-max-height", args->flip_max_height,
-                  "cap on the blade centre's height above the grill during the flip, m (default: none)")
-      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true));
-  cmd->add_option("--flip-contact-fraction", args->flip_contact_fraction,
-                  "fraction of the flip's nodes that keep the friction cone (default 0.6, Constraint 14)")
-      ->check(InRange(kFlipContactFraction));
-  cmd->add_option("--scoop-press", args->scoop_press,
+  AddCostOptions(cmd, &args->planner);
+  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
+                  "cap on the blade centre's height above the grill during the flip, m (inf: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
+      ->capture_default_str();
+  cmd->add_option("--flip-contact-fraction", args->planner.flip_contact_fraction,
+                  "fraction of the flip's nodes that keep the friction cone (Constraint 14)")
+      ->check(InRange(kFlipContactFraction))
+      ->capture_default_str();
+  cmd->add_option("--scoop-press", args->planner.scoop_press_m,
                   "plan the scoop's blade this far below the grill height it is told, m, so that it presses on "
-                  "the grill (default 0)")
-      ->check(InRange(kScoopPressM));
+                  "the grill")
+      ->check(InRange(kScoopPressM))
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "write the verdicts and measurements to this JSON file");
   cmd->add_flag("--seat-burger-before-flip", args->seat,
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");

@@ -17,6 +17,7 @@ add_library(spatula_planner
   world.cc
   sequence_planner.cc
   plan_io.cc
+  motion_metrics.cc
 )
 add_library(spatula::planner ALIAS spatula_planner)
 target_include_directories(spatula_planner PUBLIC ${PROJECT_SOURCE_DIR})

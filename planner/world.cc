@@ -8,6 +8,19 @@
 
 namespace spatula::planner {
 
+const char* CostModelName(CostModel c) { return c == CostModel::kPaper ? "paper" : "natural"; }
+
+bool ParseCostModel(const std::string& name, CostModel* out) {
+  if (name == "natural") {
+    *out = CostModel::kNatural;
+  } else if (name == "paper") {
+    *out = CostModel::kPaper;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool PlannerWorld::IsValid(std::string* error) const {
   std::ostringstream msg;
   auto range = [&](const char* name, double lo, double hi) {

@@ -48,22 +48,51 @@ struct BurgerParams {
   double mass_kg = 0.11;
 };
 
+/// The cost each segment's NLP minimises.
+enum class CostModel {
+  /// sum u^2 (eq. 6) + velocity_weight sum |qd|^2 + time_weight T: the
+  /// default, direct and unique (PlannerOptions::velocity_weight).
+  kNatural,
+  /// The paper's eq. (6) alone: sum u^2; velocity_weight and time_weight are
+  /// not used.
+  kPaper,
+};
+const char* CostModelName(CostModel c);
+/// "natural" or "paper"; false for anything else.
+bool ParseCostModel(const std::string& name, CostModel* out);
+
 /// How to plan: the paper's choices are the defaults. IsValid checks the
 /// ranges of common/quantities.h (kNumNodes, kBladeFriction for mu, ...).
 struct PlannerOptions {
   int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
   double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
-  double time_weight = 0.0;     ///< cost on T besides sum u^2; 0 = the paper's eq. (6)
-  /// Cost on joint speed besides sum u^2, (N m s / rad)^2 per (rad/s)^2 at
-  /// each node: w sum_i |qd_i|^2. The torque cost alone barely sees the
-  /// light wrist, so its optimum is flat there and the wrist wandered (joints
-  /// 4-6 travelled 7-14 rad in go_to for a net 0.1-1.7 rad, and at the
-  /// grill's far corner (0.91, 0.22) swept the blade into the right wall).
-  /// A small speed term makes the optimum unique and direct: at 5, go_to's
-  /// wrist travels 1.5-1.7 rad for a net 0.9-1.4 rad and turn_back's 3.3-4.0
-  /// for 2.9-3.6 (at 0: 11.3 and 11.2), and Ipopt needs fewer iterations.
-  /// 0 is the paper's eq. (6).
-  double velocity_weight = 5.0;
+  CostModel cost = CostModel::kNatural;
+  /// The natural cost's weight on the segment's duration T, (N m)^2 / s:
+  /// time_weight * T. Eq. (6) sums u^2 over the nodes, which falls as T
+  /// grows, so with torque (and speed) alone every segment ran to its T_max:
+  /// 5.15 s of motion per pickup-and-flip whatever the location. At 30000
+  /// (with velocity_weight 50 and the 0.3 m flip cap) a pickup-and-flip takes
+  /// 3.15 s median and 3.51 s at most over the bench's 30 locations
+  /// (go_to 0.89 s median, scoop 0.35, pickup 0.26, flip 0.68, turn_back
+  /// 0.98), and Table I under the paper realism profile scored 100/100/99
+  /// (against 100/100/98 at 5.15 s). 0: no time term.
+  double time_weight = 30000.0;
+  /// The natural cost's term on joint speed, (N m s / rad)^2 per (rad/s)^2 at
+  /// each node: velocity_weight sum_i |qd_i|^2. The torque cost alone barely
+  /// sees the light wrist, so its optimum is flat there and the wrist
+  /// wandered (joints 4-6 travelled 7-14 rad in go_to for a net 0.1-1.7 rad,
+  /// and at the grill's far corner (0.91, 0.22) swept the blade into the
+  /// right wall). A speed term makes the optimum unique and direct. At 5
+  /// (the earlier default) and with the blade corridors of go_to and
+  /// turn_back, go_to's wrist joint 5 still dipped and came back (1.2-1.7
+  /// rad for a net 0.05-0.4) while the blade cleared the grill's edge:
+  /// joints 4-6 travelled up to 0.9 rad beyond 1.5x their net change + 0.5
+  /// rad. At 50 they keep within it at all 30 bench locations (worst -0.26
+  /// rad, go_to; turn_back -1.6), and the blade's path within 1.5x its
+  /// straight line + 0.1 m (worst -0.04 m, turn_back).
+  /// A larger speed weight also lengthens the motion: time_weight is tuned
+  /// with it.
+  double velocity_weight = 50.0;
   double mu = 0.4;              ///< friction coefficient the cone uses (the blade's)
   ConeModel cone = ConeModel::kPhysical;
   double scoop_pitch_rad = 0.314;  ///< o*_y of Constraint 10
@@ -114,14 +143,14 @@ struct PlannerOptions {
   /// sign picks the side the burger leaves by).
   double flip_roll_rad = 0.85 * 3.14159265358979;
   /// Highest the blade centre may rise above the grill (p_b z) at any flip
-  /// node, m; infinite (the default): only the paper's end height, h_g + 0.1
-  /// to h_g + 0.4. Left free, the torque-optimal flip lifts the blade about
-  /// 0.5 m and the burger falls from 0.49-0.62 m above the grill (Table I
-  /// run). Capped at 0.3 m with flip_contact_fraction 0.65 it fell from
-  /// 0.28-0.31 m and Table I still scored 100/100 (paper rule too), but the
-  /// landings spread wider: median 9.6 mm from the target against 7.0, and
-  /// 45 mm at worst in the hardest friction corner, against 35.
-  double flip_max_height_m = std::numeric_limits<double>::infinity();
+  /// node, m; infinity: only the paper's end height, h_g + 0.1 to h_g + 0.4.
+  /// Left free, the torque-optimal flip lifts the blade about 0.5 m and the
+  /// burger falls from 0.49-0.62 m above the grill, a toss no cook makes.
+  /// The default 0.3 m: with the natural cost's time term the flip takes
+  /// 0.68 s instead of 1.0 s, and Table I under the paper profile scored
+  /// 100/100/99 (the burger's centre rose at most 0.32 m above the grill,
+  /// 0.305 m median; landings median 14 mm from the target, 51 mm at worst).
+  double flip_max_height_m = 0.30;
   /// Landing aim (Section II-D2: "the take-off angular velocity from the
   /// spatula is crucial for a perfect landing"). The burger rides at
   /// flip_burger_on_blade_S (blade frame, m, on the blade's mid-plane; the

@@ -57,11 +57,7 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
   report["seed"] = s.seed;
   report["trials_per_location"] = s.trials;
   report["vision"] = s.vision;
-  nlohmann::json planner = nlohmann::json::object();
-  for (const PlannerSetting& k : PlannerSettings()) {
-    if (s.planner.*k.spec) planner[k.key] = *(s.planner.*k.spec);
-  }
-  report["planner"] = planner;
+  report["planner"] = PlannerSpecJson(s.planner, /*with_unset=*/false);
   report["realism"] = RealismProfileJson(s.realism);
   // What the robot is told: the scenario's belief with its defaults named.
   {

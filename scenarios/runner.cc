@@ -67,9 +67,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
     return {{"status", "bad_input"}, {"failed_stage", "input"}, {"failure", error}};
   }
   options.judge.flip.landing_margin_m = s.landing_margin_m;
-  for (const PlannerSetting& k : PlannerSettings()) {
-    if (s.planner.*k.spec) options.planner.*k.options = *(s.planner.*k.spec);
-  }
+  options.planner = ScenarioPlannerOptions(s.planner);
   if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera);
   trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {

@@ -374,7 +374,16 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
     std::vector<std::string> keys;
     for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
+    keys.push_back("cost");
     CheckKeys(p, "planner.", keys);
+    if (const YAML::Node c = p["cost"]) {
+      planner::CostModel cost;
+      const std::string name = Text(c, "planner.cost");
+      if (!planner::ParseCostModel(name, &cost)) {
+        Throw(c, "planner.cost", "expected natural or paper, got " + Show(c));
+      }
+      s.planner.cost = cost;
+    }
     for (const PlannerSetting& k : PlannerSettings()) {
       if (p[k.key]) s.planner.*k.spec = Number(p[k.key], std::string("planner.") + k.key, *k.quantity);
     }
@@ -505,8 +514,8 @@ bool CheckReachable(const Scenario& s, std::string* error) {
   return true;
 }
 
-const std::array<PlannerSetting, 4>& PlannerSettings() {
-  static const std::array<PlannerSetting, 4> kSettings = {{
+const std::array<PlannerSetting, 6>& PlannerSettings() {
+  static const std::array<PlannerSetting, 6> kSettings = {{
       {kFlipMaxHeightM.name, &PlannerSpec::flip_max_height_m, &planner::PlannerOptions::flip_max_height_m,
        &kFlipMaxHeightM},
       {kFlipContactFraction.name, &PlannerSpec::flip_contact_fraction,
@@ -514,8 +523,38 @@ const std::array<PlannerSetting, 4>& PlannerSettings() {
       {kScoopPressM.name, &PlannerSpec::scoop_press_m, &planner::PlannerOptions::scoop_press_m, &kScoopPressM},
       {kScoopMaxDurationS.name, &PlannerSpec::scoop_max_duration_s, &planner::PlannerOptions::scoop_max_duration_s,
        &kScoopMaxDurationS},
+      {kVelocityWeight.name, &PlannerSpec::velocity_weight, &planner::PlannerOptions::velocity_weight,
+       &kVelocityWeight},
+      {kTimeWeight.name, &PlannerSpec::time_weight, &planner::PlannerOptions::time_weight, &kTimeWeight},
   }};
   return kSettings;
+}
+
+planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec) {
+  planner::PlannerOptions options;
+  if (spec.cost) options.cost = *spec.cost;
+  for (const PlannerSetting& k : PlannerSettings()) {
+    if (spec.*k.spec) options.*k.options = *(spec.*k.spec);
+  }
+  return options;
+}
+
+nlohmann::json PlannerSpecJson(const PlannerSpec& spec, bool with_unset) {
+  nlohmann::json j = nlohmann::json::object();
+  if (spec.cost) {
+    j["cost"] = planner::CostModelName(*spec.cost);
+  } else if (with_unset) {
+    j["cost"] = nullptr;
+  }
+  for (const PlannerSetting& k : PlannerSettings()) {
+    const std::optional<double>& v = spec.*k.spec;
+    if (v) {
+      j[k.key] = *v;
+    } else if (with_unset) {
+      j[k.key] = nullptr;
+    }
+  }
+  return j;
 }
 
 trials::Belief TrialBelief(const Scenario& s, int location_index) {
@@ -567,11 +606,7 @@ std::string ScenarioFingerprint(const Scenario& s) {
                   {"burger_diameter_m", range(s.perturb.burger_diameter_m)}};
   j["belief"] = trials::BeliefToJson(s.belief);
   j["realism"] = RealismProfileJson(s.realism);
-  j["planner"] = nlohmann::json::object();
-  for (const PlannerSetting& k : PlannerSettings()) {
-    const std::optional<double>& v = s.planner.*k.spec;
-    j["planner"][k.key] = v ? nlohmann::json(*v) : nlohmann::json();
-  }
+  j["planner"] = PlannerSpecJson(s.planner, /*with_unset=*/true);
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;

@@ -38,6 +38,9 @@ struct PlannerSpec {
   std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
   std::optional<double> scoop_press_m;          ///< blade planned this far below the told grill, m
   std::optional<double> scoop_max_duration_s;   ///< upper bound on the scoop's duration, s
+  std::optional<double> velocity_weight;        ///< the natural cost's joint-speed term
+  std::optional<double> time_weight;            ///< the natural cost's weight on T
+  std::optional<planner::CostModel> cost;       ///< `cost: natural` or `cost: paper` (eq. 6)
 };
 
 /// One `planner:` key of a scenario file: the PlannerSpec field it fills, the
@@ -51,7 +54,13 @@ struct PlannerSetting {
 };
 /// Every `planner:` key; parsing, the fingerprint, the reports and the runner
 /// all go through this list.
-const std::array<PlannerSetting, 4>& PlannerSettings();
+const std::array<PlannerSetting, 6>& PlannerSettings();
+/// The scenario's planner options: the library's defaults, then its cost
+/// model, then every numeric key it sets.
+planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec);
+/// The `planner:` keys a scenario set, as JSON (the report's and the
+/// fingerprint's), `cost` among them.
+nlohmann::json PlannerSpecJson(const PlannerSpec& spec, bool with_unset);
 
 enum class Behavior { kFlip, kTranslate };
 const char* BehaviorName(Behavior b);

@@ -60,6 +60,12 @@ spatula_test(planner_burger_flight_test
 spatula_test(planner_plan_io_test
   SOURCES planner/plan_io_test.cc
   LABELS unit LIBS spatula::planner nlohmann_json::nlohmann_json)
+spatula_test(planner_motion_metrics_test
+  SOURCES planner/motion_metrics_test.cc
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
+spatula_test(planner_natural_motion_test
+  SOURCES planner/natural_motion_test.cc
+  LABELS integration LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_plan_verification_test
   SOURCES planner/plan_verification_test.cc
   LABELS "integration;slow" LIBS spatula::planner spatula::sim spatula::trials)

@@ -16,8 +16,9 @@ SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, s
   spec.t_min_s = t_min_s;
   spec.t_max_s = t_max_s;
   spec.epsilon = options.epsilon;
-  spec.time_weight = options.time_weight;
-  spec.velocity_weight = options.velocity_weight;
+  const bool natural = options.cost == CostModel::kNatural;
+  spec.time_weight = natural ? options.time_weight : 0.0;
+  spec.velocity_weight = natural ? options.velocity_weight : 0.0;
   spec.q_lower = world.robot.q_min();
   spec.q_upper = world.robot.q_max();
   spec.qd_limit = world.qd_limit_rad_s;
@@ -31,6 +32,16 @@ SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, s
   spec.constraints.push_back(
       SiteSpeedAndAcceleration(all, world.site_speed_limit_m_s, world.site_accel_limit_m_s2));
   return spec;
+}
+
+void AddSiteCorridor(const PlannerWorld& world, const std::string& name, const JointVec<double>& q_start,
+                     const Eigen::Vector3d& p_goal_W, double grow_m, double grow_up_m, SegmentSpec* spec) {
+  Vec3<double> p_start;
+  Mat3<double> R_start;
+  world.robot.SitePose<double>(q_start, &p_start, &R_start);
+  const Eigen::Vector3d lo = p_start.cwiseMin(p_goal_W) - Eigen::Vector3d::Constant(grow_m);
+  const Eigen::Vector3d hi = p_start.cwiseMax(p_goal_W) + Eigen::Vector3d(grow_m, grow_m, grow_up_m);
+  spec->constraints.push_back(SitePositionBox(name, NodeRange(1, spec->num_nodes - 2), lo, hi));
 }
 
 double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const JointVec<double>& q_goal) {

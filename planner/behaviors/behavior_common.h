@@ -38,6 +38,14 @@ double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const Joi
 /// constraint (e.g. "Constraint 10") for reports.
 void AddEndPose(const SitePoseTarget& goal, const std::string& constraint, SegmentSpec* spec);
 
+/// A corridor for the blade centre (Constraint 1, narrowed): nodes 1 to
+/// N - 1 stay in the box spanned by the site at `q_start` and `p_goal_W`,
+/// grown by `grow_m` on every side and by `grow_up_m` upward. Without it the
+/// torque-optimal move swings the blade back toward the robot's base (where
+/// gravity's lever arm is short) and out again.
+void AddSiteCorridor(const PlannerWorld& world, const std::string& name, const JointVec<double>& q_start,
+                     const Eigen::Vector3d& p_goal_W, double grow_m, double grow_up_m, SegmentSpec* spec);
+
 /// Rotation about world y (the paper's pitch o_y).
 Eigen::Matrix3d PitchRotation(double o_y);
 

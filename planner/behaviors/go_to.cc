@@ -12,6 +12,8 @@ namespace {
 // patty, m: above the grill's side walls (the lowest, wall_right, stands 5 cm
 // above the grill top) with 5 mm to spare.
 constexpr double kGrillClearanceM = 0.055;
+// Growth of the blade's corridor around its start and goal, m.
+constexpr double kCorridorM = 0.05, kCorridorUpM = 0.10;
 
 }  // namespace
 
@@ -65,6 +67,12 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
   spec.constraints.push_back(BladeCornersAbove("blade clear of the grill's edges", NodeRange(1, last - descent_nodes),
                                                targets.grill_height_m + kGrillClearanceM, world.blade_length_m,
                                                world.blade_width_m));
+  // And along the way: the blade centre stays in the box its start and the
+  // scoop-ready pose span, grown by kCorridorM (kCorridorUpM upward, room to
+  // clear the grill's edges). Without it the blade swung back 11 cm toward
+  // the robot's base before going out (issue review of the Table I plans).
+  internal::AddSiteCorridor(world, "go_to corridor (Constraint 1)", start.q, goal.p_WS, kCorridorM, kCorridorUpM,
+                            &spec);
   internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
   return problem;
 }

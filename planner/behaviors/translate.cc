@@ -33,13 +33,8 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
   // again, using all of T_max. The blade centre stays in the box spanned by
   // the start and the goal, grown by kCorridorM (and a little more upward).
   constexpr double kCorridorM = 0.05;
-  Vec3<double> p_start;
-  Mat3<double> R_start;
-  world.robot.SitePose<double>(start.q, &p_start, &R_start);
-  const Eigen::Vector3d lo = p_start.cwiseMin(goal.p_WS) - Eigen::Vector3d::Constant(kCorridorM);
-  const Eigen::Vector3d hi =
-      p_start.cwiseMax(goal.p_WS) + Eigen::Vector3d(kCorridorM, kCorridorM, 2 * kCorridorM);
-  spec.constraints.push_back(SitePositionBox("carry corridor (Constraint 1)", NodeRange(1, last - 1), lo, hi));
+  internal::AddSiteCorridor(world, "carry corridor (Constraint 1)", start.q, goal.p_WS, kCorridorM, 2 * kCorridorM,
+                            &spec);
   if (options.translate_cone) {
     spec.constraints.push_back(
         FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));

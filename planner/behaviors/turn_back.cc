@@ -17,6 +17,15 @@ SegmentProblem MakeTurnBackProblem(const PlannerWorld& world, const PlannerOptio
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, spec.num_nodes - 1),
                                                world.grill_height_m + 0.01, world.blade_length_m,
                                                world.blade_width_m));
+  // Straight home, not round by the robot's base: the blade centre stays in
+  // the box its start and home span, grown by kCorridorM (the wrist unrolls
+  // the blade on the way, which moves its centre off the joint-6 axis).
+  constexpr double kCorridorM = 0.05, kCorridorUpM = 0.10;
+  Vec3<double> p_home;
+  Mat3<double> R_home;
+  world.robot.SitePose<double>(world.q_home, &p_home, &R_home);
+  internal::AddSiteCorridor(world, "turn_back corridor (Constraint 1)", start.q, p_home, kCorridorM, kCorridorUpM,
+                            &spec);
   problem.q_goal = world.q_home;
   const double T = internal::DurationFor(world, spec, world.q_home);
   problem.guess = TrajectoryFromControlPoints(world.robot, spec.num_nodes,

@@ -61,11 +61,18 @@ class SegmentNlpTest : public ::testing::Test {
     return x;
   }
 
-  // Ipopt's derivative checker at each behaviour's guess.
+  // Ipopt's derivative checker at each behaviour's guess. Its forward
+  // differences (step 1e-7) lose digits on a large cost: with the default
+  // time_weight the cost is ~1e5 and round-off alone reaches 2e-4 of a
+  // gradient entry, over the checker's 1e-4. The cost terms are linear in
+  // their weights, so small weights check the same code; the default
+  // weights are checked by CostGradientMatchesCentralDifferences.
   void ExpectDerivativeCheckerPasses(bool second_order) {
     SolverOptions solver;
     solver.derivative_test = true;
     solver.derivative_test_second_order = second_order;
+    options_.velocity_weight = 5;
+    options_.time_weight = 100;
     for (SegmentProblem& p : AllProblems()) {
       SegmentNlp nlp(kitchen_.world.robot, p.spec);
       const SolveResult r = SolveSegment(&nlp, p.guess, solver);
@@ -123,6 +130,31 @@ TEST_F(SegmentNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
         ASSERT_NEAR(J(r, v), fd, kFdRelTol * (1 + std::abs(fd)))
             << p.spec.name << ": d(" << nlp.row_info()[r].group << " row " << r << ")/dx" << v;
       }
+    }
+  }
+}
+
+TEST_F(SegmentNlpTest, CostGradientMatchesCentralDifferences) {
+  ASSERT_GT(options_.velocity_weight, 0);  // the defaults: every cost term on
+  ASSERT_GT(options_.time_weight, 0);
+  for (SegmentProblem& p : AllProblems()) {
+    SegmentNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 21);
+    std::vector<double> grad(nlp.num_vars());
+    nlp.CostGradient(x.data(), grad.data());
+    // Step 1e-4: the cost is a quadratic plus a linear term, so central
+    // differences have no truncation error and round-off is eps f / h.
+    constexpr double kStep = 1e-4;
+    for (int v = 0; v < nlp.num_vars(); ++v) {
+      const double x0 = x[v];
+      x[v] = x0 + kStep;
+      const double fp = nlp.Cost(x.data());
+      x[v] = x0 - kStep;
+      const double fm = nlp.Cost(x.data());
+      x[v] = x0;
+      const double fd = (fp - fm) / (2 * kStep);
+      ASSERT_NEAR(grad[v], fd, 1e-5 * (1 + std::abs(fd)) + 1e-16 * std::abs(fp) / kStep * 8)
+          << p.spec.name << ": variable " << v;
     }
   }
 }

@@ -191,6 +191,35 @@ TEST(ScenarioTest, PlannerSettingsReadAndAreChecked) {
   EXPECT_THAT(ErrorOf(std::string(kGood) + "planner: 0.3\n"), HasSubstr("planner: expected a mapping"));
 }
 
+TEST(ScenarioTest, PlannerCostReadsAndReachesTheOptions) {
+  std::string error;
+  const std::optional<Scenario> paper =
+      ParseScenario(std::string(kGood) + "planner:\n  cost: paper\n", "good.yaml", &error);
+  ASSERT_TRUE(paper.has_value()) << error;
+  ASSERT_TRUE(paper->planner.cost.has_value());
+  EXPECT_EQ(*paper->planner.cost, planner::CostModel::kPaper);
+  EXPECT_EQ(ScenarioPlannerOptions(paper->planner).cost, planner::CostModel::kPaper);
+  EXPECT_EQ(PlannerSpecJson(paper->planner, false).dump(), R"({"cost":"paper"})");
+  const std::optional<Scenario> weights = ParseScenario(
+      std::string(kGood) + "planner:\n  velocity_weight: 7\n  time_weight: 1200\n", "good.yaml", &error);
+  ASSERT_TRUE(weights.has_value()) << error;
+  const planner::PlannerOptions o = ScenarioPlannerOptions(weights->planner);
+  EXPECT_EQ(o.cost, planner::CostModel::kNatural);
+  EXPECT_DOUBLE_EQ(o.velocity_weight, 7);
+  EXPECT_DOUBLE_EQ(o.time_weight, 1200);
+  // Unset keys keep the library's defaults.
+  const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(plain.has_value());
+  const planner::PlannerOptions defaults;
+  EXPECT_DOUBLE_EQ(ScenarioPlannerOptions(plain->planner).velocity_weight, defaults.velocity_weight);
+  EXPECT_DOUBLE_EQ(ScenarioPlannerOptions(plain->planner).flip_max_height_m, defaults.flip_max_height_m);
+  EXPECT_NE(ScenarioFingerprint(*paper), ScenarioFingerprint(*plain));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  cost: cheap\n"),
+              StartsWith("bad.yaml:15:9: planner.cost: expected natural or paper, got 'cheap'"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  velocity_weight: -1\n"),
+              HasSubstr("planner.velocity_weight: velocity_weight = -1 is out of range [0, 1000000]"));
+}
+
 // One table of validated quantities: a scenario file, the world
 // perturbation, the flip trial's options and the planner's options reject the
 // same value with the same message (the command line's tests in

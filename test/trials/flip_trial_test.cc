@@ -315,8 +315,11 @@ void ExpectScoopSlidesUnderWithOneAndShovesWithTheOther(const Eigen::Vector3d& p
 // shoves it less: on a greasy blade (0.48) and a slippery grill (0.70), the
 // hardest corner of Table I's draws, it slides under where the 0.8 s scoop of
 // the earlier default leaves the patty mostly off the blade.
+// Both without the cost's time term, so that each scoop lasts its
+// scoop_max_duration_s (a time term would shorten the slow one).
 TEST(TrialTest, QuickScoopSlidesUnderWhereASlowOneShoves) {
-  const planner::PlannerOptions quick;
+  planner::PlannerOptions quick;
+  quick.time_weight = 0;
   ASSERT_LE(quick.scoop_max_duration_s, 0.5);
   ASSERT_EQ(quick.scoop_approach_m, 0.0);
   planner::PlannerOptions slow = quick;
@@ -332,6 +335,10 @@ TEST(TrialTest, QuickScoopSlidesUnderWhereASlowOneShoves) {
 // the blade meets it already moving and slides under.
 TEST(TrialTest, SlowScoopWithARunningStartSlidesUnderWhereOneFromRestShoves) {
   planner::PlannerOptions running;
+  running.time_weight = 0;  // the scoop lasts its 0.8 s
+  // The speed term of the earlier default: under today's (50) even the slow
+  // scoop from rest slides under here, so there is nothing to compare.
+  running.velocity_weight = 5;
   running.scoop_max_duration_s = 0.8;
   running.scoop_approach_m = 0.02;
   planner::PlannerOptions from_rest = running;
