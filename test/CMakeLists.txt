@@ -5,6 +5,24 @@ add_library(spatula_test_support INTERFACE)
 target_include_directories(spatula_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_test_support INTERFACE GTest::gtest GTest::gtest_main GTest::gmock)
 
+# Sanitizer builds: LeakSanitizer and Mesa. Mesa unloads its DRI driver at
+# eglTerminate, and the driver's once-per-process allocations are then
+# reported from frames with no module name (test/lsan.supp cannot name
+# them). Test binaries keep the driver loaded (test/support/
+# keep_gl_driver_loaded.cc); the spatula binary's GL tests, which cannot, run
+# without leak checking (SPATULA_GL_CLI_TESTS below).
+set(SPATULA_SANITIZED OFF)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set(SPATULA_SANITIZED ON)
+  find_file(SPATULA_DRI_DRIVER swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib64/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(SPATULA_DRI_DRIVER)
+    target_sources(spatula_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support/keep_gl_driver_loaded.cc)
+    target_compile_definitions(spatula_test_support INTERFACE SPATULA_DRI_DRIVER="${SPATULA_DRI_DRIVER}")
+    target_link_libraries(spatula_test_support INTERFACE ${CMAKE_DL_LIBS})
+  endif()
+endif()
+
 # spatula_test(NAME SOURCES... LABELS ... LIBS ...): one GoogleTest binary,
 # each TEST registered with ctest and labelled (with several labels, the
 # binary is one ctest test).
@@ -319,3 +337,11 @@ add_test(NAME cli.installed_tool_finds_its_data
     test -s \"$1/b/share/spatula/scenarios/plots/plot_trial.py\" && test -s \"$1/b/share/spatula/scenarios/table1.yaml\""
   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed)
 set_tests_properties(cli.installed_tool_finds_its_data PROPERTIES LABELS unit)
+
+# The spatula binary's tests that open an EGL context (see SPATULA_SANITIZED
+# above): no leak check in sanitizer builds; address and undefined-behaviour
+# checks stay on.
+if(SPATULA_SANITIZED)
+  set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger cli.trial_plans_from_the_camera
+                       cli.trial_saves_boundary_frames PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
