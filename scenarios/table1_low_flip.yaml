@@ -1,10 +1,11 @@
-# Table I with a gentler flip: the blade centre stays within 0.3 m of the
-# grill during the flip (left free it rises about 0.5 m and the burger falls
-# from there), and the cone holds for 65 % of the flip's nodes so that the
-# burger still rides the blade for the paper's 60 % of the flip. Compare its
+# Table I with the flip's cone held longer: the cone holds for 65 % of the
+# flip's nodes (default 60 %) so that the burger rides the blade for the
+# paper's 60 % of the flip with room to spare. The blade centre stays within
+# 0.3 m of the grill during the flip, which is now the default too (left
+# free it rises about 0.5 m and the burger falls from there). Compare its
 # report with table1's: same draws, same seed.
 name: table1_low_flip
-description: "Table I with the flip's blade kept within 0.3 m of the grill."
+description: "Table I with the flip's cone held for 65 % of its nodes."
 behavior: flip
 trials: 10
 seed: 1
