@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "common/atomic_file.h"
+#include "common/random.h"
 #include "common/stats.h"
 #include "planner/motion_metrics.h"
 #include "planner/sequence_planner.h"
@@ -28,6 +29,8 @@ struct BenchArgs {
   std::string model = sim::kDefaultModelPath;
   std::string out = "bench.json";
   bool quick = false;
+  int random = 0;      ///< pickup-and-flip at this many random grill locations too
+  uint64_t seed = 1;   ///< their draw
   std::vector<std::string> ipopt;
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
 };
@@ -95,6 +98,20 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> FlipLocations(bool quick, d
   return locations;
 }
 
+// `count` locations drawn uniformly over the grill region the planner
+// accepts (PlannerWorld::grill_x_range_m, grill_y_range_m) at height `h`.
+std::vector<std::pair<std::string, Eigen::Vector3d>> RandomLocations(const planner::PlannerWorld& world, int count,
+                                                                    uint64_t seed, double h) {
+  RandomStream random(MixSeed(seed));
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  for (int k = 0; k < count; ++k) {
+    const double x = random.Uniform(world.grill_x_range_m[0], world.grill_x_range_m[1]);
+    const double y = random.Uniform(world.grill_y_range_m[0], world.grill_y_range_m[1]);
+    out.push_back({"random", {x, y, h}});
+  }
+  return out;
+}
+
 // What the pickup-and-flip plans took, per segment and whole.
 struct MotionSamples {
   std::vector<double> duration_s, wrist_path_rad, wrist_net_rad, wrist_excess_rad, arm_path_rad, arm_net_rad,
@@ -139,6 +156,7 @@ struct FlipFigures {
   std::map<std::string, Samples> per_segment;
   std::map<std::string, MotionSamples> motion;
   std::vector<double> motion_time_s;  ///< total motion of each full plan
+  std::map<std::string, Samples> per_set;  ///< table1, grid, random
   Samples full;
   nlohmann::json runs = nlohmann::json::array();
 };
@@ -166,6 +184,7 @@ FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& optio
       segs.push_back(seg);
     }
     out.full.Add(plan.success, plan.total_solve_time_s, iterations);
+    out.per_set[set].Add(plan.success, plan.total_solve_time_s, iterations);
     if (plan.success) out.motion_time_s.push_back(motion_s);
     std::printf("  %-6s (%.2f, %+.2f, %.3f)  %-8s %6.3f s  %4.2f s of motion  %s\n", set.c_str(), p_b.x(), p_b.y(),
                 p_b.z(), plan.success ? "ok" : "FAILED", plan.total_solve_time_s, motion_s,
@@ -220,6 +239,7 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
   }
   PrintRow("translate", translate);
   PrintRow("pickup-and-flip (5)", flips.full);
+  for (const auto& [set, samples] : flips.per_set) PrintRow("  at " + set, samples);
   return segments_json;
 }
 
@@ -297,7 +317,9 @@ int RunBench(const BenchArgs& args) {
     return 2;
   }
   const double h = w.world.grill_height_m;
-  const FlipFigures flips = BenchFlips(w, options, FlipLocations(args.quick, h));
+  std::vector<std::pair<std::string, Eigen::Vector3d>> locations = FlipLocations(args.quick, h);
+  for (auto& l : RandomLocations(w.world, args.random, args.seed, h)) locations.push_back(l);
+  const FlipFigures flips = BenchFlips(w, options, locations);
   const Samples translate = BenchTranslates(w, options, args.quick, h);
   const nlohmann::json segments_json = PrintTable(flips, translate);
   const nlohmann::json motion_json = PrintMotionTable(flips);
@@ -338,6 +360,11 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "JSON summary to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   cmd->add_flag("--quick", args->quick, "two locations and one translate leg (a smoke run)");
+  cmd->add_option("--random", args->random,
+                  "also plan pickup-and-flip at this many locations drawn uniformly over the grill region")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the --random draw")->capture_default_str();
   AddCostOptions(cmd, &args->planner);
   cmd->add_option("--time-weight", args->planner.time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
       ->check(InRange(kTimeWeight))
