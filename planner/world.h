@@ -71,11 +71,14 @@ struct PlannerOptions {
   /// time_weight * T. Eq. (6) sums u^2 over the nodes, which falls as T
   /// grows, so with torque (and speed) alone every segment ran to its T_max:
   /// 5.15 s of motion per pickup-and-flip whatever the location. At 30000
-  /// (with velocity_weight 50 and the 0.3 m flip cap) a pickup-and-flip takes
-  /// 3.15 s median and 3.51 s at most over the bench's 30 locations
-  /// (go_to 0.89 s median, scoop 0.35, pickup 0.26, flip 0.68, turn_back
-  /// 0.98), and Table I under the paper realism profile scored 100/100/99
-  /// (against 100/100/98 at 5.15 s). 0: no time term.
+  /// (with velocity_weight 50 and the 0.27 m flip cap) a pickup-and-flip
+  /// moves 3.17 s median and 3.51 s at most over 80 bench locations (50 of
+  /// them random; go_to 0.89 s median, scoop 0.35, pickup 0.25, flip 0.66,
+  /// turn_back 1.01). Under the paper realism profile Table I scored
+  /// 100/100/98, grid.yaml 60/60, stress.yaml 49/49/47. At 35000 (3.06 s
+  /// median, 3.37 at most): Table I 100/100/100, grid 58/60 (two scoops),
+  /// stress 49/48/46; no better on the whole, and the grid is the set no
+  /// tuning saw. 0: no time term.
   double time_weight = 30000.0;
   /// The natural cost's term on joint speed, (N m s / rad)^2 per (rad/s)^2 at
   /// each node: velocity_weight sum_i |qd_i|^2. The torque cost alone barely
@@ -146,15 +149,19 @@ struct PlannerOptions {
   /// node, m; infinity: only the paper's end height, h_g + 0.1 to h_g + 0.4.
   /// Left free, the torque-optimal flip lifts the blade about 0.5 m and the
   /// burger falls from 0.49-0.62 m above the grill, a toss no cook makes.
-  /// The default 0.3 m: with the natural cost's time term the flip takes
-  /// 0.68 s instead of 1.0 s, and Table I under the paper profile scored
-  /// 100/100/99 (the burger's centre rose at most 0.32 m above the grill,
-  /// 0.305 m median; landings median 14 mm from the target, 51 mm at worst).
-  double flip_max_height_m = 0.30;
+  /// Capped at 0.3 m (with the natural cost) the burger's centre still rose
+  /// 0.32 m above the grill at most (0.305 median), over Table I under the
+  /// paper profile. The default 0.27 m: at most 0.29 m (0.273 median; Table
+  /// I 100/100/100 with time_weight 35000, landings median 15 mm from the
+  /// target, 40 mm at worst); the flip takes 0.66 s instead of 1.0 s. It
+  /// costs Ipopt iterations: the flip's median solve rose from 28 to 38.
+  double flip_max_height_m = 0.27;
   /// Landing aim (Section II-D2: "the take-off angular velocity from the
   /// spatula is crucial for a perfect landing"). The burger rides at
-  /// flip_burger_on_blade_S (blade frame, m, on the blade's mid-plane; the
-  /// scoop leaves its centre about 4.5 cm ahead of the blade centre) and
+  /// flip_burger_on_blade_S (blade frame, m, on the blade's mid-plane: where
+  /// the scoop and pickup seat its centre, 3.05 cm ahead of the blade centre
+  /// median over Table I under the paper profile, 2.5-4.1 cm; it was 4.5 cm
+  /// with the slower scoop and pickup of the paper's cost) and
   /// leaves the blade at the last cone node, the release, with the velocity
   /// of that point and the blade's angular velocity; then it flies
   /// ballistically (planner/burger_flight.h). At the release node its
@@ -169,7 +176,7 @@ struct PlannerOptions {
   /// Measured at the ten Table I locations: releasing at the cone's end
   /// without the last two, the blade carried the burger on for 0.1-0.2 s or
   /// caught it again later in the roll. A margin <= 0 turns the aim off.
-  Eigen::Vector3d flip_burger_on_blade_S = Eigen::Vector3d(0.045, 0.0, 0.0);
+  Eigen::Vector3d flip_burger_on_blade_S = Eigen::Vector3d(0.03, 0.0, 0.0);
   double flip_aim_margin_m = 0.005;
   /// Where the landing is aimed relative to p_b, m, world (x, y): zero, or
   /// the correction of a forward model (sim/landing_aim.h).

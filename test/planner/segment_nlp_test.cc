@@ -1,6 +1,7 @@
 #include "planner/segment_nlp.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -369,7 +370,9 @@ TEST_F(SegmentNlpTest, FlipHeightCapHoldsAtEveryNode) {
   const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
   const SegmentStart home{kitchen_.world.q_home, JointVec<double>::Zero()};
   constexpr double kCapM = 0.25;
-  const Plan free = PlanPickupAndFlip(kitchen_.world, options_, kitchen_.burger, p_b, home);
+  PlannerOptions free_options = options_;
+  free_options.flip_max_height_m = std::numeric_limits<double>::infinity();
+  const Plan free = PlanPickupAndFlip(kitchen_.world, free_options, kitchen_.burger, p_b, home);
   ASSERT_TRUE(free.success) << free.message;
   EXPECT_GT(FlipPeakZ(kitchen_.world, free), p_b.z() + kCapM + 0.05) << "the cap would change nothing";
   PlannerOptions capped = options_;

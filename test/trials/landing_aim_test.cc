@@ -67,10 +67,10 @@ TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
   EXPECT_NEAR(r.flip.offset_x_m, best.x(), kPredictionTolM);
   EXPECT_NEAR(r.flip.offset_y_m, best.y(), kPredictionTolM);
   // The burger sits about where the planner assumes it rides: within 1 cm
-  // sideways, and along the blade within 1.5 cm (the 0.35 s scoop seats it
-  // 3.3 cm ahead of the blade centre, 1.2 cm behind the assumed 4.5; the
-  // forward model's aim absorbs the difference).
-  constexpr double kSeatTolM = 0.01, kSeatAlongTolM = 0.015;
+  // sideways and along the blade (over Table I it seats 2.5-4.1 cm ahead of
+  // the blade centre; the planner assumes 3; the forward model's aim
+  // absorbs the difference).
+  constexpr double kSeatTolM = 0.01, kSeatAlongTolM = 0.01;
   EXPECT_NEAR(aim.p_SB_after_pickup.x(), planner::PlannerOptions{}.flip_burger_on_blade_S.x(), kSeatAlongTolM);
   EXPECT_NEAR(aim.p_SB_after_pickup.y(), 0.0, kSeatTolM);
 }
