@@ -2,6 +2,7 @@
 // grid over the reachable grill, and translate between the six key points of
 // Fig. 6. Prints a table and writes JSON; figures only, never pass/fail.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -14,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "common/atomic_file.h"
+#include "common/demand.h"
 #include "common/random.h"
 #include "common/stats.h"
 #include "planner/motion_metrics.h"
@@ -113,48 +115,60 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> RandomLocations(const plann
 }
 
 // What the pickup-and-flip plans took, per segment and whole.
-struct MotionSamples {
-  std::vector<double> duration_s, wrist_path_rad, wrist_net_rad, wrist_excess_rad, arm_path_rad, arm_net_rad,
-      blade_path_m, blade_straight_m, blade_excess_m, blade_min_x_m, max_height_m;
-  void Add(const planner::SegmentMotion& m, double grill_height_m) {
-    duration_s.push_back(m.duration_s);
-    wrist_path_rad.push_back(m.wrist_path_rad);
-    wrist_net_rad.push_back(m.wrist_net_rad);
-    wrist_excess_rad.push_back(m.WristExcessRad());
-    arm_path_rad.push_back(m.arm_path_rad);
-    arm_net_rad.push_back(m.arm_net_rad);
-    blade_path_m.push_back(m.blade_path_m);
-    blade_straight_m.push_back(m.blade_straight_m);
-    blade_excess_m.push_back(m.BladeExcessM());
-    blade_min_x_m.push_back(m.blade_min_x_m);
-    max_height_m.push_back(m.blade_max_z_m - grill_height_m);
-  }
+// One segment's motion as planned, and the grill height it is measured from.
+struct MeasuredMotion {
+  planner::SegmentMotion m;
+  double grill_height_m = 0;
 };
 
-nlohmann::json MotionJson(const planner::SegmentMotion& m, double grill_height_m) {
+// The motion figures bench.json reports, per segment run and summarised
+// over the locations: one list, so that the two agree.
+struct MotionFigure {
+  const char* key;
+  double (*value)(const MeasuredMotion&);
+};
+const std::array<MotionFigure, 11>& MotionFigures() {
+  static const std::array<MotionFigure, 11> kFigures = {{
+      {"duration_s", [](const MeasuredMotion& x) { return x.m.duration_s; }},
+      {"wrist_path_rad", [](const MeasuredMotion& x) { return x.m.wrist_path_rad; }},
+      {"wrist_net_rad", [](const MeasuredMotion& x) { return x.m.wrist_net_rad; }},
+      {"wrist_excess_rad", [](const MeasuredMotion& x) { return x.m.WristExcessRad(); }},
+      {"arm_path_rad", [](const MeasuredMotion& x) { return x.m.arm_path_rad; }},
+      {"arm_net_rad", [](const MeasuredMotion& x) { return x.m.arm_net_rad; }},
+      {"blade_path_m", [](const MeasuredMotion& x) { return x.m.blade_path_m; }},
+      {"blade_straight_m", [](const MeasuredMotion& x) { return x.m.blade_straight_m; }},
+      {"blade_excess_m", [](const MeasuredMotion& x) { return x.m.BladeExcessM(); }},
+      {"blade_min_x_m", [](const MeasuredMotion& x) { return x.m.blade_min_x_m; }},
+      {"max_height_above_grill_m", [](const MeasuredMotion& x) { return x.m.blade_max_z_m - x.grill_height_m; }},
+  }};
+  return kFigures;
+}
+
+// One figure over every run of a segment.
+std::vector<double> Column(const std::vector<MeasuredMotion>& runs, const char* key) {
+  const auto& figures = MotionFigures();
+  const auto it = std::find_if(figures.begin(), figures.end(),
+                               [key](const MotionFigure& f) { return std::string(f.key) == key; });
+  SPATULA_DEMAND(it != figures.end());
+  std::vector<double> out;
+  for (const MeasuredMotion& r : runs) out.push_back(it->value(r));
+  return out;
+}
+
+nlohmann::json MotionJson(const MeasuredMotion& x) {
   nlohmann::json path = nlohmann::json::array(), net = nlohmann::json::array();
   for (int j = 0; j < kNumJoints; ++j) {
-    path.push_back(m.joint_path_rad[j]);
-    net.push_back(m.joint_net_rad[j]);
+    path.push_back(x.m.joint_path_rad[j]);
+    net.push_back(x.m.joint_net_rad[j]);
   }
-  return {{"duration_s", m.duration_s},
-          {"joint_path_rad", path},
-          {"joint_net_rad", net},
-          {"wrist_path_rad", m.wrist_path_rad},
-          {"wrist_net_rad", m.wrist_net_rad},
-          {"wrist_excess_rad", m.WristExcessRad()},
-          {"arm_path_rad", m.arm_path_rad},
-          {"arm_net_rad", m.arm_net_rad},
-          {"blade_path_m", m.blade_path_m},
-          {"blade_straight_m", m.blade_straight_m},
-          {"blade_excess_m", m.BladeExcessM()},
-          {"blade_min_x_m", m.blade_min_x_m},
-          {"max_height_above_grill_m", m.blade_max_z_m - grill_height_m}};
+  nlohmann::json out = {{"joint_path_rad", path}, {"joint_net_rad", net}};
+  for (const MotionFigure& f : MotionFigures()) out[f.key] = f.value(x);
+  return out;
 }
 
 struct FlipFigures {
   std::map<std::string, Samples> per_segment;
-  std::map<std::string, MotionSamples> motion;
+  std::map<std::string, std::vector<MeasuredMotion>> motion;
   std::vector<double> motion_time_s;  ///< total motion of each full plan
   std::map<std::string, Samples> per_set;  ///< table1, grid, random
   Samples full;
@@ -176,10 +190,10 @@ FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& optio
       nlohmann::json seg = {{"name", s.name}, {"status", s.result.status_name}, {"solve_time_s", s.result.solve_time_s},
                             {"iterations", s.result.iterations}, {"attempts", s.attempts}};
       if (s.result.success) {
-        const planner::SegmentMotion m = planner::MeasureSegmentMotion(w.world.robot, s.result.trajectory);
-        out.motion[s.name].Add(m, p_b.z());
-        seg["motion"] = MotionJson(m, p_b.z());
-        motion_s += m.duration_s;
+        const MeasuredMotion m{planner::MeasureSegmentMotion(w.world.robot, s.result.trajectory), p_b.z()};
+        out.motion[s.name].push_back(m);
+        seg["motion"] = MotionJson(m);
+        motion_s += m.m.duration_s;
       }
       segs.push_back(seg);
     }
@@ -256,28 +270,21 @@ nlohmann::json PrintMotionTable(const FlipFigures& flips) {
   for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
     const auto it = flips.motion.find(name);
     if (it == flips.motion.end()) continue;
-    const MotionSamples& m = it->second;
-    const double min_x = *std::min_element(m.blade_min_x_m.begin(), m.blade_min_x_m.end());
-    std::printf("  %-10s %7.2f %8.2f / %6.2f %11.2f %8.3f / %6.3f %11.3f %8.3f %9.3f\n", name,
-                Summarise(m.duration_s).median, Summarise(m.wrist_path_rad).median, Summarise(m.wrist_net_rad).median,
-                Summarise(m.wrist_excess_rad).max, Summarise(m.blade_path_m).median,
-                Summarise(m.blade_straight_m).median, Summarise(m.blade_excess_m).max, min_x,
-                Summarise(m.max_height_m).max);
-    j[name] = {{"duration_s", ToJson(Summarise(m.duration_s))},
-               {"wrist_path_rad", ToJson(Summarise(m.wrist_path_rad))},
-               {"wrist_net_rad", ToJson(Summarise(m.wrist_net_rad))},
-               {"wrist_excess_rad", ToJson(Summarise(m.wrist_excess_rad))},
-               {"arm_path_rad", ToJson(Summarise(m.arm_path_rad))},
-               {"arm_net_rad", ToJson(Summarise(m.arm_net_rad))},
-               {"blade_path_m", ToJson(Summarise(m.blade_path_m))},
-               {"blade_straight_m", ToJson(Summarise(m.blade_straight_m))},
-               {"blade_excess_m", ToJson(Summarise(m.blade_excess_m))},
-               {"blade_min_x_m", min_x},
-               {"max_height_above_grill_m", ToJson(Summarise(m.max_height_m))}};
+    const std::vector<MeasuredMotion>& runs = it->second;
+    auto median = [&](const char* key) { return Summarise(Column(runs, key)).median; };
+    auto max = [&](const char* key) { return Summarise(Column(runs, key)).max; };
+    const std::vector<double> min_x_m = Column(runs, "blade_min_x_m");
+    const double min_x = *std::min_element(min_x_m.begin(), min_x_m.end());
+    std::printf("  %-10s %7.2f %8.2f / %6.2f %11.2f %8.3f / %6.3f %11.3f %8.3f %9.3f\n", name, median("duration_s"),
+                median("wrist_path_rad"), median("wrist_net_rad"), max("wrist_excess_rad"), median("blade_path_m"),
+                median("blade_straight_m"), max("blade_excess_m"), min_x, max("max_height_above_grill_m"));
+    nlohmann::json& seg = j[name];
+    for (const MotionFigure& f : MotionFigures()) seg[f.key] = ToJson(Summarise(Column(runs, f.key)));
+    seg["blade_min_x_m"] = min_x;
   }
   const auto flip = flips.motion.find(planner::kFlip);
   if (flip != flips.motion.end()) {
-    const Summary h = Summarise(flip->second.max_height_m);
+    const Summary h = Summarise(Column(flip->second, "max_height_above_grill_m"));
     std::printf("  flip: the blade rises at most %.3f m above the grill (median of the plans' maxima %.3f m)\n", h.max,
                 h.median);
   }
@@ -366,13 +373,7 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the --random draw")->capture_default_str();
   AddCostOptions(cmd, &args->planner);
-  cmd->add_option("--time-weight", args->planner.time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
-      ->check(InRange(kTimeWeight))
-      ->capture_default_str();
-  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
-                  "flip: cap on the blade centre's height above the grill at every node, m (inf: none)")
-      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
-      ->capture_default_str();
+  AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }

@@ -65,8 +65,10 @@ CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std
 }
 
 void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
-  const std::map<std::string, planner::CostModel> costs = {{"natural", planner::CostModel::kNatural},
-                                                           {"paper", planner::CostModel::kPaper}};
+  std::map<std::string, planner::CostModel> costs;
+  for (const planner::CostModel c : {planner::CostModel::kNatural, planner::CostModel::kPaper}) {
+    costs[planner::CostModelName(c)] = c;
+  }
   command
       ->add_option("--cost", options->cost,
                    "natural: sum u^2 + a joint-speed term (direct, unique motions), or paper: eq. (6), sum u^2 alone")
@@ -76,6 +78,18 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
       ->add_option("--velocity-weight", options->velocity_weight,
                    "weight of the joint-speed term of the natural cost, (N m s/rad)^2")
       ->check(InRange(kVelocityWeight))
+      ->capture_default_str();
+  command
+      ->add_option("--time-weight", options->time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
+      ->check(InRange(kTimeWeight))
+      ->capture_default_str();
+}
+
+void AddFlipMaxHeightOption(CLI::App* command, planner::PlannerOptions* options) {
+  command
+      ->add_option("--flip-max-height", options->flip_max_height_m,
+                   "flip: cap on the blade centre's height above the grill at every node, m (inf: none)")
+      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
       ->capture_default_str();
 }
 

@@ -34,8 +34,13 @@ CLI::Option* AddPointOption(CLI::App* command, const std::string& name, std::arr
 CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std::vector<double>* values,
                                  int min_count, int max_count, const std::string& help);
 
-/// Adds `--cost natural|paper` (the planner's CostModel, default natural)
-/// and `--velocity-weight W` (its joint-speed term), both into `*options`.
+/// Adds `--cost natural|paper` (the planner's CostModel, default natural),
+/// `--velocity-weight W` and `--time-weight W` (the natural cost's
+/// joint-speed and duration terms), all into `*options`.
 void AddCostOptions(CLI::App* command, planner::PlannerOptions* options);
+
+/// Adds `--flip-max-height M` (PlannerOptions::flip_max_height_m; inf: no
+/// cap) into `*options`.
+void AddFlipMaxHeightOption(CLI::App* command, planner::PlannerOptions* options);
 
 }  // namespace spatula::cli

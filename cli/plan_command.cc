@@ -26,7 +26,6 @@ struct PlanArgs {
   std::vector<double> to;
   std::string out = "plan.json";
   std::string cone = "physical";
-  double mu = 0.4;
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
   int print_level = 0;
   std::vector<std::string> ipopt;
@@ -55,7 +54,6 @@ int RunPlan(const PlanArgs& args) {
   if (!trials::MakePlannerWorld(model.get(), layout, &world, &error)) return Fail(error);
 
   planner::PlannerOptions options = args.planner;
-  options.mu = args.mu;
   options.solver.print_level = args.print_level;
   if (!ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error)) return Fail(error);
   if (!planner::ParseConeModel(args.cone, &options.cone)) {
@@ -152,24 +150,18 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
   AddNumberListOption(cmd, "--to", &args->to, 3, 6, "translate: goal X,Y,Z[,ox,oy,oz], m and rad");
   cmd->add_option("--out", args->out, "plan file to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
-  cmd->add_option("--mu", args->mu, "friction coefficient for the cone")
+  cmd->add_option("--mu", args->planner.mu, "friction coefficient for the cone")
       ->check(InRange(kBladeFriction))
       ->capture_default_str();
   cmd->add_option("--cone", args->cone, "physical, pyramid (eq. 5) or paper (eq. 20)")->capture_default_str();
   AddCostOptions(cmd, &args->planner);
-  cmd->add_option("--time-weight", args->planner.time_weight, "natural cost: weight on T besides sum u^2, (N m)^2/s")
-      ->check(InRange(kTimeWeight))
-      ->capture_default_str();
   cmd->add_option("--epsilon", args->planner.epsilon, "output convergence rate of Constraint 7, 1/s")
       ->check(InRange(kOutputRate))
       ->capture_default_str();
   cmd->add_option("--nodes", args->planner.num_nodes, "collocation nodes N+1 (odd)")
       ->check(InRange(kNumNodes))
       ->capture_default_str();
-  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
-                  "flip: cap on the blade centre's height above the grill at every node, m (inf: none)")
-      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
-      ->capture_default_str();
+  AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
   cmd->callback([args, burger, exit_code] {

@@ -198,10 +198,7 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the realism draw")->capture_default_str();
   AddCostOptions(cmd, &args->planner);
-  cmd->add_option("--flip-max-height", args->planner.flip_max_height_m,
-                  "cap on the blade centre's height above the grill during the flip, m (inf: none)")
-      ->check(InRange(kFlipMaxHeightM, /*allow_infinity=*/true))
-      ->capture_default_str();
+  AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--flip-contact-fraction", args->planner.flip_contact_fraction,
                   "fraction of the flip's nodes that keep the friction cone (Constraint 14)")
       ->check(InRange(kFlipContactFraction))
