@@ -25,4 +25,10 @@ PlannedMotionSegment TrialPlanner::ReplanFlip(const FlipRequest& request, const 
   return failed;
 }
 
+PlannedMotion TrialPlanner::PlanTransfer(const TransferRequest&) {
+  PlannedMotion out;
+  out.message = "the " + name() + " planner cannot plan a transfer";
+  return out;
+}
+
 }  // namespace spatula::trials

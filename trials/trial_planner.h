@@ -17,6 +17,13 @@ inline constexpr const char* kScoop = "scoop";
 inline constexpr const char* kPickup = "pickup";
 inline constexpr const char* kFlip = "flip";
 inline constexpr const char* kTurnBack = "turn_back";
+/// The names of a transfer's own sub-behaviours (after go_to, scoop, pickup
+/// and before turn_back): the carry legs on the flat blade ("carry1",
+/// "carry2", ...), the set-down onto the tray and the blade's withdrawal from
+/// under the patty.
+inline constexpr const char* kCarry = "carry";
+inline constexpr const char* kSetDown = "set_down";
+inline constexpr const char* kWithdraw = "withdraw";
 
 /// One planned (or failed) sub-behaviour: a timed joint trajectory and how
 /// the planner got it.
@@ -61,6 +68,18 @@ struct TranslateRequest {
   std::string name = "translate";                        ///< the segment's name
 };
 
+/// What a transfer (a patty from the grill to the tray: go to, scoop,
+/// pickup, carry on the flat blade over the grill's side wall, set down,
+/// withdraw the blade, turn back) is planned for.
+struct TransferRequest {
+  /// The burger's bottom centre as located, m, world.
+  Eigen::Vector3d p_b_W = Eigen::Vector3d::Zero();
+  /// Where its bottom centre is to rest: a spot on the tray's top face, m, world.
+  Eigen::Vector3d p_tray_W = Eigen::Vector3d::Zero();
+  /// The arm's joint angles at the start, rad (at rest).
+  JointVec<double> q_start = JointVec<double>::Zero();
+};
+
 /// The planner a trial uses, behind a small interface so that another one
 /// (for example a task-space baseline) runs in the same harness and is judged
 /// the same way. Every call returns a result with a reason; none throws.
@@ -82,6 +101,9 @@ class TrialPlanner {
   virtual PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) = 0;
   /// One carry on the flat blade.
   virtual PlannedMotionSegment PlanTranslate(const TranslateRequest& request) = 0;
+  /// A patty from the grill to a spot on the tray (TransferRequest). The
+  /// default fails, naming the planner: not every planner can.
+  virtual PlannedMotion PlanTransfer(const TransferRequest& request);
   /// Joint angles that put the blade centre flat at `p_WS` (m, world), from
   /// the robot's home posture; false with a message when there are none.
   virtual bool FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const = 0;

@@ -1,0 +1,142 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "planner/world.h"
+#include "sim/judges.h"
+#include "sim/perturbation.h"
+#include "sim/track_and_judge.h"
+#include "sim/tracker.h"
+#include "trials/belief.h"
+#include "trials/landing_aim.h"
+#include "vision/sensor_noise.h"
+
+namespace spatula::trials {
+
+/// A grill service (Section I's job): several patties put down over a shift,
+/// each cooked cook_side1_s on its first side and cook_side2_s on its second,
+/// one robot flipping them and carrying the finished ones to the tray, in
+/// one continuous simulation.
+
+/// One patty of a shift: when and where the line cook puts it down.
+struct ServiceBurger {
+  /// Shift time it is put down, s (the ticket: the robot is told it).
+  double at_s = 0;
+  /// Where the cook means to put it, bottom centre, m, world; z is the grill
+  /// height the robot is told.
+  Eigen::Vector3d location_W = Eigen::Vector3d::Zero();
+  /// Where it truly lands against location_W, m, world x-y (a draw; the
+  /// robot only sees it through the camera).
+  Eigen::Vector2d placement_offset_W = Eigen::Vector2d::Zero();
+  /// The true patty (NaN: the model's), a draw per burger.
+  double mass_kg = std::numeric_limits<double>::quiet_NaN();
+  double diameter_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Everything a shift is run with. The world fields are the truth; the
+/// robot (scheduler, planner, landing aim, controller, camera's detector)
+/// sees only the belief, the tickets and its camera.
+struct ServiceOptions {
+  std::vector<ServiceBurger> burgers;
+  double cook_side1_s = 90;  ///< first side, s
+  double cook_side2_s = 60;  ///< second side, s
+  /// The centre of the tray's top face, m, world: finished patties go on
+  /// spots around it.
+  Eigen::Vector3d tray_W = Eigen::Vector3d(0.50, 0.57, 0.06);
+  /// The shift's true world (grill height, frictions, the arm as built, the
+  /// camera's true pose); its burger fields are unused (each ServiceBurger
+  /// carries its own).
+  sim::WorldPerturbation world;
+  Belief belief;
+  planner::PlannerOptions planner;
+  sim::TrackerOptions tracker;  ///< the controller and its sensing (the real servo's)
+  sim::JudgeOptions judge;
+  LandingAimOptions landing_aim;
+  vision::SensorNoise camera_noise;  ///< the overhead camera's sensor
+  uint64_t seed = 1;                 ///< the camera's noise draws
+  /// The shift ends this long after the last patty's due transfer at the
+  /// latest, s (a patty never transferred is then a miss).
+  double overrun_s = 60;
+  /// Called as each task ends (task label such as "flip b2", and the world
+  /// at that moment), e.g. to save a frame.
+  std::function<void(const std::string& task, const mjModel*, mjData*)> on_task_end;
+  bool IsValid(std::string* error) const;
+};
+
+/// What the robot does for one patty.
+enum class ServiceTaskKind { kFlip, kTransfer };
+const char* ServiceTaskKindName(ServiceTaskKind k);  ///< "flip", "transfer"
+
+/// One task of the shift, as scheduled, planned, run and judged. Times are
+/// shift times, s.
+struct ServiceTask {
+  ServiceTaskKind kind = ServiceTaskKind::kFlip;
+  int burger = -1;          ///< index into ServiceOptions::burgers
+  double due_s = 0;         ///< when the patty should leave the grill (its side done)
+  double decided_s = 0;     ///< when the scheduler chose it
+  double planning_s = 0;    ///< wall time of every solve of the task (first plan, replans), s
+  double plan_ready_s = 0;  ///< decided_s + planning_s: the motion cannot start before
+  double start_s = 0;       ///< motion start
+  double lift_s = 0;        ///< planned moment the patty leaves the grill (end of scoop)
+  double end_s = 0;         ///< motion end (back at home)
+  int iterations = 0;       ///< Ipopt iterations, all segments
+  bool planned = false;     ///< every segment solved
+  bool success = false;     ///< planned, run, and judged a success
+  std::string message;      ///< why it failed, or the verdict's summary
+  std::vector<std::string> collisions;  ///< one line each: what touched what, when
+  /// The plan's segments: name and duration, s (for the timeline).
+  std::vector<std::pair<std::string, double>> segments;
+};
+
+/// One patty's shift. Cooking is what the grill does: a side cooks while the
+/// patty touches the grill with that side down (gaps under 0.2 s merged).
+struct ServiceBurgerResult {
+  double at_s = 0;
+  Eigen::Vector3d true_location_W = Eigen::Vector3d::Zero();  ///< where it was put down, m, world
+  /// Time on the grill on each side, s (NaN: never); from the first touch
+  /// down to the lift-off of the task that ends the side.
+  double side1_s = std::numeric_limits<double>::quiet_NaN();
+  double side2_s = std::numeric_limits<double>::quiet_NaN();
+  /// side - cook time, s (NaN with the side).
+  double side1_error_s = std::numeric_limits<double>::quiet_NaN();
+  double side2_error_s = std::numeric_limits<double>::quiet_NaN();
+  /// The cook phases as intervals [start, end] of shift time, s, for the
+  /// timeline: side 1, side 2 (NaN ends: not reached).
+  double side1_start_s = std::numeric_limits<double>::quiet_NaN(), side1_end_s = std::numeric_limits<double>::quiet_NaN();
+  double side2_start_s = std::numeric_limits<double>::quiet_NaN(), side2_end_s = std::numeric_limits<double>::quiet_NaN();
+  bool flipped = false;      ///< the strict flip verdict (sim/judges.h)
+  bool transferred = false;  ///< on the tray, right side up, at rest, on its spot
+  std::string flip_message, transfer_message;
+  int collisions = 0;        ///< collisions during its own tasks and others' (it was hit)
+};
+
+/// One shift.
+struct ServiceShiftResult {
+  bool ok = false;          ///< the shift ran (not: every patty succeeded)
+  std::string message;      ///< why it could not run, or a summary
+  double shift_s = 0;       ///< simulated length, s
+  double busy_s = 0;        ///< the arm in motion, s
+  double idle_s = 0;        ///< shift_s - busy_s
+  double planning_s = 0;    ///< wall time of all planning, s
+  double longest_plan_wait_s = 0;  ///< the longest a due task waited for its plan, s
+  double wall_s = 0;        ///< wall time of the whole shift, s
+  std::vector<ServiceBurgerResult> burgers;
+  std::vector<ServiceTask> tasks;
+  /// When two patties were due at once (their tasks overlap): which, when,
+  /// and what the scheduler did.
+  std::vector<std::string> conflicts;
+  int collisions = 0;
+};
+
+/// Runs one shift on the kitchen model at `model_path` (one patty body per
+/// ServiceBurger is added to it). Bad input is a result, never a crash.
+ServiceShiftResult RunServiceShift(const std::string& model_path, const ServiceOptions& options);
+
+}  // namespace spatula::trials
