@@ -9,6 +9,7 @@ add_library(spatula_sim
   judges.cc
   perturbation.cc
   track_and_judge.cc
+  service_kitchen.cc
 )
 add_library(spatula::sim ALIAS spatula_sim)
 target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -98,9 +98,10 @@ enum Stage { kScoopStage, kPickupStage, kFlipStage, kNumStages };
 class RunJudge {
  public:
   RunJudge(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory& trajectory,
-           const TrackerOptions& tracker, const JudgeOptions& judge, const SegmentEndHook& on_segment_end)
+           const TrackerOptions& tracker, const JudgeOptions& judge, const SegmentEndHook& on_segment_end,
+           const StepHook& on_step)
       : model_(model), data_(data), layout_(layout), trajectory_(trajectory), judge_(judge),
-        on_segment_end_(on_segment_end), geometry_(JudgeGeometryOf(layout, BurgerFromModel(model))),
+        on_segment_end_(on_segment_end), on_step_(on_step), geometry_(JudgeGeometryOf(layout, BurgerFromModel(model))),
         tracker_(model, data, layout, &trajectory, tracker), classifier_(model, layout),
         k_scoop_(trajectory.FindSegment("scoop")), k_pickup_(trajectory.FindSegment("pickup")),
         k_flip_(trajectory.FindSegment("flip")) {
@@ -143,6 +144,7 @@ class RunJudge {
   // Every step: the hook at segment ends, contacts, bad contacts and the
   // burger's flight after the flip starts.
   void Observe(const mjData* d) {
+    if (on_step_ && on_step_(data_)) mj_forward(model_, data_);
     const double t = tracker_.time_s();
     while (on_segment_end_ && next_end_ < out_.segments.size() &&
            t >= out_.segments[next_end_].end_s() - kTimeEpsS) {
@@ -273,6 +275,7 @@ class RunJudge {
   const JointTrajectory& trajectory_;
   const JudgeOptions& judge_;
   const SegmentEndHook& on_segment_end_;
+  const StepHook& on_step_;
   const JudgeGeometry geometry_;
   Tracker tracker_;
   const ContactClassifier classifier_;
@@ -293,8 +296,9 @@ class RunJudge {
 
 JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                         const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
-                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end) {
-  return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end).Run();
+                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end,
+                        const StepHook& on_step) {
+  return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end, on_step).Run();
 }
 
 }  // namespace spatula::sim

@@ -83,6 +83,11 @@ void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& la
 /// Called as each segment of the trajectory ends, e.g. to save a frame.
 using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
 
+/// Called after every simulator step with the state, which it may change
+/// (e.g. put another patty down); it returns whether it did, and the run
+/// then calls mj_forward.
+using StepHook = std::function<bool(mjData*)>;
+
 /// Tracks `trajectory` in `data` from its current state and runs the judges
 /// at the ends of the segments named scoop, pickup and flip (those present;
 /// the flip after settling, and again flip.still_there_after_s later),
@@ -90,6 +95,7 @@ using SegmentEndHook = std::function<void(const std::string& segment, const mjMo
 /// Every step's bad contacts are booked and fail their stage's verdict.
 JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                         const JointTrajectory& trajectory, const TrackerOptions& tracker,
-                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {});
+                        const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {},
+                        const StepHook& on_step = {});
 
 }  // namespace spatula::sim

@@ -126,6 +126,15 @@ spatula_test(trials_flip_placement_test
 spatula_test(trials_reachability_test
   SOURCES trials/reachability_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_service_scheduler_test
+  SOURCES trials/service_scheduler_test.cc
+  LABELS unit LIBS spatula::trials)
+spatula_test(trials_service_test
+  SOURCES trials/service_test.cc
+  LABELS integration LIBS spatula::trials)
+spatula_test(sim_service_kitchen_test
+  SOURCES sim/service_kitchen_test.cc
+  LABELS unit LIBS spatula::sim)
 spatula_test(trials_translate_trial_test
   SOURCES trials/translate_trial_test.cc
   LABELS integration LIBS spatula::trials)

@@ -91,6 +91,11 @@ struct ServiceTask {
   bool success = false;     ///< planned, run, and judged a success
   std::string message;      ///< why it failed, or the verdict's summary
   std::vector<std::string> collisions;  ///< one line each: what touched what, when
+  /// The blade's sideways offset under the patty that clears the others
+  /// (ChooseApproachOffset), m, and the clearance it leaves, m (infinite:
+  /// no other patty on the grill).
+  double approach_offset_m = 0;
+  double approach_clearance_m = std::numeric_limits<double>::infinity();
   /// The plan's segments: name and duration, s (for the timeline).
   std::vector<std::pair<std::string, double>> segments;
 };

@@ -1,0 +1,61 @@
+#include "trials/service.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test/test_models.h"
+
+namespace spatula::trials {
+namespace {
+
+// Two patties 6 s apart, short cook times so that a shift takes seconds of
+// wall time; the nominal world, the camera in the loop.
+ServiceOptions TwoPatties() {
+  ServiceOptions o;
+  o.cook_side1_s = 12;
+  o.cook_side2_s = 8;
+  o.overrun_s = 20;
+  ServiceBurger a, b;
+  a.at_s = 0;
+  a.location_W = Eigen::Vector3d(0.70, -0.15, 0.072);
+  b.at_s = 6;
+  b.location_W = Eigen::Vector3d(0.82, -0.40, 0.072);
+  o.burgers = {a, b};
+  return o;
+}
+
+void Print(const ServiceShiftResult& r) {
+  std::printf("%s (shift %.1f s, busy %.1f, planning %.2f, wall %.1f)\n", r.message.c_str(), r.shift_s, r.busy_s,
+              r.planning_s, r.wall_s);
+  for (const ServiceTask& t : r.tasks) {
+    std::printf("  %s b%d due %.2f start %.2f lift %.2f end %.2f plan %.2f s: %s %s\n", ServiceTaskKindName(t.kind),
+                t.burger + 1, t.due_s, t.start_s, t.lift_s, t.end_s, t.planning_s, t.success ? "ok" : "FAIL",
+                t.message.c_str());
+    for (const std::string& c : t.collisions) std::printf("    collision: %s\n", c.c_str());
+  }
+  for (size_t k = 0; k < r.burgers.size(); ++k) {
+    const ServiceBurgerResult& b = r.burgers[k];
+    std::printf("  b%zu side1 %.2f (%+.2f) [%.2f, %.2f] side2 %.2f (%+.2f) flipped %d transferred %d: %s / %s\n",
+                k + 1, b.side1_s, b.side1_error_s, b.side1_start_s, b.side1_end_s, b.side2_s, b.side2_error_s,
+                b.flipped, b.transferred, b.flip_message.c_str(), b.transfer_message.c_str());
+  }
+  for (const std::string& c : r.conflicts) std::printf("  conflict: %s\n", c.c_str());
+}
+
+TEST(ServiceTest, TwoPattiesAreFlippedOnTime) {
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), TwoPatties());
+  Print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.burgers.size(), 2u);
+  for (const ServiceBurgerResult& b : r.burgers) {
+    EXPECT_TRUE(b.flipped) << b.flip_message;
+    EXPECT_NEAR(b.side1_error_s, 0, 3);
+  }
+  EXPECT_EQ(r.collisions, 0);
+}
+
+}  // namespace
+}  // namespace spatula::trials

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "trials/service.h"
+
+namespace spatula::trials {
+
+/// A task the robot knows it must do: the patty's side is done at due_s
+/// (shift time, s); the patty leaves the grill lead_s after the motion
+/// starts (go_to and scoop), and the arm is busy duration_s (the whole
+/// motion, back at home, plus the pause to look again).
+struct PendingTask {
+  ServiceTaskKind kind = ServiceTaskKind::kFlip;
+  int burger = -1;
+  double due_s = 0;
+  double lead_s = 0;
+  double duration_s = 0;
+};
+
+/// A pending task with its start.
+struct ScheduledTask : PendingTask {
+  double start_s = 0;  ///< motion start, shift time, s
+  /// (start_s + lead_s) - due_s: > 0 the side cooks too long, < 0 too short, s.
+  double error_s() const { return start_s + lead_s - due_s; }
+};
+
+/// One arm, tasks in due order (earliest deadline first), each started so
+/// that its patty leaves the grill at its due time unless that would make
+/// the arm late for the next one. Then, where tasks are packed back to back
+/// (due closer together than the arm can serve), the packed block is moved
+/// later by half its largest earliness, so that its errors are split evenly
+/// between the first (early) and the last (late) instead of all falling on
+/// the first: two flips due at once, 4 s of arm apart, come out -2 and +2 s
+/// instead of -4 and 0 (as far as the slack before the next block allows).
+/// No task starts before `now_s`. `gap_s` is the arm's pause between tasks.
+std::vector<ScheduledTask> ScheduleTasks(std::vector<PendingTask> tasks, double now_s, double gap_s);
+
+/// Clearing the other patties on the grill. The blade comes in along +x
+/// (the paper's scoop), so the grill it sweeps lower than a patty's top is a
+/// rectangle one blade wide: from the tilted blade's low front part at the
+/// scoop-ready pose (its tip at the patty's edge) to the flat blade under
+/// the patty and the pickup's 2 cm forward. The robot may shift the blade
+/// sideways under its patty by up to max_offset_m (the patty then sits off
+/// the blade's centre line by as much; the blade is 2 cm wider than a
+/// patty, so 1 cm keeps it all on the blade) to clear the others.
+struct ApproachGeometry {
+  double blade_length_m = 0.14;
+  double blade_width_m = 0.12;
+  double burger_radius_m = 0.05;
+  double approach_gap_m = 0.01;  ///< PlannerOptions::scoop_approach_m
+  /// How far back from its tip the blade tilted for the scoop is lower than
+  /// a patty's top and 5 mm, m: 2 cm / sin(0.3 rad), the scoop's pitch.
+  double low_behind_tip_m = 0.07;
+  double ahead_m = 0.03;         ///< the pickup's 2 cm forward, and a margin
+  double max_offset_m = 0.01;
+  double step_m = 0.0025;
+};
+/// Smallest distance from the blade's low footprint, for a patty at
+/// `p_b_xy` (m, world) and a sideways blade offset `offset_y_m`, to the rims
+/// of the patties at `others_xy` (their radius as the geometry's); negative:
+/// they overlap. Infinite without others.
+double ApproachClearance(const Eigen::Vector2d& p_b_xy, double offset_y_m, const std::vector<Eigen::Vector2d>& others_xy,
+                         const ApproachGeometry& g);
+/// The sideways offset in [-max_offset_m, max_offset_m] with the largest
+/// clearance, the smallest such offset among those that clear by 1 cm; its
+/// clearance in `*clearance_m`.
+double ChooseApproachOffset(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                            const ApproachGeometry& g, double* clearance_m);
+
+}  // namespace spatula::trials
