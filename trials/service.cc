@@ -525,21 +525,100 @@ class Shift {
     }
   }
 
-  // A task moved off its due time by its neighbours: record which and why.
+  // A task moved off its due time: record by what, and what the scheduler
+  // did. Two tasks conflict when their due times are closer than the arm
+  // needs for the first.
   void NoteConflict(const std::vector<ScheduledTask>& plan) {
     const ScheduledTask& first = plan.front();
-    if (std::abs(first.error_s()) < 0.25 || plan.size() < 2) return;
+    if (std::abs(first.error_s()) < 0.25) return;
     const std::string key = Label(first.kind, first.burger);
     if (!conflicted_.insert(key).second) return;
     std::string others;
-    for (size_t i = 1; i < plan.size() && plan[i].start_s < first.start_s + first.duration_s + kGapS + 30; ++i) {
-      others += fmt::format("{}{} due {:.1f} s", others.empty() ? "" : ", ", Label(plan[i].kind, plan[i].burger),
-                            plan[i].due_s);
+    for (size_t i = 1; i < plan.size(); ++i) {
+      if (std::abs(plan[i].due_s - first.due_s) < first.duration_s + kGapS + 1e-9) {
+        others += fmt::format("{}{} (due {:.1f} s)", others.empty() ? "" : ", ", Label(plan[i].kind, plan[i].burger),
+                              plan[i].due_s);
+      }
     }
-    out_.conflicts.push_back(fmt::format(
-        "{} due {:.1f} s shares the arm with {}: earliest deadline first, the packed tasks' errors split; "
-        "it is scheduled to leave the grill {:+.1f} s from due",
-        key, first.due_s, others, first.error_s()));
+    if (!others.empty()) {
+      out_.conflicts.push_back(fmt::format(
+          "{} (due {:.1f} s) and {} are due within the {:.1f} s the arm needs for one: earliest deadline first, "
+          "the error split between them; {} is to leave the grill {:+.1f} s from due",
+          key, first.due_s, others, first.duration_s + kGapS, key, first.error_s()));
+    } else if (first.error_s() > 0) {
+      out_.conflicts.push_back(fmt::format("{} (due {:.1f} s) is to leave the grill {:+.1f} s late: the arm was busy with {}",
+                                           key, first.due_s, first.error_s(), last_task_));
+    }
+  }
+
+  // A task's plan: what it was planned for and what it cost.
+  struct TaskPlan {
+    ServiceTaskKind kind = ServiceTaskKind::kFlip;
+    int burger = -1;
+    Eigen::Vector3d located_W = Eigen::Vector3d::Zero();  // where the camera saw the patty
+    size_t spot = 0;                                      // the tray spot (a transfer)
+    Eigen::Vector3d tray_spot_W = Eigen::Vector3d::Zero();
+    double approach_offset_m = 0, approach_clearance_m = 0;
+    PlannedMotion motion;
+    double decided_s = 0, planning_s = 0;
+  };
+
+  // Plans `kind` for patty `burger` from the arm at rest at `q_start`, with
+  // the patties where the camera last saw them.
+  TaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, size_t spot) {
+    TaskPlan plan;
+    plan.kind = kind;
+    plan.burger = burger;
+    plan.located_W = tickets_[burger].p_W;
+    plan.spot = spot;
+    // Clear the other patties on the grill, as the camera sees them.
+    std::vector<Eigen::Vector2d> others;
+    for (size_t k = 0; k < tickets_.size(); ++k) {
+      if (static_cast<int>(k) != burger && located_[k]) others.push_back(tickets_[k].p_W.head<2>());
+    }
+    ApproachGeometry approach;
+    approach.blade_length_m = planner_->world().blade_length_m;
+    approach.blade_width_m = planner_->world().blade_width_m;
+    approach.burger_radius_m = 0.5 * belief_.burger_diameter_m;
+    approach.approach_gap_m = planner_->options().scoop_approach_m;
+    plan.approach_offset_m = ChooseApproachOffset(plan.located_W.head<2>(), others, approach, &plan.approach_clearance_m);
+    if (plan.approach_clearance_m < 0) {
+      out_.conflicts.push_back(fmt::format(
+          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
+          Label(kind, burger), -1000 * plan.approach_clearance_m, 1000 * plan.approach_offset_m));
+    }
+    const Eigen::Vector3d p_b_W = plan.located_W + Eigen::Vector3d(0, plan.approach_offset_m, 0);
+    const auto wall0 = Clock::now();
+    if (kind == ServiceTaskKind::kFlip) {
+      FlipRequest request;
+      request.p_b_W = p_b_W;
+      request.q_start = q_start;
+      plan.motion = planner_->PlanPickupAndFlip(request);
+      if (plan.motion.success) {
+        sim::TrackerOptions forward = o_.tracker;
+        forward.sensing = sim::JointSensing{};
+        AimLandingWithForwardModel(believed_.get(), believed_layout_, planner_.get(), request,
+                                   belief_.burger_thickness_m, forward, o_.landing_aim, &plan.motion);
+      }
+    } else {
+      TransferRequest request;
+      request.p_b_W = p_b_W;
+      const Eigen::Vector2d xy = kTraySpots[spot % kTraySpots.size()];
+      plan.tray_spot_W = request.p_tray_W = o_.tray_W + Eigen::Vector3d(xy.x(), xy.y(), 0);
+      request.q_start = q_start;
+      plan.motion = planner_->PlanTransfer(request);
+    }
+    plan.planning_s = SecondsSince(wall0);
+    out_.planning_s += plan.planning_s;
+    return plan;
+  }
+
+  static void LeadAndDuration(const PlannedMotion& motion, double* lead_s, double* duration_s) {
+    *lead_s = *duration_s = 0;
+    for (const PlannedMotionSegment& s : motion.segments) {
+      if (s.name == kGoTo || s.name == kScoop) *lead_s += s.trajectory.T;
+      *duration_s += s.trajectory.T;
+    }
   }
 
   void RunTask(const ScheduledTask& scheduled) {
@@ -547,9 +626,6 @@ class Shift {
     task.kind = scheduled.kind;
     task.burger = scheduled.burger;
     task.due_s = scheduled.due_s;
-    // The robot decides as soon as the arm is free (the simulator may have
-    // run on while the judges watched the last patty settle; nothing moved).
-    task.decided_s = std::max(arm_free_s_, std::min(now(), scheduled.start_s - kDecideAheadS));
     Ticket& ticket = tickets_[scheduled.burger];
     ServiceBurgerResult& result = out_.burgers[scheduled.burger];
     Look();
@@ -557,60 +633,39 @@ class Shift {
       task.message = "the camera does not find the patty (" + last_look_message_ + ")";
       ticket.state = Ticket::kLost;
       (scheduled.kind == ServiceTaskKind::kFlip ? result.flip_message : result.transfer_message) = task.message;
-      task.plan_ready_s = task.start_s = task.end_s = now();
+      task.decided_s = task.plan_ready_s = task.start_s = task.end_s = now();
       out_.tasks.push_back(task);
+      preplan_.reset();
       return;
     }
-    // Clear the other patties on the grill, as the camera sees them.
-    std::vector<Eigen::Vector2d> others;
-    for (size_t k = 0; k < tickets_.size(); ++k) {
-      if (static_cast<int>(k) != scheduled.burger && located_[k]) others.push_back(tickets_[k].p_W.head<2>());
-    }
-    ApproachGeometry approach;
-    approach.blade_length_m = planner_->world().blade_length_m;
-    approach.blade_width_m = planner_->world().blade_width_m;
-    approach.burger_radius_m = 0.5 * belief_.burger_diameter_m;
-    approach.approach_gap_m = planner_->options().scoop_approach_m;
-    task.approach_offset_m =
-        ChooseApproachOffset(ticket.p_W.head<2>(), others, approach, &task.approach_clearance_m);
-    if (task.approach_clearance_m < 0) {
-      out_.conflicts.push_back(fmt::format(
-          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
-          Label(scheduled.kind, scheduled.burger), -1000 * task.approach_clearance_m,
-          1000 * task.approach_offset_m));
-    }
-    const Eigen::Vector3d p_b_W = ticket.p_W + Eigen::Vector3d(0, task.approach_offset_m, 0);
-    // Plan; the wall time it takes passes on the shift's clock.
-    PlannedMotion motion;
-    const auto wall0 = Clock::now();
-    JointVec<double> q_now;
-    for (int j = 0; j < sim::kNumArmJoints; ++j) q_now[j] = data_->qpos[layout_.qpos_adr[j]];
-    if (scheduled.kind == ServiceTaskKind::kFlip) {
-      FlipRequest request;
-      request.p_b_W = p_b_W;
-      request.q_start = q_now;
-      motion = planner_->PlanPickupAndFlip(request);
-      if (motion.success) {
-        sim::TrackerOptions forward = o_.tracker;
-        forward.sensing = sim::JointSensing{};
-        AimLandingWithForwardModel(believed_.get(), believed_layout_, planner_.get(), request,
-                                   belief_.burger_thickness_m, forward, o_.landing_aim, &motion);
-      }
+    // The plan made ahead while the arm was busy, if it is for this task and
+    // the patty is still where it was planned for; else plan now. The robot
+    // decides as soon as the arm is free (the simulator may have run on while
+    // the judges watched the last patty settle; nothing moved).
+    TaskPlan plan;
+    if (preplan_ && preplan_->burger == scheduled.burger && preplan_->kind == scheduled.kind &&
+        preplan_->spot == next_spot_ && (preplan_->located_W - ticket.p_W).norm() < 0.005) {
+      plan = std::move(*preplan_);
     } else {
-      TransferRequest request;
-      request.p_b_W = p_b_W;
-      const Eigen::Vector2d spot = kTraySpots[next_spot_ % kTraySpots.size()];
-      request.p_tray_W = o_.tray_W + Eigen::Vector3d(spot.x(), spot.y(), 0);
-      request.q_start = q_now;
-      motion = planner_->PlanTransfer(request);
-      tray_spot_W_ = request.p_tray_W;
+      JointVec<double> q_now;
+      for (int j = 0; j < sim::kNumArmJoints; ++j) q_now[j] = data_->qpos[layout_.qpos_adr[j]];
+      const double decided = std::max(arm_free_s_, std::min(now(), scheduled.start_s - kDecideAheadS));
+      plan = PlanTask(scheduled.kind, scheduled.burger, q_now, next_spot_);
+      plan.decided_s = decided;
     }
-    task.planning_s = SecondsSince(wall0);
-    out_.planning_s += task.planning_s;
+    preplan_.reset();
+    PlannedMotion& motion = plan.motion;
+    task.decided_s = plan.decided_s;
+    task.planning_s = plan.planning_s;
+    task.approach_offset_m = plan.approach_offset_m;
+    task.approach_clearance_m = plan.approach_clearance_m;
+    tray_spot_W_ = plan.tray_spot_W;
     for (const PlannedMotionSegment& s : motion.segments) {
       task.iterations += s.iterations;
       task.segments.emplace_back(s.name, s.trajectory.T);
     }
+    // The plan is ready when the planner is done with it; the shift's clock
+    // runs meanwhile.
     task.plan_ready_s = task.decided_s + task.planning_s;
     IdleUntil(task.plan_ready_s);
     task.planned = motion.success;
@@ -628,17 +683,27 @@ class Shift {
     // The planned lead (to the end of the scoop) and arm time; start so that
     // the patty leaves the grill on time, as far as the next tasks allow.
     double lead = 0, duration = 0;
-    for (const PlannedMotionSegment& s : motion.segments) {
-      if (s.name == kGoTo || s.name == kScoop) lead += s.trajectory.T;
-      duration += s.trajectory.T;
-    }
+    LeadAndDuration(motion, &lead, &duration);
     std::vector<PendingTask> pending = Pending();
     for (PendingTask& p : pending) {
       if (p.burger == scheduled.burger) p.lead_s = lead, p.duration_s = duration;
     }
     double start = now();
-    for (const ScheduledTask& s : ScheduleTasks(pending, now(), kGapS)) {
+    const std::vector<ScheduledTask> schedule = ScheduleTasks(pending, now(), kGapS);
+    for (const ScheduledTask& s : schedule) {
       if (s.burger == scheduled.burger) start = s.start_s;
+    }
+    // Plan the next task now if its decision would fall while this one
+    // runs: the planner is free, the arm will be back at home, the other
+    // patties are where the camera just saw them (checked again before use).
+    for (const ScheduledTask& next : schedule) {
+      if (next.burger == scheduled.burger) continue;
+      if (next.start_s - kDecideAheadS < start + duration) {
+        const size_t spot = next_spot_ + (scheduled.kind == ServiceTaskKind::kTransfer ? 1 : 0);
+        preplan_ = std::make_unique<TaskPlan>(PlanTask(next.kind, next.burger, q_home_, spot));
+        preplan_->decided_s = task.plan_ready_s;
+      }
+      break;
     }
     out_.longest_plan_wait_s = std::max(out_.longest_plan_wait_s, task.plan_ready_s - scheduled.start_s);
     IdleUntil(start);
@@ -661,6 +726,7 @@ class Shift {
     task_ = nullptr;
     if (o_.on_task_end) o_.on_task_end(Label(scheduled.kind, scheduled.burger), model_.get(), data_.get());
     out_.busy_s += task.end_s - task.start_s;
+    last_task_ = Label(scheduled.kind, scheduled.burger);
     arm_free_s_ = task.end_s + kGapS;
     // Adopt what the plans take from now on.
     if (scheduled.kind == ServiceTaskKind::kFlip) {
@@ -812,11 +878,13 @@ class Shift {
   std::vector<bool> robot_body_;
   std::vector<bool> located_, seared_up_;
   std::string last_look_message_;
+  std::string last_task_ = "nothing";
   uint64_t looks_ = 0;
   int active_ = -1;             // the patty the running task handles
   ServiceTask* task_ = nullptr;  // the running task
   std::set<std::string> seen_collisions_, conflicted_;
   size_t next_spot_ = 0;
+  std::unique_ptr<TaskPlan> preplan_;  // the next task, planned while the arm is busy
   double arm_free_s_ = 0;  // the last motion's end and the pause after it
   Eigen::Vector3d tray_spot_W_ = Eigen::Vector3d::Zero();
   double flip_lead_s_ = kFlipLeadGuessS, flip_duration_s_ = kFlipDurationGuessS;

@@ -107,8 +107,10 @@
           rgba="0.7 0.7 0.72 1"/>
     <geom name="wall_right" type="box" pos="0.75 0.36 0.061" size="0.30 0.01 0.061"
           rgba="0.7 0.7 0.72 1"/>
-    <!-- Side table for finished burgers, top at z = 0.06 m. -->
-    <geom name="tray" type="box" pos="0.50 0.57 0.03" size="0.15 0.15 0.03"
+    <!-- Side table for finished burgers, top at z = 0.06 m, 40 x 30 cm:
+         six patties in two rows of three with 3-5 cm between them (a
+         grill service's tray, trials/service.cc). -->
+    <geom name="tray" type="box" pos="0.50 0.57 0.03" size="0.20 0.15 0.03"
           rgba="0.85 0.85 0.8 1"/>
 
     <!-- Near top-down views. overhead: image up = +x, right = -y; at

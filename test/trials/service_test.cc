@@ -59,3 +59,55 @@ TEST(ServiceTest, TwoPattiesAreFlippedOnTime) {
 
 }  // namespace
 }  // namespace spatula::trials
+
+namespace spatula::trials {
+namespace {
+
+// Two patties put down together: their flips are due at once, and one arm
+// serves one at a time. The scheduler splits the error: one leaves the grill
+// early, the other late, each by about half a task's arm time, and the
+// conflict is reported.
+TEST(ServiceTest, TwoDueAtOnceShareTheErrorAndTheConflictIsReported) {
+  ServiceOptions o = TwoPatties();
+  o.burgers[1].at_s = 0;
+  o.cook_side2_s = 30;  // the transfers fall after the shift's end
+  o.overrun_s = 0;
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
+  Print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_FALSE(r.conflicts.empty());
+  EXPECT_THAT(r.conflicts[0], ::testing::HasSubstr("are due within"));
+  const double e1 = r.burgers[0].side1_error_s, e2 = r.burgers[1].side1_error_s;
+  EXPECT_LT(std::min(e1, e2), -1.0);  // one early ...
+  EXPECT_GT(std::max(e1, e2), 1.0);   // ... and one late: the patty left too long shows
+  EXPECT_LT(std::max(std::abs(e1), std::abs(e2)), 3.5);
+  for (const ServiceBurgerResult& b : r.burgers) EXPECT_TRUE(b.flipped) << b.flip_message;
+}
+
+// A patty right in front of another along the blade's way in: the scoop and
+// the pickup's 2 cm forward run into it. The robot sees there is no clear
+// approach and says so, and the touch is booked as a collision of both.
+TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
+  ServiceOptions o = TwoPatties();
+  o.burgers[1].location_W = Eigen::Vector3d(0.81, -0.15, 0.072);
+  o.burgers[1].at_s = 0;
+  o.cook_side1_s = 10;
+  o.cook_side2_s = 30;
+  o.overrun_s = 0;
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
+  Print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_GE(r.collisions, 1);
+  bool no_clear_approach = false;
+  for (const std::string& c : r.conflicts) no_clear_approach |= c.find("no clear approach") != std::string::npos;
+  EXPECT_TRUE(no_clear_approach);
+  EXPECT_GE(r.burgers[1].collisions, 1);
+  bool named = false;
+  for (const ServiceTask& t : r.tasks) {
+    for (const std::string& c : t.collisions) named |= c.find("burger2") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+}
+
+}  // namespace
+}  // namespace spatula::trials
