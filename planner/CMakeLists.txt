@@ -14,6 +14,7 @@ add_library(spatula_planner
   behaviors/pickup.cc
   behaviors/flip.cc
   behaviors/turn_back.cc
+  behaviors/withdraw.cc
   world.cc
   sequence_planner.cc
   plan_io.cc

@@ -17,6 +17,7 @@ inline constexpr const char* kPickup = "pickup";
 inline constexpr const char* kFlip = "flip";
 inline constexpr const char* kTurnBack = "turn_back";
 inline constexpr const char* kTranslate = "translate";
+inline constexpr const char* kWithdraw = "withdraw";
 
 /// Where a segment starts (Constraint 16: the previous segment's end state).
 struct SegmentStart {
@@ -64,6 +65,13 @@ SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions
 SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& options,
                                const BurgerParams& burger, const Eigen::Vector3d& p_b,
                                const SegmentStart& start);
+/// Withdraw: a free move of the bare blade (no burger, no cone) from `start`
+/// to `goal`, ending at rest, in a narrow corridor around the straight line,
+/// the blade within 5 degrees of flat, its four corners (mid-thickness) at
+/// least `floor_height_m` high (m, world). The transfer pulls the blade from
+/// under a patty set down on the tray with it, the floor at the tray's top.
+SegmentProblem MakeWithdrawProblem(const PlannerWorld& world, const PlannerOptions& options,
+                                   const SegmentStart& start, const SitePoseTarget& goal, double floor_height_m);
 /// Turn back (Constraint 15).
 SegmentProblem MakeTurnBackProblem(const PlannerWorld& world, const PlannerOptions& options,
                                    const SegmentStart& start);

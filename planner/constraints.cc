@@ -134,6 +134,18 @@ std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::v
                             });
 }
 
+std::shared_ptr<const NodeConstraint> SiteNearVerticalPlane(std::string name, std::vector<int> nodes,
+                                                            const Eigen::Vector3d& p_from_W,
+                                                            const Eigen::Vector3d& p_to_W, double max_offset_m) {
+  const Eigen::Vector2d d = (p_to_W - p_from_W).head<2>();
+  const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()).normalized();
+  const Eigen::Vector2d p0 = p_from_W.head<2>();
+  return MakeNodeConstraint(std::move(name), std::move(nodes), Eigen::VectorXd::Constant(1, -max_offset_m),
+                            Eigen::VectorXd::Constant(1, max_offset_m), [n, p0](const auto& in, auto* out) {
+                              out[0] = n.x() * (in.site.p_WS[0] - p0.x()) + n.y() * (in.site.p_WS[1] - p0.y());
+                            });
+}
+
 std::shared_ptr<const NodeConstraint> TipHeightBand(std::vector<int> nodes, double height_m,
                                                     double below_m, double above_m, double length_m) {
   const double hl = 0.5 * length_m;

@@ -66,6 +66,14 @@ std::shared_ptr<const NodeConstraint> FrictionConeAt(std::vector<int> nodes, dou
 std::shared_ptr<const NodeConstraint> BladeCornersAbove(std::string name, std::vector<int> nodes,
                                                         double z_min, double length_m, double width_m);
 
+/// The blade centre within `max_offset_m` (m) sideways of the vertical plane
+/// through `p_from_W` and `p_to_W` (m, world; not vertically above each
+/// other): one row, the horizontal offset n . (p_WS - p_from_W), n the plane's
+/// horizontal unit normal, in [-max_offset_m, max_offset_m].
+std::shared_ptr<const NodeConstraint> SiteNearVerticalPlane(std::string name, std::vector<int> nodes,
+                                                            const Eigen::Vector3d& p_from_W,
+                                                            const Eigen::Vector3d& p_to_W, double max_offset_m);
+
 /// Constraint 12, eq. (24): the blade's front edge on the grill,
 /// p_z - (l_l / 2) sin(o_y) = h, written with R_WS(2,0) = -sin(o_y), within
 /// [h - below_m, h + above_m]. A band rather than an equality: with the

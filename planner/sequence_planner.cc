@@ -1,7 +1,6 @@
 #include "planner/sequence_planner.h"
 
 #include <cmath>
-#include <functional>
 #include <sstream>
 
 #include "common/quantities.h"
@@ -78,6 +77,38 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
   return out;
 }
 
+std::vector<SegmentBuilder> PickupBuilders(const PlannerWorld& world, const PlannerOptions& options,
+                                           const BurgerParams& burger, const Eigen::Vector3d& p_b) {
+  // Pointers, not the references themselves: the builders outlive this call.
+  const PlannerWorld* w = &world;
+  const PlannerOptions* o = &options;
+  const BurgerParams* b = &burger;
+  const Eigen::Vector3d* p = &p_b;
+  return {
+      [=](const SegmentStart& s) { return MakeGoToProblem(*w, *o, *b, *p, s); },
+      [=](const SegmentStart& s) { return MakeScoopProblem(*w, *o, *b, *p, s); },
+      [=](const SegmentStart& s) { return MakePickupProblem(*w, *o, *b, *p, s); },
+  };
+}
+
+bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const std::vector<SegmentBuilder>& builders,
+                SegmentStart* start, Plan* plan) {
+  plan->success = true;
+  for (const SegmentBuilder& build : builders) {
+    PlannedSegment seg = SolveProblem(world, options, build(*start));
+    plan->total_solve_time_s += seg.result.solve_time_s;
+    const bool ok = seg.result.success;
+    if (ok) *start = EndOf(seg.result.trajectory);
+    plan->segments.push_back(std::move(seg));
+    if (!ok) {
+      plan->success = false;
+      plan->message = "failed at " + plan->segments.back().name + ": " + plan->segments.back().message;
+      return false;
+    }
+  }
+  return true;
+}
+
 Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
                        const BurgerParams& burger, const Eigen::Vector3d& p_b,
                        const SegmentStart& start) {
@@ -91,28 +122,11 @@ Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
     plan.message = error;
     return plan;
   }
-  using Builder = std::function<SegmentProblem(const SegmentStart&)>;
-  const std::vector<Builder> builders = {
-      [&](const SegmentStart& s) { return MakeGoToProblem(world, options, burger, p_b, s); },
-      [&](const SegmentStart& s) { return MakeScoopProblem(world, options, burger, p_b, s); },
-      [&](const SegmentStart& s) { return MakePickupProblem(world, options, burger, p_b, s); },
-      [&](const SegmentStart& s) { return MakeFlipProblem(world, options, burger, p_b, s); },
-      [&](const SegmentStart& s) { return MakeTurnBackProblem(world, options, s); },
-  };
+  std::vector<SegmentBuilder> builders = PickupBuilders(world, options, burger, p_b);
+  builders.push_back([&](const SegmentStart& s) { return MakeFlipProblem(world, options, burger, p_b, s); });
+  builders.push_back([&](const SegmentStart& s) { return MakeTurnBackProblem(world, options, s); });
   SegmentStart s = start;
-  plan.success = true;
-  for (const Builder& build : builders) {
-    PlannedSegment seg = SolveProblem(world, options, build(s));
-    plan.total_solve_time_s += seg.result.solve_time_s;
-    const bool ok = seg.result.success;
-    if (ok) s = EndOf(seg.result.trajectory);
-    plan.segments.push_back(std::move(seg));
-    if (!ok) {
-      plan.success = false;
-      plan.message = "failed at " + plan.segments.back().name + ": " + plan.segments.back().message;
-      return plan;
-    }
-  }
+  if (!SolveChain(world, options, builders, &s, &plan)) return plan;
   plan.message = "pickup and flip planned in " + std::to_string(plan.total_solve_time_s) + " s";
   return plan;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,24 @@ struct Plan {
 /// finite, on the grill region of `world`. Returns false with a message
 /// naming the value and the bound.
 bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error);
+
+/// Builds one sub-behaviour's problem from the state it starts in.
+using SegmentBuilder = std::function<SegmentProblem(const SegmentStart&)>;
+
+/// The first three sub-behaviours of every behaviour that takes a burger off
+/// the grill: go_to, scoop, pickup for the burger at p_b (m, world; bottom
+/// centre). The builders refer to `world`, `options`, `burger` and `p_b`,
+/// which must outlive them.
+std::vector<SegmentBuilder> PickupBuilders(const PlannerWorld& world, const PlannerOptions& options,
+                                           const BurgerParams& burger, const Eigen::Vector3d& p_b);
+
+/// Solves `builders` in order (SolveProblem), the first from `*start`, each
+/// next one from the previous one's end (Constraint 16), appending every
+/// segment tried to plan->segments and its time to total_solve_time_s. Stops
+/// at the first failure: false, with plan->message naming the segment. On
+/// return `*start` is the last solved segment's end state.
+bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const std::vector<SegmentBuilder>& builders,
+                SegmentStart* start, Plan* plan);
 
 /// Pickup and flip: go_to, scoop, pickup, flip, turn_back.
 Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,

@@ -81,6 +81,9 @@ spatula_test(planner_plan_io_test
 spatula_test(planner_motion_metrics_test
   SOURCES planner/motion_metrics_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
+spatula_test(planner_withdraw_test
+  SOURCES planner/withdraw_test.cc
+  LABELS integration LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_natural_motion_test
   SOURCES planner/natural_motion_test.cc
   LABELS integration LIBS spatula::planner spatula::sim spatula::trials)
