@@ -23,7 +23,8 @@ bool IsRobot(GeomRole r) { return IsGuarded(r) || r == GeomRole::kBlade; }
 }  // namespace
 
 ContactClassifier::ContactClassifier(const mjModel* model, const KitchenLayout& layout)
-    : model_(model), roles_(model->ngeom, GeomRole::kOther) {
+    : model_(model), roles_(model->ngeom, GeomRole::kOther),
+      tray_geom_id_(mj_name2id(model, mjOBJ_GEOM, kTrayGeomName)) {
   for (int g = 0; g < model->ngeom; ++g) {
     const int body = model->geom_bodyid[g];
     if (g == layout.blade_geom_id) {
@@ -61,6 +62,7 @@ ContactState ContactClassifier::Classify(const mjData* data, double t_s) const {
       out.burger_grill |= r2 == GeomRole::kGrill;
       out.burger_handle |= r2 == GeomRole::kHandle;
       out.burger_environment |= r2 == GeomRole::kEnvironment;
+      out.burger_tray |= g2 == tray_geom_id_ && tray_geom_id_ >= 0;
     }
     // A link or the handle touching anything it can collide with (the
     // world or the burger); only the blade may. Robot geoms never collide
@@ -95,6 +97,7 @@ void BadContactLog::Add(const std::vector<BadContact>& contacts, const std::stri
 void BurgerContactWindow::Add(const ContactState& contacts, double t_s) {
   if (contacts.burger_blade) last_blade_s_ = t_s;
   if (contacts.burger_grill) last_grill_s_ = t_s;
+  if (contacts.burger_tray) last_tray_s_ = t_s;
 }
 
 bool BurgerContactWindow::Within(double last_s, double t_s, double window_s) {

@@ -40,8 +40,12 @@ struct ContactState {
   bool burger_grill = false;   ///< a burger geom touches the grill
   bool burger_handle = false;  ///< a burger geom touches the shank or leg
   bool burger_environment = false;  ///< a burger geom touches a wall, the tray or the counter
+  bool burger_tray = false;  ///< a burger geom touches the tray (kTrayGeomName; burger_environment too)
   std::vector<BadContact> bad;
 };
+
+/// The side tray finished burgers go on (optional in a kitchen model).
+inline constexpr const char* kTrayGeomName = "tray";
 
 /// Classifies the kitchen's geoms once and then each state's contact list.
 class ContactClassifier {
@@ -54,6 +58,7 @@ class ContactClassifier {
  private:
   const mjModel* model_;
   std::vector<GeomRole> roles_;
+  int tray_geom_id_ = -1;  ///< -1: the model has no tray
 };
 
 /// Accumulates bad contacts over a run, one entry per distinct geom pair and
@@ -78,11 +83,13 @@ class BurgerContactWindow {
   /// Whether the burger touched the blade (the grill) in (t_s - window_s, t_s].
   bool TouchedBlade(double t_s, double window_s) const { return Within(last_blade_s_, t_s, window_s); }
   bool TouchedGrill(double t_s, double window_s) const { return Within(last_grill_s_, t_s, window_s); }
+  bool TouchedTray(double t_s, double window_s) const { return Within(last_tray_s_, t_s, window_s); }
 
  private:
   static bool Within(double last_s, double t_s, double window_s);
   double last_blade_s_ = -std::numeric_limits<double>::infinity();  ///< never yet
   double last_grill_s_ = -std::numeric_limits<double>::infinity();
+  double last_tray_s_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace spatula::sim

@@ -158,6 +158,60 @@ TranslateVerdict JudgeTranslate(const Eigen::Vector3d& p_SB_start, const Eigen::
   return v;
 }
 
+bool TransferCriteria::IsValid(std::string* error) const {
+  char line[160] = "";
+  if (!(max_height_above_tray_m > 0 && max_height_above_tray_m <= 0.05)) {
+    std::snprintf(line, sizeof line, "transfer max_height_above_tray_m = %g m must be in (0, 0.05]",
+                  max_height_above_tray_m);
+  } else if (!(max_tilt_deg > 0 && max_tilt_deg < 180)) {
+    std::snprintf(line, sizeof line, "transfer max_tilt_deg = %g must be in (0, 180)", max_tilt_deg);
+  } else if (!(max_speed_m_s > 0 && std::isfinite(max_speed_m_s))) {
+    std::snprintf(line, sizeof line, "transfer max_speed_m_s = %g m/s must be > 0", max_speed_m_s);
+  } else if (!(spot_tolerance_m > 0 && std::isfinite(spot_tolerance_m))) {
+    std::snprintf(line, sizeof line, "transfer spot_tolerance_m = %g m must be > 0", spot_tolerance_m);
+  }
+  if (error) *error = line;
+  return line[0] == '\0';
+}
+
+TransferVerdict JudgeTransfer(const BurgerOnTray& m, const Eigen::Vector3d& z_before_W, const TrayTop& tray,
+                              const Eigen::Vector2d& spot_xy_W, const JudgeGeometry& g,
+                              const TransferCriteria& criteria) {
+  TransferVerdict v;
+  const Eigen::Vector2d from_centre = m.p_WB.head<2>() - tray.centre_xy_W;
+  v.over_tray = std::abs(from_centre.x()) <= tray.half_size_m.x() && std::abs(from_centre.y()) <= tray.half_size_m.y();
+  v.height_above_tray_m = m.p_WB.z() - 0.5 * g.burger_thickness_m - tray.top_z_m;
+  v.touches_tray = m.touches_tray;
+  v.touches_blade = m.touches_blade;
+  // Resting on the tray: over its top face, at its height, touching it and
+  // no longer on the blade (a patty on a blade pressed onto the tray is over
+  // it and at its height too).
+  v.on_tray = v.over_tray && std::abs(v.height_above_tray_m) <= criteria.max_height_above_tray_m &&
+              v.touches_tray && !v.touches_blade;
+  v.tilt_deg = std::acos(std::clamp(m.R_WB.col(2).dot(z_before_W.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+  const bool upright = v.tilt_deg <= criteria.max_tilt_deg;
+  v.speed_m_s = m.speed_m_s;
+  const bool at_rest = v.speed_m_s < criteria.max_speed_m_s;
+  v.spot_error_W = m.p_WB.head<2>() - spot_xy_W;
+  v.spot_error_m = v.spot_error_W.norm();
+  const bool at_spot = v.spot_error_m <= criteria.spot_tolerance_m;
+  v.success = v.on_tray && upright && at_rest && at_spot;
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "%s: centre (%.3f, %.3f) m %s the tray's top face, bottom %+.1f mm from its top (needs within "
+                "%.1f mm), %s the tray, %s the blade; tilted %.1f deg from its pose on the grill (%s, needs <= "
+                "%.0f deg); speed %.3f m/s (%s, needs < %.3f); %.1f mm from the spot (%+.3f, %+.3f) (%s, needs "
+                "<= %.0f mm)",
+                v.success ? "set down" : "not set down", m.p_WB.x(), m.p_WB.y(), v.over_tray ? "over" : "not over",
+                Mm(v.height_above_tray_m), 1e3 * criteria.max_height_above_tray_m,
+                v.touches_tray ? "touches" : "does not touch", v.touches_blade ? "still on" : "off", v.tilt_deg,
+                upright ? "right side up" : "not right side up", criteria.max_tilt_deg, v.speed_m_s,
+                at_rest ? "at rest" : "moving", criteria.max_speed_m_s, 1e3 * v.spot_error_m, v.spot_error_W.x(),
+                v.spot_error_W.y(), at_spot ? "at the spot" : "off the spot", 1e3 * criteria.spot_tolerance_m);
+  v.message = line;
+  return v;
+}
+
 void FailForCollision(const std::string& contact, ScoopVerdict* v) {
   v->success = false;
   v->collision = true;
@@ -179,6 +233,12 @@ void FailForCollision(const std::string& contact, FlipVerdict* v) {
 }
 
 void FailForCollision(const std::string& contact, TranslateVerdict* v) {
+  v->success = false;
+  v->collision = true;
+  v->message += "; collision: " + contact;
+}
+
+void FailForCollision(const std::string& contact, TransferVerdict* v) {
   v->success = false;
   v->collision = true;
   v->message += "; collision: " + contact;

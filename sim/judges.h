@@ -174,6 +174,66 @@ struct TranslateVerdict {
 TranslateVerdict JudgeTranslate(const Eigen::Vector3d& p_SB_start, const Eigen::Vector3d& p_SB_end,
                                 const Eigen::Vector3d& p_WB_end, const Eigen::Vector3d& p_WB_target);
 
+/// The tray's top face: an axis-aligned rectangle in world x-y at height
+/// top_z_m (sim/models/kitchen.xml's tray).
+struct TrayTop {
+  Eigen::Vector2d centre_xy_W = Eigen::Vector2d::Zero();  ///< m, world
+  Eigen::Vector2d half_size_m = Eigen::Vector2d::Zero();  ///< half its x and y extents, m
+  double top_z_m = 0;                                     ///< world z of the top face, m
+};
+
+/// Transfer thresholds.
+struct TransferCriteria {
+  /// On the tray: the bottom face within this of the tray's top, m. A patty
+  /// lying on it sits within a fraction of a millimetre (soft contact); one
+  /// still on the blade pressed into the tray sits about a millimetre off,
+  /// which this does not catch (touches_blade does), one on its rim or on the
+  /// counter is centimetres off.
+  double max_height_above_tray_m = 0.003;
+  /// Right side up: its top face normal within this of the one it had on the
+  /// grill before the transfer, degrees.
+  double max_tilt_deg = 30;
+  /// At rest: slower than this, m/s.
+  double max_speed_m_s = 0.01;
+  /// Its centre within this of the spot in x-y, m.
+  double spot_tolerance_m = 0.05;
+  bool IsValid(std::string* error) const;
+};
+
+/// The patty when the transfer is judged, and its contacts over the short
+/// window before.
+struct BurgerOnTray {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();      ///< burger centre, m, world
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< burger orientation
+  double speed_m_s = 0;        ///< burger centre speed, m/s
+  bool touches_tray = false;   ///< a burger geom touched the tray in the window
+  bool touches_blade = false;  ///< a burger geom touched the blade in the window
+};
+
+/// Transfer: the patty rests on the tray's top (its centre over the top face,
+/// its bottom on it, touching the tray and off the blade), right side up, at
+/// rest, its centre within spot_tolerance_m of the spot in x-y, and no bad
+/// contact during the task.
+struct TransferVerdict {
+  bool success = false;
+  bool over_tray = false;  ///< its centre over the tray's top face
+  double height_above_tray_m = 0;  ///< bottom face (centre z - thickness / 2) minus the tray top, m
+  bool touches_tray = false, touches_blade = false;  ///< in the window before the judgement
+  bool on_tray = false;    ///< over it, at its height, touching it, off the blade
+  double tilt_deg = 0;     ///< top face normal against the one before the transfer, degrees
+  double speed_m_s = 0;    ///< m/s
+  Eigen::Vector2d spot_error_W = Eigen::Vector2d::Zero();  ///< centre minus spot, m, world x-y
+  double spot_error_m = 0;  ///< |spot_error_W|, m
+  bool collision = false;   ///< a bad contact during the task failed it
+  std::string message;
+};
+
+/// `z_before_W` is the patty's top face normal on the grill before the
+/// transfer (unit, world); `spot_xy_W` where its centre should rest, m, world.
+TransferVerdict JudgeTransfer(const BurgerOnTray& at_end, const Eigen::Vector3d& z_before_W, const TrayTop& tray,
+                              const Eigen::Vector2d& spot_xy_W, const JudgeGeometry& geometry,
+                              const TransferCriteria& criteria = {});
+
 /// Fails a verdict for a bad contact in its stage (sim/contacts.h): success
 /// (and the paper's flip) false, `collision` true, and `contact` (what
 /// touched what, when) appended to the message.
@@ -181,5 +241,6 @@ void FailForCollision(const std::string& contact, ScoopVerdict* verdict);
 void FailForCollision(const std::string& contact, PickupVerdict* verdict);
 void FailForCollision(const std::string& contact, FlipVerdict* verdict);
 void FailForCollision(const std::string& contact, TranslateVerdict* verdict);
+void FailForCollision(const std::string& contact, TransferVerdict* verdict);
 
 }  // namespace spatula::sim

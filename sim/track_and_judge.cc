@@ -83,6 +83,28 @@ JudgeGeometry JudgeGeometryOf(const KitchenLayout& layout, const BurgerSpec& bur
   return g;
 }
 
+bool TrayTopFromModel(const mjModel* model, TrayTop* tray, std::string* error) {
+  const int g = mj_name2id(model, mjOBJ_GEOM, kTrayGeomName);
+  if (g < 0) {
+    *error = std::string("the model has no geom named \"") + kTrayGeomName + "\"";
+    return false;
+  }
+  // A box of the world body, not turned about z (x-y half sizes are the
+  // judge's rectangle) and lying flat (its top face at pos z + size z).
+  const mjtNum* quat = model->geom_quat + 4 * g;
+  const bool axis_aligned = std::abs(std::abs(quat[0]) - 1) < 1e-9;
+  if (model->geom_type[g] != mjGEOM_BOX || model->geom_bodyid[g] != 0 || !axis_aligned) {
+    *error = std::string("geom \"") + kTrayGeomName + "\" must be an axis-aligned box of the world body";
+    return false;
+  }
+  const mjtNum* pos = model->geom_pos + 3 * g;
+  const mjtNum* size = model->geom_size + 3 * g;
+  tray->centre_xy_W = Eigen::Vector2d(pos[0], pos[1]);
+  tray->half_size_m = Eigen::Vector2d(size[0], size[1]);
+  tray->top_z_m = pos[2] + size[2];
+  return true;
+}
+
 namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();

@@ -80,6 +80,11 @@ void SeatBurgerOnBlade(const mjModel* model, mjData* data, const KitchenLayout& 
 void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& layout, const Eigen::Vector3d& p_W,
                      double burger_thickness_m);
 
+/// The top face of the model's tray geom (kTrayGeomName, a box lying
+/// axis-aligned, as placed: geom_pos and geom_size), m, world. False with a
+/// message when the model has none or it is not such a box.
+bool TrayTopFromModel(const mjModel* model, TrayTop* tray, std::string* error);
+
 /// Called as each segment of the trajectory ends, e.g. to save a frame.
 using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
 

@@ -132,6 +132,9 @@ spatula_test(trials_reachability_test
 spatula_test(trials_translate_trial_test
   SOURCES trials/translate_trial_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_transfer_trial_test
+  SOURCES trials/transfer_trial_test.cc
+  LABELS "integration;slow" LIBS spatula::trials)
 spatula_test(vision_camera_model_test
   SOURCES vision/camera_model_test.cc
   LABELS unit LIBS spatula::vision_types)

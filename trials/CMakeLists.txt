@@ -11,6 +11,7 @@ add_library(spatula_trials
   flip_trial.cc
   flip_placement.cc
   translate_trial.cc
+  transfer_trial.cc
   trial_record.cc
   plots.cc
   realism.cc

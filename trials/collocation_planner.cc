@@ -1,11 +1,14 @@
 #include "trials/collocation_planner.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <utility>
 
 #include <Eigen/Geometry>
 
 #include "planner/behaviors.h"
+#include "planner/constraints.h"
 #include "planner/inverse_kinematics.h"
 #include "planner/sequence_planner.h"
 
@@ -39,6 +42,26 @@ planner::SitePoseTarget FlatAt(const Eigen::Vector3d& p_WS) {
   goal.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
   return goal;
 }
+
+// The transfer's geometry (TransferRequest): how high the carry crosses the
+// side wall, and how far the withdraw pulls the blade back.
+// The blade's bottom face this far above the wall's top as it crosses, m: the
+// carry legs end at rest there, but the torque-optimal path between two rest
+// points sags a little, and the patty's rim hangs 5 cm beyond its centre.
+constexpr double kWallClearanceM = 0.05;
+// Beyond half the blade and the patty's radius the blade tip stops this far
+// behind the patty's centre line, m, so that the turn back starts clear of it.
+constexpr double kWithdrawMarginM = 0.02;
+// The set-down's lead when the request leaves it NaN, m. The withdraw (0.15 s)
+// drags the patty back 14-16 mm along the blade, consistently (10 mm on a
+// 0.35 blade), measured at (0.75, 0), (0.62, -0.40), (0.85, 0.05) and
+// (0.70, -0.15) to the tray's centre. But by the set-down the patty also
+// sits 9-18 mm further ahead on the blade than the 3 cm the planner assumes
+// (flip_burger_on_blade_S): 0-5 mm more after the pickup, then it creeps
+// forward 3-5 mm per carry leg under the 85 % cone. The two cancel: with no
+// lead the patty rests 4.5-8 mm from the spot, with the drag's 15 mm lead it
+// rested as far ahead as the creep (10-21 mm). Hence 0.
+constexpr double kDefaultSetDownLeadM = 0.0;
 
 }  // namespace
 
@@ -87,6 +110,96 @@ PlannedMotionSegment CollocationPlanner::PlanTranslate(const TranslateRequest& r
   out.success = plan.success;
   if (!plan.success) out.message = plan.message;
   return out;
+}
+
+PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
+  PlannedMotion out;
+  std::string error;
+  if (!ValidateBurgerLocation(request.p_b_W, &error)) {
+    out.message = error;
+    return out;
+  }
+  if (!request.p_tray_W.allFinite() || !request.q_start.allFinite() || !std::isfinite(request.wall_y_m) ||
+      !std::isfinite(request.wall_top_z_m)) {
+    out.message = "transfer: the tray spot, the start configuration and the wall must be finite";
+    return out;
+  }
+  if (!(request.carry_friction_safety > 0 && request.carry_friction_safety <= 1)) {
+    out.message = "transfer: carry_friction_safety = " + std::to_string(request.carry_friction_safety) +
+                  " must be in (0, 1]";
+    return out;
+  }
+  if (!options_.IsValid(&error)) {
+    out.message = "planner options: " + error;
+    return out;
+  }
+  const Eigen::Vector3d& p_b = request.p_b_W;
+  // The carry legs' cone keeps a share of mu (TransferRequest).
+  planner::PlannerOptions carry = options_;
+  carry.mu = request.carry_friction_safety * options_.mu;
+
+  // Where the blade sets the patty down: the patty rides
+  // flip_burger_on_blade_S ahead of the blade centre (where the scoop and
+  // pickup seat it), so the blade centre stops that far short of the spot
+  // (and the lead less), flat, its x axis pointing away from the base. The
+  // yaw depends on where the blade is; three fixed-point steps settle it.
+  const double lead_m = std::isnan(request.set_down_lead_m) ? kDefaultSetDownLeadM : request.set_down_lead_m;
+  const double seat_m = options_.flip_burger_on_blade_S.x() + lead_m;
+  const double surface_m = request.p_tray_W.z() - options_.scoop_press_m;  // pressed as the scoop presses
+  const double z_blade_m = surface_m + 0.5 * world_.blade_thickness_m;
+  Eigen::Vector3d p_set_W(request.p_tray_W.x(), request.p_tray_W.y(), z_blade_m);
+  for (int k = 0; k < 3; ++k) {
+    p_set_W.head<2>() = request.p_tray_W.head<2>() - seat_m * FlatAt(p_set_W).R_WS.col(0).head<2>();
+  }
+  const planner::SitePoseTarget set_down = FlatAt(p_set_W);
+  // The carry crosses the wall midway between the pickup and the set-down
+  // in x, flat, the blade's bottom kWallClearanceM above the wall's top.
+  const double z_clear_m = request.wall_top_z_m + kWallClearanceM + 0.5 * world_.blade_thickness_m;
+  const planner::SitePoseTarget over_wall =
+      FlatAt(Eigen::Vector3d(0.5 * (p_b.x() + p_set_W.x()), request.wall_y_m, z_clear_m));
+  const planner::SitePoseTarget over_spot = FlatAt(Eigen::Vector3d(p_set_W.x(), p_set_W.y(), z_clear_m));
+  // The withdraw: straight back along the blade's -x until its tip is past
+  // the patty's centre by its radius and a margin.
+  planner::SitePoseTarget withdrawn = set_down;
+  withdrawn.p_WS -= (0.5 * world_.blade_length_m + 0.5 * burger_.diameter_m + kWithdrawMarginM) *
+                    set_down.R_WS.col(0);
+
+  // go_to, scoop and pickup as the pickup-and-flip plans them; then the
+  // carry legs, the set-down and the withdraw, each named as the transfer
+  // names it; then home.
+  auto translate = [&](const char* name, const planner::SitePoseTarget& goal) -> planner::SegmentBuilder {
+    return [this, &carry, name, goal](const planner::SegmentStart& s) {
+      planner::SegmentProblem problem = planner::MakeTranslateProblem(world_, carry, s, goal);
+      problem.spec.name = name;
+      return problem;
+    };
+  };
+  const std::string carry1 = std::string(kCarry) + "1", carry2 = std::string(kCarry) + "2";
+  std::vector<planner::SegmentBuilder> builders = planner::PickupBuilders(world_, options_, burger_, p_b);
+  builders.push_back(translate(carry1.c_str(), over_wall));
+  builders.push_back(translate(carry2.c_str(), over_spot));
+  builders.push_back(translate(kSetDown, set_down));
+  builders.push_back([&](const planner::SegmentStart& s) {
+    return planner::MakeWithdrawProblem(world_, options_, s, withdrawn, surface_m);
+  });
+  builders.push_back([&](const planner::SegmentStart& s) {
+    planner::SegmentProblem problem = planner::MakeTurnBackProblem(world_, options_, s);
+    // Over the side wall on the way home: from the withdrawn blade on the
+    // tray, home's straight line crosses the wall's near end low. From a
+    // third of the way on, the blade's corners stay 2 cm above its top.
+    const int last = problem.spec.num_nodes - 1;
+    problem.spec.constraints.push_back(planner::BladeCornersAbove(
+        "blade over the side wall", planner::NodeRange(last / 3, last), request.wall_top_z_m + 0.02,
+        world_.blade_length_m, world_.blade_width_m));
+    return problem;
+  });
+  planner::Plan plan;
+  planner::SegmentStart s;
+  s.q = request.q_start;
+  if (planner::SolveChain(world_, options_, builders, &s, &plan)) {
+    plan.message = "transfer planned in " + std::to_string(plan.total_solve_time_s) + " s";
+  }
+  return FromPlanner(plan);
 }
 
 bool CollocationPlanner::FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const {

@@ -22,6 +22,13 @@ class CollocationPlanner : public TrialPlanner {
   PlannedMotionSegment ReplanFlip(const FlipRequest& request, const PlannedMotion& plan) override;
   PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) override;
   PlannedMotionSegment PlanTranslate(const TranslateRequest& request) override;
+  /// go_to, scoop, pickup as PlanPickupAndFlip plans them; carry1 to above
+  /// the side wall, carry2 to above the spot (translates, the blade flat,
+  /// the cone at carry_friction_safety mu); set_down (a translate down onto
+  /// the tray, pressed scoop_press_m into it); withdraw (the blade pulled
+  /// back along its -x from under the patty, planner MakeWithdrawProblem);
+  /// turn_back home.
+  PlannedMotion PlanTransfer(const TransferRequest& request) override;
   bool FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const override;
 
   const planner::PlannerWorld& world() const { return world_; }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +79,21 @@ struct TransferRequest {
   Eigen::Vector3d p_tray_W = Eigen::Vector3d::Zero();
   /// The arm's joint angles at the start, rad (at rest).
   JointVec<double> q_start = JointVec<double>::Zero();
+  /// The low side wall the carry crosses on its way to the tray: the world y
+  /// of its middle and the world z of its top, m (sim/models/kitchen.xml's
+  /// wall_right; a trial reads them from its believed model).
+  double wall_y_m = 0.36;
+  double wall_top_z_m = 0.122;
+  /// The carry legs' cone uses this share of the planner's mu (the pickup
+  /// keeps all of it, as the pickup-and-flip does): at the friction itself a
+  /// carry rides the cone's boundary and MuJoCo's soft contact lets the
+  /// patty creep (trials/translate_trial.h: 17 mm over a carry; a few mm at 85 %).
+  double carry_friction_safety = 0.85;
+  /// How far ahead of p_tray_W (along the blade's x axis at the set-down,
+  /// away from the robot's base) the set-down puts the patty's centre, m,
+  /// to make up for the withdraw dragging it back (CollocationPlanner says
+  /// what was measured).
+  double set_down_lead_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The planner a trial uses, behind a small interface so that another one

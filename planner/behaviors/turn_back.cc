@@ -1,5 +1,7 @@
 // Turn back (Section II-D2, Constraint 15): rotate the blade back and return
 // to the home configuration, at rest.
+#include <algorithm>
+
 #include "planner/behaviors/behavior_common.h"
 #include "planner/constraints.h"
 
@@ -14,9 +16,22 @@ SegmentProblem MakeTurnBackProblem(const PlannerWorld& world, const PlannerOptio
   spec.end_at_rest = true;
   spec.fix_end_q = true;  // q_N = q_home, which has o = 0
   spec.q_end = world.q_home;
+  // 1 cm above the grill; or, from a start lower than that (the transfer's
+  // blade withdrawn along the tray, which is below the grill), not below the
+  // start's lowest corner.
+  Vec3<double> p_start;
+  Mat3<double> R_start;
+  world.robot.SitePose<double>(start.q, &p_start, &R_start);
+  double lowest_m = p_start.z();
+  for (double sx : {-0.5, 0.5}) {
+    for (double sy : {-0.5, 0.5}) {
+      lowest_m = std::min(lowest_m, p_start.z() + R_start(2, 0) * sx * world.blade_length_m +
+                                        R_start(2, 1) * sy * world.blade_width_m);
+    }
+  }
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, spec.num_nodes - 1),
-                                               world.grill_height_m + 0.01, world.blade_length_m,
-                                               world.blade_width_m));
+                                               std::min(world.grill_height_m + 0.01, lowest_m),
+                                               world.blade_length_m, world.blade_width_m));
   // Straight home, not round by the robot's base: the blade centre stays in
   // the box its start and home span, grown by kCorridorM (the wrist unrolls
   // the blade on the way, which moves its centre off the joint-6 axis).

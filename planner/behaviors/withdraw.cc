@@ -15,7 +15,7 @@ SegmentProblem MakeWithdrawProblem(const PlannerWorld& world, const PlannerOptio
   // Short bounds: the blade is pulled from under the patty fast enough that
   // it slips on the blade (its acceleration well above mu g), so that the
   // surface under the patty, not the blade, decides where it stays.
-  constexpr double kMinDurationS = 0.1, kMaxDurationS = 1.0;
+  constexpr double kMinDurationS = 0.08, kMaxDurationS = 0.15;
   problem.spec = internal::BaseSpec(world, options, kWithdraw, start, kMinDurationS, kMaxDurationS);
   SegmentSpec& spec = problem.spec;
   const int last = spec.num_nodes - 1;

@@ -54,9 +54,9 @@ TEST(WithdrawTest, ConvergesStraightBackAlongTheBladeAndEndsAtRestAtThePose) {
   EXPECT_LT((p_end - goal.p_WS).norm(), kPoseTolM) << p_end.transpose();
   EXPECT_LT((R_end - goal.R_WS).norm(), 1e-3);
   EXPECT_LT(traj.qd.row(last).norm(), kRestTolRadS);
-  // Fast: well under the tray's grip of the patty, the blade accelerates
-  // past mu g within the segment's bounds.
-  EXPECT_LE(traj.T, 1.0);
+  // Fast: within the builder's upper bound, 0.15 s, the blade's
+  // acceleration is far beyond mu g and the patty slips on it.
+  EXPECT_LE(traj.T, 0.15 + 1e-9);
   // Every node: within 5 mm of the straight line sideways and in its
   // corridor (5 mm up), no corner below the floor (beyond Ipopt's tolerance).
   for (int i = 0; i < traj.num_nodes(); ++i) {

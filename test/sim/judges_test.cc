@@ -203,6 +203,125 @@ TEST(VerdictTest, ACollisionFailsTheVerdictAndSaysWhatTouchedWhat) {
 
 // The kitchen with the arm held at home by its motors and the burger laid
 // by hand (qpos, qvel), simulated for as long as a test asks.
+// The kitchen's tray: centre (0.50, 0.57), 0.30 x 0.30 m, top at z = 0.06 m.
+TrayTop KitchenTray() {
+  TrayTop t;
+  t.centre_xy_W = Eigen::Vector2d(0.50, 0.57);
+  t.half_size_m = Eigen::Vector2d(0.15, 0.15);
+  t.top_z_m = 0.06;
+  return t;
+}
+
+// A patty lying flat and still on the kitchen's tray, centre over (x, y),
+// touching it and not the blade.
+BurgerOnTray RestingOnTray(double x, double y) {
+  BurgerOnTray m;
+  m.p_WB = Eigen::Vector3d(x, y, 0.06 + 0.0075);
+  m.touches_tray = true;
+  return m;
+}
+
+TEST(TransferJudgeTest, PattyRestingUprightNearTheSpotIsSetDown) {
+  const Eigen::Vector2d spot(0.50, 0.57);
+  const TransferVerdict v =
+      JudgeTransfer(RestingOnTray(0.52, 0.56), Eigen::Vector3d::UnitZ(), KitchenTray(), spot, KitchenGeometry());
+  EXPECT_TRUE(v.success) << v.message;
+  EXPECT_TRUE(v.on_tray);
+  EXPECT_NEAR(v.height_above_tray_m, 0.0, 1e-12);
+  EXPECT_NEAR(v.spot_error_W.x(), 0.02, 1e-12);
+  EXPECT_NEAR(v.spot_error_W.y(), -0.01, 1e-12);
+  EXPECT_NEAR(v.spot_error_m, std::hypot(0.02, 0.01), 1e-12);
+  EXPECT_THAT(v.message, StartsWith("set down"));
+}
+
+// Each condition alone fails the verdict, and the message names it with the
+// measured value and the limit.
+TEST(TransferJudgeTest, EachFailedConditionIsNamedWithItsValueAndLimit) {
+  const Eigen::Vector2d spot(0.50, 0.57);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const JudgeGeometry g = KitchenGeometry();
+  {
+    SCOPED_TRACE("off the spot by 6 cm");
+    const TransferVerdict v = JudgeTransfer(RestingOnTray(0.56, 0.57), up, KitchenTray(), spot, g);
+    EXPECT_FALSE(v.success);
+    EXPECT_TRUE(v.on_tray);
+    EXPECT_THAT(v.message, HasSubstr("60.0 mm from the spot"));
+    EXPECT_THAT(v.message, HasSubstr("off the spot, needs <= 50 mm"));
+  }
+  {
+    SCOPED_TRACE("still on the blade, pressed onto the tray: at the tray's height");
+    BurgerOnTray m = RestingOnTray(0.50, 0.57);
+    m.touches_blade = true;
+    m.p_WB.z() -= 0.001;
+    const TransferVerdict v = JudgeTransfer(m, up, KitchenTray(), spot, g);
+    EXPECT_FALSE(v.success);
+    EXPECT_FALSE(v.on_tray);
+    EXPECT_THAT(v.message, HasSubstr("still on the blade"));
+  }
+  {
+    SCOPED_TRACE("not touching the tray: held 1 cm above it");
+    BurgerOnTray m = RestingOnTray(0.50, 0.57);
+    m.touches_tray = false;
+    m.p_WB.z() += 0.01;
+    const TransferVerdict v = JudgeTransfer(m, up, KitchenTray(), spot, g);
+    EXPECT_FALSE(v.success);
+    EXPECT_THAT(v.message, HasSubstr("bottom +10.0 mm from its top (needs within 3.0 mm), does not touch"));
+  }
+  {
+    SCOPED_TRACE("beside the tray, on the counter");
+    BurgerOnTray m = RestingOnTray(0.50, 0.75);
+    m.p_WB.z() = 0.0075;
+    m.touches_tray = false;
+    const TransferVerdict v = JudgeTransfer(m, up, KitchenTray(), Eigen::Vector2d(0.50, 0.75), g);
+    EXPECT_FALSE(v.success);
+    EXPECT_FALSE(v.over_tray);
+    EXPECT_THAT(v.message, HasSubstr("not over the tray's top face"));
+  }
+  {
+    SCOPED_TRACE("tilted 40 degrees from how it lay on the grill");
+    BurgerOnTray m = RestingOnTray(0.50, 0.57);
+    m.R_WB = Eigen::AngleAxisd(40 * M_PI / 180, Eigen::Vector3d::UnitX()).matrix();
+    const TransferVerdict v = JudgeTransfer(m, up, KitchenTray(), spot, g);
+    EXPECT_FALSE(v.success);
+    EXPECT_NEAR(v.tilt_deg, 40.0, 1e-9);
+    EXPECT_THAT(v.message, HasSubstr("tilted 40.0 deg from its pose on the grill (not right side up, needs <= 30"));
+  }
+  {
+    SCOPED_TRACE("upside down, when it lay upside down on the grill: right side up as it was");
+    BurgerOnTray m = RestingOnTray(0.50, 0.57);
+    m.R_WB = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix();
+    const TransferVerdict v = JudgeTransfer(m, -up, KitchenTray(), spot, g);
+    EXPECT_TRUE(v.success) << v.message;
+    EXPECT_NEAR(v.tilt_deg, 0.0, 1e-6);
+  }
+  {
+    SCOPED_TRACE("sliding at 5 cm/s");
+    BurgerOnTray m = RestingOnTray(0.50, 0.57);
+    m.speed_m_s = 0.05;
+    const TransferVerdict v = JudgeTransfer(m, up, KitchenTray(), spot, g);
+    EXPECT_FALSE(v.success);
+    EXPECT_THAT(v.message, HasSubstr("speed 0.050 m/s (moving, needs < 0.010)"));
+  }
+  {
+    SCOPED_TRACE("a bad contact");
+    TransferVerdict v = JudgeTransfer(RestingOnTray(0.50, 0.57), up, KitchenTray(), spot, g);
+    ASSERT_TRUE(v.success);
+    FailForCollision("link6_flange touches tray at t = 4.200 s (withdraw)", &v);
+    EXPECT_FALSE(v.success);
+    EXPECT_TRUE(v.collision);
+    EXPECT_THAT(v.message, HasSubstr("collision: link6_flange touches tray"));
+  }
+}
+
+TEST(TransferJudgeTest, CriteriaOutOfRangeNameTheValue) {
+  TransferCriteria c;
+  std::string error;
+  EXPECT_TRUE(c.IsValid(&error)) << error;
+  c.spot_tolerance_m = -0.01;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("spot_tolerance_m = -0.01 m must be > 0"));
+}
+
 class HandPlacedBurgerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -490,6 +609,49 @@ TEST_F(HandPlacedBurgerTest, BurgerAgainstTheHandleIsABadContactNamingTheHandle)
   ASSERT_FALSE(contacts_.bad.empty());
   EXPECT_EQ(contacts_.bad[0].robot_geom, "handle_leg");
   EXPECT_THAT(contacts_.bad[0].other_geom, StartsWith("burger_"));
+}
+
+// The patty laid by hand on the kitchen's tray and left to settle: the
+// contact window sees it touch the tray, and the transfer judge passes it at
+// the spot; upside down it is not right side up.
+TEST_F(HandPlacedBurgerTest, PattyLaidOnTheTrayIsSetDownRightSideUp) {
+  TrayTop tray;
+  std::string error;
+  ASSERT_TRUE(TrayTopFromModel(model_.get(), &tray, &error)) << error;
+  EXPECT_NEAR(tray.top_z_m, 0.06, 1e-12);
+  EXPECT_NEAR(tray.centre_xy_W.x(), 0.50, 1e-12);
+  EXPECT_NEAR(tray.half_size_m.y(), 0.15, 1e-12);
+  for (bool upside_down : {false, true}) {
+    SCOPED_TRACE(upside_down ? "upside down" : "right side up");
+    Place(0.48, 0.60, upside_down, tray.top_z_m);
+    Simulate(kSettleS);
+    BurgerOnTray m;
+    m.speed_m_s = Eigen::Vector3d(BurgerQvel()[0], BurgerQvel()[1], BurgerQvel()[2]).norm();
+    Refresh();
+    ReadBurgerPose(data_.get(), layout_, &m.p_WB, &m.R_WB);
+    m.touches_tray = window_.TouchedTray(tracker_->time_s(), JudgeOptions{}.contact_window_s);
+    m.touches_blade = window_.TouchedBlade(tracker_->time_s(), JudgeOptions{}.contact_window_s);
+    EXPECT_TRUE(m.touches_tray);
+    EXPECT_FALSE(m.touches_blade);
+    const TransferVerdict v = JudgeTransfer(m, Eigen::Vector3d::UnitZ(), tray, Eigen::Vector2d(0.50, 0.57), geometry_);
+    EXPECT_EQ(v.success, !upside_down) << v.message;
+    EXPECT_TRUE(v.on_tray) << v.message;
+    EXPECT_NEAR(v.height_above_tray_m, 0.0, kRestingDriftM);
+    if (upside_down) {
+      EXPECT_THAT(v.message, HasSubstr("not right side up"));
+    }
+  }
+  // On the grill it is not on the tray.
+  Place(0.75, 0.0, false);
+  Simulate(kSettleS);
+  Refresh();
+  BurgerOnTray m;
+  ReadBurgerPose(data_.get(), layout_, &m.p_WB, &m.R_WB);
+  m.touches_tray = window_.TouchedTray(tracker_->time_s(), JudgeOptions{}.contact_window_s);
+  EXPECT_FALSE(m.touches_tray);
+  const TransferVerdict v = JudgeTransfer(m, Eigen::Vector3d::UnitZ(), tray, Eigen::Vector2d(0.50, 0.57), geometry_);
+  EXPECT_FALSE(v.success);
+  EXPECT_FALSE(v.over_tray);
 }
 
 }  // namespace
