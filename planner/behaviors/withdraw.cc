@@ -14,7 +14,9 @@ SegmentProblem MakeWithdrawProblem(const PlannerWorld& world, const PlannerOptio
   SegmentProblem problem;
   // Short bounds: the blade is pulled from under the patty fast enough that
   // it slips on the blade (its acceleration well above mu g), so that the
-  // surface under the patty, not the blade, decides where it stays.
+  // surface under the patty, not the blade, decides where it stays. With an
+  // upper bound of 1 s the cost chose 0.29 s, and the blade's 0.4 dragged the
+  // patty 85 mm back across the tray (0.8); at 0.15 s, 14-16 mm.
   constexpr double kMinDurationS = 0.08, kMaxDurationS = 0.15;
   problem.spec = internal::BaseSpec(world, options, kWithdraw, start, kMinDurationS, kMaxDurationS);
   SegmentSpec& spec = problem.spec;
