@@ -52,7 +52,8 @@ constexpr const char* kSideWallGeomName = "wall_right";
 bool SideWallOf(const mjModel* model, double* y_m, double* top_z_m, std::string* error) {
   const int g = mj_name2id(model, mjOBJ_GEOM, kSideWallGeomName);
   if (g < 0 || model->geom_type[g] != mjGEOM_BOX || model->geom_bodyid[g] != 0) {
-    *error = std::string("the model has no box geom \"") + kSideWallGeomName + "\" of the world body (the wall a transfer crosses)";
+    *error = std::string("the model has no box geom \"") + kSideWallGeomName +
+             "\" of the world body (the wall a transfer crosses)";
     return false;
   }
   *y_m = model->geom_pos[3 * g + 1];

@@ -3,6 +3,7 @@
 // the blade are caught.
 #include "trials/transfer_trial.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -96,17 +97,32 @@ TEST(TransferTrialTest, PerturbedWorldStillSetsThePattyDown) {
   EXPECT_NEAR(r.spot_W.z(), 0.06, 1e-12);
 }
 
-// A blade far slicker than believed (0.05 against 0.4): the carry's
-// accelerations, planned for the believed cone, throw the patty off the
-// blade, and the judge says it is not on the tray.
-TEST(TransferTrialTest, APattyLostOnTheWayIsNotSetDown) {
+// The patty's centre in the blade frame says it lies on the blade: at the
+// blade's top face plus half its thickness along the normal (8 mm), within a
+// millimetre or two, and over the blade.
+bool OnTheBlade(const PattyAtSegmentEnd& at) {
+  return std::abs(at.p_SB.z() - 0.008) < 0.002 && std::abs(at.p_SB.x()) < 0.07 && std::abs(at.p_SB.y()) < 0.06;
+}
+
+// A blade half as grippy as believed (0.2 against 0.4): the scoop and the
+// pickup still hold the patty, but the carry's accelerations, planned for
+// the believed cone, make it slide off the blade on the first leg. It is
+// not on the tray, and the judge says so.
+TEST(TransferTrialTest, APattySlidingOffDuringTheCarryIsNotSetDown) {
   TransferTrialOptions options;
-  options.perturbation.blade_friction = 0.05;
+  options.perturbation.blade_friction = 0.2;
   const TransferTrialResult r = Transfer(OnGrill(0.75, 0.0), options);
   ASSERT_EQ(r.status, FlipTrialResult::Status::kOk) << r.message;
   ASSERT_TRUE(r.judged);
+  ASSERT_GE(r.patty_at_segment_end.size(), 4u);
+  EXPECT_EQ(r.patty_at_segment_end[2].segment, kPickup);
+  EXPECT_TRUE(OnTheBlade(r.patty_at_segment_end[2])) << r.patty_at_segment_end[2].p_SB.transpose();
+  EXPECT_EQ(r.patty_at_segment_end[3].segment, "carry1");
+  EXPECT_FALSE(OnTheBlade(r.patty_at_segment_end[3])) << r.patty_at_segment_end[3].p_SB.transpose();
   EXPECT_FALSE(r.verdict.success) << r.verdict.message;
+  EXPECT_FALSE(r.verdict.on_tray);
   EXPECT_THAT(r.verdict.message, HasSubstr("not set down"));
+  EXPECT_THAT(r.verdict.message, HasSubstr("not over the tray's top face"));
   EXPECT_GT(r.verdict.spot_error_m, options.judge.spot_tolerance_m) << r.verdict.message;
 }
 
