@@ -1,6 +1,8 @@
 #include "trials/transfer_trial.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "planner/sequence_planner.h"
@@ -48,8 +50,24 @@ constexpr double kTimeEpsS = 1e-9;
 // The side wall the carry crosses (sim/models/kitchen.xml).
 constexpr const char* kSideWallGeomName = "wall_right";
 
+// The side wall's box (centre and half sizes, m, world), from `model`.
+struct WallBox {
+  int geom_id = -1;
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_size_m = Eigen::Vector3d::Zero();
+  // How high above the wall's top a body at p_W (m, world) reaching
+  // `reach_m` sideways passes, or +infinity when it is not over the wall.
+  double HeightOver(const Eigen::Vector3d& p_W, double reach_m) const {
+    const Eigen::Vector2d d = (p_W - centre_W).head<2>().cwiseAbs();
+    if (d.x() > half_size_m.x() + reach_m || d.y() > half_size_m.y() + reach_m) {
+      return std::numeric_limits<double>::infinity();
+    }
+    return p_W.z() - (centre_W.z() + half_size_m.z());
+  }
+};
+
 // The side wall's middle y and top z, m, world, from `model`.
-bool SideWallOf(const mjModel* model, double* y_m, double* top_z_m, std::string* error) {
+bool SideWallOf(const mjModel* model, double* y_m, double* top_z_m, std::string* error, WallBox* box = nullptr) {
   const int g = mj_name2id(model, mjOBJ_GEOM, kSideWallGeomName);
   if (g < 0 || model->geom_type[g] != mjGEOM_BOX || model->geom_bodyid[g] != 0) {
     *error = std::string("the model has no box geom \"") + kSideWallGeomName +
@@ -58,6 +76,11 @@ bool SideWallOf(const mjModel* model, double* y_m, double* top_z_m, std::string*
   }
   *y_m = model->geom_pos[3 * g + 1];
   *top_z_m = model->geom_pos[3 * g + 2] + model->geom_size[3 * g + 2];
+  if (box != nullptr) {
+    box->geom_id = g;
+    box->centre_W = Eigen::Vector3d(model->geom_pos + 3 * g);
+    box->half_size_m = Eigen::Vector3d(model->geom_size + 3 * g);
+  }
   return true;
 }
 
@@ -109,6 +132,11 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
   sim::TrayTop tray;
   if (!sim::TrayTopFromModel(model.get(), &tray, &error)) return fail(kBadInput, model_path + ": " + error);
+  WallBox wall;
+  {
+    double y_m, top_m;
+    if (!SideWallOf(model.get(), &y_m, &top_m, &error, &wall)) return fail(kBadInput, model_path + ": " + error);
+  }
 
   if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return fail(kBadInput, error);
   // The spot: all of the patty on the tray's top face.
@@ -189,6 +217,32 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
       out.patty_at_segment_end.push_back(at);
       if (options.on_segment_end) options.on_segment_end(at.segment, model.get(), data.get());
       ++next_end;
+    }
+    // The clearance over the side wall: of the blade's corners (flat, they
+    // are its lowest points) over the wall's footprint, and of the patty's
+    // bottom with its rim reaching over it. Contacts with it are booked too.
+    {
+      Eigen::Vector3d p_WS, p_WB;
+      Eigen::Matrix3d R_WS, R_WB;
+      sim::ReadSitePose(d, layout, &p_WS, &R_WS);
+      sim::ReadBurgerPose(d, layout, &p_WB, &R_WB);
+      for (double sx : {-0.5, 0.5}) {
+        for (double sy : {-0.5, 0.5}) {
+          const Eigen::Vector3d corner_W =
+              p_WS + R_WS * Eigen::Vector3d(sx * layout.blade_length_m, sy * layout.blade_width_m, 0);
+          out.blade_min_over_wall_m = std::min(out.blade_min_over_wall_m, wall.HeightOver(corner_W, 0));
+        }
+      }
+      const Eigen::Vector3d p_bottom_W = p_WB - 0.5 * true_burger.thickness_m * R_WB.col(2);
+      out.patty_min_over_wall_m =
+          std::min(out.patty_min_over_wall_m, wall.HeightOver(p_bottom_W, 0.5 * true_burger.diameter_m));
+      for (int i = 0; i < d->ncon; ++i) {
+        const int g1 = d->contact[i].geom1, g2 = d->contact[i].geom2;
+        if (g1 != wall.geom_id && g2 != wall.geom_id) continue;
+        const int other = g1 == wall.geom_id ? g2 : g1;
+        out.blade_touched_wall |= other == layout.blade_geom_id;
+        out.patty_touched_wall |= model->geom_bodyid[other] == layout.burger_body_id;
+      }
     }
     const sim::ContactState now = classifier.Classify(d, t);
     window.Add(now, t);

@@ -78,6 +78,12 @@ struct TransferTrialResult {
   /// Its bottom centre minus the spot, m, world.
   Eigen::Vector3d set_down_error_W = Eigen::Vector3d::Zero();
   std::vector<PattyAtSegmentEnd> patty_at_segment_end;
+  /// The lowest the blade's corners came above the side wall's top while
+  /// over its footprint, and the patty's bottom while its rim reached over
+  /// it, m; +infinity if never over it. And whether either touched it.
+  double blade_min_over_wall_m = std::numeric_limits<double>::infinity();
+  double patty_min_over_wall_m = std::numeric_limits<double>::infinity();
+  bool blade_touched_wall = false, patty_touched_wall = false;
   sim::TrackingResult tracking;
   std::vector<sim::TrajectorySegment> segments;
   std::vector<sim::BadContact> bad_contacts;

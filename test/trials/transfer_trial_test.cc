@@ -28,6 +28,9 @@ void PrintFigures(const TransferTrialResult& r) {
     std::snprintf(s, sizeof s, " %s %.2fs/%.2fs", p.name.c_str(), p.solve_time_s, p.duration_s);
     per_segment += s;
   }
+  std::printf("[figures] over the wall: blade %.1f mm, patty %.1f mm%s%s\n", 1e3 * r.blade_min_over_wall_m,
+              1e3 * r.patty_min_over_wall_m, r.blade_touched_wall ? ", blade touched it" : "",
+              r.patty_touched_wall ? ", patty touched it" : "");
   std::printf("[figures] set-down error (%+.4f, %+.4f) m, |xy| %.1f mm; planning %.2f s, motion %.2f s;%s\n",
               r.set_down_error_W.x(), r.set_down_error_W.y(), 1e3 * r.set_down_error_W.head<2>().norm(),
               r.plan_solve_time_s, r.motion_time_s, per_segment.c_str());
@@ -71,6 +74,13 @@ void ExpectSetDown(const TransferTrialResult& r) {
   EXPECT_THAT(names, ::testing::ElementsAre(kGoTo, kScoop, kPickup, "carry1", "carry2", kSetDown, kWithdraw,
                                             kTurnBack));
   EXPECT_LE(r.set_down_error_W.head<2>().norm(), TransferTrialOptions{}.judge.spot_tolerance_m);
+  // Over the side wall with a few cm to spare (the blade's corners and the
+  // patty's bottom), never touching it.
+  constexpr double kWallClearanceM = 0.02;
+  EXPECT_GE(r.blade_min_over_wall_m, kWallClearanceM);
+  EXPECT_GE(r.patty_min_over_wall_m, kWallClearanceM);
+  EXPECT_FALSE(r.blade_touched_wall);
+  EXPECT_FALSE(r.patty_touched_wall);
 }
 
 // Table I's row 2 and three locations no scenario file uses, to the tray's centre.
