@@ -79,6 +79,15 @@ inline constexpr Quantity kPointCoordinateM{"coordinate", "m", -2.0, 2.0};
 /// Flip judge: landing margin in x and y (the paper: 5 cm).
 inline constexpr Quantity kLandingMarginM{"landing_margin_m", "m", 0.005, 0.5};
 inline constexpr Quantity kTrialTimeoutS{"trial_timeout_s", "s", 1.0, 3600.0};
+// Service scenarios (a shift of several patties; trials/service.h).
+/// Independent shifts of one service scenario.
+inline constexpr Quantity kShifts{"shifts", "", 1, 100};
+/// Cooking time of one side of a patty: a thin smash patty to a thick one.
+inline constexpr Quantity kCookTimeS{"cook_s", "s", 5.0, 600.0};
+/// When a patty is put down, shift time: within an hour's shift.
+inline constexpr Quantity kPutDownTimeS{"at_s", "s", 0.0, 3600.0};
+/// Wall-time limit of one shift's process (a shift plans and simulates many tasks).
+inline constexpr Quantity kShiftTimeoutS{"shift_timeout_s", "s", 1.0, 86400.0};
 
 /// "[0.05, 2]", or "[0, 0.005] m" for a quantity with a unit.
 std::string RangeText(const Quantity& quantity);

@@ -109,6 +109,8 @@ nlohmann::json RunTranslateTrial(const Scenario& s, const TrialSpec& t, const st
 
 std::vector<TrialSpec> DrawTrials(const Scenario& s) {
   std::vector<TrialSpec> out;
+  // A service runs shifts, not trials (scenarios/service_runner.h DrawShifts).
+  if (s.behavior == Behavior::kService) return out;
   const int places = s.behavior == Behavior::kFlip ? static_cast<int>(s.locations.size()) : 1;
   for (int l = 0; l < places; ++l) {
     for (int r = 0; r < s.trials; ++r) {

@@ -30,7 +30,8 @@ struct TrialSpec {
   trials::RealismDraw realism;
 };
 
-/// Every trial of `scenario`, in index order (location-major).
+/// Every trial of `scenario`, in index order (location-major); none for a
+/// service scenario (its shifts are DrawShifts').
 std::vector<TrialSpec> DrawTrials(const Scenario& scenario);
 
 /// Runs one trial in this process and returns its trials.jsonl record.

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -16,6 +17,7 @@
 #include "common/demand.h"
 #include "common/quantities.h"
 #include "common/utf8.h"
+#include "sim/kitchen.h"
 #include "sim/model_loader.h"  // kDefaultModelPath
 #include "trials/reachability.h"
 
@@ -35,6 +37,8 @@ constexpr size_t kMaxPoints = 1000;
 constexpr size_t kMaxQuotedBytes = 60;
 // Keys longer than this get no "did you mean" (the edit distance is quadratic).
 constexpr size_t kMaxSuggestedKeyBytes = 64;
+// The kitchen's side table that finished patties go on (sim/models/kitchen.xml).
+constexpr const char* kTrayGeomName = "tray";
 
 // The 1-based line and column (in bytes, as yaml-cpp counts) of byte `offset`.
 ScenarioError At(const std::string& text, size_t offset, const std::string& field, const std::string& what) {
@@ -317,6 +321,85 @@ trials::RealismProfile ParseRealism(const YAML::Node& r) {
   return p;
 }
 
+// One [x, y, z] in m, world.
+Eigen::Vector3d Point(const YAML::Node& p, const std::string& field) {
+  if (!p.IsSequence() || p.size() != 3) Throw(p, field, "expected [x, y, z] in m, got " + Show(p));
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v[k] = Number(p[k], field + "." + "xyz"[k], kPointCoordinateM);
+  return v;
+}
+
+// The keys a flip or translate scenario has and a service one does not, and
+// the other way round, each with why.
+struct BehaviorKey {
+  const char* key;
+  const char* why;
+};
+constexpr BehaviorKey kNotForService[] = {
+    {"trials", "is for flip and translate; a service scenario repeats whole shifts: use shifts"},
+    {"locations", "is for flip; a service scenario lists burgers: [{at_s: s, location: [x, y, z]}, ...]"},
+    {"waypoints", "is for translate; a service scenario lists burgers: [{at_s: s, location: [x, y, z]}, ...]"},
+    {"vision", "is for flip; a service robot always locates its patties through the overhead camera"},
+    {"trial_timeout_s", "is for flip and translate; a service scenario's limit is shift_timeout_s"},
+};
+constexpr const char* kServiceOnlyKeys[] = {"shifts", "cook_s", "burgers", "tray", "shift_timeout_s"};
+
+// behavior: service: shifts, cook_s, burgers (when and where each patty is
+// put down), tray, shift_timeout_s. Reach, spacing and the tray's face are
+// CheckReachable's (they need the model).
+void ParseService(const YAML::Node& root, Scenario* s) {
+  for (const BehaviorKey& k : kNotForService) {
+    if (root[k.key]) Throw(root[k.key], k.key, k.why);
+  }
+  if (root["shifts"]) s->shifts = static_cast<int>(Integer(root["shifts"], "shifts", kShifts));
+  if (const YAML::Node c = root["cook_s"]) {
+    if (!c.IsSequence() || c.size() != 2) {
+      Throw(c, "cook_s", "expected [first side, second side], two numbers in " + RangeText(kCookTimeS) + ", got " +
+                             (c.IsSequence() ? "a list of " + std::to_string(c.size()) : Show(c)));
+    }
+    s->cook_side1_s = Number(c[0], "cook_s[0]", kCookTimeS);
+    s->cook_side2_s = Number(c[1], "cook_s[1]", kCookTimeS);
+  }
+  const YAML::Node list = root["burgers"];
+  if (!list) {
+    Throw(root, "burgers", "is required for behavior service: a list of {at_s: s, location: [x, y, z]}");
+  }
+  if (!list.IsSequence() || list.size() == 0) {
+    Throw(list, "burgers", "expected a non-empty list of {at_s: s, location: [x, y, z]}, got " + Show(list));
+  }
+  if (list.size() > static_cast<size_t>(kMaxServiceBurgers)) {
+    Throw(list, "burgers", "lists " + std::to_string(list.size()) + " patties; allowed: 1 to " +
+                               std::to_string(kMaxServiceBurgers) + " (what one grill holds)");
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node b = list[i];
+    const std::string f = "burgers[" + std::to_string(i) + "]";
+    if (!b.IsMap()) Throw(b, f, "expected a mapping {at_s: s, location: [x, y, z]}, got " + Show(b));
+    CheckKeys(b, f + ".", {"at_s", "location"});
+    if (!b["at_s"]) Throw(b, f + ".at_s", "is required: when the patty is put down, s in " + RangeText(kPutDownTimeS));
+    if (!b["location"]) Throw(b, f + ".location", "is required: where the patty is put down, [x, y, z] in m");
+    ServiceBurgerSpec burger;
+    burger.at_s = Number(b["at_s"], f + ".at_s", kPutDownTimeS);
+    burger.location_W = Point(b["location"], f + ".location");
+    burger.line = b.Mark().line + 1;
+    // One grill: the height the robot is told is one number.
+    if (!s->burgers.empty() && burger.location_W.z() != s->burgers.front().location_W.z()) {
+      std::ostringstream why;
+      why << burger.location_W.z() << " m differs from burgers[0]'s " << s->burgers.front().location_W.z()
+          << " m; allowed: the same z for every patty (the one grill's height)";
+      Throw(b["location"][2], f + ".location.z", why.str());
+    }
+    s->burgers.push_back(burger);
+  }
+  if (const YAML::Node t = root["tray"]) {
+    s->tray_W = Point(t, "tray");
+    s->tray_line = t.Mark().line + 1;
+  }
+  if (root["shift_timeout_s"]) {
+    s->shift_timeout_s = Number(root["shift_timeout_s"], "shift_timeout_s", kShiftTimeoutS);
+  }
+}
+
 Scenario Parse(const YAML::Node& root, const std::string& file) {
   Scenario s;
   s.file = file;
@@ -327,23 +410,35 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   }
   CheckKeys(root, "", {"name", "description", "behavior", "trials", "seed", "locations", "waypoints", "perturb",
                        "belief", "realism", "planner", "vision", "model", "landing_margin_m",
-                       "trial_timeout_s"});
+                       "trial_timeout_s", "shifts", "cook_s", "burgers", "tray", "shift_timeout_s"});
   if (!root["name"]) Throw(root, "name", "is required (text)");
   s.name = Text(root["name"], "name");
   if (s.name.empty()) Throw(root["name"], "name", "must not be empty");
   if (root["description"]) s.description = Text(root["description"], "description", /*multiline=*/true);
-  if (!root["behavior"]) Throw(root, "behavior", "is required: flip or translate");
+  if (!root["behavior"]) Throw(root, "behavior", "is required: flip, translate or service");
   const std::string behavior = Text(root["behavior"], "behavior");
   if (behavior == "flip") {
     s.behavior = Behavior::kFlip;
   } else if (behavior == "translate") {
     s.behavior = Behavior::kTranslate;
+  } else if (behavior == "service") {
+    s.behavior = Behavior::kService;
   } else {
-    Throw(root["behavior"], "behavior", "'" + behavior + "' is not a behaviour; allowed: flip, translate");
+    Throw(root["behavior"], "behavior", "'" + behavior + "' is not a behaviour; allowed: flip, translate, service");
   }
-  if (root["trials"]) s.trials = static_cast<int>(Integer(root["trials"], "trials", kTrialsPerLocation));
+  if (s.behavior != Behavior::kService) {
+    for (const char* key : kServiceOnlyKeys) {
+      if (root[key]) Throw(root[key], key, std::string("is for behavior service; a ") + BehaviorName(s.behavior) +
+                                               " scenario does not take it");
+    }
+  }
+  if (root["trials"] && s.behavior != Behavior::kService) {
+    s.trials = static_cast<int>(Integer(root["trials"], "trials", kTrialsPerLocation));
+  }
   if (root["seed"]) s.seed = static_cast<uint64_t>(Integer(root["seed"], "seed", kSeed));
-  if (s.behavior == Behavior::kFlip) {
+  if (s.behavior == Behavior::kService) {
+    ParseService(root, &s);
+  } else if (s.behavior == Behavior::kFlip) {
     if (root["waypoints"]) Throw(root["waypoints"], "waypoints", "is for translate; a flip scenario lists locations");
     if (!root["locations"]) Throw(root, "locations", "is required for behavior flip: a list of [x, y, z], m");
     s.locations = Points(root["locations"], "locations", &s.point_lines);
@@ -371,7 +466,9 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   if (const YAML::Node r = root["realism"]) s.realism = ParseRealism(r);
   if (const YAML::Node p = root["planner"]) {
     if (!p.IsMap()) Throw(p, "planner", "expected a mapping, got " + Show(p));
-    if (s.behavior != Behavior::kFlip) Throw(p, "planner", "is for flip scenarios (it sets flip options)");
+    if (s.behavior == Behavior::kTranslate) {
+      Throw(p, "planner", "is for flip and service scenarios (it sets flip options)");
+    }
     std::vector<std::string> keys;
     for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
     keys.push_back("cost");
@@ -411,6 +508,65 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
   return s;
 }
 
+// The largest patty a scenario's shifts may draw, m: the top of
+// perturb.burger_diameter_m, else the believed one, else the model's.
+double LargestBurgerDiameterM(const Scenario& s, const mjModel* model) {
+  if (s.perturb.burger_diameter_m) return s.perturb.burger_diameter_m->hi;
+  if (!std::isnan(s.belief.burger_diameter_m)) return s.belief.burger_diameter_m;
+  return sim::BurgerFromModel(model).diameter_m;
+}
+
+// A service's patties keep apart and its tray point lies on the tray: what
+// a shift needs of its layout beyond each patty's reach. The grill holds
+// every patty at once in the worst case (the simplest sufficient rule: any
+// two may be on the grill together).
+bool CheckServiceLayout(const Scenario& s, std::string* error) {
+  sim::ModelPtr model = sim::LoadModelFromFile(s.model, error);
+  if (!model) return false;
+  const double diameter_m = LargestBurgerDiameterM(s, model.get());
+  // Each patty may lie perturb.position_m off its location, towards the other.
+  const double min_gap_m = diameter_m + kServiceBurgerGapM + 2 * s.perturb.position_m;
+  for (size_t j = 1; j < s.burgers.size(); ++j) {
+    for (size_t i = 0; i < j; ++i) {
+      const double d_m = (s.burgers[j].location_W - s.burgers[i].location_W).head<2>().norm();
+      if (d_m >= min_gap_m) continue;
+      *error = fmt::format(
+          "{}:{}: burgers[{}].location: ({:g}, {:g}) m is {:.3f} m from burgers[{}]'s ({:g}, {:g}) m; allowed: at "
+          "least {:.3f} m apart (the largest patty's diameter {:g} m + {:g} m{})",
+          s.file, s.burgers[j].line, j, s.burgers[j].location_W.x(), s.burgers[j].location_W.y(), d_m, i,
+          s.burgers[i].location_W.x(), s.burgers[i].location_W.y(), min_gap_m, diameter_m, kServiceBurgerGapM,
+          s.perturb.position_m > 0 ? fmt::format(" + 2 x perturb.position_m {:g} m", s.perturb.position_m) : "");
+      return false;
+    }
+  }
+  // The tray point, in the tray box's frame: on its top face, the largest
+  // patty wholly on it.
+  const int tray = mj_name2id(model.get(), mjOBJ_GEOM, kTrayGeomName);
+  if (tray < 0 || model->geom_type[tray] != mjGEOM_BOX) {
+    *error = fmt::format("{}:{}: tray: the model {} has no box geom named '{}' to put finished patties on", s.file,
+                         std::max(s.tray_line, 1), s.model, kTrayGeomName);
+    return false;
+  }
+  sim::DataPtr data = sim::MakeData(model.get());
+  mj_kinematics(model.get(), data.get());
+  const Eigen::Vector3d p_WT = Eigen::Map<const Eigen::Vector3d>(data->geom_xpos + 3 * tray);
+  const Eigen::Matrix3d R_WT = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data->geom_xmat + 9 * tray);
+  const Eigen::Vector3d half_m = Eigen::Map<const Eigen::Vector3d>(model->geom_size + 3 * tray);
+  const Eigen::Vector3d p_T = R_WT.transpose() * (s.tray_W - p_WT);
+  const double reach_x_m = half_m.x() - diameter_m / 2, reach_y_m = half_m.y() - diameter_m / 2;
+  if (std::abs(p_T.x()) > reach_x_m || std::abs(p_T.y()) > reach_y_m ||
+      std::abs(p_T.z() - half_m.z()) > kTrayHeightToleranceM) {
+    const Eigen::Vector3d top_W = p_WT + R_WT.col(2) * half_m.z();
+    *error = fmt::format(
+        "{}:{}: tray: ({:g}, {:g}, {:g}) m is not on the tray's top face; allowed: within {:g} m x {:g} m of its "
+        "centre ({:g}, {:g}, {:g}) m (the face shrunk by the largest patty's radius) and z within {:g} m of {:g} m",
+        s.file, std::max(s.tray_line, 1), s.tray_W.x(), s.tray_W.y(), s.tray_W.z(), std::max(reach_x_m, 0.0),
+        std::max(reach_y_m, 0.0), top_W.x(), top_W.y(), top_W.z(), kTrayHeightToleranceM, top_W.z());
+    return false;
+  }
+  return true;
+}
+
 std::string Format(const std::string& file, const ScenarioError& e) {
   // Every message names a line; one about the whole file names its first.
   std::ostringstream out;
@@ -420,7 +576,14 @@ std::string Format(const std::string& file, const ScenarioError& e) {
 
 }  // namespace
 
-const char* BehaviorName(Behavior b) { return b == Behavior::kFlip ? "flip" : "translate"; }
+const char* BehaviorName(Behavior b) {
+  switch (b) {
+    case Behavior::kFlip: return "flip";
+    case Behavior::kTranslate: return "translate";
+    case Behavior::kService: return "service";
+  }
+  return "?";
+}
 
 std::optional<Scenario> ParseScenario(const std::string& text, const std::string& file, std::string* error) {
   SPATULA_DEMAND(error != nullptr);
@@ -477,8 +640,12 @@ std::optional<Scenario> LoadScenario(const std::string& path, std::string* error
 
 bool CheckReachable(const Scenario& s, std::string* error) {
   SPATULA_DEMAND(error != nullptr);
+  const bool service = s.behavior == Behavior::kService;
   trials::ReachabilityQuery query;
   query.burger_locations_W = s.locations;
+  if (service) {
+    for (const ServiceBurgerSpec& b : s.burgers) query.burger_locations_W.push_back(b.location_W);
+  }
   query.placement_radius_m = s.perturb.position_m;
   query.waypoints_W = s.waypoints;
   const trials::ReachabilityReport report = trials::FindUnreachable(s.model, query);
@@ -487,6 +654,10 @@ bool CheckReachable(const Scenario& s, std::string* error) {
     return false;
   }
   auto where = [&](size_t i, const char* field) {
+    if (service) {
+      const int line = i < s.burgers.size() ? s.burgers[i].line : 0;
+      return s.file + ":" + std::to_string(line) + ": burgers[" + std::to_string(i) + "].location: ";
+    }
     return s.file + ":" + std::to_string(i < s.point_lines.size() ? s.point_lines[i] : 0) + ": " + field + "[" +
            std::to_string(i) + "]: ";
   };
@@ -494,7 +665,7 @@ bool CheckReachable(const Scenario& s, std::string* error) {
   std::ostringstream what;
   if (!report.locations.empty()) {
     const trials::UnreachablePoint& u = report.locations.front();
-    const Eigen::Vector3d& p = s.locations[u.index];
+    const Eigen::Vector3d& p = query.burger_locations_W[u.index];
     if (u.problem == trials::UnreachablePoint::Problem::kNotAtGrillHeight) {
       what << "z = " << p.z() << " m ";
     } else {
@@ -511,7 +682,7 @@ bool CheckReachable(const Scenario& s, std::string* error) {
     *error = where(u.index, "waypoints") + what.str() + u.reason;
     return false;
   }
-  return true;
+  return !service || CheckServiceLayout(s, error);
 }
 
 const std::array<PlannerSetting, 6>& PlannerSettings() {
@@ -564,6 +735,10 @@ trials::Belief TrialBelief(const Scenario& s, int location_index) {
       location_index < static_cast<int>(s.locations.size())) {
     b.grill_height_m = s.locations[location_index].z();
   }
+  // One grill for the shift: every patty's z is the same (the parser checks).
+  if (std::isnan(b.grill_height_m) && s.behavior == Behavior::kService && !s.burgers.empty()) {
+    b.grill_height_m = s.burgers.front().location_W.z();
+  }
   return b;
 }
 
@@ -582,6 +757,19 @@ nlohmann::json RealismProfileJson(const trials::RealismProfile& p) {
   j["joint_viscous_nm_s_per_rad"] = viscous;
   j["joint_coulomb_nm"] = coulomb;
   return j;
+}
+
+nlohmann::json ServiceSpecJson(const Scenario& s) {
+  if (s.behavior != Behavior::kService) return nlohmann::json::object();
+  nlohmann::json burgers = nlohmann::json::array();
+  for (const ServiceBurgerSpec& b : s.burgers) {
+    burgers.push_back({{"at_s", b.at_s}, {"location", {b.location_W.x(), b.location_W.y(), b.location_W.z()}}});
+  }
+  return {{"shifts", s.shifts},
+          {"cook_s", {s.cook_side1_s, s.cook_side2_s}},
+          {"burgers", burgers},
+          {"tray", {s.tray_W.x(), s.tray_W.y(), s.tray_W.z()}},
+          {"shift_timeout_s", s.shift_timeout_s}};
 }
 
 std::string ScenarioFingerprint(const Scenario& s) {
@@ -610,6 +798,7 @@ std::string ScenarioFingerprint(const Scenario& s) {
   j["vision"] = s.vision;
   j["model"] = std::filesystem::path(s.model).filename().string();
   j["landing_margin_m"] = s.landing_margin_m;
+  if (s.behavior == Behavior::kService) j["service"] = ServiceSpecJson(s);
   // Replace, not throw: the parser admits only UTF-8, but a Scenario may be
   // built by other code.
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

@@ -62,8 +62,26 @@ planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec);
 /// fingerprint's), `cost` among them.
 nlohmann::json PlannerSpecJson(const PlannerSpec& spec, bool with_unset);
 
-enum class Behavior { kFlip, kTranslate };
-const char* BehaviorName(Behavior b);
+enum class Behavior { kFlip, kTranslate, kService };
+const char* BehaviorName(Behavior b);  ///< "flip", "translate", "service"
+
+/// The most patties a service shift puts down (the grill holds about a dozen).
+inline constexpr int kMaxServiceBurgers = 12;
+/// A service's tray point may lie this far above or below the tray's top face, m.
+inline constexpr double kTrayHeightToleranceM = 0.005;
+/// Two patties of a service lie at least their diameter and this much apart
+/// (centre to centre, grown by the placement radius), m: a gap the blade's
+/// edge can enter between them.
+inline constexpr double kServiceBurgerGapM = 0.01;
+
+/// Service: one patty of the `burgers:` list.
+struct ServiceBurgerSpec {
+  double at_s = 0;  ///< shift time it is put down, s
+  /// Where it is put down, bottom centre, m, world; z is the grill height
+  /// the robot is told (one grill: every patty's z is the same).
+  Eigen::Vector3d location_W = Eigen::Vector3d::Zero();
+  int line = 0;  ///< 1-based line of the entry in the file
+};
 
 /// A scenario file (scenarios/*.yaml), validated.
 struct Scenario {
@@ -97,6 +115,18 @@ struct Scenario {
   double landing_margin_m = 0.05;
   /// Wall-time limit of one trial's process, s; it is recorded as failed.
   double trial_timeout_s = 300;
+
+  // Service (behavior: service): whole shifts, one simulation each.
+  int shifts = 1;  ///< independent repeats, each with its own draws
+  /// Cooking time of the first and the second side, s.
+  double cook_side1_s = 90, cook_side2_s = 60;
+  /// The patties in the order the file lists them.
+  std::vector<ServiceBurgerSpec> burgers;
+  /// Centre of the tray's top face where finished patties go, m, world.
+  Eigen::Vector3d tray_W = Eigen::Vector3d(0.50, 0.57, 0.06);
+  int tray_line = 0;  ///< 1-based line of `tray:` (0: absent, the default)
+  /// Wall-time limit of one shift's process, s; it is recorded as failed.
+  double shift_timeout_s = 3600;
 };
 
 /// The longest scenario file read, bytes; a longer one is refused.
@@ -121,14 +151,24 @@ std::optional<std::string> ReadScenarioText(const std::string& path, std::string
 /// Every location (grown by the perturbation radius) lies where the planner
 /// can reach a burger, and every waypoint is reachable; false with a message
 /// naming the file, line, field and the allowed region. Loads the model.
+/// A service scenario's burgers are checked the same way, and besides: every
+/// two patties at least the largest diameter drawn plus kServiceBurgerGapM
+/// apart (grown by the placement radius on both), and the tray point on the
+/// model's `tray` geom's top face (the largest patty wholly on it, z within
+/// kTrayHeightToleranceM).
 bool CheckReachable(const Scenario& scenario, std::string* error);
 
 /// The belief a trial of `scenario` at location `location_index` is given
 /// (Scenario::belief with its defaults filled in; the model's values stay NaN).
+/// A service shift's: the grill height its burgers' z gives (any index).
 trials::Belief TrialBelief(const Scenario& scenario, int location_index);
 
 /// The profile's settings as report.json and the fingerprint name them.
 nlohmann::json RealismProfileJson(const trials::RealismProfile& profile);
+
+/// The service fields (shifts, cook_s, burgers, tray) as report JSON and
+/// the fingerprint name them; empty for other behaviours.
+nlohmann::json ServiceSpecJson(const Scenario& scenario);
 
 /// Stable fingerprint of everything that decides the results (for --resume).
 std::string ScenarioFingerprint(const Scenario& scenario);

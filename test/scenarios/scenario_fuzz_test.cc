@@ -37,7 +37,8 @@ constexpr int kReachChecksPerFile = 4;
 
 const std::vector<std::string>& ShippedScenarios() {
   static const std::vector<std::string> kNames = {"table1.yaml", "table1_low_flip.yaml", "stress.yaml",
-                                                  "translate.yaml", "smoke.yaml"};
+                                                  "translate.yaml", "smoke.yaml", "service.yaml",
+                                                  "service_small.yaml"};
   return kNames;
 }
 
@@ -63,7 +64,7 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
   }
   fuzzing::ScenarioMutator mutator(seed, kLimits);
   const std::regex file_and_line("^mutant\\.yaml:[0-9]+(:[0-9]+)?: ");
-  int parsed = 0, refused = 0, refused_as_not_utf8 = 0;
+  int parsed = 0, refused = 0, refused_as_not_utf8 = 0, parsed_services = 0;
   std::vector<int> reach_checks(texts.size(), 0);
   for (int i = 0; i < mutants; ++i) {
     const size_t f = static_cast<size_t>(i) % texts.size();
@@ -95,8 +96,14 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
       const nlohmann::json meta = {{"scenario", s->name}, {"description", s->description}, {"file", s->file},
                                    {"fingerprint", fingerprint}, {"text", mutant}, {"model", s->model}};
       EXPECT_FALSE(meta.dump(2).empty());
-      const size_t places = s->behavior == Behavior::kFlip ? s->locations.size() : 1;
-      EXPECT_EQ(DrawTrials(*s).size(), places * static_cast<size_t>(s->trials)) << where;
+      if (s->behavior == Behavior::kService) {
+        ++parsed_services;
+        EXPECT_TRUE(DrawTrials(*s).empty()) << where;
+        EXPECT_FALSE(ServiceSpecJson(*s).dump(2).empty());
+      } else {
+        const size_t places = s->behavior == Behavior::kFlip ? s->locations.size() : 1;
+        EXPECT_EQ(DrawTrials(*s).size(), places * static_cast<size_t>(s->trials)) << where;
+      }
     } catch (const std::exception& e) {
       ADD_FAILURE() << where << ": an accepted scenario threw: " << e.what();
     }
@@ -112,6 +119,7 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
   EXPECT_GT(parsed, mutants / 20);
   EXPECT_GT(refused, mutants / 2);
   EXPECT_GT(refused_as_not_utf8, mutants / 50);
+  EXPECT_GT(parsed_services, mutants / 100);
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ class ScenarioMutator {
 
   std::string MutateOnce(std::string s, const std::string& other) {
     const size_t at = Below(s.size() + 1);
-    switch (Below(20)) {
+    switch (Below(21)) {
       case 0:
         Note("flip_bit");
         if (!s.empty()) s[Below(s.size())] ^= static_cast<char>(1 << Below(8));
@@ -254,6 +254,16 @@ class ScenarioMutator {
         std::string text = Coin() ? "x: &a [*a, *a]\n" : "locations: &p [[0.7, 0, 0.072]]\n";
         for (size_t i = 0, n = Below(5); i < n; ++i) text += "y" + std::to_string(i) + ": [*a, *p]\n";
         return s.insert(Coin() ? s.size() : 0, text);
+      }
+      case 20: {
+        // Another behaviour's name over the file's: its keys meet a parser
+        // that refuses them (a service's burgers in a flip file, ...).
+        Note("other_behavior");
+        static const char* kBehaviors[] = {"flip", "translate", "service"};
+        const size_t key = s.find("behavior: ");
+        if (key == std::string::npos) return s.insert(at, std::string("behavior: ") + kBehaviors[Below(3)] + "\n");
+        const size_t from = key + 10, to = s.find('\n', from);
+        return s.replace(from, (to == std::string::npos ? s.size() : to) - from, kBehaviors[Below(3)]);
       }
       default: {
         Note("splice");

@@ -127,6 +127,156 @@ TEST(ScenarioTest, UnknownBehaviourAndMissingKeysAreNamed) {
               HasSubstr("locations: is for flip; a translate scenario lists waypoints"));
 }
 
+const char* kService = R"(name: s
+behavior: service
+shifts: 4
+seed: 3
+cook_s: [90, 60]
+burgers:
+  - {at_s: 0,  location: [0.64, -0.33, 0.072]}
+  - {at_s: 8,  location: [0.75, 0.00, 0.072]}
+  - {at_s: 15, location: [0.70, -0.15, 0.072]}
+tray: [0.50, 0.57, 0.06]
+perturb:
+  position_m: 0.005
+  burger_diameter_m: [0.095, 0.105]
+)";
+
+// The parsed service scenario `text`, which must parse.
+Scenario ServiceOf(const std::string& text) {
+  std::string error;
+  std::optional<Scenario> s = ParseScenario(text, "service.yaml", &error);
+  EXPECT_TRUE(s.has_value()) << error;
+  return s.value_or(Scenario{});
+}
+
+TEST(ServiceScenarioTest, AGoodFileReadsAsWritten) {
+  const Scenario s = ServiceOf(kService);
+  EXPECT_EQ(s.behavior, Behavior::kService);
+  EXPECT_STREQ(BehaviorName(s.behavior), "service");
+  EXPECT_EQ(s.shifts, 4);
+  EXPECT_DOUBLE_EQ(s.cook_side1_s, 90);
+  EXPECT_DOUBLE_EQ(s.cook_side2_s, 60);
+  ASSERT_EQ(s.burgers.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.burgers[1].at_s, 8);
+  EXPECT_DOUBLE_EQ(s.burgers[2].location_W.y(), -0.15);
+  EXPECT_EQ(s.burgers[0].line, 7);
+  EXPECT_EQ(s.burgers[2].line, 9);
+  EXPECT_DOUBLE_EQ(s.tray_W.y(), 0.57);
+  EXPECT_EQ(s.tray_line, 10);
+  // Service runs shifts: no trials of its own, and its robot is told the grill of its patties.
+  EXPECT_TRUE(DrawTrials(s).empty());
+  EXPECT_DOUBLE_EQ(TrialBelief(s, 0).grill_height_m, 0.072);
+  std::string error;
+  EXPECT_TRUE(CheckReachable(s, &error)) << error;
+}
+
+TEST(ServiceScenarioTest, ItsFieldsAreCheckedWithTheirLineAndRange) {
+  EXPECT_THAT(ErrorOf(Replace(kService, "shifts: 4", "shifts: 101")),
+              StartsWith("bad.yaml:3:9: shifts: shifts = 101 is out of range [1, 100]"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "shifts: 4", "shifts: two")),
+              StartsWith("bad.yaml:3:9: shifts: expected an integer in [1, 100], got 'two'"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "[90, 60]", "[90, 1000]")),
+              StartsWith("bad.yaml:5:14: cook_s[1]: cook_s = 1000 s is out of range [5, 600] s"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "[90, 60]", "[90]")),
+              StartsWith("bad.yaml:5:9: cook_s: expected [first side, second side], two numbers in [5, 600] s, got "
+                         "a list of 1"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "[90, 60]", "[.nan, 60]")),
+              HasSubstr("cook_s[0]: cook_s = nan is not a finite number"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "at_s: 8,", "at_s: 4000,")),
+              StartsWith("bad.yaml:8:12: burgers[1].at_s: at_s = 4000 s is out of range [0, 3600] s"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "at_s: 8,", "at_z: 8,")),
+              AllOf(StartsWith("bad.yaml:8:6: burgers[1].at_z: unknown key (did you mean 'at_s'?)"),
+                    HasSubstr("allowed: at_s, location")));
+  EXPECT_THAT(ErrorOf(Replace(kService, "at_s: 8,  ", "")),
+              StartsWith("bad.yaml:8:5: burgers[1].at_s: is required"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "[0.75, 0.00, 0.072]", "[0.75, 0.00]")),
+              StartsWith("bad.yaml:8:26: burgers[1].location: expected [x, y, z] in m"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "[0.75, 0.00, 0.072]", "[0.75, 0.00, 0.073]")),
+              AllOf(StartsWith("bad.yaml:8:39: burgers[1].location.z: 0.073 m differs from burgers[0]'s 0.072 m"),
+                    HasSubstr("allowed: the same z for every patty")));
+  EXPECT_THAT(ErrorOf(Replace(kService, "  - {at_s: 0,  location: [0.64, -0.33, 0.072]}", "  - [0.64, -0.33, 0.072]")),
+              StartsWith("bad.yaml:7:5: burgers[0]: expected a mapping {at_s: s, location: [x, y, z]}"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "tray: [0.50, 0.57, 0.06]", "tray: 0.5")),
+              StartsWith("bad.yaml:10:7: tray: expected [x, y, z] in m, got '0.5'"));
+  std::string many = "burgers:\n";  // with the two kept: 15
+  for (int i = 0; i < 13; ++i) many += "  - {at_s: 0, location: [0.7, 0, 0.072]}\n";
+  EXPECT_THAT(ErrorOf(Replace(Replace(kService, "  - {at_s: 0,  location: [0.64, -0.33, 0.072]}\n", ""),
+                              "burgers:\n", many)),
+              HasSubstr("burgers: lists 15 patties; allowed: 1 to 12"));
+  EXPECT_THAT(ErrorOf(Replace(kService, "burgers:", "burgers: []\nxburgers:")), HasSubstr("xburgers: unknown key"));
+  EXPECT_THAT(ErrorOf("name: s\nbehavior: service\n"), StartsWith("bad.yaml:1:1: burgers: is required for behavior service"));
+  EXPECT_THAT(ErrorOf("name: s\nbehavior: service\nburgers: []\n"),
+              StartsWith("bad.yaml:3:10: burgers: expected a non-empty list"));
+}
+
+TEST(ServiceScenarioTest, KeysOfOtherBehavioursAreRefusedBothWays) {
+  EXPECT_THAT(ErrorOf(std::string(kService) + "trials: 3\n"),
+              StartsWith("bad.yaml:14:9: trials: is for flip and translate; a service scenario repeats whole shifts"));
+  EXPECT_THAT(ErrorOf(std::string(kService) + "locations: [[0.7, 0, 0.072]]\n"),
+              HasSubstr("locations: is for flip; a service scenario lists burgers"));
+  EXPECT_THAT(ErrorOf(std::string(kService) + "vision: false\n"), HasSubstr("vision: is for flip"));
+  EXPECT_THAT(ErrorOf(std::string(kService) + "trial_timeout_s: 10\n"), HasSubstr("shift_timeout_s"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "shifts: 2\n"),
+              StartsWith("bad.yaml:14:9: shifts: is for behavior service; a flip scenario does not take it"));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "tray: [0.5, 0.57, 0.06]\n"), HasSubstr("tray: is for behavior service"));
+  EXPECT_THAT(ErrorOf(Replace(kGood, "behavior: flip", "behavior: juggle")),
+              HasSubstr("allowed: flip, translate, service"));
+  // The flip options reach a service's flips.
+  const Scenario s = ServiceOf(std::string(kService) + "planner:\n  flip_max_height_m: 0.3\n");
+  EXPECT_DOUBLE_EQ(*s.planner.flip_max_height_m, 0.3);
+}
+
+TEST(ServiceScenarioTest, UnreachableCrowdedAndOffTrayLayoutsAreNamedWithTheirLine) {
+  std::string error;
+  Scenario s = ServiceOf(Replace(kService, "[0.70, -0.15, 0.072]", "[1.30, -0.15, 0.072]"));
+  EXPECT_FALSE(CheckReachable(s, &error));
+  EXPECT_THAT(error, AllOf(StartsWith("service.yaml:9: burgers[2].location: (1.3, -0.15) m grown by perturb.position_m"),
+                           HasSubstr("is not reachable")));
+  // One grill, not where the model's is.
+  std::string high = kService;
+  for (size_t at = high.find("0.072]"); at != std::string::npos; at = high.find("0.072]")) high.replace(at, 6, "0.2]");
+  s = ServiceOf(high);
+  EXPECT_FALSE(CheckReachable(s, &error));
+  EXPECT_THAT(error, StartsWith("service.yaml:7: burgers[0].location: z = 0.2 m is not the grill height"));
+  // Two patties closer than the largest diameter (0.105) + 1 cm + twice the placement radius (0.01).
+  s = ServiceOf(Replace(kService, "[0.70, -0.15, 0.072]", "[0.75, 0.12, 0.072]"));
+  EXPECT_FALSE(CheckReachable(s, &error));
+  EXPECT_THAT(error, AllOf(StartsWith("service.yaml:9: burgers[2].location: (0.75, 0.12) m is 0.120 m from "
+                                      "burgers[1]'s (0.75, 0) m; allowed: at least 0.125 m apart"),
+                           HasSubstr("diameter 0.105 m")));
+  // Just far enough apart passes.
+  s = ServiceOf(Replace(kService, "[0.70, -0.15, 0.072]", "[0.75, 0.126, 0.072]"));
+  EXPECT_TRUE(CheckReachable(s, &error)) << error;
+  // The tray point: off the face, or above it.
+  s = ServiceOf(Replace(kService, "tray: [0.50, 0.57, 0.06]", "tray: [0.50, 0.75, 0.06]"));
+  EXPECT_FALSE(CheckReachable(s, &error));
+  EXPECT_THAT(error, AllOf(StartsWith("service.yaml:10: tray: (0.5, 0.75, 0.06) m is not on the tray's top face"),
+                           HasSubstr("centre (0.5, 0.57, 0.06) m")));
+  s = ServiceOf(Replace(kService, "tray: [0.50, 0.57, 0.06]", "tray: [0.50, 0.57, 0.08]"));
+  EXPECT_FALSE(CheckReachable(s, &error));
+  EXPECT_THAT(error, HasSubstr("z within 0.005 m of 0.06 m"));
+  s = ServiceOf(Replace(kService, "tray: [0.50, 0.57, 0.06]", "tray: [0.58, 0.50, 0.063]"));
+  EXPECT_TRUE(CheckReachable(s, &error)) << error;
+}
+
+TEST(ServiceScenarioTest, TheFingerprintAndReportNameTheServiceFields) {
+  const Scenario s = ServiceOf(kService);
+  const nlohmann::json j = ServiceSpecJson(s);
+  EXPECT_EQ(j["shifts"], 4);
+  EXPECT_EQ(j["cook_s"], nlohmann::json({90.0, 60.0}));
+  ASSERT_EQ(j["burgers"].size(), 3u);
+  EXPECT_EQ(j["burgers"][1]["at_s"], 8.0);
+  EXPECT_EQ(j["tray"][1], 0.57);
+  // Each decides the results.
+  const std::string base = ScenarioFingerprint(s);
+  EXPECT_NE(base, ScenarioFingerprint(ServiceOf(Replace(kService, "shifts: 4", "shifts: 5"))));
+  EXPECT_NE(base, ScenarioFingerprint(ServiceOf(Replace(kService, "[90, 60]", "[90, 61]"))));
+  EXPECT_NE(base, ScenarioFingerprint(ServiceOf(Replace(kService, "at_s: 8,", "at_s: 9,"))));
+  EXPECT_NE(base, ScenarioFingerprint(ServiceOf(Replace(kService, "0.57, 0.06]", "0.58, 0.06]"))));
+  EXPECT_TRUE(ServiceSpecJson(ServiceOf(kGood)).empty());
+}
+
 TEST(ScenarioTest, UnreachableLocationsAreNamedWithTheirLine) {
   std::string error;
   std::optional<Scenario> s = ParseScenario(Replace(kGood, "0.75, 0.0, 0.072", "1.30, 0.0, 0.072"), "far.yaml", &error);
@@ -375,7 +525,8 @@ TEST(ScenarioTest, ReadingAFileStopsPastTheLimit) {
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
-  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "stress.yaml", "translate.yaml", "smoke.yaml"}) {
+  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "stress.yaml", "translate.yaml", "smoke.yaml",
+                           "service.yaml", "service_small.yaml"}) {
     const std::string path = FindResource(std::string("scenarios/") + name);
     std::string error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
