@@ -6,9 +6,13 @@ add_library(spatula_scenarios
   run_pool.cc
   process_pool.cc
   report.cc
+  service_runner.cc
+  service_run.cc
+  service_report.cc
+  service_timeline.cc
 )
 add_library(spatula::scenarios ALIAS spatula_scenarios)
 target_include_directories(spatula_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_scenarios
   PUBLIC spatula::trials nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp fmt::fmt)
+  PRIVATE yaml-cpp fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)

@@ -269,6 +269,9 @@ spatula_test(scenarios_report_test
 spatula_test(scenarios_scenario_fuzz_test
   SOURCES scenarios/scenario_fuzz_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_service_runner_test
+  SOURCES scenarios/service_runner_test.cc
+  LABELS unit LIBS spatula::scenarios opencv_core opencv_imgcodecs)
 spatula_test(scenarios_runner_test
   SOURCES scenarios/runner_test.cc
   LABELS "integration;scenarios" LIBS spatula::scenarios)

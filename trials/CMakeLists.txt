@@ -15,6 +15,7 @@ add_library(spatula_trials
   plots.cc
   realism.cc
   belief.cc
+  service.cc
 )
 add_library(spatula::trials ALIAS spatula_trials)
 target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,241 @@
+// The reports of a service run: service.json (BuildServiceReport), service.md
+// and service.csv, from the shifts' records.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "common/stats.h"
+#include "scenarios/service_runner.h"
+
+namespace spatula::scenarios {
+namespace {
+
+// A number of a record; NaN when null or absent (a side never reached).
+double Get(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
+bool OnTime(double error_s) { return std::isfinite(error_s) && std::abs(error_s) <= kCookToleranceS; }
+
+double Percent(int n, int of) { return of > 0 ? 100.0 * n / of : 0.0; }
+
+// A side's errors over the run: the median, the largest magnitude and how
+// many are within kCookToleranceS of `of` patties (a side never reached is
+// not on time).
+nlohmann::json ErrorStats(const std::vector<double>& errors_s, int of) {
+  std::vector<double> abs_s;
+  int on_time = 0;
+  for (const double e : errors_s) {
+    abs_s.push_back(std::abs(e));
+    on_time += OnTime(e) ? 1 : 0;
+  }
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"median_s", num(Quantile(errors_s, 0.5))},
+          {"max_abs_s", num(Quantile(abs_s, 1.0))},
+          {"within_tolerance", on_time},
+          {"measured", errors_s.size()},
+          {"of", of},
+          {"tolerance_s", kCookToleranceS}};
+}
+
+nlohmann::json MedianMax(const std::vector<double>& v) {
+  if (v.empty()) return {{"median", nullptr}, {"max", nullptr}, {"count", 0}};
+  const Summary s = Summarise(v);
+  return {{"median", s.median}, {"max", s.max}, {"count", s.count}};
+}
+
+// "1.23" or "-" for a value never measured.
+std::string Fixed(double v, const char* f = "{:.1f}") { return std::isfinite(v) ? fmt::format(f, v) : "-"; }
+std::string Signed(double v) { return Fixed(v, "{:+.1f}"); }
+
+// A verdict cell: "yes", or "no (why)".
+std::string Verdict(bool ok, const std::string& why) {
+  if (ok) return "yes";
+  return why.empty() ? "no" : "no (" + why + ")";
+}
+
+// Markdown table cells hold no '|' or line breaks.
+std::string Cell(std::string text) {
+  for (char& c : text) {
+    if (c == '|' || c == '\n' || c == '\r') c = c == '|' ? '/' : ' ';
+  }
+  return text;
+}
+
+// A CSV field, quoted when it must be.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string CsvNum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
+
+}  // namespace
+
+nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann::json>& records) {
+  nlohmann::json report;
+  report["scenario"] = {{"name", s.name},
+                        {"file", s.file},
+                        {"description", s.description},
+                        {"behavior", BehaviorName(s.behavior)},
+                        {"seed", s.seed},
+                        {"service", ServiceSpecJson(s)},
+                        {"planner", PlannerSpecJson(s.planner, /*with_unset=*/false)},
+                        {"realism", RealismProfileJson(s.realism)},
+                        {"belief", trials::BeliefToJson(TrialBelief(s, 0))},
+                        {"landing_margin_m", s.landing_margin_m},
+                        {"fingerprint", ScenarioFingerprint(s)}};
+  std::vector<nlohmann::json> shifts = records;
+  std::sort(shifts.begin(), shifts.end(),
+            [](const nlohmann::json& a, const nlohmann::json& b) { return a.value("shift", 0) < b.value("shift", 0); });
+  // Every patty a shift should have served counts, whether its shift ran or not.
+  const int per_shift = static_cast<int>(s.burgers.size());
+  const int expected = per_shift * static_cast<int>(shifts.size());
+  int shifts_ok = 0, flipped = 0, transferred = 0, collisions = 0;
+  std::vector<double> side1_errors_s, side2_errors_s, planning_s, wall_s, busy_s;
+  double longest_wait_s = 0;
+  for (nlohmann::json& shift : shifts) {
+    int shift_flipped = 0, shift_transferred = 0;
+    for (nlohmann::json& b : shift["burgers"]) {
+      shift_flipped += b.value("flipped", false) ? 1 : 0;
+      shift_transferred += b.value("transferred", false) ? 1 : 0;
+      const double e1 = Get(b, "side1_error_s"), e2 = Get(b, "side2_error_s");
+      if (std::isfinite(e1)) side1_errors_s.push_back(e1);
+      if (std::isfinite(e2)) side2_errors_s.push_back(e2);
+      b["side1_on_time"] = OnTime(e1);
+      b["side2_on_time"] = OnTime(e2);
+    }
+    shift["flipped"] = shift_flipped;
+    shift["transferred"] = shift_transferred;
+    flipped += shift_flipped;
+    transferred += shift_transferred;
+    collisions += shift.value("collisions", 0);
+    if (shift.value("ok", false)) {
+      ++shifts_ok;
+      planning_s.push_back(Get(shift, "planning_s"));
+      busy_s.push_back(Get(shift, "busy_s"));
+      longest_wait_s = std::max(longest_wait_s, Get(shift, "longest_plan_wait_s"));
+    }
+    if (std::isfinite(Get(shift, "wall_s"))) wall_s.push_back(Get(shift, "wall_s"));
+  }
+  report["shifts"] = shifts;
+  report["totals"] = {{"shifts", shifts.size()},
+                      {"shifts_expected", s.shifts},
+                      {"shifts_ok", shifts_ok},
+                      {"burgers", expected},
+                      {"flipped", flipped},
+                      {"flipped_pct", Percent(flipped, expected)},
+                      {"transferred", transferred},
+                      {"transferred_pct", Percent(transferred, expected)},
+                      {"side1_error_s", ErrorStats(side1_errors_s, expected)},
+                      {"side2_error_s", ErrorStats(side2_errors_s, expected)},
+                      {"collisions", collisions},
+                      {"planning_s_per_shift", MedianMax(planning_s)},
+                      {"busy_s_per_shift", MedianMax(busy_s)},
+                      {"longest_plan_wait_s", longest_wait_s},
+                      {"wall_s_per_shift", MedianMax(wall_s)}};
+  return report;
+}
+
+std::string ServiceMarkdown(const nlohmann::json& r) {
+  const nlohmann::json& sc = r["scenario"];
+  const nlohmann::json& t = r["totals"];
+  const nlohmann::json& service = sc["service"];
+  const double cook1_s = service["cook_s"][0].get<double>(), cook2_s = service["cook_s"][1].get<double>();
+  std::ostringstream md;
+  md << "# Grill service: " << Cell(sc.value("name", "")) << "\n\n";
+  if (!sc.value("description", "").empty()) md << Cell(sc["description"].get<std::string>()) << "\n\n";
+  md << fmt::format("{} shifts of {} patties, {:g} s on the first side and {:g} s on the second (on time: within "
+                    "+-{:g} s); seed {}, realism {}.\n\n",
+                    t["shifts"].get<int>(), service["burgers"].size(), cook1_s, cook2_s, kCookToleranceS,
+                    sc["seed"].get<uint64_t>(), sc["realism"].value("profile", "?"));
+
+  const int of = t["burgers"].get<int>();
+  auto ratio = [&](const char* key) {
+    return fmt::format("{}/{} ({:.0f} %)", t[key].get<int>(), of, Percent(t[key].get<int>(), of));
+  };
+  auto side = [&](const char* key, double cook_s) {
+    const nlohmann::json& e = t[key];
+    return fmt::format("{}/{} on time; error median {} s, largest {} s (target {:g} s)", e["within_tolerance"].get<int>(),
+                       of, Signed(Get(e, "median_s")), Fixed(Get(e, "max_abs_s")), cook_s);
+  };
+  auto median_max = [](const nlohmann::json& m) {
+    return fmt::format("median {} s, max {} s", Fixed(Get(m, "median"), "{:.2f}"), Fixed(Get(m, "max"), "{:.2f}"));
+  };
+  md << "## Totals\n\n| | |\n|---|---|\n";
+  md << "| shifts that ran | " << t["shifts_ok"].get<int>() << "/" << t["shifts_expected"].get<int>() << " |\n";
+  md << "| patties flipped | " << ratio("flipped") << " |\n";
+  md << "| patties on the tray | " << ratio("transferred") << " |\n";
+  md << "| side 1 | " << side("side1_error_s", cook1_s) << " |\n";
+  md << "| side 2 | " << side("side2_error_s", cook2_s) << " |\n";
+  md << "| collisions | " << t["collisions"].get<int>() << " |\n";
+  md << "| planning per shift | " << median_max(t["planning_s_per_shift"]) << " |\n";
+  md << "| arm busy per shift | " << median_max(t["busy_s_per_shift"]) << " |\n";
+  md << "| longest wait for a plan | " << Fixed(Get(t, "longest_plan_wait_s"), "{:.2f}") << " s |\n";
+  md << "| wall time per shift | " << median_max(t["wall_s_per_shift"]) << " |\n\n";
+
+  md << "## Shifts\n\n| shift | ran | length (s) | busy (s) | idle (s) | planning (s) | longest plan wait (s) | wall (s) "
+        "| flipped | on tray | collisions | message |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const nlohmann::json& sh : r["shifts"]) {
+    md << "| " << sh["shift"].get<int>() << " | " << (sh.value("ok", false) ? "yes" : "**no**") << " | "
+       << Fixed(Get(sh, "shift_s")) << " | " << Fixed(Get(sh, "busy_s")) << " | " << Fixed(Get(sh, "idle_s")) << " | "
+       << Fixed(Get(sh, "planning_s"), "{:.2f}") << " | " << Fixed(Get(sh, "longest_plan_wait_s"), "{:.2f}") << " | "
+       << Fixed(Get(sh, "wall_s")) << " | " << sh.value("flipped", 0) << "/" << service["burgers"].size() << " | "
+       << sh.value("transferred", 0) << "/" << service["burgers"].size() << " | " << sh.value("collisions", 0)
+       << " | " << Cell(sh.value("message", "")) << " |\n";
+  }
+  md << "\n## Patties\n\nSide times are on the grill, from the first touch down to the lift that ends the side; "
+        "the error is the time minus the cook time.\n\n";
+  md << fmt::format("| shift | patty | down at (s) | side 1 (s) vs {:g} | error (s) | side 2 (s) vs {:g} | error (s) "
+                    "| flipped | on tray | collisions |\n|---|---|---|---|---|---|---|---|---|---|\n",
+                    cook1_s, cook2_s);
+  for (const nlohmann::json& sh : r["shifts"]) {
+    for (const nlohmann::json& b : sh["burgers"]) {
+      auto mark = [](bool on_time) { return on_time ? "" : " **!**"; };
+      md << "| " << sh["shift"].get<int>() << " | " << b.value("burger", 0) << " | " << Fixed(Get(b, "at_s")) << " | "
+         << Fixed(Get(b, "side1_s")) << " | " << Signed(Get(b, "side1_error_s")) << mark(b.value("side1_on_time", false))
+         << " | " << Fixed(Get(b, "side2_s")) << " | " << Signed(Get(b, "side2_error_s"))
+         << mark(b.value("side2_on_time", false)) << " | "
+         << Cell(Verdict(b.value("flipped", false), b.value("flip_message", ""))) << " | "
+         << Cell(Verdict(b.value("transferred", false), b.value("transfer_message", ""))) << " | "
+         << b.value("collisions", 0) << " |\n";
+    }
+  }
+  md << "\n**!**: more than " << kCookToleranceS << " s off the cook time, or never reached.\n\n## Conflicts\n\n";
+  bool any = false;
+  for (const nlohmann::json& sh : r["shifts"]) {
+    for (const nlohmann::json& c : sh["conflicts"]) {
+      md << "- shift " << sh["shift"].get<int>() << ": " << Cell(c.get<std::string>()) << "\n";
+      any = true;
+    }
+  }
+  if (!any) md << "None: no two patties were due at once.\n";
+  return md.str();
+}
+
+std::string ServiceCsv(const nlohmann::json& r) {
+  std::ostringstream csv;
+  csv << "shift,burger,at_s,true_x_m,true_y_m,true_z_m,side1_s,side1_error_s,side1_on_time,side2_s,side2_error_s,"
+         "side2_on_time,flipped,transferred,collisions,flip_message,transfer_message\n";
+  for (const nlohmann::json& sh : r["shifts"]) {
+    for (const nlohmann::json& b : sh["burgers"]) {
+      const nlohmann::json& p = b["true_location"];
+      csv << sh["shift"].get<int>() << "," << b.value("burger", 0) << "," << CsvNum(Get(b, "at_s")) << ","
+          << p[0].get<double>() << "," << p[1].get<double>() << "," << p[2].get<double>() << ","
+          << CsvNum(Get(b, "side1_s")) << "," << CsvNum(Get(b, "side1_error_s")) << ","
+          << (b.value("side1_on_time", false) ? 1 : 0) << "," << CsvNum(Get(b, "side2_s")) << ","
+          << CsvNum(Get(b, "side2_error_s")) << "," << (b.value("side2_on_time", false) ? 1 : 0) << ","
+          << (b.value("flipped", false) ? 1 : 0) << "," << (b.value("transferred", false) ? 1 : 0) << ","
+          << b.value("collisions", 0) << "," << CsvField(b.value("flip_message", "")) << ","
+          << CsvField(b.value("transfer_message", "")) << "\n";
+    }
+  }
+  return csv.str();
+}
+
+}  // namespace spatula::scenarios

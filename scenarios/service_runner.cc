@@ -1,0 +1,214 @@
+// DrawShifts and a shift's record: what each shift of a service scenario
+// draws, how one runs in its process, and what it hands back.
+#include "scenarios/service_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "common/demand.h"
+#include "common/random.h"
+#include "sim/kitchen.h"
+#include "sim/model_loader.h"
+#include "trials/frame_saver.h"
+
+namespace spatula::scenarios {
+namespace {
+
+// A drawn value in `r`, or NaN when the scenario leaves it to the model. The
+// number is drawn even when absent, so that the other draws keep their values.
+double DrawIn(RandomStream* draw, const std::optional<Range>& r) {
+  const double u = draw->Uniform01();
+  return r ? r->lo + u * (r->hi - r->lo) : std::nan("");
+}
+
+// NaN (a side not reached, a value left to the model) as JSON null.
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json TaskJson(const trials::ServiceTask& t) {
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& [name, duration_s] : t.segments) segments.push_back({{"name", name}, {"duration_s", duration_s}});
+  return {{"kind", trials::ServiceTaskKindName(t.kind)},
+          {"burger", t.burger},
+          {"due_s", Num(t.due_s)},
+          {"decided_s", Num(t.decided_s)},
+          {"planning_s", Num(t.planning_s)},
+          {"plan_ready_s", Num(t.plan_ready_s)},
+          {"start_s", Num(t.start_s)},
+          {"lift_s", Num(t.lift_s)},
+          {"end_s", Num(t.end_s)},
+          {"iterations", t.iterations},
+          {"planned", t.planned},
+          {"success", t.success},
+          {"message", t.message},
+          {"collisions", t.collisions},
+          {"segments", segments}};
+}
+
+nlohmann::json BurgerJson(int index, const trials::ServiceBurgerResult& b) {
+  return {{"burger", index},
+          {"at_s", Num(b.at_s)},
+          {"true_location", Vec3(b.true_location_W)},
+          {"side1_s", Num(b.side1_s)},
+          {"side2_s", Num(b.side2_s)},
+          {"side1_error_s", Num(b.side1_error_s)},
+          {"side2_error_s", Num(b.side2_error_s)},
+          {"side1_start_s", Num(b.side1_start_s)},
+          {"side1_end_s", Num(b.side1_end_s)},
+          {"side2_start_s", Num(b.side2_start_s)},
+          {"side2_end_s", Num(b.side2_end_s)},
+          {"flipped", b.flipped},
+          {"transferred", b.transferred},
+          {"flip_message", b.flip_message},
+          {"transfer_message", b.transfer_message},
+          {"collisions", b.collisions}};
+}
+
+// What the shift drew: per patty and for the shift's world.
+nlohmann::json DrawsJson(const trials::ServiceOptions& o) {
+  nlohmann::json burgers = nlohmann::json::array();
+  for (const trials::ServiceBurger& b : o.burgers) {
+    burgers.push_back({{"at_s", b.at_s},
+                       {"location", Vec3(b.location_W)},
+                       {"offset_m", {b.placement_offset_W.x(), b.placement_offset_W.y()}},
+                       {"mass_kg", Num(b.mass_kg)},
+                       {"diameter_m", Num(b.diameter_m)}});
+  }
+  return {{"grill_height_offset_m", o.world.grill_height_offset_m},
+          {"blade_friction", Num(o.world.blade_friction)},
+          {"grill_friction", Num(o.world.grill_friction)},
+          {"burger_thickness_m", Num(o.world.burger_thickness_m)},
+          {"burgers", burgers}};
+}
+
+// A task label such as "flip b2" as part of a file name.
+std::string FileSafe(std::string label) {
+  for (char& c : label) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  }
+  return label;
+}
+
+}  // namespace
+
+uint64_t ShiftSeed(const Scenario& s, int shift) {
+  // "SHIFT" in the high bits keeps these apart from DrawTrials' (location << 32) + repeat.
+  return MixSeed(MixSeed(s.seed) ^ MixSeed(0x5348494654000000ull + static_cast<uint64_t>(shift)));
+}
+
+std::vector<trials::ServiceOptions> DrawShifts(const Scenario& s) {
+  std::vector<trials::ServiceOptions> out;
+  if (s.behavior != Behavior::kService) return out;
+  const PerturbSpec& q = s.perturb;
+  for (int shift = 0; shift < s.shifts; ++shift) {
+    trials::ServiceOptions o;
+    o.seed = ShiftSeed(s, shift);
+    o.cook_side1_s = s.cook_side1_s;
+    o.cook_side2_s = s.cook_side2_s;
+    o.tray_W = s.tray_W;
+    // The shift's world: one grill, one blade, one cell.
+    RandomStream draw(o.seed);
+    o.world.grill_height_offset_m = q.grill_height_m * (2 * draw.Uniform01() - 1);
+    o.world.blade_friction = DrawIn(&draw, q.blade_friction);
+    o.world.grill_friction = DrawIn(&draw, q.grill_friction);
+    // The realism draw has a stream of its own (trials/realism.cc); the
+    // patty thickness it draws is the shift's (ServiceBurger has none).
+    const trials::RealismDraw realism = trials::DrawRealism(s.realism, o.seed);
+    trials::AddToTruth(realism, &o.world);
+    o.tracker.sensing = realism.sensing;
+    o.camera_noise = realism.camera;
+    // Each patty: a stream of its own, seeded by the shift and its index.
+    for (size_t i = 0; i < s.burgers.size(); ++i) {
+      RandomStream patty(MixSeed(o.seed ^ MixSeed(0x4255524745520000ull + i)));
+      trials::ServiceBurger b;
+      b.at_s = s.burgers[i].at_s;
+      b.location_W = s.burgers[i].location_W;
+      // Uniform over the disc: radius sqrt(u) R.
+      const double radius = q.position_m * std::sqrt(patty.Uniform01());
+      const double angle = 2 * M_PI * patty.Uniform01();
+      b.placement_offset_W = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      b.mass_kg = DrawIn(&patty, q.burger_mass_kg);
+      b.diameter_m = DrawIn(&patty, q.burger_diameter_m);
+      o.burgers.push_back(b);
+    }
+    // What the robot is told and how it plans and judges: the scenario's.
+    o.belief = TrialBelief(s, 0);
+    o.planner = ScenarioPlannerOptions(s.planner);
+    o.judge.flip.landing_margin_m = s.landing_margin_m;
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+nlohmann::json ShiftRecord(const Scenario& s, int shift, const trials::ServiceOptions& o,
+                           const trials::ServiceShiftResult& r) {
+  nlohmann::json tasks = nlohmann::json::array(), burgers = nlohmann::json::array();
+  for (const trials::ServiceTask& t : r.tasks) tasks.push_back(TaskJson(t));
+  for (size_t i = 0; i < r.burgers.size(); ++i) burgers.push_back(BurgerJson(static_cast<int>(i), r.burgers[i]));
+  return {{"shift", shift},
+          {"seed", o.seed},
+          {"ok", r.ok},
+          {"message", r.message},
+          {"shift_s", Num(r.shift_s)},
+          {"busy_s", Num(r.busy_s)},
+          {"idle_s", Num(r.idle_s)},
+          {"planning_s", Num(r.planning_s)},
+          {"longest_plan_wait_s", Num(r.longest_plan_wait_s)},
+          {"wall_s", Num(r.wall_s)},
+          {"collisions", r.collisions},
+          {"conflicts", r.conflicts},
+          {"tasks", tasks},
+          {"burgers", burgers},
+          {"draws", DrawsJson(o)},
+          {"realism", trials::RealismToJson(s.realism, trials::DrawRealism(s.realism, o.seed))}};
+}
+
+nlohmann::json FailedShiftRecord(int shift, uint64_t seed, const std::string& why) {
+  return {{"shift", shift},          {"seed", seed},        {"ok", false},  {"message", why},
+          {"shift_s", 0.0},          {"busy_s", 0.0},       {"idle_s", 0.0}, {"planning_s", 0.0},
+          {"longest_plan_wait_s", 0.0}, {"wall_s", nullptr}, {"collisions", 0},
+          {"conflicts", nlohmann::json::array()}, {"tasks", nlohmann::json::array()},
+          {"burgers", nlohmann::json::array()}};
+}
+
+nlohmann::json RunOneShift(const Scenario& s, int shift, const trials::ServiceOptions& drawn,
+                           const std::string& frames_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  trials::ServiceOptions options = drawn;
+  trials::ServiceShiftResult result;
+  std::string error;
+  // The true grill stands at the patties' told height moved by the drawn
+  // offset (as PlaceBurgerAtLocation places a flip trial's).
+  sim::ModelPtr model = sim::LoadModelFromFile(s.model, &error);
+  sim::KitchenLayout layout;
+  if (!model || !sim::ResolveKitchenLayout(model.get(), s.model, &layout, &error)) {
+    result.message = error;
+    return ShiftRecord(s, shift, options, result);
+  }
+  model.reset();
+  if (!options.burgers.empty()) {
+    options.world.grill_height_offset_m += options.burgers.front().location_W.z() - layout.grill_height_m;
+  }
+  if (!frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(frames_dir, ec);
+  }
+  trials::FrameSaver frames(frames_dir);
+  if (!frames_dir.empty()) {
+    options.on_task_end = [&frames](const std::string& task, const mjModel* m, mjData* d) {
+      frames.Save(FileSafe(task), m, d);
+    };
+  }
+  if (!options.IsValid(&error)) {
+    result.message = "bad shift options: " + error;
+  } else {
+    result = trials::RunServiceShift(s.model, options);
+  }
+  nlohmann::json rec = ShiftRecord(s, shift, options, result);
+  rec["process_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!frames.error().empty()) rec["frames_error"] = frames.error();
+  return rec;
+}
+
+}  // namespace spatula::scenarios
