@@ -29,6 +29,8 @@ void AddBenchCommand(CLI::App* app, int* exit_code);
 void AddTrialCommand(CLI::App* app, int* exit_code);
 /// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).
 void AddRunCommand(CLI::App* app, int* exit_code);
+/// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
+void AddServiceCommand(CLI::App* app, int* exit_code);
 
 /// Parses repeated "--ipopt NAME=VALUE" texts and checks them against
 /// Ipopt's registered options; false, with a message, on the first bad one.

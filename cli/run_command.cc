@@ -39,6 +39,11 @@ int RunRunCommand(const RunArgs& args) {
   if (!text) return Fail(error, 2);
   const std::optional<scenarios::Scenario> scenario = scenarios::ParseScenario(*text, args.scenario, &error);
   if (!scenario) return Fail(error, 2);
+  if (scenario->behavior == scenarios::Behavior::kService) {
+    return Fail(args.scenario + ": behavior service runs whole shifts, not trials; run it with: spatula service " +
+                    args.scenario + " --out DIR",
+                2);
+  }
   if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);

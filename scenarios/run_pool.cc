@@ -305,6 +305,10 @@ int WriteReports(const Scenario& scenario, const RunPaths& paths, const Progress
 int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
                 std::string* error) {
   error->clear();
+  if (scenario.behavior == Behavior::kService) {
+    *error = scenario.file + ": behavior service runs whole shifts, not trials (RunService runs it)";
+    return 2;
+  }
   const RunPaths paths(options.out_dir);
   if (const int status = PrepareRunDir(scenario, scenario_text, options, paths, error); status != 0) return status;
 

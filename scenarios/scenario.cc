@@ -558,7 +558,7 @@ bool CheckServiceLayout(const Scenario& s, std::string* error) {
       std::abs(p_T.z() - half_m.z()) > kTrayHeightToleranceM) {
     const Eigen::Vector3d top_W = p_WT + R_WT.col(2) * half_m.z();
     *error = fmt::format(
-        "{}:{}: tray: ({:g}, {:g}, {:g}) m is not on the tray's top face; allowed: within {:g} m x {:g} m of its "
+        "{}:{}: tray: ({:g}, {:g}, {:g}) m is not on the tray's top face; allowed: x within +-{:g} m and y within +-{:g} m of its "
         "centre ({:g}, {:g}, {:g}) m (the face shrunk by the largest patty's radius) and z within {:g} m of {:g} m",
         s.file, std::max(s.tray_line, 1), s.tray_W.x(), s.tray_W.y(), s.tray_W.z(), std::max(reach_x_m, 0.0),
         std::max(reach_y_m, 0.0), top_W.x(), top_W.y(), top_W.z(), kTrayHeightToleranceM, top_W.z());

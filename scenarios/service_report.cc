@@ -150,9 +150,9 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
   std::ostringstream md;
   md << "# Grill service: " << Cell(sc.value("name", "")) << "\n\n";
   if (!sc.value("description", "").empty()) md << Cell(sc["description"].get<std::string>()) << "\n\n";
-  md << fmt::format("{} shifts of {} patties, {:g} s on the first side and {:g} s on the second (on time: within "
+  md << fmt::format("{} shift{} of {} patties, {:g} s on the first side and {:g} s on the second (on time: within "
                     "+-{:g} s); seed {}, realism {}.\n\n",
-                    t["shifts"].get<int>(), service["burgers"].size(), cook1_s, cook2_s, kCookToleranceS,
+                    t["shifts"].get<int>(), t["shifts"].get<int>() == 1 ? "" : "s", service["burgers"].size(), cook1_s, cook2_s, kCookToleranceS,
                     sc["seed"].get<uint64_t>(), sc["realism"].value("profile", "?"));
 
   const int of = t["burgers"].get<int>();
@@ -195,6 +195,9 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
                     "| flipped | on tray | collisions |\n|---|---|---|---|---|---|---|---|---|---|\n",
                     cook1_s, cook2_s);
   for (const nlohmann::json& sh : r["shifts"]) {
+    if (sh["burgers"].empty()) {
+      md << "| " << sh["shift"].get<int>() << " | - | did not run: " << Cell(sh.value("message", "")) << " | | | | | | | |\n";
+    }
     for (const nlohmann::json& b : sh["burgers"]) {
       auto mark = [](bool on_time) { return on_time ? "" : " **!**"; };
       md << "| " << sh["shift"].get<int>() << " | " << b.value("burger", 0) << " | " << Fixed(Get(b, "at_s")) << " | "

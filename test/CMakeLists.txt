@@ -304,6 +304,38 @@ foreach(case
             ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rejects_${name})
   set_tests_properties(cli.run_rejects_${name} PROPERTIES LABELS unit)
 endforeach()
+# spatula service: the same file:line messages, exit 2 and nothing written;
+# each behaviour's file refused by the other's command.
+set(service_rejects ${CMAKE_CURRENT_SOURCE_DIR}/cli/service_rejects.sh)
+foreach(case
+    "service_cook|service_cook.yaml:4:14: cook_s[1]: cook_s = 1000 s is out of range [5, 600] s"
+    "service_misspelt|service_misspelt.yaml:5:15: burgers[1].locaton: unknown key (did you mean 'location'?)"
+    "service_crowded|service_crowded.yaml:5: burgers[1].location: (0.7, 0.05) m is 0.050 m from burgers[0]'s"
+    "service_tray|service_tray.yaml:5: tray: (0.5, 0.9, 0.06) m is not on the tray's top face"
+    "service_trials|service_trials.yaml:3:9: trials: is for flip and translate"
+    "misspelt|misspelt.yaml:3:1: trails: unknown key")
+  string(FIND "${case}" "|" bar)
+  string(SUBSTRING "${case}" 0 ${bar} name)
+  math(EXPR from "${bar} + 1")
+  string(SUBSTRING "${case}" ${from} -1 text)
+  add_test(NAME cli.service_rejects_${name}
+    COMMAND bash ${service_rejects} $<TARGET_FILE:spatula> ${bad}/${name}.yaml "${text}"
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_service_rejects_${name})
+  set_tests_properties(cli.service_rejects_${name} PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME cli.service_rejects_a_flip_scenario
+  COMMAND bash ${service_rejects} $<TARGET_FILE:spatula> ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml
+          "behavior flip is not a service scenario" ${CMAKE_CURRENT_BINARY_DIR}/cli_service_rejects_flip)
+add_test(NAME cli.run_rejects_a_service_scenario
+  COMMAND bash ${rejects} $<TARGET_FILE:spatula> ${PROJECT_SOURCE_DIR}/scenarios/service_small.yaml
+          "behavior service runs whole shifts" ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rejects_service)
+set_tests_properties(cli.service_rejects_a_flip_scenario cli.run_rejects_a_service_scenario PROPERTIES LABELS unit)
+# The CI service scenario end to end: its shift through the closed loop, the
+# reports and the timeline (a shift that fails is in the reports too).
+add_test(NAME cli.service_small_scenario
+  COMMAND bash -c "rm -rf \"$1\" && \"$0\" service \"$2\" --out \"$1\" --jobs 1 && for f in shifts.jsonl service.json service.csv service.md timeline.png; do test -s \"$1/$f\" || { echo missing $f; exit 1; }; done && grep -q '| shifts that ran | ' \"$1/service.md\" && test $(wc -l < \"$1/shifts.jsonl\") -eq 1"
+          $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_service_small ${PROJECT_SOURCE_DIR}/scenarios/service_small.yaml)
+set_tests_properties(cli.service_small_scenario PROPERTIES LABELS integration)
 add_test(NAME cli.run_missing_scenario
   COMMAND bash ${rejects} $<TARGET_FILE:spatula> no/such/scenario.yaml "cannot read the scenario file"
           ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing)
