@@ -1,6 +1,6 @@
 // Mutants of the shipped scenario files through everything that runs before
 // a trial starts: any text either parses (and then fingerprints, draws its
-// trials and serialises into scenario.json) or is refused with a message
+// trials or shifts and serialises into scenario.json) or is refused with a message
 // that names the file and a line; nothing throws, crashes or hangs.
 //
 // A longer campaign: SPATULA_FUZZ_MUTANTS=200000 SPATULA_FUZZ_SEED=7
@@ -19,6 +19,7 @@
 #include "common/utf8.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "scenarios/service_runner.h"
 #include "test/scenarios/scenario_mutator.h"
 
 namespace spatula::scenarios {
@@ -99,6 +100,9 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
       if (s->behavior == Behavior::kService) {
         ++parsed_services;
         EXPECT_TRUE(DrawTrials(*s).empty()) << where;
+        const std::vector<trials::ServiceOptions> shifts = DrawShifts(*s);
+        ASSERT_EQ(shifts.size(), static_cast<size_t>(s->shifts)) << where;
+        EXPECT_EQ(shifts.front().burgers.size(), s->burgers.size()) << where;
         EXPECT_FALSE(ServiceSpecJson(*s).dump(2).empty());
       } else {
         const size_t places = s->behavior == Behavior::kFlip ? s->locations.size() : 1;

@@ -258,6 +258,30 @@ TEST(ServiceTimelineTest, ThePictureHasItsSizeAndTheBarsWhereTheyBelong) {
   EXPECT_NE(pixel(91, robot), pixel(167, robot));  // flip and transfer colours
 }
 
+TEST(ServiceTimelineTest, AtMostTenShiftsAreStackedAndTheTitleSaysSo) {
+  std::string text = kService;
+  text.replace(text.find("shifts: 3"), 9, "shifts: 12");
+  const Scenario s = Parse(text);
+  const std::vector<trials::ServiceOptions> shifts = DrawShifts(s);
+  std::vector<nlohmann::json> records;
+  for (int i = 0; i < 12; ++i) records.push_back(ShiftRecord(s, i, shifts[i], HandBuiltShift()));
+  const nlohmann::json r = BuildServiceReport(s, records);
+  const TimelineLayout L;
+  const int panel_px = L.panel_head_px + 2 * L.row_px + L.robot_row_px + L.axis_px + L.panel_gap_px;
+  EXPECT_EQ(TimelineHeightPx(r), L.title_px + 10 * panel_px);
+  const fs::path dir = fs::path(::testing::TempDir()) / "service_timeline_test";
+  fs::create_directories(dir);
+  std::string error;
+  ASSERT_TRUE(WriteTimeline(r, (dir / "timeline_12.png").string(), &error)) << error;
+  const cv::Mat img = cv::imread((dir / "timeline_12.png").string());
+  EXPECT_EQ(img.rows, L.title_px + 10 * panel_px);
+  // The last panel is drawn like the first: patty 0's side 1 at 50 s.
+  const int x = L.margin_left_px + static_cast<int>(std::lround(50.0 / 200 * (L.width_px - L.margin_right_px - L.margin_left_px)));
+  const int y = L.title_px + 9 * panel_px + L.panel_head_px + L.row_px / 2;
+  EXPECT_EQ(img.at<cv::Vec3b>(y, x), img.at<cv::Vec3b>(y - 9 * panel_px, x));
+  EXPECT_NE(img.at<cv::Vec3b>(y, x), cv::Vec3b(255, 255, 255));
+}
+
 TEST(RunServiceTest, ABadOutputFolderIsRefusedAndNothingIsWritten) {
   const Scenario s = Parse(kService);
   const fs::path dir = fs::path(::testing::TempDir()) / "service_bad_dir";
