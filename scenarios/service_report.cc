@@ -152,7 +152,8 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
   if (!sc.value("description", "").empty()) md << Cell(sc["description"].get<std::string>()) << "\n\n";
   md << fmt::format("{} shift{} of {} patties, {:g} s on the first side and {:g} s on the second (on time: within "
                     "+-{:g} s); seed {}, realism {}.\n\n",
-                    t["shifts"].get<int>(), t["shifts"].get<int>() == 1 ? "" : "s", service["burgers"].size(), cook1_s, cook2_s, kCookToleranceS,
+                    t["shifts"].get<int>(), t["shifts"].get<int>() == 1 ? "" : "s", service["burgers"].size(),
+                    cook1_s, cook2_s, kCookToleranceS,
                     sc["seed"].get<uint64_t>(), sc["realism"].value("profile", "?"));
 
   const int of = t["burgers"].get<int>();

@@ -167,11 +167,19 @@ void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh,
     if (b == nullptr) continue;
     const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");
     const double s2 = Get(*b, "side2_start_s"), e2 = Get(*b, "side2_end_s");
-    if (std::isfinite(s1)) Bar(img, ax, s1, std::isfinite(e1) ? e1 : end_s, y0, y1, std::isfinite(e1) ? kSide1 : kNotReached, !std::isfinite(e1));
-    if (std::isfinite(s2)) Bar(img, ax, s2, std::isfinite(e2) ? e2 : end_s, y0, y1, std::isfinite(e2) ? kSide2 : kNotReached, !std::isfinite(e2));
+    // A side that started and never ended runs, hatched, to the shift's end.
+    auto side = [&](double start_s, double stop_s, const cv::Scalar& colour) {
+      if (!std::isfinite(start_s)) return;
+      const bool ended = std::isfinite(stop_s);
+      Bar(img, ax, start_s, ended ? stop_s : end_s, y0, y1, ended ? colour : kNotReached, !ended);
+    };
+    side(s1, e1, kSide1);
+    side(s2, e2, kSide2);
     // The cook targets: where each side should have ended.
     for (const auto& [start_s, cook_s] : {std::pair{s1, cook1_s}, std::pair{s2, cook2_s}}) {
-      if (std::isfinite(start_s)) cv::line(*img, {ax.X(start_s + cook_s), y0 - 3}, {ax.X(start_s + cook_s), y1 + 2}, kTarget, 2);
+      if (!std::isfinite(start_s)) continue;
+      const int x = ax.X(start_s + cook_s);
+      cv::line(*img, {x, y0 - 3}, {x, y1 + 2}, kTarget, 2);
     }
     // Errors past the tolerance, at the end of the row's last bar.
     std::string off;
@@ -206,7 +214,10 @@ void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh,
       t += d;
       if (t < end) cv::line(*img, {ax.X(t), y0}, {ax.X(t), y1}, kBackground, 1);
     }
-    if (!task.value("success", false)) cv::rectangle(*img, cv::Rect(ax.X(start_s), y0, std::max(ax.X(end) - ax.X(start_s), 2), y1 - y0), kFailed, 2);
+    if (!task.value("success", false)) {
+      const cv::Rect r(ax.X(start_s), y0, std::max(ax.X(end) - ax.X(start_s), 2), y1 - y0);
+      cv::rectangle(*img, r, kFailed, 2);
+    }
     const std::string label = fmt::format("{}{}", flip ? "F" : "T", task.value("burger", -1));
     if (ax.X(end) - ax.X(start_s) > 22) Text(img, label, {ax.X(start_s) + 3, y1 - 5}, 0.38, kBackground);
   }
