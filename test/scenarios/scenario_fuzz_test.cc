@@ -1,6 +1,6 @@
 // Mutants of the shipped scenario files through everything that runs before
 // a trial starts: any text either parses (and then fingerprints, draws its
-// trials and serialises into scenario.json) or is refused with a message
+// trials or shifts and serialises into scenario.json) or is refused with a message
 // that names the file and a line; nothing throws, crashes or hangs.
 //
 // A longer campaign: SPATULA_FUZZ_MUTANTS=200000 SPATULA_FUZZ_SEED=7
@@ -19,6 +19,7 @@
 #include "common/utf8.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "scenarios/service_runner.h"
 #include "test/scenarios/scenario_mutator.h"
 
 namespace spatula::scenarios {
@@ -37,7 +38,8 @@ constexpr int kReachChecksPerFile = 4;
 
 const std::vector<std::string>& ShippedScenarios() {
   static const std::vector<std::string> kNames = {"table1.yaml", "table1_low_flip.yaml", "stress.yaml",
-                                                  "translate.yaml", "smoke.yaml"};
+                                                  "translate.yaml", "smoke.yaml", "service.yaml",
+                                                  "service_small.yaml"};
   return kNames;
 }
 
@@ -63,7 +65,7 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
   }
   fuzzing::ScenarioMutator mutator(seed, kLimits);
   const std::regex file_and_line("^mutant\\.yaml:[0-9]+(:[0-9]+)?: ");
-  int parsed = 0, refused = 0, refused_as_not_utf8 = 0;
+  int parsed = 0, refused = 0, refused_as_not_utf8 = 0, parsed_services = 0;
   std::vector<int> reach_checks(texts.size(), 0);
   for (int i = 0; i < mutants; ++i) {
     const size_t f = static_cast<size_t>(i) % texts.size();
@@ -95,8 +97,17 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
       const nlohmann::json meta = {{"scenario", s->name}, {"description", s->description}, {"file", s->file},
                                    {"fingerprint", fingerprint}, {"text", mutant}, {"model", s->model}};
       EXPECT_FALSE(meta.dump(2).empty());
-      const size_t places = s->behavior == Behavior::kFlip ? s->locations.size() : 1;
-      EXPECT_EQ(DrawTrials(*s).size(), places * static_cast<size_t>(s->trials)) << where;
+      if (s->behavior == Behavior::kService) {
+        ++parsed_services;
+        EXPECT_TRUE(DrawTrials(*s).empty()) << where;
+        const std::vector<trials::ServiceOptions> shifts = DrawShifts(*s);
+        ASSERT_EQ(shifts.size(), static_cast<size_t>(s->shifts)) << where;
+        EXPECT_EQ(shifts.front().burgers.size(), s->burgers.size()) << where;
+        EXPECT_FALSE(ServiceSpecJson(*s).dump(2).empty());
+      } else {
+        const size_t places = s->behavior == Behavior::kFlip ? s->locations.size() : 1;
+        EXPECT_EQ(DrawTrials(*s).size(), places * static_cast<size_t>(s->trials)) << where;
+      }
     } catch (const std::exception& e) {
       ADD_FAILURE() << where << ": an accepted scenario threw: " << e.what();
     }
@@ -112,6 +123,7 @@ TEST(ScenarioFuzzTest, EveryMutantParsesOrIsRefusedWithItsFileAndLine) {
   EXPECT_GT(parsed, mutants / 20);
   EXPECT_GT(refused, mutants / 2);
   EXPECT_GT(refused_as_not_utf8, mutants / 50);
+  EXPECT_GT(parsed_services, mutants / 100);
 }
 
 }  // namespace
