@@ -77,9 +77,9 @@ constexpr double kDecideAheadS = 4.0;
 constexpr double kMergeGapS = 0.2;
 // What a task is expected to take before one of its kind has been planned:
 // lead (motion start to lift-off) and arm time, s (bench medians: go_to 0.89
-// + scoop 0.35; a pickup-and-flip moves 3.2 s).
+// + scoop 0.35; a pickup-and-flip moves 3.2 s, a transfer 4.1-4.5 s).
 constexpr double kFlipLeadGuessS = 1.25, kFlipDurationGuessS = 3.5;
-constexpr double kTransferLeadGuessS = 1.25, kTransferDurationGuessS = 7.0;
+constexpr double kTransferLeadGuessS = 1.25, kTransferDurationGuessS = 4.3;
 // A located patty is matched to the robot's record of one within this, m.
 constexpr double kMatchRadiusM = 0.06;
 // Where finished patties go, around the tray's centre (x, y), m: two rows of
@@ -248,6 +248,10 @@ class Shift {
       return false;
     }
     renderer_ = std::move(made.renderer);
+    if (!sim::TrayTopFromModel(model_.get(), &tray_, error)) {
+      *error = path_ + ": " + *error;
+      return false;
+    }
     out_.burgers.resize(n);
     return true;
   }
@@ -769,9 +773,12 @@ class Shift {
       }
       ticket->side2_since_s = landed;
     } else if (!located_[task->burger]) {
-      ticket->state = Ticket::kLost;  // off the grill, or where the camera cannot tell it
+      // Off the grill, or where the camera cannot tell it: no transfer.
+      ticket->state = Ticket::kLost;
+      result->transfer_message = "after the flip the camera no longer finds it: " + last_look_message_;
     } else if (ticket->flip_attempts >= 2) {
       ticket->state = Ticket::kLost;  // still raw side up after two tries: a person takes over
+      result->transfer_message = "still raw side up after two flips: left to the cook";
     }
   }
 
@@ -785,47 +792,49 @@ class Shift {
     sim::Tracker tracker(model_.get(), data_.get(), patty.layout, &trajectory, o_.tracker);
     const sim::ContactClassifier classifier(model_.get(), patty.layout);
     sim::BadContactLog bad;
-    tracker.RunUntil(trajectory.duration_s() + 0.5, [&](const mjData* d) {
+    sim::BurgerContactWindow window;
+    auto observe = [&](const mjData* d) {
       if (AfterStep(data_.get())) mj_forward(model_.get(), data_.get());
       const double t = tracker.time_s();
       const std::string segment =
           t > trajectory.duration_s() ? "hold" : trajectory.segments()[trajectory.SegmentAt(t)].name;
-      bad.Add(classifier.Classify(d, t).bad, segment);
-    });
+      const sim::ContactState state = classifier.Classify(d, t);
+      window.Add(state, t);
+      bad.Add(state.bad, segment);
+    };
+    auto speed = [&] {
+      const mjtNum* v = data_->qvel + model_->jnt_dofadr[patty.ids.joint_id];
+      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    };
+    // The motion, the settle, and more while the patty still moves.
+    const double end_s = trajectory.duration_s() + o_.transfer_settle_s;
+    tracker.RunUntil(end_s, observe);
+    while (speed() >= o_.transfer.max_speed_m_s && tracker.time_s() < end_s + o_.transfer_settle_s) {
+      tracker.Step();
+      observe(data_.get());
+    }
     task->end_s = t0 + trajectory.duration_s();
     for (const sim::BadContact& c : bad.contacts()) {
       task->collisions.push_back(sim::DescribeBadContact(c));
       ++out_.collisions;
     }
     ++ticket->transfer_attempts;
+    sim::BurgerOnTray at_end;
+    at_end.speed_m_s = speed();
     mj_forward(model_.get(), data_.get());
-    Eigen::Vector3d p_WB;
-    Eigen::Matrix3d R_WB;
-    sim::ReadBurgerPose(data_.get(), patty.layout, &p_WB, &R_WB);
-    const mjtNum* v = data_->qvel + model_->jnt_dofadr[patty.ids.joint_id];
-    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    // On its spot, on the tray's top, right side up as it was on the grill,
-    // at rest, and nothing bad touched.
-    const double on_top_z = tray_spot_W_.z() + 0.5 * patty.spec.thickness_m;
-    const double off_spot = (p_WB.head<2>() - tray_spot_W_.head<2>()).norm();
-    const double turn_deg = std::acos(std::clamp(R_WB.col(2).dot(R_before.col(2)), -1.0, 1.0)) * 180 / M_PI;
-    std::string why;
-    if (!bad.contacts().empty()) {
-      why = "collision: " + sim::DescribeBadContact(bad.contacts().front());
-    } else if (std::abs(p_WB.z() - on_top_z) > 0.005) {
-      why = fmt::format("not on the tray: centre {:.3f} m high, the tray's top holds it at {:.3f}", p_WB.z(), on_top_z);
-    } else if (off_spot > 0.05) {
-      why = fmt::format("{:.3f} m from its spot (at most 0.050)", off_spot);
-    } else if (turn_deg > 30) {
-      why = fmt::format("turned {:.0f} deg from how it lay on the grill (at most 30)", turn_deg);
-    } else if (speed > 0.01) {
-      why = fmt::format("still moving at {:.3f} m/s", speed);
-    }
-    result->transferred = why.empty();
-    result->transfer_message = why.empty() ? fmt::format("on the tray, {:.3f} m from its spot", off_spot) : why;
-    task->success = result->transferred;
-    task->message = result->transfer_message;
-    if (result->transferred) ++next_spot_;
+    observe(data_.get());
+    sim::ReadBurgerPose(data_.get(), patty.layout, &at_end.p_WB, &at_end.R_WB);
+    at_end.touches_tray = window.TouchedTray(tracker.time_s(), o_.judge.contact_window_s);
+    at_end.touches_blade = window.TouchedBlade(tracker.time_s(), o_.judge.contact_window_s);
+    sim::TransferVerdict verdict =
+        sim::JudgeTransfer(at_end, R_before.col(2), tray_, tray_spot_W_.head<2>(),
+                           sim::JudgeGeometryOf(patty.layout, patty.spec), o_.transfer);
+    if (!bad.contacts().empty()) sim::FailForCollision(sim::DescribeBadContact(bad.contacts().front()), &verdict);
+    result->transferred = verdict.success;
+    result->transfer_message = verdict.message;
+    task->success = verdict.success;
+    task->message = verdict.message;
+    ++next_spot_;  // a spot once tried is not set down on again
     Hold(now() + kGapS);
     ticket->state = Ticket::kDone;  // off the grill either way: a dropped patty is not served
   }
@@ -887,6 +896,7 @@ class Shift {
   std::unique_ptr<TaskPlan> preplan_;  // the next task, planned while the arm is busy
   double arm_free_s_ = 0;  // the last motion's end and the pause after it
   Eigen::Vector3d tray_spot_W_ = Eigen::Vector3d::Zero();
+  sim::TrayTop tray_;
   double flip_lead_s_ = kFlipLeadGuessS, flip_duration_s_ = kFlipDurationGuessS;
   double transfer_lead_s_ = kTransferLeadGuessS, transfer_duration_s_ = kTransferDurationGuessS;
 };

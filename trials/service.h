@@ -58,6 +58,10 @@ struct ServiceOptions {
   planner::PlannerOptions planner;
   sim::TrackerOptions tracker;  ///< the controller and its sensing (the real servo's)
   sim::JudgeOptions judge;
+  sim::TransferCriteria transfer;  ///< the transfer's judge (sim/judges.h)
+  /// After a transfer's motion the patty is judged this long later, s (more
+  /// while it still moves, up to as much again).
+  double transfer_settle_s = 0.5;
   LandingAimOptions landing_aim;
   vision::SensorNoise camera_noise;  ///< the overhead camera's sensor
   uint64_t seed = 1;                 ///< the camera's noise draws

@@ -303,9 +303,13 @@ std::vector<HsvRange> KitchenTopFaceColours() {
   // side band's 11. S from 50: the clipped raw face is ~95.
   HsvRange raw{"raw", 172, 6, 50, 200, 100, 255};
   // The seared face shares the side band's hue (11) and value; only its
-  // saturation (173-193) sets it apart from the side band's (<= 164). Hue
-  // <= 14 excludes the arm (>= 16).
-  HsvRange seared{"seared", 8, 14, 169, 240, 60, 220};
+  // saturation (172-174 on llvmpipe, burger_bottom_mark rgba 0.42 0.22 0.10)
+  // sets it apart from the side band's (147-164). The cut sits midway, at
+  // 168: at 169 the camera's read noise (paper profile) pushed enough of a
+  // flipped patty's face below it that its blob frayed (circularity 0.56)
+  // and a grill service lost the patty. Saturation does not change with
+  // exposure. Hue <= 14 excludes the arm (>= 16).
+  HsvRange seared{"seared", 8, 14, 168, 240, 60, 220};
   return {raw, seared};
 }
 
