@@ -30,7 +30,7 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& [name, duration_s] : t.segments) segments.push_back({{"name", name}, {"duration_s", duration_s}});
   return {{"kind", trials::ServiceTaskKindName(t.kind)},
-          {"burger", t.burger},
+          {"burger", t.burger + 1},  // 1-based, as the scenario lists them and messages name them (b1)
           {"due_s", Num(t.due_s)},
           {"decided_s", Num(t.decided_s)},
           {"planning_s", Num(t.planning_s)},
@@ -43,11 +43,13 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"success", t.success},
           {"message", t.message},
           {"collisions", t.collisions},
+          {"approach_offset_m", t.approach_offset_m},
+          {"approach_clearance_m", Num(t.approach_clearance_m)},
           {"segments", segments}};
 }
 
 nlohmann::json BurgerJson(int index, const trials::ServiceBurgerResult& b) {
-  return {{"burger", index},
+  return {{"burger", index + 1},  // 1-based
           {"at_s", Num(b.at_s)},
           {"true_location", Vec3(b.true_location_W)},
           {"side1_s", Num(b.side1_s)},

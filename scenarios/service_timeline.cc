@@ -156,13 +156,13 @@ void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh,
   for (size_t i = 0; i < patties; ++i) {
     const int y0 = rows_top + static_cast<int>(i) * L.row_px + 3, y1 = y0 + L.row_px - 6;
     const double at_s = service["burgers"][i]["at_s"].get<double>();
-    Text(img, fmt::format("patty {} @{:g}s", i, at_s), {8, y1 - 2}, 0.42);
+    Text(img, fmt::format("b{} @{:g}s", i + 1, at_s), {8, y1 - 2}, 0.42);
     // The put-down moment: a small triangle on the row's baseline.
     const std::vector<cv::Point> mark = {{ax.X(at_s) - 4, y1 + 2}, {ax.X(at_s) + 4, y1 + 2}, {ax.X(at_s), y1 - 5}};
     cv::fillConvexPoly(*img, mark, kInk, cv::LINE_AA);
     const nlohmann::json* b = nullptr;
     for (const nlohmann::json& r : sh["burgers"]) {
-      if (r.value("burger", -1) == static_cast<int>(i)) b = &r;
+      if (r.value("burger", -1) == static_cast<int>(i) + 1) b = &r;
     }
     if (b == nullptr) continue;
     const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");

@@ -80,14 +80,31 @@ constexpr double kMergeGapS = 0.2;
 // + scoop 0.35; a pickup-and-flip moves 3.2 s, a transfer 4.1-4.5 s).
 constexpr double kFlipLeadGuessS = 1.25, kFlipDurationGuessS = 3.5;
 constexpr double kTransferLeadGuessS = 1.25, kTransferDurationGuessS = 4.3;
-// A located patty is matched to the robot's record of one within this, m.
-constexpr double kMatchRadiusM = 0.06;
-// Where finished patties go, around the tray's centre (x, y), m: two rows of
-// three, farthest from the robot's base first, so that the blade withdraws
-// toward the base away from those already there.
-const std::array<Eigen::Vector2d, 6> kTraySpots = {
-    Eigen::Vector2d(0.13, 0.075), Eigen::Vector2d(0.0, 0.075), Eigen::Vector2d(0.13, -0.075),
-    Eigen::Vector2d(-0.13, 0.075), Eigen::Vector2d(0.0, -0.075), Eigen::Vector2d(-0.13, -0.075)};
+// A located patty is matched to the robot's record of one within this, m: a
+// flipped patty lands up to 5 cm off in x and in y (the flip judge's
+// margin), 7 cm in all; patties lie at least 12.5 cm apart (the scenario's
+// spacing check), and the nearest pairs are matched first.
+constexpr double kMatchRadiusM = 0.09;
+// Where finished patties go: two spots on the arc about the robot's base
+// through the tray's centre, 13 cm apart along it, the second toward the
+// base's +y side. The blade sets a patty down pointing away from the base
+// and withdraws toward it, so the neighbour on the tray is beside it: the
+// blade's edge (6 cm from its centre line) and its rim (5 cm) clear by 2 cm.
+// A third spot on the arc, at (0.59, 0.48), is one the arm cannot set down
+// on: stretched out low, its shoulder saturates and the blade leaves the
+// plan by 11 cm (the tray's far half is the same). A patty is taken from the
+// tray (served) kServedAfterS after it is set down, and its spot is free
+// again; transfers come 7 s apart at the busiest in scenarios/service.yaml.
+constexpr int kNumTraySpots = 2;
+constexpr double kTraySpotSpacingM = 0.13;
+constexpr double kServedAfterS = 8.0;
+
+Eigen::Vector3d TraySpot(const Eigen::Vector3d& tray_W, int k) {
+  const double r = tray_W.head<2>().norm(), theta = std::atan2(tray_W.y(), tray_W.x());
+  const double offsets[kNumTraySpots] = {0.0, 1.0};
+  const double a = theta + offsets[k] * kTraySpotSpacingM / r;
+  return Eigen::Vector3d(r * std::cos(a), r * std::sin(a), tray_W.z());
+}
 
 std::string Label(ServiceTaskKind kind, int burger) {
   return fmt::format("{} b{}", ServiceTaskKindName(kind), burger + 1);
@@ -206,12 +223,15 @@ class Shift {
       for (int j = 0; j < sim::kNumArmJoints; ++j) u_home_[j] = d->qfrc_bias[believed_layout_.dof_adr[j]];
     }
 
-    // The truth: the shift's world, then each patty as drawn.
-    if (!sim::ApplyWorldPerturbation(model_.get(), layout_, o_.world, error)) return false;
+    // The truth: the shift's world (its patty fields apply per patty below),
+    // then each patty as drawn, each rescaled from the model's own patty.
+    const sim::BurgerSpec nominal = sim::BurgerFromModel(model_.get());
+    sim::WorldPerturbation shift_world = o_.world;
+    shift_world.burger_mass_kg = shift_world.burger_diameter_m = shift_world.burger_thickness_m = kNaN;
+    if (!sim::ApplyWorldPerturbation(model_.get(), layout_, shift_world, error)) return false;
     if (!sim::ResolveKitchenLayout(model_.get(), path_, &layout_, error)) return false;
     std::vector<sim::ServiceBurgerIds> ids;
     if (!sim::FindServiceBurgers(model_.get(), n, &ids, error)) return false;
-    const sim::BurgerSpec nominal = sim::BurgerFromModel(model_.get());
     patties_.resize(n);
     body_to_patty_.assign(model_->nbody, -1);
     for (int k = 0; k < n; ++k) {
@@ -241,6 +261,7 @@ class Shift {
     mj_resetDataKeyframe(model_.get(), data_.get(), layout_.home_key_id);
     mj_forward(model_.get(), data_.get());
     tickets_.resize(n);
+    served_at_s_.assign(n, std::numeric_limits<double>::infinity());
 
     sim::RendererResult made = sim::Renderer::Create(model_.get());
     if (!made.renderer) {
@@ -266,9 +287,24 @@ class Shift {
 
   // --- the world, step by step -------------------------------------------
 
-  // Puts down every patty whose time has come; true if one was.
+  // Puts down every patty whose time has come, and takes away every served
+  // one from the tray; true if it did either.
   bool PutDownDue() {
     bool any = false;
+    for (size_t k = 0; k < patties_.size(); ++k) {
+      if (served_at_s_[k] > now() + 1e-9) continue;
+      Patty& p = patties_[k];
+      Eigen::Vector3d p_WB;
+      sim::ReadBurgerPose(data_.get(), p.layout, &p_WB, nullptr);
+      served_at_s_[k] = std::numeric_limits<double>::infinity();
+      if (!(p_WB.z() > tray_.top_z_m - 0.01 && (p_WB.head<2>() - tray_.centre_xy_W).cwiseAbs().maxCoeff() <
+                                                  tray_.half_size_m.maxCoeff() + 0.05)) {
+        continue;  // not on the tray: left where it is
+      }
+      Eigen::Vector3d parked = sim::ParkingSpot(static_cast<int>(k));
+      sim::PlaceBurgerFlat(model_.get(), data_.get(), p.layout, parked, p.spec.thickness_m);
+      any = true;
+    }
     for (size_t k = 0; k < patties_.size(); ++k) {
       Patty& p = patties_[k];
       if (p.down || o_.burgers[k].at_s > now() + 1e-9) continue;
@@ -340,6 +376,7 @@ class Shift {
       double next = t_s;
       for (size_t k = 0; k < patties_.size(); ++k) {
         if (!patties_[k].down && o_.burgers[k].at_s > now() + 1e-9) next = std::min(next, o_.burgers[k].at_s);
+        if (served_at_s_[k] > now() + 1e-9) next = std::min(next, served_at_s_[k]);
       }
       if (AtRest()) {
         Skip(next);
@@ -412,6 +449,9 @@ class Shift {
     vision::DetectorOptions detector;
     detector.top_face_height_m = belief_.grill_height_m + thickness;
     detector.occlusion_margin_m = 0.012;  // as trials/camera_locator.cc, for the same reason
+    // The robot must find flipped patties too, whose seared face is told
+    // from the side band by a narrow margin of saturation (vision/).
+    detector.smoothing_kernel_px = 3;
     const vision::DetectionResult found = vision::DetectBurgers(frame.image, camera, detector);
     last_look_message_ = found.message;
     // Patties over the grill only (the tray's are not the robot's business).
@@ -567,15 +607,9 @@ class Shift {
     double decided_s = 0, planning_s = 0;
   };
 
-  // Plans `kind` for patty `burger` from the arm at rest at `q_start`, with
-  // the patties where the camera last saw them.
-  TaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, size_t spot) {
-    TaskPlan plan;
-    plan.kind = kind;
-    plan.burger = burger;
-    plan.located_W = tickets_[burger].p_W;
-    plan.spot = spot;
-    // Clear the other patties on the grill, as the camera sees them.
+  // The blade's sideways offset for patty `burger` that clears the others
+  // on the grill, as the camera last saw them.
+  double ApproachOffset(int burger, double* clearance_m) const {
     std::vector<Eigen::Vector2d> others;
     for (size_t k = 0; k < tickets_.size(); ++k) {
       if (static_cast<int>(k) != burger && located_[k]) others.push_back(tickets_[k].p_W.head<2>());
@@ -585,12 +619,18 @@ class Shift {
     approach.blade_width_m = planner_->world().blade_width_m;
     approach.burger_radius_m = 0.5 * belief_.burger_diameter_m;
     approach.approach_gap_m = planner_->options().scoop_approach_m;
-    plan.approach_offset_m = ChooseApproachOffset(plan.located_W.head<2>(), others, approach, &plan.approach_clearance_m);
-    if (plan.approach_clearance_m < 0) {
-      out_.conflicts.push_back(fmt::format(
-          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
-          Label(kind, burger), -1000 * plan.approach_clearance_m, 1000 * plan.approach_offset_m));
-    }
+    return ChooseApproachOffset(tickets_[burger].p_W.head<2>(), others, approach, clearance_m);
+  }
+
+  // Plans `kind` for patty `burger` from the arm at rest at `q_start`, with
+  // the patties where the camera last saw them.
+  TaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, size_t spot) {
+    TaskPlan plan;
+    plan.kind = kind;
+    plan.burger = burger;
+    plan.located_W = tickets_[burger].p_W;
+    plan.spot = spot;
+    plan.approach_offset_m = ApproachOffset(burger, &plan.approach_clearance_m);
     const Eigen::Vector3d p_b_W = plan.located_W + Eigen::Vector3d(0, plan.approach_offset_m, 0);
     const auto wall0 = Clock::now();
     if (kind == ServiceTaskKind::kFlip) {
@@ -601,14 +641,19 @@ class Shift {
       if (plan.motion.success) {
         sim::TrackerOptions forward = o_.tracker;
         forward.sensing = sim::JointSensing{};
-        AimLandingWithForwardModel(believed_.get(), believed_layout_, planner_.get(), request,
+        // The forward model lays the patty where the camera saw it, not
+        // under the blade's shifted centre, and aims the landing there: off
+        // the blade's centre line by 1 cm, the patty rolled off 4-5 cm
+        // further in -y than the plan meant (10 shifts of service.yaml).
+        FlipRequest aim = request;
+        aim.p_b_W = plan.located_W;
+        AimLandingWithForwardModel(believed_.get(), believed_layout_, planner_.get(), aim,
                                    belief_.burger_thickness_m, forward, o_.landing_aim, &plan.motion);
       }
     } else {
       TransferRequest request;
       request.p_b_W = p_b_W;
-      const Eigen::Vector2d xy = kTraySpots[spot % kTraySpots.size()];
-      plan.tray_spot_W = request.p_tray_W = o_.tray_W + Eigen::Vector3d(xy.x(), xy.y(), 0);
+      plan.tray_spot_W = request.p_tray_W = TraySpot(o_.tray_W, static_cast<int>(spot));
       request.q_start = q_start;
       plan.motion = planner_->PlanTransfer(request);
     }
@@ -646,15 +691,21 @@ class Shift {
     // the patty is still where it was planned for; else plan now. The robot
     // decides as soon as the arm is free (the simulator may have run on while
     // the judges watched the last patty settle; nothing moved).
+    // The plan made ahead also holds if the others have not moved the
+    // approach (a flip lands its patty a few cm from where it lay).
     TaskPlan plan;
+    double clearance_now = 0;
+    const double offset_now = ApproachOffset(scheduled.burger, &clearance_now);
     if (preplan_ && preplan_->burger == scheduled.burger && preplan_->kind == scheduled.kind &&
-        preplan_->spot == next_spot_ && (preplan_->located_W - ticket.p_W).norm() < 0.005) {
+        (scheduled.kind == ServiceTaskKind::kFlip || spot_free_at_s_[preplan_->spot] <= scheduled.start_s) &&
+        (preplan_->located_W - ticket.p_W).norm() < 0.005 && preplan_->approach_offset_m == offset_now) {
       plan = std::move(*preplan_);
+      plan.approach_clearance_m = clearance_now;
     } else {
       JointVec<double> q_now;
       for (int j = 0; j < sim::kNumArmJoints; ++j) q_now[j] = data_->qpos[layout_.qpos_adr[j]];
       const double decided = std::max(arm_free_s_, std::min(now(), scheduled.start_s - kDecideAheadS));
-      plan = PlanTask(scheduled.kind, scheduled.burger, q_now, next_spot_);
+      plan = PlanTask(scheduled.kind, scheduled.burger, q_now, FreeSpot(scheduled.start_s, -1));
       plan.decided_s = decided;
     }
     preplan_.reset();
@@ -663,7 +714,13 @@ class Shift {
     task.planning_s = plan.planning_s;
     task.approach_offset_m = plan.approach_offset_m;
     task.approach_clearance_m = plan.approach_clearance_m;
+    if (plan.approach_clearance_m < 0) {
+      out_.conflicts.push_back(fmt::format(
+          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
+          Label(scheduled.kind, scheduled.burger), -1000 * plan.approach_clearance_m, 1000 * plan.approach_offset_m));
+    }
     tray_spot_W_ = plan.tray_spot_W;
+    spot_ = plan.spot;
     for (const PlannedMotionSegment& s : motion.segments) {
       task.iterations += s.iterations;
       task.segments.emplace_back(s.name, s.trajectory.T);
@@ -703,7 +760,8 @@ class Shift {
     for (const ScheduledTask& next : schedule) {
       if (next.burger == scheduled.burger) continue;
       if (next.start_s - kDecideAheadS < start + duration) {
-        const size_t spot = next_spot_ + (scheduled.kind == ServiceTaskKind::kTransfer ? 1 : 0);
+        const int taken = scheduled.kind == ServiceTaskKind::kTransfer ? static_cast<int>(plan.spot) : -1;
+        const size_t spot = FreeSpot(next.start_s, taken);
         preplan_ = std::make_unique<TaskPlan>(PlanTask(next.kind, next.burger, q_home_, spot));
         preplan_->decided_s = task.plan_ready_s;
       }
@@ -834,7 +892,9 @@ class Shift {
     result->transfer_message = verdict.message;
     task->success = verdict.success;
     task->message = verdict.message;
-    ++next_spot_;  // a spot once tried is not set down on again
+    // Whatever lies there is served a while later (a dropped patty too).
+    spot_free_at_s_[spot_] = task->end_s + kServedAfterS;
+    served_at_s_[task->burger] = task->end_s + kServedAfterS;
     Hold(now() + kGapS);
     ticket->state = Ticket::kDone;  // off the grill either way: a dropped patty is not served
   }
@@ -892,7 +952,23 @@ class Shift {
   int active_ = -1;             // the patty the running task handles
   ServiceTask* task_ = nullptr;  // the running task
   std::set<std::string> seen_collisions_, conflicted_;
-  size_t next_spot_ = 0;
+  // The tray's spots: when each is free (the robot's plan of its serving),
+  // the spot of the running transfer, and when each patty is taken away.
+  std::array<double, kNumTraySpots> spot_free_at_s_ = {0, 0};
+  size_t spot_ = 0;
+  std::vector<double> served_at_s_;
+
+  // The first spot free by `t_s` other than `taken` (the one the running
+  // transfer uses), else the one free soonest.
+  size_t FreeSpot(double t_s, int taken) const {
+    int best = -1;
+    for (int k = 0; k < kNumTraySpots; ++k) {
+      if (k == taken) continue;
+      if (spot_free_at_s_[k] <= t_s) return k;
+      if (best < 0 || spot_free_at_s_[k] < spot_free_at_s_[best]) best = k;
+    }
+    return best;
+  }
   std::unique_ptr<TaskPlan> preplan_;  // the next task, planned while the arm is busy
   double arm_free_s_ = 0;  // the last motion's end and the pause after it
   Eigen::Vector3d tray_spot_W_ = Eigen::Vector3d::Zero();

@@ -50,9 +50,10 @@ struct ServiceOptions {
   /// The centre of the tray's top face, m, world: finished patties go on
   /// spots around it.
   Eigen::Vector3d tray_W = Eigen::Vector3d(0.50, 0.57, 0.06);
-  /// The shift's true world (grill height, frictions, the arm as built, the
-  /// camera's true pose); its burger fields are unused (each ServiceBurger
-  /// carries its own).
+  /// The shift's true world (grill height offset from the model's grill,
+  /// frictions, the arm as built, the camera's true pose, every patty's
+  /// thickness); its burger mass and diameter are unused (each
+  /// ServiceBurger carries its own).
   sim::WorldPerturbation world;
   Belief belief;
   planner::PlannerOptions planner;

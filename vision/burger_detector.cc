@@ -320,6 +320,9 @@ bool DetectorOptions::IsValid(std::string* error) const {
               "face, m (grill height + burger thickness)";
   } else if (top_face_colours.empty()) {
     message = "detector top_face_colours is empty: give at least one HSV range";
+  } else if (smoothing_kernel_px < 1 || smoothing_kernel_px % 2 == 0 || smoothing_kernel_px > 15) {
+    message = Printf("detector smoothing_kernel_px = %.0f must be odd and in [1, 15] (1: none)",
+                     static_cast<double>(smoothing_kernel_px));
   } else if (morphology_kernel_px < 1 || morphology_kernel_px % 2 == 0) {
     message = Printf("detector morphology_kernel_px = %.0f must be odd and >= 1 (1: none)",
                      morphology_kernel_px);
@@ -376,7 +379,13 @@ DetectionResult DetectBurgers(const Image& image, const CameraModel& camera,
   const cv::Mat rgb(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.rgb.data()));
   cv::Mat hsv;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  if (options.smoothing_kernel_px > 1) {
+    cv::Mat smooth;
+    cv::GaussianBlur(rgb, smooth, cv::Size(options.smoothing_kernel_px, options.smoothing_kernel_px), 0);
+    cv::cvtColor(smooth, hsv, cv::COLOR_RGB2HSV);
+  } else {
+    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  }
   const cv::Mat kernel = cv::getStructuringElement(
       cv::MORPH_RECT, cv::Size(options.morphology_kernel_px, options.morphology_kernel_px));
   std::vector<std::string> reasons;

@@ -52,6 +52,13 @@ struct DetectorOptions {
   /// Colours of a top face; each is segmented on its own and a detection
   /// carries the name of the one that matched (which side is up).
   std::vector<HsvRange> top_face_colours = KitchenTopFaceColours();
+  /// Side of a Gaussian smoothing of the image before the colours are
+  /// segmented, px; odd; 1 (the default) turns it off. Read noise of 2 grey
+  /// levels moves the seared face's saturation by about 3, against a margin
+  /// of 4 to the side band's: the face's outline frays (circularity
+  /// 0.64-0.70) unless smoothed; 3 px cuts the noise about 2.5 times. A
+  /// symmetric kernel does not move a blob's centre.
+  int smoothing_kernel_px = 1;
   /// Side of the square structuring element of the opening (removes specks)
   /// and closing (fills pinholes) of each mask, px; odd; 1 turns them off.
   int morphology_kernel_px = 3;

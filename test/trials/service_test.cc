@@ -45,16 +45,30 @@ void Print(const ServiceShiftResult& r) {
   for (const std::string& c : r.conflicts) std::printf("  conflict: %s\n", c.c_str());
 }
 
-TEST(ServiceTest, TwoPattiesAreFlippedOnTime) {
+TEST(ServiceTest, TwoPattiesAreFlippedAndSetDownOnTime) {
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), TwoPatties());
   Print(r);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.burgers.size(), 2u);
   for (const ServiceBurgerResult& b : r.burgers) {
     EXPECT_TRUE(b.flipped) << b.flip_message;
+    EXPECT_TRUE(b.transferred) << b.transfer_message;
     EXPECT_NEAR(b.side1_error_s, 0, 3);
+    EXPECT_NEAR(b.side2_error_s, 0, 3);
   }
   EXPECT_EQ(r.collisions, 0);
+  // Flip, flip, transfer, transfer; each planned before it started, the
+  // arm busy only while it moved.
+  ASSERT_EQ(r.tasks.size(), 4u);
+  double busy = 0;
+  for (const ServiceTask& t : r.tasks) {
+    EXPECT_TRUE(t.planned) << t.message;
+    EXPECT_LE(t.plan_ready_s, t.start_s + 1e-9);
+    EXPECT_GT(t.end_s, t.start_s);
+    busy += t.end_s - t.start_s;
+  }
+  EXPECT_NEAR(r.busy_s, busy, 1e-9);
+  EXPECT_NEAR(r.idle_s, r.shift_s - r.busy_s, 1e-9);
 }
 
 }  // namespace
