@@ -25,6 +25,9 @@ void AddDetectCommand(CLI::App* app, int* exit_code);
 void AddPlanCommand(CLI::App* app, int* exit_code);
 /// `spatula bench`: planning-time figures (cli/bench_command.cc).
 void AddBenchCommand(CLI::App* app, int* exit_code);
+/// `spatula export-go-to`: one go_to NLP as JSON with spatula's cold solve of
+/// it, for a peer solver in bench/ (cli/export_go_to_command.cc).
+void AddExportGoToCommand(CLI::App* app, int* exit_code);
 /// `spatula trial`: plan, track in MuJoCo and judge pickup-and-flip (cli/trial_command.cc).
 void AddTrialCommand(CLI::App* app, int* exit_code);
 /// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).

@@ -195,6 +195,26 @@ bool SolverOptions::IsValid(std::string* error) const {
   return error->empty();
 }
 
+std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOptions& options) {
+  // Numbers as text that reads back to the same double.
+  auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.17g", v);
+    return std::string(text);
+  };
+  return {
+      {"print_level", std::to_string(options.print_level)},
+      {"sb", "yes"},  // no banner
+      {"max_iter", std::to_string(options.max_iterations)},
+      {"tol", number(options.tolerance)},
+      {"constr_viol_tol", number(options.constraint_tolerance)},
+      {"linear_solver", "mumps"},
+      {"mumps_pivot_order", "0"},  // AMD: a little faster on this structure
+      {"hessian_approximation", "exact"},
+      {"mu_strategy", "adaptive"},
+  };
+}
+
 bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>& ipopt, std::string* error) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -233,15 +253,11 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& o = *app->Options();
-  o.SetIntegerValue("print_level", options.print_level);
-  o.SetStringValue("sb", "yes");  // no banner
-  o.SetIntegerValue("max_iter", options.max_iterations);
-  o.SetNumericValue("tol", options.tolerance);
-  o.SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-  o.SetStringValue("linear_solver", "mumps");
-  o.SetIntegerValue("mumps_pivot_order", 0);  // AMD: a little faster on this structure
-  o.SetStringValue("hessian_approximation", "exact");
-  o.SetStringValue("mu_strategy", "adaptive");
+  if (!ApplyExtraOptions(app, BaseIpoptOptions(options), &error)) {
+    result.message = nlp->spec().name + ": " + error;
+    result.trajectory = guess;
+    return result;
+  }
   std::string report_path;
   if (options.derivative_test) {
     o.SetStringValue("derivative_test", options.derivative_test_second_order ? "second-order" : "first-order");

@@ -50,6 +50,13 @@ struct SolveResult {
 /// ranges) without solving anything.
 bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>& ipopt, std::string* error);
 
+/// The Ipopt options every segment solve sets, by name and value text, in the
+/// order SolveSegment sets them (before the derivative test's and
+/// options.ipopt): tolerances, MUMPS, the exact Hessian, the adaptive mu.
+/// One list, so that a peer solver (bench/casadi_go_to.py, through `spatula
+/// export-go-to`) can be given the same settings.
+std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOptions& options);
+
 /// Solves `nlp` from `guess` with Ipopt.
 SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options);
 

@@ -252,6 +252,16 @@ add_test(NAME cli.bench_bad_ipopt_option
 set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
   cli.plan_bad_ipopt_option cli.plan_flip_height_cap_too_low cli.bench_bad_ipopt_option PROPERTIES LABELS unit)
 set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)
+# The go_to NLP export bench/casadi_go_to.py reads (which needs CasADi; this does not).
+add_test(NAME cli.export_go_to_writes_the_nlp
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_go_to_json.sh $<TARGET_FILE:spatula>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_export_go_to)
+set_tests_properties(cli.export_go_to_writes_the_nlp PROPERTIES LABELS integration
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli.export_go_to_burger_off_the_grill
+  COMMAND bash ${expect} 2 "--burger: burger location x = 1.9 m is outside the grill" $<TARGET_FILE:spatula>
+          export-go-to --burger 1.9,0,0.072 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_export_go_to_bad.json)
+set_tests_properties(cli.export_go_to_burger_off_the_grill PROPERTIES LABELS unit)
 # Whatever a command did not expect is a message and exit 1, not an abort.
 add_test(NAME cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_odd_model_path.sh $<TARGET_FILE:spatula>
