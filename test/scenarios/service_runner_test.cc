@@ -198,15 +198,15 @@ TEST(ServiceReportTest, SideErrorsVerdictsAndFailedShiftsAreCounted) {
   EXPECT_THAT(md, HasSubstr("| patties flipped | 2/4 (50 %) |"));
   EXPECT_THAT(md, HasSubstr("| patties on the tray | 1/4 (25 %) |"));
   EXPECT_THAT(md, HasSubstr("| side 1 | 1/4 on time; error median +3.0 s, largest 5.0 s (target 90 s) |"));
-  EXPECT_THAT(md, HasSubstr("| 0 | 0 | 0.0 | 95.0 | +5.0 **!** | 60.0 | +0.0 |"));
+  EXPECT_THAT(md, HasSubstr("| 0 | 1 | 0.0 | 95.0 | +5.0 **!** | 60.0 | +0.0 |"));
   EXPECT_THAT(md, HasSubstr("| - | - **!** | yes | no (fell off the blade) | 1 |"));
   EXPECT_THAT(md, HasSubstr("| 2 | **no** |"));
   EXPECT_THAT(md, HasSubstr("shift process died: Segmentation fault"));
   EXPECT_THAT(md, HasSubstr("- shift 0: t=98 s: patties 0 and 1 due at once"));
 
   const std::string csv = ServiceCsv(r);
-  EXPECT_THAT(csv, HasSubstr("0,0,0,0.641,-0.33,0.072,95,5,0,60,0,1,1,1,0,,\n"));
-  EXPECT_THAT(csv, HasSubstr("0,1,8,0.75,0.002,0.072,91,1,1,,,0,1,0,1,,fell off the blade\n"));
+  EXPECT_THAT(csv, HasSubstr("0,1,0,0.641,-0.33,0.072,95,5,0,60,0,1,1,1,0,,\n"));
+  EXPECT_THAT(csv, HasSubstr("0,2,8,0.75,0.002,0.072,91,1,1,,,0,1,0,1,,fell off the blade\n"));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // the header and one row per patty that ran
 }
 
