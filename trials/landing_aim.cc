@@ -27,13 +27,14 @@ struct Prediction {
 // until the burger settles; the turn back is left out (it starts after the
 // burger has landed, and is replanned only once the aim is final).
 Prediction PredictLanding(const mjModel* model, const mjData* after_pickup, const sim::KitchenLayout& layout,
-                          const NodeTrajectory& flip, const Eigen::Vector3d& p_b, const sim::TrackerOptions& tracker) {
+                          const NodeTrajectory& flip, const Eigen::Vector2d& target_xy_W,
+                          const sim::TrackerOptions& tracker) {
   sim::DataPtr data = sim::MakeData(model);
   mj_copyData(data.get(), model, after_pickup);
   sim::JointTrajectory trajectory;
   trajectory.Append(kFlip, flip);
   sim::JudgeOptions judge;
-  judge.landing_target_xy_W = p_b.head<2>();
+  judge.landing_target_xy_W = target_xy_W;
   // Only where it lands matters here, not whether it stays: skip the
   // re-check a second later.
   judge.flip.still_there_after_s = 0.001;
@@ -90,10 +91,10 @@ struct ForwardModel {
   const mjModel* model;
   const mjData* after_pickup;
   const sim::KitchenLayout& layout;
-  const Eigen::Vector3d& p_b;
+  const Eigen::Vector2d target_xy_W;  // where the patty should come to rest, m, world
   const sim::TrackerOptions& tracker;
   Prediction Predict(const NodeTrajectory& flip) const {
-    return PredictLanding(model, after_pickup, layout, flip, p_b, tracker);
+    return PredictLanding(model, after_pickup, layout, flip, target_xy_W, tracker);
   }
 };
 
@@ -206,7 +207,8 @@ LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const 
   }
 
   // Aim by the forward model's misses, and keep the flip that misses least.
-  const ForwardModel forward{nominal_model, after_pickup.get(), layout, p_b, tracker};
+  const ForwardModel forward{nominal_model, after_pickup.get(), layout,
+                             Eigen::Vector2d(p_b.head<2>() + request.land_offset_W), tracker};
   const PlannedMotionSegment original_flip = plan->segments[k_flip];
   std::ostringstream msg;
   Aim best = SearchAim(forward, planner, request, aim, k_flip, plan, &report, &msg);

@@ -603,6 +603,7 @@ class Shift {
     size_t spot = 0;                                      // the tray spot (a transfer)
     Eigen::Vector3d tray_spot_W = Eigen::Vector3d::Zero();
     double approach_offset_m = 0, approach_clearance_m = 0;
+    Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();  // a flip's landing away from the others
     PlannedMotion motion;
     double decided_s = 0, planning_s = 0;
   };
@@ -622,6 +623,22 @@ class Shift {
     return ChooseApproachOffset(tickets_[burger].p_W.head<2>(), others, approach, clearance_m);
   }
 
+  // Where patty `burger`'s flip should land, relative to where it lies: 2 cm
+  // away from the nearest other patty on the grill when that one is within
+  // 20 cm (centre to centre), else where it lies.
+  Eigen::Vector2d LandAway(int burger) const {
+    constexpr double kNearM = 0.20, kAwayM = 0.02;
+    const Eigen::Vector2d here = tickets_[burger].p_W.head<2>();
+    double nearest = kNearM;
+    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    for (size_t k = 0; k < tickets_.size(); ++k) {
+      if (static_cast<int>(k) == burger || !located_[k]) continue;
+      const Eigen::Vector2d d = here - tickets_[k].p_W.head<2>();
+      if (d.norm() < nearest && d.norm() > 1e-6) nearest = d.norm(), away = kAwayM * d.normalized();
+    }
+    return away;
+  }
+
   // Plans `kind` for patty `burger` from the arm at rest at `q_start`, with
   // the patties where the camera last saw them.
   TaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, size_t spot) {
@@ -637,6 +654,12 @@ class Shift {
       FlipRequest request;
       request.p_b_W = p_b_W;
       request.q_start = q_start;
+      // Land a little away from the nearest other patty: a flip lands 1-4 cm
+      // off its aim under the paper profile, and a patty landed against its
+      // neighbour blocks the neighbour's scoop (the transfer's too).
+      plan.land_offset_W = LandAway(burger);
+      request.land_offset_W = plan.land_offset_W;
+      request.aim_offset_W = plan.land_offset_W - Eigen::Vector2d(0, plan.approach_offset_m);
       plan.motion = planner_->PlanPickupAndFlip(request);
       if (plan.motion.success) {
         sim::TrackerOptions forward = o_.tracker;
@@ -647,6 +670,7 @@ class Shift {
         // further in -y than the plan meant (10 shifts of service.yaml).
         FlipRequest aim = request;
         aim.p_b_W = plan.located_W;
+        aim.aim_offset_W = plan.land_offset_W;
         AimLandingWithForwardModel(believed_.get(), believed_layout_, planner_.get(), aim,
                                    belief_.burger_thickness_m, forward, o_.landing_aim, &plan.motion);
       }
@@ -714,6 +738,7 @@ class Shift {
     task.planning_s = plan.planning_s;
     task.approach_offset_m = plan.approach_offset_m;
     task.approach_clearance_m = plan.approach_clearance_m;
+    task.land_offset_W = plan.land_offset_W;
     if (plan.approach_clearance_m < 0) {
       out_.conflicts.push_back(fmt::format(
           "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
@@ -803,7 +828,13 @@ class Shift {
                ServiceBurgerResult* result) {
     const Patty& patty = patties_[task->burger];
     const double t0 = now();
-    sim::JudgedRun run = sim::TrackAndJudge(model_.get(), data_.get(), patty.layout, trajectory, o_.tracker, o_.judge,
+    // Judged against where the robot meant it to land: where it lay (the
+    // truth), moved by the landing offset it chose to clear a neighbour.
+    sim::JudgeOptions judge = o_.judge;
+    Eigen::Vector3d p_WB;
+    sim::ReadBurgerPose(data_.get(), patty.layout, &p_WB, nullptr);
+    judge.landing_target_xy_W = p_WB.head<2>() + task->land_offset_W;
+    sim::JudgedRun run = sim::TrackAndJudge(model_.get(), data_.get(), patty.layout, trajectory, o_.tracker, judge,
                                             {}, [this](mjData* d) { return AfterStep(d); });
     task->end_s = t0 + trajectory.duration_s();
     for (const sim::BadContact& c : run.bad_contacts) {

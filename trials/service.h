@@ -101,6 +101,10 @@ struct ServiceTask {
   /// no other patty on the grill).
   double approach_offset_m = 0;
   double approach_clearance_m = std::numeric_limits<double>::infinity();
+  /// A flip's intended landing relative to where the patty lay, m, world
+  /// x-y: 2 cm away from the nearest other patty within 20 cm, else zero.
+  /// The flip judge's target is where the patty lay moved by this.
+  Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();
   /// The plan's segments: name and duration, s (for the timeline).
   std::vector<std::pair<std::string, double>> segments;
 };

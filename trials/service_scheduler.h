@@ -44,9 +44,10 @@ std::vector<ScheduledTask> ScheduleTasks(std::vector<PendingTask> tasks, double 
 /// rectangle one blade wide: from the tilted blade's low front part at the
 /// scoop-ready pose (its tip at the patty's edge) to the flat blade under
 /// the patty and the pickup's 2 cm forward. The robot may shift the blade
-/// sideways under its patty by up to max_offset_m (the patty then sits off
-/// the blade's centre line by as much; the blade is 2 cm wider than a
-/// patty, so 1 cm keeps it all on the blade) to clear the others.
+/// sideways under its patty by up to max_offset_m to clear the others: the
+/// patty then sits off the blade's centre line by as much (the blade is 2 cm
+/// wider than a patty, so at 2 cm its rim overhangs the blade's side by 1
+/// cm), which the landing aim's forward model takes into account.
 struct ApproachGeometry {
   double blade_length_m = 0.14;
   double blade_width_m = 0.12;
@@ -56,7 +57,7 @@ struct ApproachGeometry {
   /// a patty's top and 5 mm, m: 2 cm / sin(0.3 rad), the scoop's pitch.
   double low_behind_tip_m = 0.07;
   double ahead_m = 0.03;         ///< the pickup's 2 cm forward, and a margin
-  double max_offset_m = 0.01;
+  double max_offset_m = 0.02;
   double step_m = 0.0025;
 };
 /// Smallest distance from the blade's low footprint, for a patty at

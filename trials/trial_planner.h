@@ -59,6 +59,10 @@ struct FlipRequest {
   /// Where the flip aims the landing relative to p_b, m, world (x, y): zero,
   /// or a forward model's correction.
   Eigen::Vector2d aim_offset_W = Eigen::Vector2d::Zero();
+  /// Where the patty should come to rest relative to p_b, m, world (x, y):
+  /// zero (where it lay), or a spot clear of other patties. The landing
+  /// aim's forward model measures its misses from there.
+  Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();
 };
 
 /// What a translate (a carry on the flat blade) is planned for.

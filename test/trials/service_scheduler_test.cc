@@ -75,8 +75,8 @@ TEST(ServiceApproachTest, ANeighbourBesideTheBladesPathIsClearedBySteppingAside)
   EXPECT_NEAR(ApproachClearance(b2, 0, {b5}, g), -0.01, 1e-9);
   double clearance = 0;
   const double offset = ChooseApproachOffset(b2, {b5}, g, &clearance);
-  EXPECT_DOUBLE_EQ(offset, -0.01);  // away from b5, as far as the patty stays on the blade
-  EXPECT_NEAR(clearance, 0.0, 1e-9);
+  EXPECT_NEAR(offset, -0.02, 1e-12);  // away from b5, the least offset that clears by 1 cm
+  EXPECT_NEAR(clearance, 0.01, 1e-9);
   EXPECT_NEAR(ApproachClearance(b2, offset, {b5}, g), clearance, 1e-12);
 }
 
