@@ -113,6 +113,40 @@ TEST(LandingAimTest, DisabledOrWithoutAFlipLeavesThePlanAlone) {
   EXPECT_EQ(report.message, "off");
 }
 
+// A landing spot moved off where the patty lies (FlipRequest::land_offset_W,
+// as a grill service asks to clear a neighbour): the forward model measures
+// its misses from that spot, so the kept flip is predicted to land there, and
+// a flip that lands where the patty lay is a miss by the offset.
+TEST(LandingAimTest, AMovedLandingSpotIsWhereTheMissesAreMeasuredFrom) {
+  std::string error;
+  ModelPtr model = LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  KitchenLayout layout;
+  ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
+  planner::PlannerWorld world;
+  ASSERT_TRUE(MakePlannerWorld(model.get(), layout, &world, &error)) << error;
+  CollocationPlanner planner(world, planner::PlannerOptions{}, BurgerParamsFromModel(model.get()));
+  const double thickness = BurgerParamsFromModel(model.get()).thickness_m;
+  FlipRequest request;
+  request.p_b_W = kTableIBurger;
+  request.q_start = world.q_home;
+  request.land_offset_W = Eigen::Vector2d(0.0, 0.03);
+  request.aim_offset_W = request.land_offset_W;
+  PlannedMotion plan = planner.PlanPickupAndFlip(request);
+  ASSERT_TRUE(plan.success) << plan.message;
+  const LandingAimReport report =
+      AimLandingWithForwardModel(model.get(), layout, &planner, request, thickness, TrackerOptions{}, {}, &plan);
+  ASSERT_TRUE(report.ran) << report.message;
+  // The kept flip's predicted miss from the moved spot: the smallest one.
+  double best = 1;
+  for (size_t k = 0; k < report.predicted_miss_W.size(); ++k) {
+    if (report.predicted_flipped[k]) best = std::min(best, report.predicted_miss_W[k].cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(best, 0.015) << report.message;
+  // Aimed 3 cm to +y of the patty, less the few mm the aim corrects.
+  EXPECT_GT(report.aim_offset_W.y(), 0.015) << report.message;
+}
+
 TEST(LandingAimTest, BadOptionsAreRejectedWithTheValueAndTheBound) {
   LandingAimOptions aim;
   std::string error;
