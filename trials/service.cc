@@ -34,6 +34,8 @@ bool ServiceOptions::IsValid(std::string* error) const {
     msg << "cook times " << cook_side1_s << ", " << cook_side2_s << " s must be in [5, 600]";
   } else if (!tray_W.allFinite()) {
     msg << "tray must be finite";
+  } else if (!(planning_charge_s >= 0 && planning_charge_s <= 60)) {
+    msg << "planning_charge_s = " << planning_charge_s << " s must be in [0, 60]";
   } else if (!(overrun_s >= 0 && overrun_s <= 600)) {
     msg << "overrun_s = " << overrun_s << " s must be in [0, 600]";
   } else if (!world.IsValid(&sub)) {
@@ -624,19 +626,21 @@ class Shift {
   }
 
   // Where patty `burger`'s flip should land, relative to where it lies: 2 cm
-  // away from the nearest other patty on the grill when that one is within
-  // 20 cm (centre to centre), else where it lies.
+  // away from the other patties on the grill within 20 cm (centre to
+  // centre), along the sum of the directions away from each weighted by one
+  // over its distance, so that a patty between two neighbours lands away
+  // from both (the nearest one alone pushed service.yaml's b2 toward b3);
+  // else where it lies.
   Eigen::Vector2d LandAway(int burger) const {
     constexpr double kNearM = 0.20, kAwayM = 0.02;
     const Eigen::Vector2d here = tickets_[burger].p_W.head<2>();
-    double nearest = kNearM;
-    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    Eigen::Vector2d push = Eigen::Vector2d::Zero();
     for (size_t k = 0; k < tickets_.size(); ++k) {
       if (static_cast<int>(k) == burger || !located_[k]) continue;
       const Eigen::Vector2d d = here - tickets_[k].p_W.head<2>();
-      if (d.norm() < nearest && d.norm() > 1e-6) nearest = d.norm(), away = kAwayM * d.normalized();
+      if (d.norm() < kNearM && d.norm() > 1e-6) push += d.normalized() / d.norm();
     }
-    return away;
+    return push.norm() > 1e-9 ? Eigen::Vector2d(kAwayM * push.normalized()) : Eigen::Vector2d::Zero();
   }
 
   // Plans `kind` for patty `burger` from the arm at rest at `q_start`, with
@@ -752,7 +756,9 @@ class Shift {
     }
     // The plan is ready when the planner is done with it; the shift's clock
     // runs meanwhile.
-    task.plan_ready_s = task.decided_s + task.planning_s;
+    task.plan_ready_s = task.decided_s + (o_.planning_charge_s > 0 ? o_.planning_charge_s : task.planning_s);
+    out_.longest_planning_s = std::max(out_.longest_planning_s, task.planning_s);
+    if (o_.planning_charge_s > 0 && task.planning_s > o_.planning_charge_s) ++out_.plans_over_charge;
     IdleUntil(task.plan_ready_s);
     task.planned = motion.success;
     if (!motion.success) {

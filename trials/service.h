@@ -66,6 +66,13 @@ struct ServiceOptions {
   LandingAimOptions landing_aim;
   vision::SensorNoise camera_noise;  ///< the overhead camera's sensor
   uint64_t seed = 1;                 ///< the camera's noise draws
+  /// The planning time a task costs on the shift's clock, s: its plan is
+  /// ready this long after the robot decides, whatever the solves took, so
+  /// that a shift is a function of its options alone (deterministic).
+  /// Tasks whose solves took longer are counted (plans_over_charge). 0:
+  /// charge the measured wall time instead. Measured on 2 cores: a flip
+  /// with its landing aim 1.5-3.3 s, a transfer 1.0-2.1 s.
+  double planning_charge_s = 3.5;
   /// The shift ends this long after the last patty's due transfer at the
   /// latest, s (a patty never transferred is then a miss).
   double overrun_s = 60;
@@ -102,7 +109,8 @@ struct ServiceTask {
   double approach_offset_m = 0;
   double approach_clearance_m = std::numeric_limits<double>::infinity();
   /// A flip's intended landing relative to where the patty lay, m, world
-  /// x-y: 2 cm away from the nearest other patty within 20 cm, else zero.
+  /// x-y: 2 cm away from the other patties within 20 cm (each weighted by
+  /// one over its distance), else zero.
   /// The flip judge's target is where the patty lay moved by this.
   Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();
   /// The plan's segments: name and duration, s (for the timeline).
@@ -140,6 +148,8 @@ struct ServiceShiftResult {
   double idle_s = 0;        ///< shift_s - busy_s
   double planning_s = 0;    ///< wall time of all planning, s
   double longest_plan_wait_s = 0;  ///< the longest a due task waited for its plan, s
+  double longest_planning_s = 0;   ///< the longest a task's solves took (wall), s
+  int plans_over_charge = 0;       ///< tasks whose solves took longer than ServiceOptions::planning_charge_s
   double wall_s = 0;        ///< wall time of the whole shift, s
   std::vector<ServiceBurgerResult> burgers;
   std::vector<ServiceTask> tasks;
