@@ -238,16 +238,11 @@ class RunJudge {
 
   BurgerOnGrill MeasureOnGrill() {
     BurgerOnGrill m;
-    m.speed_m_s = BurgerSpeed();
+    m.speed_m_s = BurgerSpeed(model_, data_, layout_);
     Refresh();
     ReadBurgerPose(data_, layout_, &m.p_WB, &m.R_WB);
     m.touches_grill = window_.TouchedGrill(tracker_.time_s(), judge_.contact_window_s);
     return m;
-  }
-
-  double BurgerSpeed() const {
-    const mjtNum* v = data_->qvel + model_->jnt_dofadr[layout_.burger_joint_id];
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   }
 
   void JudgeScoopStage() {
@@ -267,7 +262,7 @@ class RunJudge {
   void JudgeFlipStage() {
     RunUntil(flip_end_s_ + judge_.flip_settle_s);
     const double deadline = flip_end_s_ + 2 * judge_.flip_settle_s;
-    while (BurgerSpeed() > judge_.settled_speed_m_s && tracker_.time_s() < deadline) {
+    while (BurgerSpeed(model_, data_, layout_) > judge_.settled_speed_m_s && tracker_.time_s() < deadline) {
       tracker_.Step();
       Observe(data_);
     }
@@ -321,6 +316,49 @@ JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout&
                         const JudgeOptions& judge, const SegmentEndHook& on_segment_end,
                         const StepHook& on_step) {
   return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end, on_step).Run();
+}
+
+JudgedTransfer TrackAndJudgeTransfer(const mjModel* model, mjData* data, const KitchenLayout& layout,
+                                     const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
+                                     const Eigen::Vector3d& z_before_W, const TrayTop& tray,
+                                     const Eigen::Vector2d& spot_xy_W, const JudgeGeometry& geometry,
+                                     const TransferCriteria& criteria, double settle_s, double contact_window_s,
+                                     const std::function<bool(mjData*, double)>& on_step) {
+  Tracker tracker(model, data, layout, &trajectory, tracker_options);
+  const ContactClassifier classifier(model, layout);
+  BadContactLog bad;
+  BurgerContactWindow window;
+  auto observe = [&](const mjData*) {
+    const double t = tracker.time_s();
+    if (on_step && on_step(data, t)) mj_forward(model, data);
+    const ContactState now = classifier.Classify(data, t);
+    window.Add(now, t);
+    const std::string segment = t > trajectory.duration_s() + kTimeEpsS
+                                    ? "hold"
+                                    : trajectory.segments()[trajectory.SegmentAt(t)].name;
+    bad.Add(now.bad, segment);
+  };
+  // The plan, then the settle (more while the patty still moves).
+  const double end_s = trajectory.duration_s() + settle_s;
+  tracker.RunUntil(end_s, observe);
+  while (BurgerSpeed(model, data, layout) >= criteria.max_speed_m_s && tracker.time_s() < end_s + settle_s) {
+    tracker.Step();
+    observe(data);
+  }
+  // Judge the patty as it is now.
+  JudgedTransfer out;
+  out.at_end.speed_m_s = BurgerSpeed(model, data, layout);
+  mj_forward(model, data);
+  observe(data);
+  ReadBurgerPose(data, layout, &out.at_end.p_WB, &out.at_end.R_WB);
+  const double t = tracker.time_s();
+  out.at_end.touches_tray = window.TouchedTray(t, contact_window_s);
+  out.at_end.touches_blade = window.TouchedBlade(t, contact_window_s);
+  out.verdict = JudgeTransfer(out.at_end, z_before_W, tray, spot_xy_W, geometry, criteria);
+  out.bad_contacts = bad.contacts();
+  if (!out.bad_contacts.empty()) FailForCollision(DescribeBadContact(out.bad_contacts.front()), &out.verdict);
+  out.tracking = tracker.Result();
+  return out;
 }
 
 }  // namespace spatula::sim

@@ -85,6 +85,29 @@ void PlaceBurgerFlat(const mjModel* model, mjData* data, const KitchenLayout& la
 /// message when the model has none or it is not such a box.
 bool TrayTopFromModel(const mjModel* model, TrayTop* tray, std::string* error);
 
+/// What TrackAndJudgeTransfer saw and decided.
+struct JudgedTransfer {
+  TransferVerdict verdict;  ///< a bad contact during the run fails it
+  BurgerOnTray at_end;      ///< the patty when judged
+  TrackingResult tracking;
+  std::vector<BadContact> bad_contacts;  ///< per geom pair and segment ("hold" after the end)
+};
+
+/// Tracks a transfer's `trajectory` in `data` from its current state and
+/// `settle_s` beyond its end (up to as much again while the patty is faster
+/// than criteria.max_speed_m_s), booking every step's patty contacts over
+/// `contact_window_s` and its bad contacts; then judges the patty
+/// (JudgeTransfer) against its top face normal before, `z_before_W`, the
+/// tray and the spot. `on_step`, if set, runs first after every step with
+/// the trajectory time and returns whether it changed the state (mj_forward
+/// follows), e.g. to put another patty down or to measure clearances.
+JudgedTransfer TrackAndJudgeTransfer(const mjModel* model, mjData* data, const KitchenLayout& layout,
+                                     const JointTrajectory& trajectory, const TrackerOptions& tracker,
+                                     const Eigen::Vector3d& z_before_W, const TrayTop& tray,
+                                     const Eigen::Vector2d& spot_xy_W, const JudgeGeometry& geometry,
+                                     const TransferCriteria& criteria, double settle_s, double contact_window_s,
+                                     const std::function<bool(mjData*, double)>& on_step = {});
+
 /// Called as each segment of the trajectory ends, e.g. to save a frame.
 using SegmentEndHook = std::function<void(const std::string& segment, const mjModel*, mjData*)>;
 

@@ -57,6 +57,11 @@ void ReadBurgerPose(const mjData* data, const KitchenLayout& layout, Eigen::Vect
   if (R_WB) *R_WB = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
 }
 
+double BurgerSpeed(const mjModel* model, const mjData* data, const KitchenLayout& layout) {
+  const mjtNum* v = data->qvel + model->jnt_dofadr[layout.burger_joint_id];
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
 Tracker::Tracker(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory* trajectory,
                  TrackerOptions options)
     : model_(model), data_(data), layout_(layout), trajectory_(trajectory), options_(options),

@@ -98,6 +98,8 @@ struct TrackingResult {
 /// or a step), world frame.
 void ReadSitePose(const mjData* data, const KitchenLayout& layout, Eigen::Vector3d* p_WS, Eigen::Matrix3d* R_WS);
 void ReadBurgerPose(const mjData* data, const KitchenLayout& layout, Eigen::Vector3d* p_WB, Eigen::Matrix3d* R_WB);
+/// The burger centre's speed in `data`, m/s (its free joint's linear velocity).
+double BurgerSpeed(const mjModel* model, const mjData* data, const KitchenLayout& layout);
 
 /// Drives the arm of `data` through its motors along `trajectory`, one
 /// simulator step at a time. The arm is never moved by writing qpos/qvel

@@ -19,6 +19,7 @@
 #include "trials/collocation_planner.h"
 #include "trials/planner_world.h"
 #include "trials/service_scheduler.h"
+#include "trials/transfer_trial.h"
 #include "vision/burger_detector.h"
 
 namespace spatula::trials {
@@ -206,6 +207,10 @@ class Shift {
     if (!MakeBelievedModel(believed_.get(), path_, belief, &believed_layout_, &belief_, error)) return false;
     planner::PlannerWorld world;
     if (!MakePlannerWorld(believed_.get(), believed_layout_, &world, error)) return false;
+    if (!SideWallInto(believed_.get(), &transfer_template_, error)) {
+      *error = path_ + ": " + *error;
+      return false;
+    }
     for (int k = 0; k < n; ++k) {
       if (!planner::ValidateBurgerLocation(world, o_.burgers[k].location_W, error)) {
         *error = fmt::format("burger {}: {}", k + 1, *error);
@@ -679,7 +684,7 @@ class Shift {
                                    belief_.burger_thickness_m, forward, o_.landing_aim, &plan.motion);
       }
     } else {
-      TransferRequest request;
+      TransferRequest request = transfer_template_;  // the side wall of the believed kitchen
       request.p_b_W = p_b_W;
       plan.tray_spot_W = request.p_tray_W = TraySpot(o_.tray_W, static_cast<int>(spot));
       request.q_start = q_start;
@@ -884,47 +889,17 @@ class Shift {
     Eigen::Matrix3d R_before;
     Eigen::Vector3d p_before;
     sim::ReadBurgerPose(data_.get(), patty.layout, &p_before, &R_before);
-    sim::Tracker tracker(model_.get(), data_.get(), patty.layout, &trajectory, o_.tracker);
-    const sim::ContactClassifier classifier(model_.get(), patty.layout);
-    sim::BadContactLog bad;
-    sim::BurgerContactWindow window;
-    auto observe = [&](const mjData* d) {
-      if (AfterStep(data_.get())) mj_forward(model_.get(), data_.get());
-      const double t = tracker.time_s();
-      const std::string segment =
-          t > trajectory.duration_s() ? "hold" : trajectory.segments()[trajectory.SegmentAt(t)].name;
-      const sim::ContactState state = classifier.Classify(d, t);
-      window.Add(state, t);
-      bad.Add(state.bad, segment);
-    };
-    auto speed = [&] {
-      const mjtNum* v = data_->qvel + model_->jnt_dofadr[patty.ids.joint_id];
-      return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    };
-    // The motion, the settle, and more while the patty still moves.
-    const double end_s = trajectory.duration_s() + o_.transfer_settle_s;
-    tracker.RunUntil(end_s, observe);
-    while (speed() >= o_.transfer.max_speed_m_s && tracker.time_s() < end_s + o_.transfer_settle_s) {
-      tracker.Step();
-      observe(data_.get());
-    }
+    const sim::JudgedTransfer judged = sim::TrackAndJudgeTransfer(
+        model_.get(), data_.get(), patty.layout, trajectory, o_.tracker, R_before.col(2), tray_,
+        tray_spot_W_.head<2>(), sim::JudgeGeometryOf(patty.layout, patty.spec), o_.transfer, o_.transfer_settle_s,
+        o_.judge.contact_window_s, [this](mjData* d, double) { return AfterStep(d); });
     task->end_s = t0 + trajectory.duration_s();
-    for (const sim::BadContact& c : bad.contacts()) {
+    for (const sim::BadContact& c : judged.bad_contacts) {
       task->collisions.push_back(sim::DescribeBadContact(c));
       ++out_.collisions;
     }
     ++ticket->transfer_attempts;
-    sim::BurgerOnTray at_end;
-    at_end.speed_m_s = speed();
-    mj_forward(model_.get(), data_.get());
-    observe(data_.get());
-    sim::ReadBurgerPose(data_.get(), patty.layout, &at_end.p_WB, &at_end.R_WB);
-    at_end.touches_tray = window.TouchedTray(tracker.time_s(), o_.judge.contact_window_s);
-    at_end.touches_blade = window.TouchedBlade(tracker.time_s(), o_.judge.contact_window_s);
-    sim::TransferVerdict verdict =
-        sim::JudgeTransfer(at_end, R_before.col(2), tray_, tray_spot_W_.head<2>(),
-                           sim::JudgeGeometryOf(patty.layout, patty.spec), o_.transfer);
-    if (!bad.contacts().empty()) sim::FailForCollision(sim::DescribeBadContact(bad.contacts().front()), &verdict);
+    const sim::TransferVerdict& verdict = judged.verdict;
     result->transferred = verdict.success;
     result->transfer_message = verdict.message;
     task->success = verdict.success;
@@ -1010,6 +985,7 @@ class Shift {
   double arm_free_s_ = 0;  // the last motion's end and the pause after it
   Eigen::Vector3d tray_spot_W_ = Eigen::Vector3d::Zero();
   sim::TrayTop tray_;
+  TransferRequest transfer_template_;  // what every transfer shares: the side wall it crosses
   double flip_lead_s_ = kFlipLeadGuessS, flip_duration_s_ = kFlipDurationGuessS;
   double transfer_lead_s_ = kTransferLeadGuessS, transfer_duration_s_ = kTransferDurationGuessS;
 };

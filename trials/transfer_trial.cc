@@ -84,12 +84,11 @@ bool SideWallOf(const mjModel* model, double* y_m, double* top_z_m, std::string*
   return true;
 }
 
-double BurgerSpeed(const mjModel* model, const mjData* data, const sim::KitchenLayout& layout) {
-  const mjtNum* v = data->qvel + model->jnt_dofadr[layout.burger_joint_id];
-  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
 }  // namespace
+
+bool SideWallInto(const mjModel* model, TransferRequest* request, std::string* error) {
+  return SideWallOf(model, &request->wall_y_m, &request->wall_top_z_m, error);
+}
 
 TransferTrialResult RunTransferTrial(const std::string& model_path, const TransferTrialOptions& options) {
   TransferTrialResult out;
@@ -123,7 +122,7 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   sim::TrayTop believed_tray;
   if (!sim::TrayTopFromModel(believed.get(), &believed_tray, &error)) return fail(kBadInput, model_path + ": " + error);
   TransferRequest request;
-  if (!SideWallOf(believed.get(), &request.wall_y_m, &request.wall_top_z_m, &error)) {
+  if (!SideWallInto(believed.get(), &request, &error)) {
     return fail(kBadInput, model_path + ": " + error);
   }
 
@@ -193,19 +192,10 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   out.motion_time_s = trajectory.duration_s();
   out.segments = trajectory.segments();
 
-  // Track, booking every step's contacts (the patty's over a window, bad
-  // ones per segment) and where the patty is as each segment ends.
-  sim::Tracker tracker(model.get(), data.get(), layout, &trajectory, options.tracker);
-  const sim::ContactClassifier classifier(model.get(), layout);
-  sim::BadContactLog bad;
-  sim::BurgerContactWindow window;
+  // Track and judge (sim/track_and_judge.h); each step also records where
+  // the patty is as each segment ends and how it clears the side wall.
   size_t next_end = 0;
-  auto segment_at = [&](double t) -> std::string {
-    if (t > trajectory.duration_s() + kTimeEpsS) return "hold";
-    return out.segments[trajectory.SegmentAt(t)].name;
-  };
-  auto observe = [&](const mjData* d) {
-    const double t = tracker.time_s();
+  auto after_step = [&](mjData* d, double t) {
     while (next_end < out.segments.size() && t >= out.segments[next_end].end_s() - kTimeEpsS) {
       PattyAtSegmentEnd at;
       at.segment = out.segments[next_end].name;
@@ -215,67 +205,48 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
       sim::ReadSitePose(d, layout, &p_WS, &R_WS);
       at.p_SB = sim::BurgerInBlade(at.p_WB, p_WS, R_WS);
       out.patty_at_segment_end.push_back(at);
-      if (options.on_segment_end) options.on_segment_end(at.segment, model.get(), data.get());
+      if (options.on_segment_end) options.on_segment_end(at.segment, model.get(), d);
       ++next_end;
     }
     // The clearance over the side wall: of the blade's corners (flat, they
     // are its lowest points) over the wall's footprint, and of the patty's
     // bottom with its rim reaching over it. Contacts with it are booked too.
-    {
-      Eigen::Vector3d p_WS, p_WB;
-      Eigen::Matrix3d R_WS, R_WB;
-      sim::ReadSitePose(d, layout, &p_WS, &R_WS);
-      sim::ReadBurgerPose(d, layout, &p_WB, &R_WB);
-      for (double sx : {-0.5, 0.5}) {
-        for (double sy : {-0.5, 0.5}) {
-          const Eigen::Vector3d corner_W =
-              p_WS + R_WS * Eigen::Vector3d(sx * layout.blade_length_m, sy * layout.blade_width_m, 0);
-          out.blade_min_over_wall_m = std::min(out.blade_min_over_wall_m, wall.HeightOver(corner_W, 0));
-        }
-      }
-      const Eigen::Vector3d p_bottom_W = p_WB - 0.5 * true_burger.thickness_m * R_WB.col(2);
-      out.patty_min_over_wall_m =
-          std::min(out.patty_min_over_wall_m, wall.HeightOver(p_bottom_W, 0.5 * true_burger.diameter_m));
-      for (int i = 0; i < d->ncon; ++i) {
-        const int g1 = d->contact[i].geom1, g2 = d->contact[i].geom2;
-        if (g1 != wall.geom_id && g2 != wall.geom_id) continue;
-        const int other = g1 == wall.geom_id ? g2 : g1;
-        out.blade_touched_wall |= other == layout.blade_geom_id;
-        out.patty_touched_wall |= model->geom_bodyid[other] == layout.burger_body_id;
+    Eigen::Vector3d p_WS, p_WB;
+    Eigen::Matrix3d R_WS, R_WB;
+    sim::ReadSitePose(d, layout, &p_WS, &R_WS);
+    sim::ReadBurgerPose(d, layout, &p_WB, &R_WB);
+    for (double sx : {-0.5, 0.5}) {
+      for (double sy : {-0.5, 0.5}) {
+        const Eigen::Vector3d corner_W =
+            p_WS + R_WS * Eigen::Vector3d(sx * layout.blade_length_m, sy * layout.blade_width_m, 0);
+        out.blade_min_over_wall_m = std::min(out.blade_min_over_wall_m, wall.HeightOver(corner_W, 0));
       }
     }
-    const sim::ContactState now = classifier.Classify(d, t);
-    window.Add(now, t);
-    bad.Add(now.bad, segment_at(t));
+    const Eigen::Vector3d p_bottom_W = p_WB - 0.5 * true_burger.thickness_m * R_WB.col(2);
+    out.patty_min_over_wall_m =
+        std::min(out.patty_min_over_wall_m, wall.HeightOver(p_bottom_W, 0.5 * true_burger.diameter_m));
+    for (int i = 0; i < d->ncon; ++i) {
+      const int g1 = d->contact[i].geom1, g2 = d->contact[i].geom2;
+      if (g1 != wall.geom_id && g2 != wall.geom_id) continue;
+      const int other = g1 == wall.geom_id ? g2 : g1;
+      out.blade_touched_wall |= other == layout.blade_geom_id;
+      out.patty_touched_wall |= model->geom_bodyid[other] == layout.burger_body_id;
+    }
+    return false;
   };
   if (options.on_segment_end) options.on_segment_end("start", model.get(), data.get());
-  // The plan, then the settle (more while the patty still moves).
-  const double end_s = trajectory.duration_s() + options.settle_s;
-  tracker.RunUntil(end_s, observe);
-  while (BurgerSpeed(model.get(), data.get(), layout) >= options.judge.max_speed_m_s &&
-         tracker.time_s() < end_s + options.settle_s) {
-    tracker.Step();
-    observe(data.get());
-  }
-
-  // Judge the patty as it is now.
-  sim::BurgerOnTray m;
-  m.speed_m_s = BurgerSpeed(model.get(), data.get(), layout);
-  mj_forward(model.get(), data.get());
-  observe(data.get());
-  sim::ReadBurgerPose(data.get(), layout, &m.p_WB, &m.R_WB);
-  const double t = tracker.time_s();
-  m.touches_tray = window.TouchedTray(t, options.contact_window_s);
-  m.touches_blade = window.TouchedBlade(t, options.contact_window_s);
-  out.verdict = sim::JudgeTransfer(m, R_WB_before.col(2), tray, spot_xy,
-                                   sim::JudgeGeometryOf(layout, true_burger), options.judge);
-  out.bad_contacts = bad.contacts();
-  if (!out.bad_contacts.empty()) sim::FailForCollision(sim::DescribeBadContact(out.bad_contacts.front()), &out.verdict);
+  const sim::JudgedTransfer judged = sim::TrackAndJudgeTransfer(
+      model.get(), data.get(), layout, trajectory, options.tracker, R_WB_before.col(2), tray, spot_xy,
+      sim::JudgeGeometryOf(layout, true_burger), options.judge, options.settle_s, options.contact_window_s,
+      after_step);
+  out.verdict = judged.verdict;
+  out.bad_contacts = judged.bad_contacts;
   out.judged = true;
-  out.p_WB_final = m.p_WB;
-  out.R_WB_final = m.R_WB;
-  out.set_down_error_W = m.p_WB - 0.5 * true_burger.thickness_m * m.R_WB.col(2) - out.spot_W;
-  out.tracking = tracker.Result();
+  out.p_WB_final = judged.at_end.p_WB;
+  out.R_WB_final = judged.at_end.R_WB;
+  out.set_down_error_W =
+      judged.at_end.p_WB - 0.5 * true_burger.thickness_m * judged.at_end.R_WB.col(2) - out.spot_W;
+  out.tracking = judged.tracking;
   out.status = FlipTrialResult::Status::kOk;
   out.message = out.tracking.message;
   return out;

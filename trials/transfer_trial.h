@@ -93,4 +93,10 @@ struct TransferTrialResult {
 /// failed plans are results, never crashes.
 TransferTrialResult RunTransferTrial(const std::string& model_path, const TransferTrialOptions& options);
 
+/// The low side wall a transfer's carry crosses (the geom wall_right of
+/// sim/models/kitchen.xml): its middle y and its top z, m, world, into
+/// `*request` (TransferRequest::wall_y_m, wall_top_z_m). False with a
+/// message when `model` has no such box of the world body.
+bool SideWallInto(const mjModel* model, TransferRequest* request, std::string* error);
+
 }  // namespace spatula::trials
