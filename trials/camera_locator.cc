@@ -9,53 +9,66 @@
 
 namespace spatula::trials {
 
+OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
+                           double top_face_height_m, const vision::SensorNoise& noise, int smoothing_kernel_px) {
+  OverheadLook look;
+  mj_forward(truth, truth_data);
+  sim::RenderResult frame = renderer->Render(truth, truth_data, sim::kOverheadCameraName);
+  if (!frame.ok()) {
+    look.message = frame.message;
+    return look;
+  }
+  vision::ApplySensorNoise(noise, &frame.image);
+  // The camera as calibrated: the believed world's, posed by its own
+  // kinematics (the camera is fixed in the kitchen). frame.camera is where
+  // the camera truly is, which the robot does not know.
+  const int camera_id = mj_name2id(believed, mjOBJ_CAMERA, sim::kOverheadCameraName);
+  if (camera_id < 0) {
+    look.message = std::string("the believed world has no camera '") + sim::kOverheadCameraName + "'";
+    return look;
+  }
+  sim::DataPtr calibration = sim::MakeData(believed);
+  mj_kinematics(believed, calibration.get());
+  mj_camlight(believed, calibration.get());
+  look.camera = sim::MakeCameraModel(believed, calibration.get(), camera_id, frame.image.width, frame.image.height);
+  vision::DetectorOptions detector;
+  detector.top_face_height_m = top_face_height_m;
+  // The believed top face is off the true one by the patty's thickness
+  // (12-18 mm against 15 believed), the grill's height (a few mm) and the
+  // camera's calibration (a few mm over the grill): at the detector's 5 mm
+  // a thick patty's own rim read as an occluder and hid it. The blade and
+  // arm, the occluders, are centimetres above a patty when in view.
+  detector.occlusion_margin_m = 0.012;
+  detector.smoothing_kernel_px = smoothing_kernel_px;
+  look.found = vision::DetectBurgers(frame.image, look.camera, detector);
+  look.message = look.found.message;
+  look.image = std::move(frame.image);
+  look.ok = true;
+  return look;
+}
+
 BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::SensorNoise& noise) {
   const std::string frames = frames_dir;
   return [frames, noise](const mjModel* truth, mjData* truth_data, const mjModel* believed,
                          const sim::KitchenLayout& believed_layout, Eigen::Vector3d* p_b, std::string* message) {
-    mj_forward(truth, truth_data);
     sim::RendererResult made = sim::Renderer::Create(truth);
     if (!made.renderer) {
       *message = made.message;
       return false;
     }
-    sim::RenderResult frame = made.renderer->Render(truth, truth_data, sim::kOverheadCameraName);
-    if (!frame.ok()) {
-      *message = frame.message;
-      return false;
-    }
-    vision::ApplySensorNoise(noise, &frame.image);
-    // The camera as calibrated: the believed world's, posed by its own
-    // kinematics (the camera is fixed in the kitchen). frame.camera is where
-    // the camera truly is, which the robot does not know.
-    const int camera_id = mj_name2id(believed, mjOBJ_CAMERA, sim::kOverheadCameraName);
-    if (camera_id < 0) {
-      *message = std::string("the believed world has no camera '") + sim::kOverheadCameraName + "'";
-      return false;
-    }
-    sim::DataPtr calibration = sim::MakeData(believed);
-    mj_kinematics(believed, calibration.get());
-    mj_camlight(believed, calibration.get());
-    const vision::CameraModel camera =
-        sim::MakeCameraModel(believed, calibration.get(), camera_id, frame.image.width, frame.image.height);
     const double thickness = sim::BurgerFromModel(believed).thickness_m;
-    vision::DetectorOptions detector;
-    detector.top_face_height_m = believed_layout.grill_height_m + thickness;
-    // The believed top face is off the true one by the patty's thickness
-    // (12-18 mm against 15 believed), the grill's height (a few mm) and the
-    // camera's calibration (a few mm over the grill): at the detector's 5 mm
-    // a thick patty's own rim read as an occluder and hid it. The blade and
-    // arm, the occluders, are centimetres above a patty when in view.
-    detector.occlusion_margin_m = 0.012;
-    const vision::DetectionResult found = vision::DetectBurgers(frame.image, camera, detector);
-    *message = found.message;
+    const OverheadLook look = LookFromAbove(made.renderer.get(), truth, truth_data, believed,
+                                            believed_layout.grill_height_m + thickness, noise);
+    *message = look.message;
+    if (!look.ok) return false;
     if (!frames.empty()) {
       std::string error;
       std::error_code ec;
       std::filesystem::create_directories(frames, ec);
-      sim::WritePng(frame.image, frames + "/overhead.png", &error);
-      sim::WritePng(vision::OverlayDetections(frame.image, camera, found, {}), frames + "/detection.png", &error);
+      sim::WritePng(look.image, frames + "/overhead.png", &error);
+      sim::WritePng(vision::OverlayDetections(look.image, look.camera, look.found, {}), frames + "/detection.png", &error);
     }
+    const vision::DetectionResult& found = look.found;
     if (found.burgers.size() != 1) {
       if (!found.burgers.empty()) *message = "expected one burger, found " + std::to_string(found.burgers.size());
       return false;

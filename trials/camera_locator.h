@@ -3,9 +3,33 @@
 #include <string>
 
 #include "trials/flip_trial.h"
+#include "vision/burger_detector.h"
+#include "vision/camera_model.h"
+#include "vision/image.h"
 #include "vision/sensor_noise.h"
 
+namespace spatula::sim {
+class Renderer;
+}
+
 namespace spatula::trials {
+
+/// One look of the overhead camera.
+struct OverheadLook {
+  bool ok = false;              ///< rendered and detected (found may be empty)
+  std::string message;          ///< why not, or the detector's message
+  vision::Image image;          ///< the noisy frame the detector saw
+  vision::CameraModel camera;   ///< the calibrated camera it was read with
+  vision::DetectionResult found;
+};
+
+/// Renders the overhead camera of the true world (`truth`, `truth_data`:
+/// where it truly is) with `renderer` (made for `truth`), adds the sensor's
+/// `noise`, and finds the patties with the calibrated camera (the believed
+/// world's) on the plane of a patty's top face at `top_face_height_m`
+/// (world z); `smoothing_kernel_px` as vision::DetectorOptions.
+OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
+                           double top_face_height_m, const vision::SensorNoise& noise, int smoothing_kernel_px = 1);
 
 /// The camera in the loop: renders the overhead camera of the true world
 /// (where it truly is), adds the sensor's `noise`, and detects the burger

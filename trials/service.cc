@@ -16,6 +16,7 @@
 #include "sim/renderer.h"
 #include "sim/service_kitchen.h"
 #include "planner/sequence_planner.h"
+#include "trials/camera_locator.h"
 #include "trials/collocation_planner.h"
 #include "trials/planner_world.h"
 #include "trials/service_scheduler.h"
@@ -437,30 +438,16 @@ class Shift {
   // The overhead camera: every patty on the grill, matched to the tickets
   // by where it was last seen (a new one: where its ticket says).
   void Look() {
-    mj_forward(model_.get(), data_.get());
-    sim::RenderResult frame = renderer_->Render(model_.get(), data_.get(), sim::kOverheadCameraName);
-    if (!frame.ok()) {
-      last_look_message_ = frame.message;
-      return;
-    }
     vision::SensorNoise noise = o_.camera_noise;
     noise.seed = o_.seed * 1000003 + ++looks_;
-    vision::ApplySensorNoise(noise, &frame.image);
-    const int camera_id = mj_name2id(believed_.get(), mjOBJ_CAMERA, sim::kOverheadCameraName);
-    sim::DataPtr calibration = sim::MakeData(believed_.get());
-    mj_kinematics(believed_.get(), calibration.get());
-    mj_camlight(believed_.get(), calibration.get());
-    const vision::CameraModel camera =
-        sim::MakeCameraModel(believed_.get(), calibration.get(), camera_id, frame.image.width, frame.image.height);
-    const double thickness = belief_.burger_thickness_m;
-    vision::DetectorOptions detector;
-    detector.top_face_height_m = belief_.grill_height_m + thickness;
-    detector.occlusion_margin_m = 0.012;  // as trials/camera_locator.cc, for the same reason
     // The robot must find flipped patties too, whose seared face is told
-    // from the side band by a narrow margin of saturation (vision/).
-    detector.smoothing_kernel_px = 3;
-    const vision::DetectionResult found = vision::DetectBurgers(frame.image, camera, detector);
-    last_look_message_ = found.message;
+    // from the side band by a narrow margin of saturation (vision/): 3 px of
+    // smoothing.
+    const OverheadLook look = LookFromAbove(renderer_.get(), model_.get(), data_.get(), believed_.get(),
+                                            belief_.grill_height_m + belief_.burger_thickness_m, noise, 3);
+    last_look_message_ = look.message;
+    if (!look.ok) return;
+    const vision::DetectionResult& found = look.found;
     // Patties over the grill only (the tray's are not the robot's business).
     const planner::PlannerWorld& w = planner_->world();
     std::vector<const vision::BurgerDetection*> seen;
