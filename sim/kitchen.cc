@@ -46,6 +46,16 @@ BurgerSpec BurgerFromModel(const mjModel* m) {
   return b;
 }
 
+void SetBurgerNumerics(mjModel* m, const BurgerSpec& burger) {
+  auto set = [m](const char* name, double value) {
+    const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+    if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = value;
+  };
+  set("burger_diameter", burger.diameter_m);
+  set("burger_thickness", burger.thickness_m);
+  set("burger_mass", burger.mass_kg);
+}
+
 void BurgerRangeOnGrill(const KitchenLayout& layout, double burger_radius_m, Eigen::Vector2d* x_m,
                         Eigen::Vector2d* y_m) {
   SPATULA_DEMAND(x_m != nullptr && y_m != nullptr);

@@ -72,6 +72,9 @@ struct BurgerSpec {
   double mass_kg = 0.11;
 };
 BurgerSpec BurgerFromModel(const mjModel* model);
+/// Writes `burger` into the model's burger_* numerics (those it has), so
+/// that BurgerFromModel, and the judges with it, read it back.
+void SetBurgerNumerics(mjModel* model, const BurgerSpec& burger);
 
 /// Where the centre of a burger of radius `burger_radius_m` may lie so that
 /// all of it is on the grill's top face with its rim at least

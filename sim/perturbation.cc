@@ -13,11 +13,6 @@
 namespace spatula::sim {
 namespace {
 
-void SetNumeric(mjModel* m, const char* name, double value) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
-  if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = value;
-}
-
 // The patty is a core cylinder of radius R - t/2 and half-height t/2, ringed
 // by capsules of radius t/2 on that circle, with visual marks just inside its
 // faces: scale the circle and the thickness to the drawn diameter and
@@ -60,13 +55,14 @@ bool RescaleBurger(mjModel* m, const KitchenLayout& layout, const WorldPerturbat
         return false;
       }
     }
-    SetNumeric(m, "burger_diameter", d);
-    SetNumeric(m, "burger_thickness", t);
   }
-  if (!std::isnan(p.burger_mass_kg)) {
-    m->body_mass[b] = p.burger_mass_kg;
-    SetNumeric(m, "burger_mass", p.burger_mass_kg);
-  }
+  if (!std::isnan(p.burger_mass_kg)) m->body_mass[b] = p.burger_mass_kg;
+  // The numerics the judges read: the patty as it now is.
+  BurgerSpec now = nominal;
+  now.diameter_m = d;
+  now.thickness_m = t;
+  if (!std::isnan(p.burger_mass_kg)) now.mass_kg = p.burger_mass_kg;
+  SetBurgerNumerics(m, now);
   if (!std::isnan(p.burger_mass_kg) || !std::isnan(p.burger_diameter_m) || !std::isnan(p.burger_thickness_m)) {
     const double r = 0.5 * d, mass = m->body_mass[b];
     m->body_inertia[3 * b + 0] = m->body_inertia[3 * b + 1] = mass * (3 * r * r + t * t) / 12.0;

@@ -114,17 +114,6 @@ std::string Label(ServiceTaskKind kind, int burger) {
   return fmt::format("{} b{}", ServiceTaskKindName(kind), burger + 1);
 }
 
-// Sets the model's burger_* numerics (what the judges take for the patty).
-void SetBurgerNumerics(mjModel* m, const sim::BurgerSpec& spec) {
-  auto set = [m](const char* name, double v) {
-    const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
-    if (id >= 0 && m->numeric_size[id] >= 1) m->numeric_data[m->numeric_adr[id]] = v;
-  };
-  set("burger_diameter", spec.diameter_m);
-  set("burger_thickness", spec.thickness_m);
-  set("burger_mass", spec.mass_kg);
-}
-
 // Two nodes at q, at rest, holding u: the arm parked.
 NodeTrajectory HoldAt(const JointVec<double>& q, const JointVec<double>& u, double T) {
   NodeTrajectory t;
@@ -251,14 +240,14 @@ class Shift {
       draw.burger_mass_kg = o_.burgers[k].mass_kg;
       draw.burger_diameter_m = o_.burgers[k].diameter_m;
       draw.burger_thickness_m = o_.world.burger_thickness_m;
-      SetBurgerNumerics(model_.get(), nominal);  // each patty rescaled from the nominal one
+      sim::SetBurgerNumerics(model_.get(), nominal);  // each patty rescaled from the nominal one
       if (!sim::ApplyWorldPerturbation(model_.get(), p.layout, draw, error)) return false;
       p.spec = sim::BurgerFromModel(model_.get());
       p.true_location_W = o_.burgers[k].location_W;
       p.true_location_W.head<2>() += o_.burgers[k].placement_offset_W;
       p.true_location_W.z() = layout_.grill_height_m;
     }
-    SetBurgerNumerics(model_.get(), nominal);
+    sim::SetBurgerNumerics(model_.get(), nominal);
     robot_body_.assign(model_->nbody, false);
     for (int b = 1; b < model_->nbody; ++b) {
       const char* name = mj_id2name(model_.get(), mjOBJ_BODY, b);
@@ -798,7 +787,7 @@ class Shift {
     sim::JointTrajectory trajectory;
     for (const PlannedMotionSegment& s : motion.segments) trajectory.Append(s.name, s.trajectory);
     Patty& patty = patties_[scheduled.burger];
-    SetBurgerNumerics(model_.get(), patty.spec);  // the judges see this patty
+    sim::SetBurgerNumerics(model_.get(), patty.spec);  // the judges see this patty
     active_ = scheduled.burger;
     task_ = &task;
     seen_collisions_.clear();
