@@ -65,6 +65,9 @@ inline constexpr Quantity kScoopPitchRad{"scoop_pitch_rad", "rad", 0.05, 1.2};
 inline constexpr Quantity kScoopMaxDurationS{"scoop_max_duration_s", "s", 0.25, 2.0};
 inline constexpr Quantity kScoopApproachM{"scoop_approach_m", "m", 0.0, 0.05};
 inline constexpr Quantity kScoopPressM{"scoop_press_m", "m", 0.0, 0.005};
+/// Yaw of the scoop's approach off world +x: the flip's blade-direction bound
+/// (Constraint 14, its x component >= 0.6) leaves room up to about 0.9 rad.
+inline constexpr Quantity kApproachYawRad{"approach_yaw_rad", "rad", -0.6, 0.6};
 /// Share of the flip's nodes that keep the cone (Constraint 14: 0.6).
 inline constexpr Quantity kFlipContactFraction{"flip_contact_fraction", "", 0.3, 1.0};
 /// Cap on the blade's height above the grill in the flip; an infinite cap

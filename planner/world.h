@@ -139,6 +139,12 @@ struct PlannerOptions {
   /// none of location 1's ten at 1.5 mm; the default is therefore 2 mm (0:
   /// the paper's scoop at the told height).
   double scoop_press_m = 0.002;
+  /// The scoop's approach direction, rad: the yaw about world z of the
+  /// blade's x axis as it goes to, scoops and lifts the patty (0, the
+  /// default, is the paper's: the blade comes in along world +x). The scoop
+  /// path, its bounds and the lifted pose turn with it. The grill service
+  /// turns it so that the blade's footprint clears a neighbouring patty.
+  double approach_yaw_rad = 0.0;
   double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;

@@ -1,5 +1,7 @@
 #include "planner/behaviors/behavior_common.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "planner/constraints.h"
@@ -77,5 +79,12 @@ void AddEndPose(const SitePoseTarget& goal, const std::string& constraint, Segme
 Eigen::Matrix3d PitchRotation(double o_y) {
   return Eigen::AngleAxisd(o_y, Eigen::Vector3d::UnitY()).toRotationMatrix();
 }
+
+Eigen::Matrix3d YawPitchRotation(double yaw_rad, double o_y) {
+  if (yaw_rad == 0) return PitchRotation(o_y);
+  return Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * PitchRotation(o_y);
+}
+
+Eigen::Vector2d ApproachDirection(double yaw_rad) { return Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad)); }
 
 }  // namespace spatula::planner::internal

@@ -48,5 +48,11 @@ void AddSiteCorridor(const PlannerWorld& world, const std::string& name, const J
 
 /// Rotation about world y (the paper's pitch o_y).
 Eigen::Matrix3d PitchRotation(double o_y);
+/// The blade yawed by `yaw_rad` about world z, then pitched by o_y about its
+/// own y axis: Rz(yaw) Ry(o_y). At yaw 0 it is PitchRotation(o_y), exactly.
+Eigen::Matrix3d YawPitchRotation(double yaw_rad, double o_y);
+/// The scoop's approach direction in the grill plane (world x, y) for
+/// PlannerOptions::approach_yaw_rad: (cos, sin); exactly (1, 0) at 0.
+Eigen::Vector2d ApproachDirection(double yaw_rad);
 
 }  // namespace spatula::planner::internal

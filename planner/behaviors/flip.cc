@@ -88,7 +88,8 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   const double top = std::min(0.35, options.flip_max_height_m - 0.02);
   goal.p_WS.z() = std::clamp(p_WS.z(), h_g + std::min(0.15, top), h_g + top);
   const Vec3<double> o = EulerZYXFromRotation<double>(R_WS);
-  goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, 0.0));
+  // Yawed as the approach was (PlannerOptions::approach_yaw_rad).
+  goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, options.approach_yaw_rad));
   internal::GuessTowardPose(world, goal, q_rolled, start, -1, &problem);
   return problem;
 }

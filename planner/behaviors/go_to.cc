@@ -28,16 +28,22 @@ BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptio
   const double z_blade = t.grill_height_m + 0.5 * world.blade_thickness_m;
   const double half_l = 0.5 * world.blade_length_m;
   const double oy = options.scoop_pitch_rad;
-  // Constraint 10 / 11: tip at the burger's edge, p_b.x - d/2, less the
-  // approach gap (PlannerOptions::scoop_approach_m).
-  t.scoop_ready.p_WS = Eigen::Vector3d(p_b.x() - 0.5 * burger.diameter_m - options.scoop_approach_m - half_l * std::cos(oy),
-                                       p_b.y(), z_blade + half_l * std::sin(oy));
-  t.scoop_ready.R_WS = internal::PitchRotation(oy);
+  // The approach direction u (the blade's x axis in the grill plane):
+  // world +x unless PlannerOptions::approach_yaw_rad turns it.
+  const double yaw = options.approach_yaw_rad;
+  const Eigen::Vector2d u = internal::ApproachDirection(yaw);
+  // Constraint 10 / 11: tip at the burger's edge, d/2 back from p_b along u,
+  // less the approach gap (PlannerOptions::scoop_approach_m).
+  const Eigen::Vector2d ready_xy = p_b.head<2>() - u * (0.5 * burger.diameter_m) - u * options.scoop_approach_m -
+                                   u * (half_l * std::cos(oy));
+  t.scoop_ready.p_WS = Eigen::Vector3d(ready_xy.x(), ready_xy.y(), z_blade + half_l * std::sin(oy));
+  t.scoop_ready.R_WS = internal::YawPitchRotation(yaw, oy);
   t.under_burger.p_WS = Eigen::Vector3d(p_b.x(), p_b.y(), z_blade);
-  t.under_burger.R_WS = Eigen::Matrix3d::Identity();
+  t.under_burger.R_WS = internal::YawPitchRotation(yaw, 0.0);
   // Constraint 13: 2 cm forward, 5 cm up, pitched back by 0.05 rad.
-  t.lifted.p_WS = Eigen::Vector3d(p_b.x() + 0.02, p_b.y(), z_blade + 0.05);
-  t.lifted.R_WS = internal::PitchRotation(-0.05);
+  const Eigen::Vector2d lifted_xy = p_b.head<2>() + 0.02 * u;
+  t.lifted.p_WS = Eigen::Vector3d(lifted_xy.x(), lifted_xy.y(), z_blade + 0.05);
+  t.lifted.R_WS = internal::YawPitchRotation(yaw, -0.05);
   return t;
 }
 

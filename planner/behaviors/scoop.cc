@@ -8,9 +8,12 @@
 namespace spatula::planner {
 namespace {
 
-// The path a straight, steady scoop follows: the blade centre's x advances
-// along a smoothstep ramp from the scoop-ready pose (x0) to under the burger
-// (x1), and the pitch falls with that progress, piecewise linear in x: from
+// The path a straight, steady scoop follows: the blade centre's progress x
+// along the approach direction u (PlannerOptions::approach_yaw_rad; world +x
+// by default, where x is the world x) advances along a smoothstep ramp from
+// the scoop-ready pose (x0) to under the burger (x1), while its offset
+// across u stays the burger's; and the pitch falls with that progress,
+// piecewise linear in x: from
 // o*_y at the scoop-ready pose to scoop_contact_pitch_rad where the tip
 // reaches the burger's edge (after the approach gap), then to 0 under the
 // burger. With no gap it is the single line from o*_y to 0.
@@ -18,7 +21,10 @@ struct ScoopPath {
   struct Line {
     double a, b;  // pitch = a + b x
   };
-  double x0 = 0, x1 = 0;  // blade centre x, m, world
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX();  // approach direction, world (x, y)
+  double yaw = 0;         // its angle, rad
+  double across = 0;      // the burger's offset across u, m: n . p_b with n = (-u_y, u_x)
+  double x0 = 0, x1 = 0;  // blade centre progress along u, m
   double pitch0 = 0;      // o*_y, rad
   double pitch_c = 0;     // the pitch as the tip meets the burger's edge, rad
   double x_c = 0;         // the blade centre's x there, m
@@ -40,17 +46,23 @@ struct ScoopPath {
     const Line l = LineAt(x);
     return l.a + l.b * x;
   }
+  // The world (x, y) at progress x along u, on the burger's line.
+  Eigen::Vector2d PointAt(double x) const { return x * u + across * Eigen::Vector2d(-u.y(), u.x()); }
 };
 
 ScoopPath MakeScoopPath(const PlannerWorld& world, const PlannerOptions& options, const BurgerParams& burger,
                         const Eigen::Vector3d& p_b, const BurgerTargets& targets) {
   ScoopPath path;
-  path.x0 = targets.scoop_ready.p_WS.x();
-  path.x1 = targets.under_burger.p_WS.x();
+  path.yaw = options.approach_yaw_rad;
+  path.u = internal::ApproachDirection(path.yaw);
+  const Eigen::Vector2d n(-path.u.y(), path.u.x());
+  path.across = n.dot(p_b.head<2>());
+  path.x0 = path.u.dot(targets.scoop_ready.p_WS.head<2>());
+  path.x1 = path.u.dot(targets.under_burger.p_WS.head<2>());
   path.pitch0 = options.scoop_pitch_rad;
   const double half_l = 0.5 * world.blade_length_m;
   path.pitch_c = std::isnan(options.scoop_contact_pitch_rad) ? path.pitch0 : options.scoop_contact_pitch_rad;
-  path.x_c = p_b.x() - 0.5 * burger.diameter_m - half_l * std::cos(path.pitch_c);
+  path.x_c = path.u.dot(p_b.head<2>()) - 0.5 * burger.diameter_m - half_l * std::cos(path.pitch_c);
   constexpr double kMinApproachM = 1e-3;
   path.two_pieces = path.x_c - path.x0 > kMinApproachM && path.x1 - path.x_c > kMinApproachM;
   return path;
@@ -71,45 +83,51 @@ void AddTipOnGrill(const PlannerWorld& world, double grill_height_m, double tip_
 }
 
 // A straight, steady scoop that leads with the tip (Constraint 1 bounds,
-// our choice): no roll, no yaw, no sideways drift; the blade centre
+// our choice): no roll, no yaw off the approach, no sideways drift; the blade centre
 // advances along the path's ramp (within 1 cm), and the pitch follows the
 // path's schedule.
 // Left free, the torque-optimal scoop winds up 26 cm behind the burger, or
 // flattens first and then rushes in, and meets the burger flat at 0.5-1.3
 // m/s, which shoves it along the grill instead of sliding under it (seen in
 // simulation).
-void AddStraightSteadyScoop(const ScoopPath& path, const Eigen::Vector3d& p_b, SegmentSpec* spec) {
+void AddStraightSteadyScoop(const ScoopPath& path, SegmentSpec* spec) {
   const int last = spec->num_nodes - 1;
   constexpr double kRollYawTolRad = 0.02, kSidewaysTolM = 0.003, kProgressTolM = 0.01;
   constexpr double kPitchTolRad = 0.03;
   for (int i = 1; i < last; ++i) {
     const double f = static_cast<double>(i) / last;
     const double x = path.XAt(f);
-    spec->constraints.push_back(SitePositionBox(
-        "scoop progress (Constraint 1)", {i},
-        Eigen::Vector3d(x - kProgressTolM, p_b.y() - kSidewaysTolM, -1e3),
-        Eigen::Vector3d(x + kProgressTolM, p_b.y() + kSidewaysTolM, 1e3)));
+    // The blade centre's progress along u, its offset across u, and its
+    // height (left free): at yaw 0 the world x, y and z.
+    const Eigen::Vector2d u = path.u;
+    spec->constraints.push_back(MakeNodeConstraint(
+        "scoop progress (Constraint 1)", {i}, Eigen::Vector3d(x - kProgressTolM, path.across - kSidewaysTolM, -1e3),
+        Eigen::Vector3d(x + kProgressTolM, path.across + kSidewaysTolM, 1e3), [u](const auto& in, auto* out) {
+          out[0] = u.x() * in.site.p_WS[0] + u.y() * in.site.p_WS[1];
+          out[1] = -u.y() * in.site.p_WS[0] + u.x() * in.site.p_WS[1];
+          out[2] = in.site.p_WS[2];
+        }));
     // o_y - (a + b p_x) in a band, the line of the piece this node's ramp
     // point lies on: the tip leads all the way in, and the pitch follows
     // the blade's actual progress.
     const ScoopPath::Line l = path.LineAt(x);
     spec->constraints.push_back(MakeNodeConstraint(
         "scoop pitch follows progress (Constraint 1)", {i}, Eigen::VectorXd::Constant(1, -kPitchTolRad),
-        Eigen::VectorXd::Constant(1, kPitchTolRad), [l](const auto& in, auto* out) {
+        Eigen::VectorXd::Constant(1, kPitchTolRad), [l, u](const auto& in, auto* out) {
           using T = std::decay_t<decltype(out[0])>;
           const Vec3<T> o = EulerZYXFromRotation<T>(in.site.R_WS);
-          out[0] = o[1] - (l.a + l.b * in.site.p_WS[0]);
+          out[0] = o[1] - (l.a + l.b * (u.x() * in.site.p_WS[0] + u.y() * in.site.p_WS[1]));
         }));
   }
   spec->constraints.push_back(SiteEulerBox("scoop orientation (Constraint 1)", NodeRange(1, last - 1),
-                                           Eigen::Vector3d(-kRollYawTolRad, -0.05, -kRollYawTolRad),
-                                           Eigen::Vector3d(kRollYawTolRad, path.pitch0 + 0.05, kRollYawTolRad)));
+                                           Eigen::Vector3d(-kRollYawTolRad, -0.05, path.yaw - kRollYawTolRad),
+                                           Eigen::Vector3d(kRollYawTolRad, path.pitch0 + 0.05, path.yaw + kRollYawTolRad)));
 }
 
 // Guess: IK along the straight tip-on-grill path (the tip at `tip_height`),
 // then a Bezier through it of duration T. Fills problem->q_goal and guess,
 // or the message.
-bool GuessAlongPath(const PlannerWorld& world, const ScoopPath& path, const Eigen::Vector3d& p_b, double tip_height,
+bool GuessAlongPath(const PlannerWorld& world, const ScoopPath& path, double tip_height,
                     const SitePoseTarget& goal, const SegmentStart& start, double T, SegmentProblem* problem) {
   const IkResult end = SolveInverseKinematics(world.robot, goal, start.q);
   if (!end.success) {
@@ -127,8 +145,9 @@ bool GuessAlongPath(const PlannerWorld& world, const ScoopPath& path, const Eige
     const double x = path.XAt(f);
     const double pitch = path.PitchAt(x);
     SitePoseTarget w;
-    w.R_WS = internal::PitchRotation(pitch);
-    w.p_WS = Eigen::Vector3d(x, p_b.y(), tip_height + half_l * std::sin(pitch));
+    w.R_WS = internal::YawPitchRotation(path.yaw, pitch);
+    const Eigen::Vector2d xy = path.PointAt(x);
+    w.p_WS = Eigen::Vector3d(xy.x(), xy.y(), tip_height + half_l * std::sin(pitch));
     const IkResult ik = SolveInverseKinematics(world.robot, w, seed);
     if (!ik.success) {
       problem->message = std::string(kScoop) + ": scoop path " + ik.message;
@@ -163,10 +182,10 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
   AddTipOnGrill(world, targets.grill_height_m, tip_height, &spec);
   // The blade goes straight in, tip first, at a steady pace.
   const ScoopPath path = MakeScoopPath(world, options, burger, p_b, targets);
-  AddStraightSteadyScoop(path, p_b, &spec);
+  AddStraightSteadyScoop(path, &spec);
   // The guess follows that path.
   const double T = 0.5 * (kMinDurationS + max_duration_s);
-  problem.ok = GuessAlongPath(world, path, p_b, tip_height, goal, start, T, &problem);
+  problem.ok = GuessAlongPath(world, path, tip_height, goal, start, T, &problem);
   return problem;
 }
 

@@ -229,5 +229,50 @@ TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
 
 INSTANTIATE_TEST_SUITE_P(TableOne, PlanVerificationTest, ::testing::Range(0, 10));
 
+// A turned approach (PlannerOptions::approach_yaw_rad): the blade goes to,
+// scoops and lifts along the turned direction, checked on MuJoCo's site
+// kinematics. Yaw +-0.3 rad at Table I's second location (the grill
+// service's b2, whose straight approach brushes a neighbour).
+class YawedApproachTest : public PlanVerificationTest {};
+
+TEST_P(YawedApproachTest, TheScoopRunsAlongTheTurnedDirection) {
+  const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+  const PlannerWorld& world = kitchen_.world;
+  PlannerOptions options;
+  options.approach_yaw_rad = GetParam() == 0 ? 0.3 : -0.3;
+  const double yaw = options.approach_yaw_rad;
+  const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), n(-u.y(), u.x());
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, kitchen_.burger, p_b);
+  // The scoop-ready blade centre is back from p_b along u, on its line.
+  const Eigen::Vector2d back = targets.scoop_ready.p_WS.head<2>() - p_b.head<2>();
+  EXPECT_NEAR(n.dot(back), 0, 1e-12);
+  EXPECT_LT(u.dot(back), -0.5 * kitchen_.burger.diameter_m);
+  const Plan plan = PlanPickupAndFlip(world, options, kitchen_.burger, p_b,
+                                      SegmentStart{world.q_home, JointVec<double>::Zero()});
+  ASSERT_TRUE(plan.success) << plan.message;
+  ExpectPose(plan.segments[0].result.trajectory, targets.scoop_ready, "go_to end, turned");
+  ExpectPose(plan.segments[1].result.trajectory, targets.under_burger, "scoop end, turned");
+  ExpectPose(plan.segments[2].result.trajectory, targets.lifted, "pickup end, turned");
+  // Every scoop node: the blade centre on the line through p_b along u
+  // (3 mm, the planner's band, and the solver's tolerance), its x axis
+  // pointing along u (0.02 rad), and it advances along u.
+  const NodeTrajectory& scoop = plan.segments[1].result.trajectory;
+  double last_along = -1e9;
+  for (int i = 0; i < scoop.num_nodes(); ++i) {
+    SetState(scoop, i);
+    mj_kinematics(model_, data_.get());
+    const mjtNum* p = data_->site_xpos + 3 * kitchen_.layout.site_id;
+    const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
+    const Eigen::Vector2d d(p[0] - p_b.x(), p[1] - p_b.y());
+    EXPECT_LE(std::abs(n.dot(d)), 0.003 + 1e-5) << "node " << i;
+    const Eigen::Vector2d x_axis(R[0], R[3]);  // the blade's x axis, world (x, y)
+    EXPECT_LE(std::abs(std::atan2(x_axis.y(), x_axis.x()) - yaw), 0.02 + 1e-5) << "node " << i;
+    EXPECT_GE(u.dot(d), last_along - 0.02) << "node " << i;  // the ramp's 1 cm band either side
+    last_along = u.dot(d);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TurnedEitherWay, YawedApproachTest, ::testing::Range(0, 2));
+
 }  // namespace
 }  // namespace spatula::planner
