@@ -72,6 +72,7 @@ CollocationPlanner::CollocationPlanner(planner::PlannerWorld world, planner::Pla
 planner::PlannerOptions CollocationPlanner::OptionsFor(const FlipRequest& request) const {
   planner::PlannerOptions o = options_;
   o.flip_aim_offset_W = options_.flip_aim_offset_W + request.aim_offset_W;
+  o.approach_yaw_rad = options_.approach_yaw_rad + request.approach_yaw_rad;
   return o;
 }
 
@@ -129,7 +130,10 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
                   " must be in (0, 1]";
     return out;
   }
-  if (!options_.IsValid(&error)) {
+  // The go_to, scoop and pickup approach as the request turns them.
+  planner::PlannerOptions approach = options_;
+  approach.approach_yaw_rad = options_.approach_yaw_rad + request.approach_yaw_rad;
+  if (!approach.IsValid(&error)) {
     out.message = "planner options: " + error;
     return out;
   }
@@ -175,7 +179,7 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
     };
   };
   const std::string carry1 = std::string(kCarry) + "1", carry2 = std::string(kCarry) + "2";
-  std::vector<planner::SegmentBuilder> builders = planner::PickupBuilders(world_, options_, burger_, p_b);
+  std::vector<planner::SegmentBuilder> builders = planner::PickupBuilders(world_, approach, burger_, p_b);
   builders.push_back(translate(carry1.c_str(), over_wall));
   builders.push_back(translate(carry2.c_str(), over_spot));
   builders.push_back(translate(kSetDown, set_down));

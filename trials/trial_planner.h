@@ -63,6 +63,10 @@ struct FlipRequest {
   /// zero (where it lay), or a spot clear of other patties. The landing
   /// aim's forward model measures its misses from there.
   Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();
+  /// The scoop's approach direction off world +x, rad
+  /// (planner::PlannerOptions::approach_yaw_rad, added to the planner's own):
+  /// zero, or turned to clear a neighbouring patty.
+  double approach_yaw_rad = 0;
 };
 
 /// What a translate (a carry on the flat blade) is planned for.
@@ -98,6 +102,8 @@ struct TransferRequest {
   /// to make up for the withdraw dragging it back (CollocationPlanner says
   /// what was measured).
   double set_down_lead_m = std::numeric_limits<double>::quiet_NaN();
+  /// The scoop's approach direction off world +x, rad (FlipRequest's).
+  double approach_yaw_rad = 0;
 };
 
 /// The planner a trial uses, behind a small interface so that another one
