@@ -68,6 +68,8 @@ inline constexpr Quantity kScoopPressM{"scoop_press_m", "m", 0.0, 0.005};
 /// Yaw of the scoop's approach off world +x: the flip's blade-direction bound
 /// (Constraint 14, its x component >= 0.6) leaves room up to about 0.9 rad.
 inline constexpr Quantity kApproachYawRad{"approach_yaw_rad", "rad", -0.6, 0.6};
+/// go_to's descent band across the approach line (infinite: none).
+inline constexpr Quantity kApproachLineBandM{"approach_line_band_m", "m", 0.001, 0.1};
 /// Share of the flip's nodes that keep the cone (Constraint 14: 0.6).
 inline constexpr Quantity kFlipContactFraction{"flip_contact_fraction", "", 0.3, 1.0};
 /// Cap on the blade's height above the grill in the flip; an infinite cap

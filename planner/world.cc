@@ -50,6 +50,8 @@ bool PlannerOptions::IsValid(std::string* error) const {
       CheckInRange(kScoopMaxDurationS, scoop_max_duration_s, &range) &&
       CheckInRange(kScoopApproachM, scoop_approach_m, &range) && CheckInRange(kScoopPressM, scoop_press_m, &range) &&
       CheckInRange(kApproachYawRad, approach_yaw_rad, &range) &&
+      (approach_line_band_m == std::numeric_limits<double>::infinity() ||
+       CheckInRange(kApproachLineBandM, approach_line_band_m, &range)) &&
       CheckInRange(kFlipContactFraction, flip_contact_fraction, &range);
   const bool capped = flip_max_height_m != std::numeric_limits<double>::infinity();
   if (!in_ranges) {

@@ -145,6 +145,15 @@ struct PlannerOptions {
   /// path, its bounds and the lifted pose turn with it. The grill service
   /// turns it so that the blade's footprint clears a neighbouring patty.
   double approach_yaw_rad = 0.0;
+  /// In go_to's descent (the last quarter of its nodes, when the blade comes
+  /// down onto the grill) the blade centre stays within this distance of the
+  /// approach line through the scoop-ready pose, across it, m, and its yaw
+  /// within 0.02 rad of the approach's; infinity (the default): free. The
+  /// grill service sets it: from home the blade came down along its own
+  /// path, 14 mm to the side of the approach line and 0.02 rad short of its
+  /// yaw 0.1 s before the end, and touched the neighbour the turned approach
+  /// was meant to clear.
+  double approach_line_band_m = std::numeric_limits<double>::infinity();
   double scoop_contact_pitch_rad = std::numeric_limits<double>::quiet_NaN();
   /// Fraction of the flip's nodes that keep the cone (Constraint 14: 0.6).
   double flip_contact_fraction = 0.6;

@@ -1,6 +1,9 @@
 // Go to burger (Section II-D2, Constraint 10): from the start configuration to
 // the scoop-ready pose, blade pitched by o*_y with its tip at the burger's edge.
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "planner/behaviors/behavior_common.h"
 #include "planner/constraints.h"
@@ -79,6 +82,25 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
   // the robot's base before going out (issue review of the Table I plans).
   internal::AddSiteCorridor(world, "go_to corridor (Constraint 1)", start.q, goal.p_WS, kCorridorM, kCorridorUpM,
                             &spec);
+  // Down along the approach line (PlannerOptions::approach_line_band_m): in
+  // the descent the blade centre keeps to the line through the scoop-ready
+  // pose along u, and the blade to the approach's yaw, so that the blade
+  // sweeps no wider than the footprint the scoop itself makes.
+  if (std::isfinite(options.approach_line_band_m)) {
+    const Eigen::Vector2d u = internal::ApproachDirection(options.approach_yaw_rad);
+    const Eigen::Vector2d n(-u.y(), u.x());
+    const double across = n.dot(goal.p_WS.head<2>());
+    const std::vector<int> descent = NodeRange(last - descent_nodes + 1, last - 1);
+    spec.constraints.push_back(MakeNodeConstraint(
+        "go_to descends along the approach line", descent,
+        Eigen::VectorXd::Constant(1, across - options.approach_line_band_m),
+        Eigen::VectorXd::Constant(1, across + options.approach_line_band_m),
+        [n](const auto& in, auto* out) { out[0] = n.x() * in.site.p_WS[0] + n.y() * in.site.p_WS[1]; }));
+    constexpr double kYawBandRad = 0.02, kInf = std::numeric_limits<double>::infinity();
+    spec.constraints.push_back(SiteEulerBox("go_to descends at the approach's yaw", descent,
+                                            Eigen::Vector3d(-kInf, -kInf, options.approach_yaw_rad - kYawBandRad),
+                                            Eigen::Vector3d(kInf, kInf, options.approach_yaw_rad + kYawBandRad)));
+  }
   internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
   return problem;
 }

@@ -47,7 +47,9 @@ TEST(NaturalMotionTest, DirectLowAndQuickAtRandomGrillLocations) {
         EXPECT_LE(s.WristExcessRad(), 0.0) << s.wrist_path_rad << " rad for a net " << s.wrist_net_rad;
         EXPECT_LE(s.BladeExcessM(), 0.0) << s.blade_path_m << " m for a line of " << s.blade_straight_m;
       }
-      if (s.name == kFlip) EXPECT_LE(s.blade_max_z_m - p_b.z(), options.flip_max_height_m + 0.005);
+      if (s.name == kFlip) {
+        EXPECT_LE(s.blade_max_z_m - p_b.z(), options.flip_max_height_m + 0.005);
+      }
     }
     EXPECT_LE(m.total_s, 3.6);
   }

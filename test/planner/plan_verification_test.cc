@@ -240,6 +240,7 @@ TEST_P(YawedApproachTest, TheScoopRunsAlongTheTurnedDirection) {
   const PlannerWorld& world = kitchen_.world;
   PlannerOptions options;
   options.approach_yaw_rad = GetParam() == 0 ? 0.3 : -0.3;
+  options.approach_line_band_m = 0.005;  // as the grill service plans
   const double yaw = options.approach_yaw_rad;
   const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), n(-u.y(), u.x());
   const BurgerTargets targets = ComputeBurgerTargets(world, options, kitchen_.burger, p_b);
@@ -253,6 +254,20 @@ TEST_P(YawedApproachTest, TheScoopRunsAlongTheTurnedDirection) {
   ExpectPose(plan.segments[0].result.trajectory, targets.scoop_ready, "go_to end, turned");
   ExpectPose(plan.segments[1].result.trajectory, targets.under_burger, "scoop end, turned");
   ExpectPose(plan.segments[2].result.trajectory, targets.lifted, "pickup end, turned");
+  // go_to's descent (its last quarter of nodes): the blade centre within the
+  // band across the approach line through the scoop-ready pose, at the
+  // approach's yaw (0.02 rad).
+  const NodeTrajectory& go_to = plan.segments[0].result.trajectory;
+  const int descent = std::max(2, go_to.num_nodes() / 4);
+  for (int i = go_to.num_nodes() - descent; i < go_to.num_nodes(); ++i) {
+    SetState(go_to, i);
+    mj_kinematics(model_, data_.get());
+    const mjtNum* p = data_->site_xpos + 3 * kitchen_.layout.site_id;
+    const mjtNum* R = data_->site_xmat + 9 * kitchen_.layout.site_id;
+    const Eigen::Vector2d d(p[0] - targets.scoop_ready.p_WS.x(), p[1] - targets.scoop_ready.p_WS.y());
+    EXPECT_LE(std::abs(n.dot(d)), 0.005 + 1e-5) << "go_to node " << i;
+    EXPECT_LE(std::abs(std::atan2(R[3], R[0]) - yaw), 0.02 + 1e-5) << "go_to node " << i;
+  }
   // Every scoop node: the blade centre on the line through p_b along u
   // (3 mm, the planner's band, and the solver's tolerance), its x axis
   // pointing along u (0.02 rad), and it advances along u.
