@@ -44,6 +44,7 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"message", t.message},
           {"collisions", t.collisions},
           {"approach_offset_m", t.approach_offset_m},
+          {"approach_yaw_rad", t.approach_yaw_rad},
           {"approach_clearance_m", Num(t.approach_clearance_m)},
           {"land_offset", {t.land_offset_W.x(), t.land_offset_W.y()}},
           {"segments", segments}};

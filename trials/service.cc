@@ -40,6 +40,8 @@ bool ServiceOptions::IsValid(std::string* error) const {
     msg << "planning_charge_s = " << planning_charge_s << " s must be in [0, 60]";
   } else if (!(overrun_s >= 0 && overrun_s <= 600)) {
     msg << "overrun_s = " << overrun_s << " s must be in [0, 600]";
+  } else if (!(max_approach_yaw_rad >= 0 && max_approach_yaw_rad <= kApproachYawRad.hi)) {
+    msg << "max_approach_yaw_rad = " << max_approach_yaw_rad << " rad must be in [0, " << kApproachYawRad.hi << "]";
   } else if (!world.IsValid(&sub)) {
     msg << "world: " << sub;
   } else if (!belief.IsValid(&sub) || !planner.IsValid(&sub) || !tracker.IsValid(&sub) || !judge.IsValid(&sub) ||
@@ -209,6 +211,10 @@ class Shift {
     }
     planner::PlannerOptions planner_options = o_.planner;
     planner_options.mu = belief_.blade_friction;
+    // Among other patties the blade comes down along its approach line, so
+    // that the footprint the approach is chosen by holds (ApproachGeometry).
+    planner_options.approach_line_band_m =
+        std::min(planner_options.approach_line_band_m, ApproachGeometry{}.descent_band_m);
     if (!planner_options.IsValid(error)) return false;
     planner_ = std::make_unique<CollocationPlanner>(world, planner_options, BurgerParamsFromModel(believed_.get()));
     q_home_ = world.q_home;
@@ -585,15 +591,15 @@ class Shift {
     Eigen::Vector3d located_W = Eigen::Vector3d::Zero();  // where the camera saw the patty
     size_t spot = 0;                                      // the tray spot (a transfer)
     Eigen::Vector3d tray_spot_W = Eigen::Vector3d::Zero();
-    double approach_offset_m = 0, approach_clearance_m = 0;
+    ApproachChoice approach;
     Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();  // a flip's landing away from the others
     PlannedMotion motion;
     double decided_s = 0, planning_s = 0;
   };
 
-  // The blade's sideways offset for patty `burger` that clears the others
-  // on the grill, as the camera last saw them.
-  double ApproachOffset(int burger, double* clearance_m) const {
+  // The blade's approach (turn and sideways offset) for patty `burger` that
+  // clears the others on the grill, as the camera last saw them.
+  ApproachChoice Approach(int burger) const {
     std::vector<Eigen::Vector2d> others;
     for (size_t k = 0; k < tickets_.size(); ++k) {
       if (static_cast<int>(k) != burger && located_[k]) others.push_back(tickets_[k].p_W.head<2>());
@@ -603,7 +609,9 @@ class Shift {
     approach.blade_width_m = planner_->world().blade_width_m;
     approach.burger_radius_m = 0.5 * belief_.burger_diameter_m;
     approach.approach_gap_m = planner_->options().scoop_approach_m;
-    return ChooseApproachOffset(tickets_[burger].p_W.head<2>(), others, approach, clearance_m);
+    approach.max_yaw_rad = o_.max_approach_yaw_rad;
+    approach.descent_band_m = planner_->options().approach_line_band_m;
+    return ChooseApproach(tickets_[burger].p_W.head<2>(), others, approach);
   }
 
   // Where patty `burger`'s flip should land, relative to where it lies: 2 cm
@@ -632,19 +640,21 @@ class Shift {
     plan.burger = burger;
     plan.located_W = tickets_[burger].p_W;
     plan.spot = spot;
-    plan.approach_offset_m = ApproachOffset(burger, &plan.approach_clearance_m);
-    const Eigen::Vector3d p_b_W = plan.located_W + Eigen::Vector3d(0, plan.approach_offset_m, 0);
+    plan.approach = Approach(burger);
+    const Eigen::Vector2d offset_W = plan.approach.offset_W();
+    const Eigen::Vector3d p_b_W = plan.located_W + Eigen::Vector3d(offset_W.x(), offset_W.y(), 0);
     const auto wall0 = Clock::now();
     if (kind == ServiceTaskKind::kFlip) {
       FlipRequest request;
       request.p_b_W = p_b_W;
       request.q_start = q_start;
+      request.approach_yaw_rad = plan.approach.yaw_rad;
       // Land a little away from the nearest other patty: a flip lands 1-4 cm
       // off its aim under the paper profile, and a patty landed against its
       // neighbour blocks the neighbour's scoop (the transfer's too).
       plan.land_offset_W = LandAway(burger);
       request.land_offset_W = plan.land_offset_W;
-      request.aim_offset_W = plan.land_offset_W - Eigen::Vector2d(0, plan.approach_offset_m);
+      request.aim_offset_W = plan.land_offset_W - offset_W;
       plan.motion = planner_->PlanPickupAndFlip(request);
       if (plan.motion.success) {
         sim::TrackerOptions forward = o_.tracker;
@@ -662,6 +672,7 @@ class Shift {
     } else {
       TransferRequest request = transfer_template_;  // the side wall of the believed kitchen
       request.p_b_W = p_b_W;
+      request.approach_yaw_rad = plan.approach.yaw_rad;
       plan.tray_spot_W = request.p_tray_W = TraySpot(o_.tray_W, static_cast<int>(spot));
       request.q_start = q_start;
       plan.motion = planner_->PlanTransfer(request);
@@ -703,13 +714,13 @@ class Shift {
     // The plan made ahead also holds if the others have not moved the
     // approach (a flip lands its patty a few cm from where it lay).
     TaskPlan plan;
-    double clearance_now = 0;
-    const double offset_now = ApproachOffset(scheduled.burger, &clearance_now);
+    const ApproachChoice approach_now = Approach(scheduled.burger);
     if (preplan_ && preplan_->burger == scheduled.burger && preplan_->kind == scheduled.kind &&
         (scheduled.kind == ServiceTaskKind::kFlip || spot_free_at_s_[preplan_->spot] <= scheduled.start_s) &&
-        (preplan_->located_W - ticket.p_W).norm() < 0.005 && preplan_->approach_offset_m == offset_now) {
+        (preplan_->located_W - ticket.p_W).norm() < 0.005 && preplan_->approach.offset_m == approach_now.offset_m &&
+        preplan_->approach.yaw_rad == approach_now.yaw_rad) {
       plan = std::move(*preplan_);
-      plan.approach_clearance_m = clearance_now;
+      plan.approach.clearance_m = approach_now.clearance_m;
     } else {
       JointVec<double> q_now;
       for (int j = 0; j < sim::kNumArmJoints; ++j) q_now[j] = data_->qpos[layout_.qpos_adr[j]];
@@ -721,13 +732,16 @@ class Shift {
     PlannedMotion& motion = plan.motion;
     task.decided_s = plan.decided_s;
     task.planning_s = plan.planning_s;
-    task.approach_offset_m = plan.approach_offset_m;
-    task.approach_clearance_m = plan.approach_clearance_m;
+    task.approach_offset_m = plan.approach.offset_m;
+    task.approach_yaw_rad = plan.approach.yaw_rad;
+    task.approach_clearance_m = plan.approach.clearance_m;
     task.land_offset_W = plan.land_offset_W;
-    if (plan.approach_clearance_m < 0) {
+    if (plan.approach.clearance_m < 0) {
       out_.conflicts.push_back(fmt::format(
-          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even {:+.0f} mm sideways",
-          Label(scheduled.kind, scheduled.burger), -1000 * plan.approach_clearance_m, 1000 * plan.approach_offset_m));
+          "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even turned {:+.2f} rad and "
+          "{:+.0f} mm sideways",
+          Label(scheduled.kind, scheduled.burger), -1000 * plan.approach.clearance_m, plan.approach.yaw_rad,
+          1000 * plan.approach.offset_m));
     }
     tray_spot_W_ = plan.tray_spot_W;
     spot_ = plan.spot;

@@ -76,6 +76,10 @@ struct ServiceOptions {
   /// The shift ends this long after the last patty's due transfer at the
   /// latest, s (a patty never transferred is then a miss).
   double overrun_s = 60;
+  /// How far the scoop's approach may turn off world +x to clear a
+  /// neighbouring patty, rad (ChooseApproach; 0: straight in, sideways
+  /// steps only).
+  double max_approach_yaw_rad = 0.35;
   /// Called as each task ends (task label such as "flip b2", and the world
   /// at that moment), e.g. to save a frame.
   std::function<void(const std::string& task, const mjModel*, mjData*)> on_task_end;
@@ -103,10 +107,12 @@ struct ServiceTask {
   bool success = false;     ///< planned, run, and judged a success
   std::string message;      ///< why it failed, or the verdict's summary
   std::vector<std::string> collisions;  ///< one line each: what touched what, when
-  /// The blade's sideways offset under the patty that clears the others
-  /// (ChooseApproachOffset), m, and the clearance it leaves, m (infinite:
-  /// no other patty on the grill).
+  /// How the blade came in to clear the others (ChooseApproach): its
+  /// sideways offset under the patty across the approach, m, the approach's
+  /// turn off world +x, rad, and the clearance it leaves, m (infinite: no
+  /// other patty on the grill).
   double approach_offset_m = 0;
+  double approach_yaw_rad = 0;
   double approach_clearance_m = std::numeric_limits<double>::infinity();
   /// A flip's intended landing relative to where the patty lay, m, world
   /// x-y: 2 cm away from the other patties within 20 cm (each weighted by

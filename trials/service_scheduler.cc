@@ -40,38 +40,65 @@ std::vector<ScheduledTask> ScheduleTasks(std::vector<PendingTask> tasks, double 
   return out;
 }
 
-double ApproachClearance(const Eigen::Vector2d& p_b_xy, double offset_y_m, const std::vector<Eigen::Vector2d>& others_xy,
-                         const ApproachGeometry& g) {
-  const double x_lo =
-      std::min(p_b_xy.x() - g.burger_radius_m - g.approach_gap_m - g.low_behind_tip_m, p_b_xy.x() - 0.5 * g.blade_length_m);
-  const double x_hi = p_b_xy.x() + 0.5 * g.blade_length_m + g.ahead_m;
-  const double y_lo = p_b_xy.y() + offset_y_m - 0.5 * g.blade_width_m;
-  const double y_hi = p_b_xy.y() + offset_y_m + 0.5 * g.blade_width_m;
+double ApproachClearance(const Eigen::Vector2d& p_b_xy, double offset_m, const std::vector<Eigen::Vector2d>& others_xy,
+                         const ApproachGeometry& g, double yaw_rad) {
+  // In the approach's frame: x along it, y across it, origin at the patty.
+  const double x_lo = std::min(-g.burger_radius_m - g.approach_gap_m - g.low_behind_tip_m, -0.5 * g.blade_length_m);
+  const double x_hi = 0.5 * g.blade_length_m + g.ahead_m;
+  const double y_lo = offset_m - 0.5 * g.blade_width_m - g.descent_band_m;
+  const double y_hi = offset_m + 0.5 * g.blade_width_m + g.descent_band_m;
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
   double clearance = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& c : others_xy) {
-    const double dx = std::max({x_lo - c.x(), 0.0, c.x() - x_hi});
-    const double dy = std::max({y_lo - c.y(), 0.0, c.y() - y_hi});
+  for (const Eigen::Vector2d& other : others_xy) {
+    const Eigen::Vector2d d = other - p_b_xy;
+    const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+    const double dx = std::max({x_lo - along, 0.0, along - x_hi});
+    const double dy = std::max({y_lo - across, 0.0, across - y_hi});
     clearance = std::min(clearance, std::hypot(dx, dy) - g.burger_radius_m);
   }
   return clearance;
 }
 
-double ChooseApproachOffset(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
-                            const ApproachGeometry& g, double* clearance_m) {
-  constexpr double kEnoughM = 0.01;
-  double best = 0, best_clearance = ApproachClearance(p_b_xy, 0, others_xy, g);
-  const int steps = static_cast<int>(std::round(g.max_offset_m / g.step_m));
-  // Outward from 0: the first offset that clears by kEnoughM wins; else the
-  // one that clears most.
-  for (int i = 1; i <= steps && best_clearance < kEnoughM; ++i) {
-    for (const double sign : {-1.0, 1.0}) {
-      const double offset = sign * i * g.step_m;
-      const double c = ApproachClearance(p_b_xy, offset, others_xy, g);
-      if (c > best_clearance + 1e-12) best = offset, best_clearance = c;
+Eigen::Vector2d ApproachChoice::offset_W() const {
+  return offset_m * Eigen::Vector2d(-std::sin(yaw_rad), std::cos(yaw_rad));
+}
+
+ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                              const ApproachGeometry& g) {
+  // Every candidate, from straight in outward (minus before plus), ordered
+  // by how much it turns and shifts; the first that clears enough wins.
+  struct Candidate {
+    ApproachChoice choice;
+    double effort = 0;
+  };
+  std::vector<Candidate> candidates;
+  const int yaw_steps = g.yaw_step_rad > 0 ? static_cast<int>(std::round(g.max_yaw_rad / g.yaw_step_rad)) : 0;
+  const int offset_steps = g.step_m > 0 ? static_cast<int>(std::round(g.max_offset_m / g.step_m)) : 0;
+  for (int i = 0; i <= yaw_steps; ++i) {
+    for (const double yaw_sign : {-1.0, 1.0}) {
+      if (i == 0 && yaw_sign > 0) continue;
+      for (int j = 0; j <= offset_steps; ++j) {
+        for (const double offset_sign : {-1.0, 1.0}) {
+          if (j == 0 && offset_sign > 0) continue;
+          Candidate k;
+          k.choice.yaw_rad = i == 0 ? 0.0 : yaw_sign * i * g.yaw_step_rad;
+          k.choice.offset_m = j == 0 ? 0.0 : offset_sign * j * g.step_m;
+          k.choice.clearance_m = ApproachClearance(p_b_xy, k.choice.offset_m, others_xy, g, k.choice.yaw_rad);
+          k.effort = (yaw_steps > 0 ? static_cast<double>(i) / yaw_steps : 0.0) +
+                     (offset_steps > 0 ? static_cast<double>(j) / offset_steps : 0.0);
+          candidates.push_back(k);
+        }
+      }
     }
   }
-  if (clearance_m) *clearance_m = best_clearance;
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.effort < b.effort - 1e-12; });
+  const Candidate* best = &candidates.front();
+  for (const Candidate& k : candidates) {
+    if (k.choice.clearance_m >= g.enough_m) return k.choice;
+    if (k.choice.clearance_m > best->choice.clearance_m + 1e-12) best = &k;
+  }
+  return best->choice;
 }
 
 }  // namespace spatula::trials

@@ -39,15 +39,17 @@ struct ScheduledTask : PendingTask {
 /// No task starts before `now_s`. `gap_s` is the arm's pause between tasks.
 std::vector<ScheduledTask> ScheduleTasks(std::vector<PendingTask> tasks, double now_s, double gap_s);
 
-/// Clearing the other patties on the grill. The blade comes in along +x
-/// (the paper's scoop), so the grill it sweeps lower than a patty's top is a
-/// rectangle one blade wide: from the tilted blade's low front part at the
+/// Clearing the other patties on the grill. The blade comes in along its
+/// approach direction (world +x, the paper's scoop, turned by a yaw), so the
+/// grill it sweeps lower than a patty's top is a rectangle one blade wide
+/// along that direction: from the tilted blade's low front part at the
 /// scoop-ready pose (its tip at the patty's edge) to the flat blade under
-/// the patty and the pickup's 2 cm forward. The robot may shift the blade
-/// sideways under its patty by up to max_offset_m to clear the others: the
-/// patty then sits off the blade's centre line by as much (the blade is 2 cm
-/// wider than a patty, so at 2 cm its rim overhangs the blade's side by 1
-/// cm), which the landing aim's forward model takes into account.
+/// the patty and the pickup's 2 cm forward. The robot may turn the approach
+/// by up to max_yaw_rad and shift the blade sideways (across the approach)
+/// under its patty by up to max_offset_m to clear the others: the patty then
+/// sits off the blade's centre line by as much (the blade is 2 cm wider than
+/// a patty, so at 2 cm its rim overhangs the blade's side by 1 cm), which the
+/// landing aim's forward model takes into account.
 struct ApproachGeometry {
   double blade_length_m = 0.14;
   double blade_width_m = 0.12;
@@ -59,17 +61,41 @@ struct ApproachGeometry {
   double ahead_m = 0.03;         ///< the pickup's 2 cm forward, and a margin
   double max_offset_m = 0.02;
   double step_m = 0.0025;
+  /// The approach may turn this far off world +x either way, rad (0: never).
+  double max_yaw_rad = 0.35;
+  double yaw_step_rad = 0.05;
+  /// How far the blade centre may stray across the approach line as go_to
+  /// brings it down (planner::PlannerOptions::approach_line_band_m, which
+  /// the service sets to this), m: the footprint is that much wider.
+  double descent_band_m = 0.005;
+  /// A clearance this large is enough, m: the camera's error, the
+  /// tracking's, the blade's thickness. In 10 shifts of
+  /// scenarios/service.yaml, straight in, the blade touched a neighbour
+  /// whose rim the rectangle cleared by 8 mm. Turned, but with the go_to
+  /// free to come down along its own path (no descent band), it touched one
+  /// the rectangle cleared by 16 mm: the planned blade came down 14 mm to
+  /// the side of the approach line, 0.1 s before the end of go_to.
+  double enough_m = 0.015;
 };
 /// Smallest distance from the blade's low footprint, for a patty at
-/// `p_b_xy` (m, world) and a sideways blade offset `offset_y_m`, to the rims
-/// of the patties at `others_xy` (their radius as the geometry's); negative:
-/// they overlap. Infinite without others.
-double ApproachClearance(const Eigen::Vector2d& p_b_xy, double offset_y_m, const std::vector<Eigen::Vector2d>& others_xy,
-                         const ApproachGeometry& g);
-/// The sideways offset in [-max_offset_m, max_offset_m] with the largest
-/// clearance, the smallest such offset among those that clear by 1 cm; its
-/// clearance in `*clearance_m`.
-double ChooseApproachOffset(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
-                            const ApproachGeometry& g, double* clearance_m);
+/// `p_b_xy` (m, world), the approach turned by `yaw_rad` off world +x and a
+/// sideways blade offset `offset_m` across it, to the rims of the patties at
+/// `others_xy` (their radius as the geometry's); negative: they overlap.
+/// Infinite without others.
+double ApproachClearance(const Eigen::Vector2d& p_b_xy, double offset_m, const std::vector<Eigen::Vector2d>& others_xy,
+                         const ApproachGeometry& g, double yaw_rad = 0);
+/// How the blade comes in to a patty.
+struct ApproachChoice {
+  double yaw_rad = 0;      ///< off world +x, rad
+  double offset_m = 0;     ///< across the approach direction (+: to its left), m
+  double clearance_m = 0;  ///< ApproachClearance there, m (infinite: no others)
+  /// The offset as a world (x, y) displacement of the blade under the patty.
+  Eigen::Vector2d offset_W() const;
+};
+/// The approach that clears the others by enough_m with the least turn and
+/// shift (|yaw| / max_yaw_rad + |offset| / max_offset_m smallest; straight
+/// in, when it clears), else the one with the largest clearance.
+ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                              const ApproachGeometry& g);
 
 }  // namespace spatula::trials

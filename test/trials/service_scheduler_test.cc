@@ -67,33 +67,70 @@ TEST(ServiceSchedulerTest, NothingStartsInThePastOrOverlaps) {
 namespace spatula::trials {
 namespace {
 
-TEST(ServiceApproachTest, ANeighbourBesideTheBladesPathIsClearedBySteppingAside) {
+TEST(ServiceApproachTest, TheFootprintIsTheBladesPathStraightInOrTurned) {
   // Scenario service.yaml's b2 (0.75, 0.00) and b5 (0.66, 0.10): the blade,
-  // 12 cm wide on the line y = 0, passes 1 cm into b5's rim.
+  // 12 cm wide on the line y = 0 and free to stray 5 mm to either side of it
+  // as it comes down (the descent band), passes 1.5 cm into b5's rim.
   const ApproachGeometry g;
+  ASSERT_EQ(g.descent_band_m, 0.005);
   const Eigen::Vector2d b2(0.75, 0.0), b5(0.66, 0.10);
-  EXPECT_NEAR(ApproachClearance(b2, 0, {b5}, g), -0.01, 1e-9);
-  double clearance = 0;
-  const double offset = ChooseApproachOffset(b2, {b5}, g, &clearance);
-  EXPECT_NEAR(offset, -0.02, 1e-12);  // away from b5, the least offset that clears by 1 cm
-  EXPECT_NEAR(clearance, 0.01, 1e-9);
-  EXPECT_NEAR(ApproachClearance(b2, offset, {b5}, g), clearance, 1e-12);
+  EXPECT_NEAR(ApproachClearance(b2, 0, {b5}, g), -0.015, 1e-9);
+  // Stepped 2 cm away from it: 5 mm clear.
+  EXPECT_NEAR(ApproachClearance(b2, -0.02, {b5}, g), 0.005, 1e-9);
+  // Without the band, the blade's own width.
+  ApproachGeometry exact = g;
+  exact.descent_band_m = 0;
+  EXPECT_NEAR(ApproachClearance(b2, 0, {b5}, exact), -0.01, 1e-9);
+  // A neighbour 20 cm to the left: straight in, its rim is 8.5 cm beside the
+  // band's side (6.5 cm from the centre line); turned a quarter turn toward
+  // it, 5 cm past the footprint's front end (10 cm ahead of the patty).
+  const Eigen::Vector2d left = b2 + Eigen::Vector2d(0, 0.20);
+  EXPECT_NEAR(ApproachClearance(b2, 0, {left}, g), 0.20 - 0.065 - 0.05, 1e-9);
+  EXPECT_NEAR(ApproachClearance(b2, 0, {left}, g, M_PI / 2), 0.20 - 0.10 - 0.05, 1e-9);
+  // Turned, the offset is across the turned approach.
+  EXPECT_NEAR(ApproachClearance(b2, 0.05, {left}, g, M_PI / 2), ApproachClearance(b2, 0, {left}, g, M_PI / 2), 1e-12);
 }
 
-TEST(ServiceApproachTest, NoNeighbourNoOffset) {
-  double clearance = 0;
-  EXPECT_EQ(ChooseApproachOffset({0.75, 0}, {}, ApproachGeometry{}, &clearance), 0);
-  EXPECT_TRUE(std::isinf(clearance));
-  // One far off: no offset either.
-  EXPECT_EQ(ChooseApproachOffset({0.75, 0}, {{0.75, -0.40}}, ApproachGeometry{}, &clearance), 0);
-  EXPECT_GT(clearance, 0.2);
+TEST(ServiceApproachTest, ANeighbourBesideTheBladesPathIsClearedByTurningAway) {
+  const ApproachGeometry g;
+  const Eigen::Vector2d b2(0.75, 0.0), b5(0.66, 0.10);
+  const ApproachChoice choice = ChooseApproach(b2, {b5}, g);
+  EXPECT_GE(choice.clearance_m, g.enough_m);
+  EXPECT_NEAR(ApproachClearance(b2, choice.offset_m, {b5}, g, choice.yaw_rad), choice.clearance_m, 1e-12);
+  // Away from b5 (+y, behind): the blade comes in from the -y side, turned
+  // toward +y, and any sideways step is toward -y.
+  EXPECT_GT(choice.yaw_rad, 0);
+  EXPECT_LE(choice.offset_m, 0);
+  EXPECT_LE(std::abs(choice.yaw_rad), g.max_yaw_rad + 1e-12);
+  EXPECT_LE(std::abs(choice.offset_m), g.max_offset_m + 1e-12);
+  // The offset is across the approach direction.
+  const Eigen::Vector2d u(std::cos(choice.yaw_rad), std::sin(choice.yaw_rad));
+  EXPECT_NEAR(choice.offset_W().dot(u), 0, 1e-12);
+  EXPECT_NEAR(choice.offset_W().norm(), std::abs(choice.offset_m), 1e-12);
+  // Sideways steps alone cannot clear it by enough.
+  ApproachGeometry no_turn = g;
+  no_turn.max_yaw_rad = 0;
+  const ApproachChoice straight = ChooseApproach(b2, {b5}, no_turn);
+  EXPECT_EQ(straight.yaw_rad, 0);
+  EXPECT_NEAR(straight.offset_m, -0.02, 1e-12);
+  EXPECT_LT(straight.clearance_m, g.enough_m);
+}
+
+TEST(ServiceApproachTest, NoNeighbourStraightIn) {
+  ApproachChoice choice = ChooseApproach({0.75, 0}, {}, ApproachGeometry{});
+  EXPECT_EQ(choice.yaw_rad, 0);
+  EXPECT_EQ(choice.offset_m, 0);
+  EXPECT_TRUE(std::isinf(choice.clearance_m));
+  // One far off: straight in too.
+  choice = ChooseApproach({0.75, 0}, {{0.75, -0.40}}, ApproachGeometry{});
+  EXPECT_EQ(choice.yaw_rad, 0);
+  EXPECT_EQ(choice.offset_m, 0);
+  EXPECT_GT(choice.clearance_m, 0.2);
 }
 
 TEST(ServiceApproachTest, APattyInThePathCannotBeCleared) {
-  // Straight behind, where the blade comes down: no sideways step helps.
-  double clearance = 0;
-  ChooseApproachOffset({0.80, 0}, {{0.68, 0.0}}, ApproachGeometry{}, &clearance);
-  EXPECT_LT(clearance, 0);
+  // Straight behind, where the blade comes down: no turn or step helps.
+  EXPECT_LT(ChooseApproach({0.80, 0}, {{0.68, 0.0}}, ApproachGeometry{}).clearance_m, 0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "test/test_models.h"
+#include "trials/service_scheduler.h"
 
 namespace spatula::trials {
 namespace {
@@ -96,6 +97,29 @@ TEST(ServiceTest, TwoDueAtOnceShareTheErrorAndTheConflictIsReported) {
   EXPECT_GT(std::max(e1, e2), 1.0);   // ... and one late: the patty left too long shows
   EXPECT_LT(std::max(std::abs(e1), std::abs(e2)), 3.5);
   for (const ServiceBurgerResult& b : r.burgers) EXPECT_TRUE(b.flipped) << b.flip_message;
+}
+
+// Scenario service.yaml's b2 (0.75, 0.00) and b5 (0.66, 0.10), 13.4 cm
+// apart: the straight approach to b2 passes 1 cm into b5's rim, and a 2 cm
+// sideways step alone still touched it (10 shifts of service.yaml). The
+// robot turns the approach away from b5 and touches nothing.
+TEST(ServiceTest, ANeighbourBesideTheWayIsClearedByTurningTheApproach) {
+  ServiceOptions o = TwoPatties();
+  o.burgers[0].location_W = Eigen::Vector3d(0.75, 0.00, 0.072);
+  o.burgers[1].location_W = Eigen::Vector3d(0.66, 0.10, 0.072);
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
+  Print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_FALSE(r.tasks.empty());
+  const ServiceTask& first = r.tasks.front();
+  EXPECT_EQ(first.burger, 0);
+  EXPECT_GT(first.approach_yaw_rad, 0.1);  // turned away from b5, behind it on the +y side
+  EXPECT_GE(first.approach_clearance_m, ApproachGeometry{}.enough_m);
+  EXPECT_EQ(r.collisions, 0);
+  for (const ServiceBurgerResult& b : r.burgers) {
+    EXPECT_TRUE(b.flipped) << b.flip_message;
+    EXPECT_TRUE(b.transferred) << b.transfer_message;
+  }
 }
 
 // A patty right in front of another along the blade's way in: the scoop and
