@@ -51,8 +51,8 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
 // The TNLP view of a SegmentNlp.
 class SegmentTnlp : public Ipopt::TNLP {
  public:
-  SegmentTnlp(SegmentNlp* nlp, const NodeTrajectory& guess, double max_wall_time_s)
-      : nlp_(nlp), max_wall_time_s_(max_wall_time_s), start_(std::chrono::steady_clock::now()) {
+  SegmentTnlp(SegmentNlp* nlp, const NodeTrajectory& guess, const Multipliers* warm, double max_wall_time_s)
+      : nlp_(nlp), warm_(warm), max_wall_time_s_(max_wall_time_s), start_(std::chrono::steady_clock::now()) {
     x0_.resize(nlp->num_vars());
     nlp->Pack(guess, x0_.data());
     x_final_ = x0_;
@@ -71,10 +71,17 @@ class SegmentTnlp : public Ipopt::TNLP {
     nlp_->ConstraintBounds(g_l, g_u);
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    SPATULA_DEMAND(init_x && !init_z && !init_lambda);
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index,
+                          bool init_lambda, Number* lambda) override {
+    // Multipliers are asked for only with warm_start_init_point, which only a
+    // warm solve sets.
+    SPATULA_DEMAND(init_x && ((!init_z && !init_lambda) || warm_ != nullptr));
     std::copy(x0_.begin(), x0_.end(), x);
+    if (init_z) {
+      std::copy(warm_->z_L.begin(), warm_->z_L.end(), z_L);
+      std::copy(warm_->z_U.begin(), warm_->z_U.end(), z_U);
+    }
+    if (init_lambda) std::copy(warm_->lambda.begin(), warm_->lambda.end(), lambda);
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -115,22 +122,28 @@ class SegmentTnlp : public Ipopt::TNLP {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     return elapsed < max_wall_time_s_;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number obj,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda, Number obj,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     x_final_.assign(x, x + n);
+    multipliers_.z_L.assign(z_L, z_L + n);
+    multipliers_.z_U.assign(z_U, z_U + n);
+    multipliers_.lambda.assign(lambda, lambda + m);
     cost_ = obj;
   }
 
   const std::vector<double>& x_final() const { return x_final_; }
+  const Multipliers& multipliers() const { return multipliers_; }
   double cost() const { return cost_; }
   int iterations() const { return iterations_; }
 
  private:
   SegmentNlp* nlp_;
+  const Multipliers* warm_;
   double max_wall_time_s_;
   std::chrono::steady_clock::time_point start_;
   std::vector<double> x0_, x_final_;
+  Multipliers multipliers_;
   double cost_ = 0;
   int iterations_ = 0;
 };
@@ -215,6 +228,18 @@ std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOp
   };
 }
 
+std::vector<std::pair<std::string, std::string>> WarmStartIpoptOptions() {
+  return {
+      {"warm_start_init_point", "yes"},
+      {"mu_init", "1e-5"},
+      {"warm_start_bound_push", "1e-6"},
+      {"warm_start_bound_frac", "1e-6"},
+      {"warm_start_slack_bound_push", "1e-6"},
+      {"warm_start_slack_bound_frac", "1e-6"},
+      {"warm_start_mult_bound_push", "1e-6"},
+  };
+}
+
 bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>& ipopt, std::string* error) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -242,7 +267,8 @@ double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* n
   return worst;
 }
 
-SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options) {
+SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+                         const Multipliers* warm) {
   SolveResult result;
   std::string error;
   if (!options.IsValid(&error)) {
@@ -270,6 +296,25 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
     o.SetIntegerValue("file_print_level", 5);
     o.SetIntegerValue("max_iter", 1);
   }
+  // A warm start only from multipliers of this problem's sizes.
+  const size_t n = static_cast<size_t>(nlp->num_vars()), m = static_cast<size_t>(nlp->num_constraints());
+  if (warm != nullptr && (warm->lambda.size() != m || warm->z_L.size() != n || warm->z_U.size() != n)) {
+    warm = nullptr;
+  }
+  if (warm != nullptr && !options.derivative_test) {
+    // From a neighbour's solution: start near the central path's end rather
+    // than at mu_init = 0.1, which would undo most of what the guess gives,
+    // and keep the guess where it is rather than pushing it off its bounds.
+    for (const auto& [name, value] : WarmStartIpoptOptions()) {
+      if (!ApplyExtraOptions(app, {{name, value}}, &error)) {
+        result.message = nlp->spec().name + ": " + error;
+        result.trajectory = guess;
+        return result;
+      }
+    }
+  } else {
+    warm = nullptr;
+  }
   if (!ApplyExtraOptions(app, options.ipopt, &error)) {
     result.message = nlp->spec().name + ": " + error;
     result.trajectory = guess;
@@ -280,7 +325,7 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
     result.trajectory = guess;
     return result;
   }
-  Ipopt::SmartPtr<SegmentTnlp> tnlp = new SegmentTnlp(nlp, guess, options.max_wall_time_s);
+  Ipopt::SmartPtr<SegmentTnlp> tnlp = new SegmentTnlp(nlp, guess, warm, options.max_wall_time_s);
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -290,6 +335,8 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
   result.iterations = tnlp->iterations();
   result.cost = tnlp->cost();
   result.trajectory = nlp->Unpack(tnlp->x_final().data());
+  result.multipliers = tnlp->multipliers();
+  result.warm_started = warm != nullptr;
   result.max_violation = MaxViolation(nlp, tnlp->x_final().data(), &result.worst_group, &result.worst_node);
   if (options.derivative_test) {
     std::ifstream in(report_path);

@@ -28,6 +28,14 @@ struct SolverOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// Ipopt's multipliers at a solution: lambda for the constraint rows, z_L and
+/// z_U for the variables' lower and upper bounds. With the solution they
+/// warm-start a solve of a neighbouring problem of the same structure.
+struct Multipliers {
+  std::vector<double> lambda, z_L, z_U;
+  bool empty() const { return lambda.empty(); }
+};
+
 /// Outcome of one segment solve: never throws, never crashes.
 struct SolveResult {
   bool success = false;  ///< Ipopt converged (Solve_Succeeded or Solved_To_Acceptable_Level)
@@ -44,6 +52,8 @@ struct SolveResult {
   bool derivative_test_passed = false;
   std::string derivative_test_report;
   NodeTrajectory trajectory;  ///< the final iterate (even on failure)
+  Multipliers multipliers;    ///< at the final iterate
+  bool warm_started = false;  ///< the solve started from given multipliers
 };
 
 /// Checks options.ipopt against Ipopt's registered options (names, types,
@@ -57,8 +67,15 @@ bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>
 /// export-go-to`) can be given the same settings.
 std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOptions& options);
 
-/// Solves `nlp` from `guess` with Ipopt.
-SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options);
+/// The options a warm-started solve sets on top of BaseIpoptOptions.
+std::vector<std::pair<std::string, std::string>> WarmStartIpoptOptions();
+/// Solves `nlp` from `guess` with Ipopt. With `warm` (the multipliers of a
+/// neighbouring problem's solution, whose trajectory is `guess`) of this
+/// problem's sizes, Ipopt starts from them (warm_start_init_point) with a
+/// small barrier parameter instead of from mu_init = 0.1; of other sizes
+/// they are ignored and the solve is cold.
+SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+                         const Multipliers* warm = nullptr);
 
 /// Largest bound violation of the constraints at `x` (and where it is).
 double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* node);

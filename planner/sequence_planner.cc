@@ -46,7 +46,17 @@ bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_
   return ok;
 }
 
-PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options, SegmentProblem problem) {
+PlanSeeds SeedsOf(const Plan& plan) {
+  PlanSeeds seeds;
+  for (const PlannedSegment& seg : plan.segments) {
+    if (!seg.result.success) break;
+    seeds.push_back({seg.name, seg.result.trajectory, seg.result.multipliers});
+  }
+  return seeds;
+}
+
+PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options, SegmentProblem problem,
+                            const SegmentSeed* seed) {
   PlannedSegment out;
   out.name = problem.spec.name;
   if (!problem.ok) {
@@ -56,6 +66,18 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     return out;
   }
   SegmentNlp nlp(world.robot, problem.spec);
+  // Warm from the seed first, when it fits this problem.
+  if (seed != nullptr && seed->name == problem.spec.name &&
+      seed->trajectory.num_nodes() == problem.spec.num_nodes &&
+      seed->multipliers.lambda.size() == static_cast<size_t>(nlp.num_constraints())) {
+    out.result = SolveSegment(&nlp, seed->trajectory, options.solver, &seed->multipliers);
+    if (out.result.success) {
+      out.attempts = 1;
+      out.message = out.result.message + " (warm)";
+      return out;
+    }
+    // A failed warm attempt's time is counted with the cold ones below.
+  }
   NodeTrajectory guess = problem.guess;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     out.attempts = attempt;
@@ -92,10 +114,11 @@ std::vector<SegmentBuilder> PickupBuilders(const PlannerWorld& world, const Plan
 }
 
 bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const std::vector<SegmentBuilder>& builders,
-                SegmentStart* start, Plan* plan) {
+                SegmentStart* start, Plan* plan, const PlanSeeds* seeds) {
   plan->success = true;
-  for (const SegmentBuilder& build : builders) {
-    PlannedSegment seg = SolveProblem(world, options, build(*start));
+  for (size_t k = 0; k < builders.size(); ++k) {
+    const SegmentSeed* seed = seeds != nullptr && k < seeds->size() ? &(*seeds)[k] : nullptr;
+    PlannedSegment seg = SolveProblem(world, options, builders[k](*start), seed);
     plan->total_solve_time_s += seg.result.solve_time_s;
     const bool ok = seg.result.success;
     if (ok) *start = EndOf(seg.result.trajectory);
@@ -111,7 +134,7 @@ bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const 
 
 Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
                        const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                       const SegmentStart& start) {
+                       const SegmentStart& start, const PlanSeeds* seeds) {
   Plan plan;
   std::string error;
   if (!options.IsValid(&error)) {
@@ -126,7 +149,7 @@ Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
   builders.push_back([&](const SegmentStart& s) { return MakeFlipProblem(world, options, burger, p_b, s); });
   builders.push_back([&](const SegmentStart& s) { return MakeTurnBackProblem(world, options, s); });
   SegmentStart s = start;
-  if (!SolveChain(world, options, builders, &s, &plan)) return plan;
+  if (!SolveChain(world, options, builders, &s, &plan, seeds)) return plan;
   plan.message = "pickup and flip planned in " + std::to_string(plan.total_solve_time_s) + " s";
   return plan;
 }

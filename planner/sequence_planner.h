@@ -29,6 +29,19 @@ struct Plan {
   std::string message;
 };
 
+/// A solved segment kept to warm-start the same segment of a neighbouring
+/// problem (a patty a few centimetres away): its trajectory and Ipopt's
+/// multipliers there.
+struct SegmentSeed {
+  std::string name;
+  NodeTrajectory trajectory;
+  Multipliers multipliers;
+};
+/// The seeds of a plan's segments, in its order (SeedsOf).
+using PlanSeeds = std::vector<SegmentSeed>;
+/// The seeds of every solved segment of `plan`, up to its first failure.
+PlanSeeds SeedsOf(const Plan& plan);
+
 /// Checks that a burger at p_b (m, world; bottom centre) can be planned for:
 /// finite, on the grill region of `world`. Returns false with a message
 /// naming the value and the bound.
@@ -48,14 +61,16 @@ std::vector<SegmentBuilder> PickupBuilders(const PlannerWorld& world, const Plan
 /// next one from the previous one's end (Constraint 16), appending every
 /// segment tried to plan->segments and its time to total_solve_time_s. Stops
 /// at the first failure: false, with plan->message naming the segment. On
-/// return `*start` is the last solved segment's end state.
+/// return `*start` is the last solved segment's end state. With `seeds`,
+/// segment k whose name is seed k's starts warm from it (SolveProblem).
 bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const std::vector<SegmentBuilder>& builders,
-                SegmentStart* start, Plan* plan);
+                SegmentStart* start, Plan* plan, const PlanSeeds* seeds = nullptr);
 
-/// Pickup and flip: go_to, scoop, pickup, flip, turn_back.
+/// Pickup and flip: go_to, scoop, pickup, flip, turn_back; warm from `seeds`
+/// when given (a neighbouring plan's, SeedsOf).
 Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
                        const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                       const SegmentStart& start);
+                       const SegmentStart& start, const PlanSeeds* seeds = nullptr);
 
 /// Translate from `start` to `goal`.
 Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options,
@@ -66,8 +81,10 @@ Plan PlanTranslate(const PlannerWorld& world, const PlannerOptions& options,
 SegmentStart EndOf(const NodeTrajectory& traj);
 
 /// Solves one built problem, retrying from other guesses (longer durations)
-/// when Ipopt fails.
+/// when Ipopt fails. With a `seed` of the problem's sizes the first attempt
+/// starts warm from it; if that fails, the problem's own guess follows cold,
+/// so that a seed can cost time but never a plan.
 PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& options,
-                            SegmentProblem problem);
+                            SegmentProblem problem, const SegmentSeed* seed = nullptr);
 
 }  // namespace spatula::planner

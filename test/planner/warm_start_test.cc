@@ -1,0 +1,206 @@
+// Warm starts from a neighbouring plan (SeedsOf, SolveProblem's seed): the
+// same optimum as a cold start, fewer Ipopt iterations, and a seed that does
+// not fit never costs a plan.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "planner/plan_library.h"
+#include "planner/sequence_planner.h"
+#include "test/planner/planner_fixture.h"
+
+namespace spatula::planner {
+namespace {
+
+class WarmStartTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_NO_FATAL_FAILURE(kitchen_.Load()); }
+  Plan PlanAt(const Eigen::Vector3d& p_b, const PlanSeeds* seeds = nullptr) const {
+    return PlanPickupAndFlip(kitchen_.world, options_, kitchen_.burger, p_b,
+                             SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, seeds);
+  }
+  static int Iterations(const Plan& plan) {
+    int n = 0;
+    for (const PlannedSegment& s : plan.segments) n += s.result.iterations;
+    return n;
+  }
+  test::KitchenPlanner kitchen_;
+  PlannerOptions options_;
+};
+
+TEST_F(WarmStartTest, FromANeighbourTheSameOptimumInFewerIterations) {
+  const Eigen::Vector3d a(0.70, -0.15, 0.072), b(0.73, -0.12, 0.072);  // 4.2 cm apart
+  const Plan from = PlanAt(a);
+  ASSERT_TRUE(from.success) << from.message;
+  const PlanSeeds seeds = SeedsOf(from);
+  ASSERT_EQ(seeds.size(), from.segments.size());
+  for (const SegmentSeed& s : seeds) {
+    EXPECT_FALSE(s.multipliers.empty()) << s.name;
+    EXPECT_EQ(s.multipliers.z_L.size(), s.multipliers.z_U.size()) << s.name;
+  }
+  const Plan cold = PlanAt(b);
+  const Plan warm = PlanAt(b, &seeds);
+  ASSERT_TRUE(cold.success) << cold.message;
+  ASSERT_TRUE(warm.success) << warm.message;
+  ASSERT_EQ(warm.segments.size(), cold.segments.size());
+  for (size_t k = 0; k < warm.segments.size(); ++k) {
+    const SolveResult& w = warm.segments[k].result;
+    const SolveResult& c = cold.segments[k].result;
+    std::printf("%-10s cold %3d it %.3f s cost %.6g | warm %3d it %.3f s cost %.6g%s\n", warm.segments[k].name.c_str(),
+                c.iterations, c.solve_time_s, c.cost, w.iterations, w.solve_time_s, w.cost,
+                w.warm_started ? "" : " (fell back cold)");
+    // The same local optimum: costs within 0.5 %, end durations within 5 ms.
+    EXPECT_NEAR(w.cost, c.cost, 5e-3 * std::abs(c.cost)) << warm.segments[k].name;
+    EXPECT_NEAR(w.trajectory.T, c.trajectory.T, 5e-3) << warm.segments[k].name;
+  }
+  std::printf("total: cold %d iterations %.3f s, warm %d iterations %.3f s\n", Iterations(cold),
+              cold.total_solve_time_s, Iterations(warm), warm.total_solve_time_s);
+  EXPECT_LT(Iterations(warm), Iterations(cold));
+}
+
+TEST_F(WarmStartTest, ASeedOfAnotherSegmentOrSizeIsIgnored) {
+  const Eigen::Vector3d a(0.70, -0.15, 0.072);
+  const Plan from = PlanAt(a);
+  ASSERT_TRUE(from.success) << from.message;
+  PlanSeeds seeds = SeedsOf(from);
+  std::swap(seeds[0], seeds[1]);         // names do not match their segments
+  seeds[2].multipliers.lambda.pop_back();  // sizes do not match
+  const Plan plan = PlanAt(a, &seeds);
+  ASSERT_TRUE(plan.success) << plan.message;
+  for (int k = 0; k < 3; ++k) EXPECT_FALSE(plan.segments[k].result.warm_started) << plan.segments[k].name;
+  EXPECT_TRUE(plan.segments[3].result.warm_started);
+  // Cold where the seeds did not fit: the same plan as without them.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(plan.segments[k].result.iterations, from.segments[k].result.iterations) << plan.segments[k].name;
+  }
+}
+
+// A small library (four plans), written, read back and used.
+class PlanLibraryTest : public WarmStartTest {
+ protected:
+  void SetUp() override {
+    ASSERT_NO_FATAL_FAILURE(WarmStartTest::SetUp());
+    dir_ = std::filesystem::temp_directory_path() /
+           ("spatula_plan_library_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(PlanLibraryTest, TheGridCoversTheGrillInsideItsRegion) {
+  const PlannerWorld& w = kitchen_.world;
+  const std::vector<Eigen::Vector3d> grid = LibraryGrid(w, 0.05, 0.0);
+  ASSERT_FALSE(grid.empty());
+  for (const Eigen::Vector3d& p : grid) {
+    EXPECT_GE(p.x(), w.grill_x_range_m[0] - 1e-12);
+    EXPECT_LE(p.x(), w.grill_x_range_m[1] + 1e-12);
+    EXPECT_GE(p.y(), w.grill_y_range_m[0] - 1e-12);
+    EXPECT_LE(p.y(), w.grill_y_range_m[1] + 1e-12);
+    EXPECT_EQ(p.z(), w.grill_height_m);
+  }
+  // Every point of the region is within half a diagonal step of a grid point
+  // (a corner: one step's margin at most, as the grid is centred).
+  PlanLibrary library;
+  for (const Eigen::Vector3d& p : grid) library.plans.push_back(LibraryPlan{p, {}, {}});
+  for (double x : {w.grill_x_range_m[0], w.grill_x_range_m[1]}) {
+    for (double y : {w.grill_y_range_m[0], w.grill_y_range_m[1]}) {
+      EXPECT_NE(library.Nearest(Eigen::Vector3d(x, y, 0), 0.05 * std::sqrt(2.0)), nullptr) << x << ", " << y;
+    }
+  }
+  EXPECT_TRUE(LibraryGrid(w, 0.0, 0.0).empty());
+  EXPECT_TRUE(LibraryGrid(w, 0.05, 10.0).empty());
+}
+
+TEST_F(PlanLibraryTest, WrittenReadBackCurrentAndUsed) {
+  const std::vector<Eigen::Vector3d> at = {{0.70, -0.15, 0.072}, {0.80, -0.15, 0.072}};
+  std::vector<std::string> failed;
+  const PlanLibrary built = BuildPlanLibrary(kitchen_.world, options_, kitchen_.burger, at, &failed);
+  ASSERT_EQ(built.plans.size(), 2u) << (failed.empty() ? "" : failed.front());
+  const std::string path = (dir_ / "library.cbor").string();
+  std::string error;
+  ASSERT_TRUE(WritePlanLibrary(path, built, &error)) << error;
+  PlanLibrary read;
+  ASSERT_TRUE(ReadPlanLibrary(path, &read, &error)) << error;
+  ASSERT_EQ(read.plans.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(read.plans[i].p_b_W, built.plans[i].p_b_W);
+    EXPECT_EQ(read.plans[i].costs, built.plans[i].costs);
+    ASSERT_EQ(read.plans[i].seeds.size(), built.plans[i].seeds.size());
+    for (size_t k = 0; k < read.plans[i].seeds.size(); ++k) {
+      const SegmentSeed &r = read.plans[i].seeds[k], &b = built.plans[i].seeds[k];
+      EXPECT_EQ(r.name, b.name);
+      EXPECT_EQ(r.trajectory.q, b.trajectory.q);  // CBOR keeps doubles exactly
+      EXPECT_EQ(r.trajectory.u, b.trajectory.u);
+      EXPECT_EQ(r.trajectory.alpha, b.trajectory.alpha);
+      EXPECT_EQ(r.trajectory.T, b.trajectory.T);
+      EXPECT_EQ(r.multipliers.lambda, b.multipliers.lambda);
+      EXPECT_EQ(r.multipliers.z_U, b.multipliers.z_U);
+    }
+  }
+  std::string why;
+  EXPECT_TRUE(PlanLibraryIsCurrent(read, kitchen_.world, options_, kitchen_.burger, &why)) << why;
+  // Built for another cost, it is not current for this one.
+  PlannerOptions paper = options_;
+  paper.cost = CostModel::kPaper;
+  EXPECT_FALSE(PlanLibraryIsCurrent(read, kitchen_.world, paper, kitchen_.burger, &why));
+  std::printf("with the paper's cost: %s\n", why.c_str());
+  // Used: the nearest plan seeds a plan 3 cm away; far away, cold.
+  const Eigen::Vector3d near(0.77, -0.13, 0.072);
+  const Plan warm = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger, near,
+                                                 SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read);
+  ASSERT_TRUE(warm.success) << warm.message;
+  for (const PlannedSegment& s : warm.segments) EXPECT_TRUE(s.result.warm_started) << s.name;
+  const Plan far = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger,
+                                                Eigen::Vector3d(0.70, 0.15, 0.072),
+                                                SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read);
+  ASSERT_TRUE(far.success) << far.message;
+  for (const PlannedSegment& s : far.segments) EXPECT_FALSE(s.result.warm_started) << s.name;
+  // From another start, cold too: the seeds are plans from home.
+  SegmentStart elsewhere{kitchen_.world.q_home, JointVec<double>::Zero()};
+  elsewhere.q[0] += 0.1;
+  const Plan other = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger, near, elsewhere, &read);
+  ASSERT_FALSE(other.segments.empty());
+  EXPECT_FALSE(other.segments.front().result.warm_started);
+}
+
+TEST_F(PlanLibraryTest, ABadFileIsRefusedWithItsPathAndNothingIsKept) {
+  std::string error;
+  PlanLibrary library;
+  library.plans.resize(1);
+  EXPECT_FALSE(ReadPlanLibrary((dir_ / "missing.cbor").string(), &library, &error));
+  EXPECT_NE(error.find("missing.cbor"), std::string::npos) << error;
+  EXPECT_TRUE(library.plans.empty());
+  const std::string path = (dir_ / "bad.cbor").string();
+  auto write = [&](const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+  };
+  write("not cbor at all");
+  EXPECT_FALSE(ReadPlanLibrary(path, &library, &error));
+  EXPECT_NE(error.find("bad.cbor"), std::string::npos) << error;
+  // A real library, cut short and then with a field of the wrong shape.
+  const PlanLibrary built = BuildPlanLibrary(kitchen_.world, options_, kitchen_.burger, {{0.70, -0.15, 0.072}});
+  ASSERT_TRUE(WritePlanLibrary(path, built, &error)) << error;
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  write(bytes.substr(0, bytes.size() / 2));
+  EXPECT_FALSE(ReadPlanLibrary(path, &library, &error));
+  EXPECT_TRUE(library.plans.empty());
+  PlanLibrary wrong = built;
+  wrong.plans[0].seeds[0].trajectory.q.conservativeResize(5, kNumJoints);  // not num_nodes rows
+  ASSERT_TRUE(WritePlanLibrary(path, wrong, &error)) << error;
+  EXPECT_FALSE(ReadPlanLibrary(path, &library, &error));
+  EXPECT_NE(error.find("plans[0].segments[0]"), std::string::npos) << error;
+  EXPECT_TRUE(library.plans.empty());
+}
+
+}  // namespace
+}  // namespace spatula::planner
