@@ -17,6 +17,7 @@ add_library(spatula_planner
   behaviors/withdraw.cc
   world.cc
   sequence_planner.cc
+  plan_library.cc
   plan_io.cc
   motion_metrics.cc
 )
