@@ -7,7 +7,7 @@ PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: demo test deps build clean asan-test
+.PHONY: demo test deps build library clean asan-test
 
 deps:
 	@bash scripts/install_deps.sh
@@ -16,12 +16,18 @@ build: deps
 	@cmake --preset $(PRESET) >/dev/null
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
+# The plan library the planner warm-starts from (build/plan_library.cbor):
+# pickup-and-flips over a grid of the grill. Rebuilt only when it is missing
+# or was built for other options or another model.
+library: build
+	@./$(BUILD_DIR)/spatula library build
+
 # The main job: the paper's Table I (scenarios/table1.yaml, 10 locations x 10
 # perturbed trials, planned from the overhead camera), every trial in its own
 # process; prints report.md. SCENARIO=... and OUT=... pick another.
 SCENARIO ?= scenarios/table1.yaml
 OUT ?= out/$(basename $(notdir $(SCENARIO)))
-demo: build
+demo: library
 	@rm -rf $(OUT)
 	@./$(BUILD_DIR)/spatula run $(SCENARIO) --out $(OUT) --jobs $(JOBS)
 

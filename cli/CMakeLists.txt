@@ -5,6 +5,7 @@ add_executable(spatula
   plan_command.cc
   bench_command.cc
   export_go_to_command.cc
+  library_command.cc
   render_command.cc
   detect_command.cc
   trial_command.cc

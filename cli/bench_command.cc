@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "common/random.h"
 #include "common/stats.h"
 #include "planner/motion_metrics.h"
+#include "planner/plan_library.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -35,6 +38,8 @@ struct BenchArgs {
   uint64_t seed = 1;   ///< their draw
   std::vector<std::string> ipopt;
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
+  std::string library = planner::kDefaultPlanLibraryPath;  ///< warm starts too, when present
+  bool no_library = false;
 };
 
 struct Samples {
@@ -172,15 +177,50 @@ struct FlipFigures {
   std::vector<double> motion_time_s;  ///< total motion of each full plan
   std::map<std::string, Samples> per_set;  ///< table1, grid, random
   Samples full;
+  /// With a library: the same plans warm from its nearest plan, each right
+  /// after its cold one; full, per segment and per set, and how far the
+  /// nearest library plan was.
+  Samples warm_full;
+  std::map<std::string, Samples> warm_per_segment, warm_per_set;
+  std::vector<double> warm_distance_m;
+  int warm_same_cost = 0;  ///< warm plans whose total cost is the cold one's within 0.5 %
   nlohmann::json runs = nlohmann::json::array();
 };
+
+double TotalCost(const planner::Plan& plan) {
+  double c = 0;
+  for (const planner::PlannedSegment& s : plan.segments) c += s.result.cost;
+  return c;
+}
+
 FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& options,
-                       const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations) {
+                       const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations,
+                       const planner::PlanLibrary* library) {
   FlipFigures out;
   const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
     const planner::Plan plan = planner::PlanPickupAndFlip(w.world, options, w.burger, p_b, home);
+    nlohmann::json warm_json;
+    if (library != nullptr) {
+      const planner::LibraryPlan* near = library->Nearest(p_b, planner::kDefaultLibraryReachM);
+      const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(w.world, options, w.burger, p_b, home, library);
+      int warm_iterations = 0;
+      for (const planner::PlannedSegment& s : warm.segments) {
+        out.warm_per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
+        warm_iterations += s.result.iterations;
+      }
+      out.warm_full.Add(warm.success, warm.total_solve_time_s, warm_iterations);
+      out.warm_per_set[set].Add(warm.success, warm.total_solve_time_s, warm_iterations);
+      const double d = near != nullptr ? (near->p_b_W - p_b).head<2>().norm() : -1;
+      if (near != nullptr) out.warm_distance_m.push_back(d);
+      const bool same = warm.success && plan.success &&
+                        std::abs(TotalCost(warm) - TotalCost(plan)) <= 5e-3 * std::abs(TotalCost(plan));
+      out.warm_same_cost += same ? 1 : 0;
+      warm_json = {{"success", warm.success}, {"total_solve_time_s", warm.total_solve_time_s},
+                   {"iterations", warm_iterations}, {"nearest_library_plan_m", d}, {"same_cost", same},
+                   {"cost", TotalCost(warm)}};
+    }
     int iterations = 0;
     double motion_s = 0;
     nlohmann::json segs = nlohmann::json::array();
@@ -205,7 +245,8 @@ FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& optio
                 plan.success ? "" : plan.message.c_str());
     out.runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
                         {"total_solve_time_s", plan.total_solve_time_s}, {"motion_time_s", motion_s},
-                        {"segments", segs}});
+                        {"cost", TotalCost(plan)}, {"segments", segs}});
+    if (library != nullptr) out.runs.back()["warm"] = warm_json;
   }
   return out;
 }
@@ -255,6 +296,34 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
   PrintRow("pickup-and-flip (5)", flips.full);
   for (const auto& [set, samples] : flips.per_set) PrintRow("  at " + set, samples);
   return segments_json;
+}
+
+// Warm from the library against cold, the same locations in the same run.
+nlohmann::json PrintWarmTable(const FlipFigures& flips) {
+  if (flips.warm_full.runs == 0) return nlohmann::json::object();
+  std::printf("\n  warm from the plan library (each right after its cold plan):\n");
+  nlohmann::json j;
+  for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
+    const auto it = flips.warm_per_segment.find(name);
+    if (it == flips.warm_per_segment.end()) continue;
+    PrintRow(std::string("warm ") + name, it->second);
+    j["segments"][name] = SummaryJson(it->second);
+  }
+  PrintRow("warm pickup-and-flip", flips.warm_full);
+  for (const auto& [set, samples] : flips.warm_per_set) {
+    PrintRow("  warm at " + set, samples);
+    j["per_set"][set] = SummaryJson(samples);
+  }
+  const double cold = Summarise(flips.full.time_s).median, warm = Summarise(flips.warm_full.time_s).median;
+  const Summary d = Summarise(flips.warm_distance_m);
+  std::printf("  median cold %.3f s, warm %.3f s: warm takes %.2fx the cold time; nearest library plan median %.3f m "
+              "(max %.3f m); %d of %d warm plans at the cold plan's cost (0.5 %%)\n",
+              cold, warm, cold > 0 ? warm / cold : 0.0, d.median, d.max, flips.warm_same_cost, flips.warm_full.runs);
+  j["pickup_and_flip"] = SummaryJson(flips.warm_full);
+  j["warm_over_cold_median"] = cold > 0 ? warm / cold : 0.0;
+  j["nearest_library_plan_m"] = ToJson(d);
+  j["same_cost_as_cold"] = flips.warm_same_cost;
+  return j;
 }
 
 // How direct the motions are, per segment over the locations: medians, and
@@ -326,11 +395,24 @@ int RunBench(const BenchArgs& args) {
   const double h = w.world.grill_height_m;
   std::vector<std::pair<std::string, Eigen::Vector3d>> locations = FlipLocations(args.quick, h);
   for (auto& l : RandomLocations(w.world, args.random, args.seed, h)) locations.push_back(l);
-  const FlipFigures flips = BenchFlips(w, options, locations);
+  planner::PlanLibrary library;
+  bool have_library = false;
+  if (!args.no_library && std::filesystem::exists(args.library)) {
+    if (!planner::ReadPlanLibrary(args.library, &library, &error)) {
+      std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
+      return 2;
+    }
+    std::string why;
+    have_library = planner::PlanLibraryIsCurrent(library, w.world, options, w.burger, &why);
+    std::printf("plan library %s (%zu plans): %s%s\n", args.library.c_str(), library.plans.size(), why.c_str(),
+                have_library ? "; warm plans too" : "; cold plans only");
+  }
+  const FlipFigures flips = BenchFlips(w, options, locations, have_library ? &library : nullptr);
   const Samples translate = BenchTranslates(w, options, args.quick, h);
   const nlohmann::json segments_json = PrintTable(flips, translate);
   const nlohmann::json motion_json = PrintMotionTable(flips);
   const nlohmann::json five = FiveBurgers(flips.full);
+  const nlohmann::json warm_json = PrintWarmTable(flips);
 
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
@@ -349,6 +431,7 @@ int RunBench(const BenchArgs& args) {
       {"translate", SummaryJson(translate)},
       {"pickup_and_flip", SummaryJson(flips.full)},
       {"five_burgers", five},
+      {"warm_from_library", warm_json},
       {"runs", flips.runs}};
   if (!WriteFileAtomically(args.out, doc.dump(1) + "\n", &error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
@@ -375,6 +458,9 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   AddCostOptions(cmd, &args->planner);
   AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
+  cmd->add_option("--library", args->library, "plan library: warm plans from it too, when present and current")
+      ->capture_default_str();
+  cmd->add_flag("--no-library", args->no_library, "cold plans only");
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -8,6 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
+#include "planner/plan_library.h"
+#include "planner/world.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 
@@ -28,12 +31,27 @@ void AddBenchCommand(CLI::App* app, int* exit_code);
 /// `spatula export-go-to`: one go_to NLP as JSON with spatula's cold solve of
 /// it, for a peer solver in bench/ (cli/export_go_to_command.cc).
 void AddExportGoToCommand(CLI::App* app, int* exit_code);
+/// `spatula library build|check`: the plan library (cli/library_command.cc).
+void AddLibraryCommand(CLI::App* app, int* exit_code);
 /// `spatula trial`: plan, track in MuJoCo and judge pickup-and-flip (cli/trial_command.cc).
 void AddTrialCommand(CLI::App* app, int* exit_code);
 /// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).
 void AddRunCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
 void AddServiceCommand(CLI::App* app, int* exit_code);
+
+/// Where a command finds the plan library: --library FILE (default
+/// planner::kDefaultPlanLibraryPath) and --no-library.
+struct PlanLibraryArgs {
+  std::string path = planner::kDefaultPlanLibraryPath;
+  bool off = false;
+};
+void AddPlanLibraryOptions(CLI::App* command, PlanLibraryArgs* args);
+/// The library args name, if it is there, readable, and current for the
+/// world at `model_path` and `options` (planner::PlanLibraryIsCurrent);
+/// otherwise null, and the command plans cold. `*note` says which and why.
+std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args, const std::string& model_path,
+                                                            const planner::PlannerOptions& options, std::string* note);
 
 /// Parses repeated "--ipopt NAME=VALUE" texts and checks them against
 /// Ipopt's registered options; false, with a message, on the first bad one.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddPlanCommand(&app, &exit_code);
   spatula::cli::AddBenchCommand(&app, &exit_code);
   spatula::cli::AddExportGoToCommand(&app, &exit_code);
+  spatula::cli::AddLibraryCommand(&app, &exit_code);
   spatula::cli::AddRenderCommand(&app, &exit_code);
   spatula::cli::AddDetectCommand(&app, &exit_code);
   spatula::cli::AddTrialCommand(&app, &exit_code);

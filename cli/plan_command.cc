@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "planner/plan_io.h"
+#include "planner/plan_library.h"
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -29,6 +30,7 @@ struct PlanArgs {
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
   int print_level = 0;
   std::vector<std::string> ipopt;
+  PlanLibraryArgs library;
 };
 
 int Fail(const std::string& message, int code = 2) {
@@ -37,10 +39,11 @@ int Fail(const std::string& message, int code = 2) {
 }
 
 void PrintSegment(const planner::PlannedSegment& s) {
-  std::printf("  %-10s %-28s iters %4d  %7.3f s  T %.3f s  cost %10.2f  violation %.1e%s\n",
+  std::printf("  %-10s %-28s iters %4d  %7.3f s  T %.3f s  cost %10.2f  violation %.1e%s%s\n",
               s.name.c_str(), s.result.status_name.c_str(), s.result.iterations, s.result.solve_time_s,
               s.result.trajectory.T, s.result.cost, s.result.max_violation,
-              s.attempts > 1 ? ("  (" + std::to_string(s.attempts) + " attempts)").c_str() : "");
+              s.attempts > 1 ? ("  (" + std::to_string(s.attempts) + " attempts)").c_str() : "",
+              s.result.warm_started ? "  (warm)" : "");
   if (!s.result.success) std::printf("    %s\n", s.message.c_str());
 }
 
@@ -94,7 +97,11 @@ int RunPlan(const PlanArgs& args) {
     // The grill's ranges are the world's: checked now that it is loaded.
     if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
     header.burger.assign(args.burger.begin(), args.burger.end());
-    plan = planner::PlanPickupAndFlip(world, options, trials::BurgerParamsFromModel(model.get()), p_b, start);
+    std::string note;
+    const std::shared_ptr<const planner::PlanLibrary> library = LoadPlanLibrary(args.library, args.model, options, &note);
+    std::printf("%s\n", note.c_str());
+    plan = planner::PlanPickupAndFlipFromLibrary(world, options, trials::BurgerParamsFromModel(model.get()), p_b, start,
+                                                 library.get());
   } else if (args.behavior == "translate") {
     const std::vector<double>& p = args.to;
     if (p.size() != 3 && p.size() != 6) {
@@ -164,6 +171,7 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
   AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--print-level", args->print_level, "Ipopt print level 0..12")->capture_default_str();
   cmd->add_option("--ipopt", args->ipopt, "NAME=VALUE: an Ipopt option set after ours (repeatable)");
+  AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, burger, exit_code] {
     args->has_burger = burger->count() > 0;
     *exit_code = RunPlan(*args);

@@ -23,6 +23,7 @@ struct RunArgs {
   bool resume = false;
   bool quiet = false;
   bool print_report = true;
+  PlanLibraryArgs library;
 };
 
 int Fail(const std::string& message, int code) {
@@ -54,6 +55,11 @@ int RunRunCommand(const RunArgs& args) {
   options.save_frames = args.save_frames;
   options.resume = args.resume;
   options.progress = !args.quiet;
+  std::string note;
+  if (scenario->behavior == scenarios::Behavior::kFlip) {
+    options.plan_library = LoadPlanLibrary(args.library, scenario->model, scenarios::ScenarioPlannerOptions(scenario->planner), &note);
+    if (!args.quiet) std::fprintf(stderr, "spatula run: %s\n", note.c_str());
+  }
   const size_t trials = scenarios::DrawTrials(*scenario).size();
   if (!args.quiet) {
     std::fprintf(stderr, "spatula run: %s (%s): %zu trials, %d jobs -> %s\n", scenario->name.c_str(),
@@ -85,6 +91,7 @@ void AddRunCommand(CLI::App* app, int* exit_code) {
                 "per trial, frames at sub-behaviour boundaries, records.csv and a Fig. 7 plot in DIR/frames/");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunRunCommand(*args); });
 }
 

@@ -38,6 +38,7 @@ struct TrialArgs {
   bool no_vision = false;
   std::string save_frames;
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
+  PlanLibraryArgs library;
 };
 
 int Fail(const std::string& message, int code) {
@@ -157,6 +158,9 @@ int RunTrialCommand(const TrialArgs& args) {
   const Eigen::Vector3d burger_p_W(args.burger[0], args.burger[1], args.burger[2]);
   std::string error;
   trials::FlipTrialOptions options = MakeTrialOptions(args, burger_p_W);
+  std::string note;
+  options.plan_library = LoadPlanLibrary(args.library, args.model, options.planner, &note);
+  std::printf("%s\n", note.c_str());
   // Frames at each sub-behaviour boundary, beside the detection's.
   trials::FrameSaver frames(args.save_frames);
   options.on_segment_end = [&frames](const std::string& segment, const mjModel* m, mjData* d) {
@@ -213,6 +217,7 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
                 "diagnostic: lay the burger centred on the blade when the flip starts, to judge the flip alone");
   cmd->add_option("--records", args->records, "write the recorded run (every 10 ms) to this CSV file");
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
+  AddPlanLibraryOptions(cmd, &args->library);
   cmd->add_flag("--no-vision", args->no_vision, "plan from the true burger location instead of the camera's");
   cmd->add_option("--save-frames", args->save_frames,
                   "write the overhead frame, the detection overlay and the side and overhead frames at each "

@@ -136,7 +136,7 @@ PoolJob TrialJob(const Scenario& scenario, const TrialSpec& spec, const RunOptio
     }
     std::string text;
     try {
-      text = RunOneTrial(scenario, spec, frames).dump(-1, ' ', false, kReplaceInvalidUtf8);
+      text = RunOneTrial(scenario, spec, frames, options.plan_library).dump(-1, ' ', false, kReplaceInvalidUtf8);
     } catch (const std::exception& e) {
       nlohmann::json j = {{"trial", spec.index}, {"status", "error"}, {"failure", e.what()}};
       text = j.dump();

@@ -53,7 +53,8 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", num(t.world.burger_diameter_m)}};
 }
 
-nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
+nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
+                            std::shared_ptr<const planner::PlanLibrary> plan_library) {
   std::string error;
   const Eigen::Vector3d& loc = s.locations[t.location_index];
   trials::FlipTrialOptions options;
@@ -68,6 +69,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   }
   options.judge.flip.landing_margin_m = s.landing_margin_m;
   options.planner = ScenarioPlannerOptions(s.planner);
+  options.plan_library = std::move(plan_library);
   if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera);
   trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
@@ -140,13 +142,15 @@ std::vector<TrialSpec> DrawTrials(const Scenario& s) {
   return out;
 }
 
-nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir) {
+nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
+                           std::shared_ptr<const planner::PlanLibrary> plan_library) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!frames_dir.empty()) {
     std::error_code ec;
     fs::create_directories(frames_dir, ec);
   }
-  nlohmann::json rec = s.behavior == Behavior::kFlip ? RunFlipTrial(s, t, frames_dir) : RunTranslateTrial(s, t, frames_dir);
+  nlohmann::json rec = s.behavior == Behavior::kFlip ? RunFlipTrial(s, t, frames_dir, std::move(plan_library))
+                                                     : RunTranslateTrial(s, t, frames_dir);
   nlohmann::json head;
   head["trial"] = t.index;
   head["location_index"] = t.location_index;

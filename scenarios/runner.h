@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "planner/plan_library.h"
 #include "scenarios/scenario.h"
 #include "sim/perturbation.h"
 #include "trials/realism.h"
@@ -38,7 +40,10 @@ std::vector<TrialSpec> DrawTrials(const Scenario& scenario);
 /// Failures (bad plan, lost burger) are fields of the record, never throws.
 /// With `frames_dir` non-empty, writes the overhead and detection frames,
 /// a frame at each sub-behaviour boundary, records.csv and fig7.png there.
-nlohmann::json RunOneTrial(const Scenario& scenario, const TrialSpec& spec, const std::string& frames_dir);
+/// With `plan_library`, flip trials warm-start their plans from it
+/// (trials::FlipTrialOptions::plan_library).
+nlohmann::json RunOneTrial(const Scenario& scenario, const TrialSpec& spec, const std::string& frames_dir,
+                           std::shared_ptr<const planner::PlanLibrary> plan_library = nullptr);
 
 struct RunOptions {
   std::string out_dir;
@@ -46,6 +51,8 @@ struct RunOptions {
   bool save_frames = false;  ///< DIR/frames/trial_NNNN/
   bool resume = false;       ///< finish the trials DIR/trials.jsonl lacks
   bool progress = true;      ///< a progress line on stderr
+  /// Flip trials warm-start from it; null: cold.
+  std::shared_ptr<const planner::PlanLibrary> plan_library;
 };
 
 /// `spatula run`: every trial in its own process, `jobs` at a time, each

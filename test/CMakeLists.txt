@@ -87,6 +87,9 @@ spatula_test(planner_withdraw_test
 spatula_test(planner_natural_motion_test
   SOURCES planner/natural_motion_test.cc
   LABELS integration LIBS spatula::planner spatula::sim spatula::trials)
+spatula_test(planner_warm_start_test
+  SOURCES planner/warm_start_test.cc
+  LABELS integration LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_plan_verification_test
   SOURCES planner/plan_verification_test.cc
   LABELS "integration;slow" LIBS spatula::planner spatula::sim spatula::trials)
@@ -252,6 +255,12 @@ add_test(NAME cli.bench_bad_ipopt_option
 set_tests_properties(cli.plan_burger_off_the_grill cli.plan_burger_not_a_number cli.plan_unknown_behavior
   cli.plan_bad_ipopt_option cli.plan_flip_height_cap_too_low cli.bench_bad_ipopt_option PROPERTIES LABELS unit)
 set_tests_properties(cli.plan_translate_writes_plan PROPERTIES LABELS integration)
+# The plan library end to end: build, check, warm and cold plans, a bad file.
+add_test(NAME cli.plan_library_builds_checks_and_warms
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_library.sh $<TARGET_FILE:spatula>
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_library
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.plan_library_builds_checks_and_warms PROPERTIES LABELS integration)
 # The go_to NLP export bench/casadi_go_to.py reads (which needs CasADi; this does not).
 add_test(NAME cli.export_go_to_writes_the_nlp
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_go_to_json.sh $<TARGET_FILE:spatula>

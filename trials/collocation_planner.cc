@@ -22,6 +22,7 @@ PlannedMotionSegment FromPlanner(const planner::PlannedSegment& s) {
   out.status = s.result.status_name;
   out.iterations = s.result.iterations;
   out.solve_time_s = s.result.solve_time_s;
+  out.warm_started = s.result.warm_started;
   out.message = s.message.empty() ? s.result.message : s.message;
   out.trajectory = s.result.trajectory;
   return out;
@@ -83,7 +84,8 @@ bool CollocationPlanner::ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, st
 PlannedMotion CollocationPlanner::PlanPickupAndFlip(const FlipRequest& request) {
   planner::SegmentStart start;
   start.q = request.q_start;
-  return FromPlanner(planner::PlanPickupAndFlip(world_, OptionsFor(request), burger_, request.p_b_W, start));
+  return FromPlanner(
+      planner::PlanPickupAndFlipFromLibrary(world_, OptionsFor(request), burger_, request.p_b_W, start, library_.get()));
 }
 
 PlannedMotionSegment CollocationPlanner::ReplanFlip(const FlipRequest& request, const PlannedMotion& plan) {

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "planner/plan_library.h"
 #include "planner/world.h"
 #include "trials/trial_planner.h"
 
@@ -31,6 +33,10 @@ class CollocationPlanner : public TrialPlanner {
   PlannedMotion PlanTransfer(const TransferRequest& request) override;
   bool FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const override;
 
+  /// Pickup-and-flips from the library's start warm-start from its nearest
+  /// plan (planner::PlanPickupAndFlipFromLibrary); null: always cold.
+  void set_plan_library(std::shared_ptr<const planner::PlanLibrary> library) { library_ = std::move(library); }
+
   const planner::PlannerWorld& world() const { return world_; }
   const planner::PlannerOptions& options() const { return options_; }
 
@@ -39,6 +45,7 @@ class CollocationPlanner : public TrialPlanner {
   planner::PlannerWorld world_;
   planner::PlannerOptions options_;
   planner::BurgerParams burger_;
+  std::shared_ptr<const planner::PlanLibrary> library_;
 };
 
 }  // namespace spatula::trials

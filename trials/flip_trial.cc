@@ -15,7 +15,7 @@ namespace {
 std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
   std::vector<PlanningReport> out;
   for (const PlannedMotionSegment& s : plan.segments) {
-    out.push_back({s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T});
+    out.push_back({s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started});
   }
   return out;
 }
@@ -79,6 +79,7 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   planner_options.mu = out.belief.blade_friction;
   if (!planner_options.IsValid(&error)) return bad_input(error);
   CollocationPlanner planner(world, planner_options, burger);
+  planner.set_plan_library(options.plan_library);
 
   // The arm at home, the burger flat at its true location, everything at rest.
   sim::DataPtr data = sim::MakeData(model.get());

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "planner/plan_library.h"
 #include "planner/world.h"
 #include "sim/kitchen.h"
 #include "sim/perturbation.h"
@@ -45,6 +46,9 @@ struct FlipTrialOptions {
   /// only this. Its grill height NaN: burger_p_W.z() (Table I's row).
   Belief belief;
   planner::PlannerOptions planner;  ///< its mu is overwritten by the believed blade friction
+  /// Solved plans the pickup-and-flip warm-starts from (planner/plan_library.h);
+  /// null: cold, from inverse kinematics.
+  std::shared_ptr<const planner::PlanLibrary> plan_library;
   /// Empty: the planner gets the truth.
   BurgerLocator locate_burger;
   /// The controller; its sensing (encoder noise, delay) is the real
@@ -67,6 +71,7 @@ struct PlanningReport {
   int iterations = 0;
   double solve_time_s = 0;
   double duration_s = 0;  ///< T of the segment, s
+  bool warm_started = false;  ///< from the plan library
 };
 
 /// What a flip trial did: the judged run (sim/track_and_judge.h) and how it

@@ -34,6 +34,7 @@ struct PlannedMotionSegment {
   std::string status;  ///< the solver's status name
   int iterations = 0;
   double solve_time_s = 0;  ///< wall time of every attempt at this segment, s
+  bool warm_started = false;  ///< solved warm from a plan library's seed
   std::string message;
   NodeTrajectory trajectory;  ///< its duration T is the segment's, s
 };
