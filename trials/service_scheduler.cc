@@ -83,6 +83,10 @@ ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<E
           Candidate k;
           k.choice.yaw_rad = i == 0 ? 0.0 : yaw_sign * i * g.yaw_step_rad;
           k.choice.offset_m = j == 0 ? 0.0 : offset_sign * j * g.step_m;
+          if (std::abs(k.choice.yaw_rad) >= g.turned_yaw_rad - 1e-12 &&
+              std::abs(k.choice.offset_m) > g.max_offset_when_turned_m + 1e-12) {
+            continue;
+          }
           k.choice.clearance_m = ApproachClearance(p_b_xy, k.choice.offset_m, others_xy, g, k.choice.yaw_rad);
           k.effort = (yaw_steps > 0 ? static_cast<double>(i) / yaw_steps : 0.0) +
                      (offset_steps > 0 ? static_cast<double>(j) / offset_steps : 0.0);

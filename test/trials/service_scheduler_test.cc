@@ -116,6 +116,27 @@ TEST(ServiceApproachTest, ANeighbourBesideTheBladesPathIsClearedByTurningAway) {
   EXPECT_LT(straight.clearance_m, g.enough_m);
 }
 
+TEST(ServiceApproachTest, TurnedFarTheBladeIsBarelyShifted) {
+  // A patty among four others, as a shift saw them (a layout of five, its
+  // neighbours a centimetre or two from where they were put down, where the
+  // clearest approach turns farthest): whatever wins, a turn of 0.3 rad or
+  // more comes with at most 7.5 mm of sideways shift.
+  const ApproachGeometry g;
+  const Eigen::Vector2d b3(0.85, -0.20);
+  const std::vector<Eigen::Vector2d> others = {{0.60, -0.46}, {0.74, -0.285}, {0.69, 0.065}, {0.81, 0.17}};
+  const ApproachChoice choice = ChooseApproach(b3, others, g);
+  if (std::abs(choice.yaw_rad) >= g.turned_yaw_rad - 1e-12) {
+    EXPECT_LE(std::abs(choice.offset_m), g.max_offset_when_turned_m + 1e-12);
+  }
+  // Without the rule this patty's best approach is turned and shifted both.
+  ApproachGeometry free = g;
+  free.max_offset_when_turned_m = free.max_offset_m;
+  const ApproachChoice unlimited = ChooseApproach(b3, others, free);
+  EXPECT_GE(std::abs(unlimited.yaw_rad), g.turned_yaw_rad - 1e-12);
+  EXPECT_GT(std::abs(unlimited.offset_m), g.max_offset_when_turned_m);
+  EXPECT_GE(unlimited.clearance_m, choice.clearance_m);
+}
+
 TEST(ServiceApproachTest, NoNeighbourStraightIn) {
   ApproachChoice choice = ChooseApproach({0.75, 0}, {}, ApproachGeometry{});
   EXPECT_EQ(choice.yaw_rad, 0);
