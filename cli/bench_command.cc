@@ -70,23 +70,6 @@ void PrintRow(const std::string& name, const Samples& s) {
               t.p95, t.max, it.median, it.p95, it.max);
 }
 
-// The kitchen as the planner sees it, or a message.
-struct BenchWorld {
-  sim::ModelPtr model;
-  planner::PlannerWorld world;
-  planner::BurgerParams burger;
-};
-bool LoadBenchWorld(const std::string& path, BenchWorld* out, std::string* error) {
-  out->model = sim::LoadModelFromFile(path, error);
-  sim::KitchenLayout layout;
-  if (!out->model || !sim::ResolveKitchenLayout(out->model.get(), path, &layout, error) ||
-      !trials::MakePlannerWorld(out->model.get(), layout, &out->world, error)) {
-    return false;
-  }
-  out->burger = trials::BurgerParamsFromModel(out->model.get());
-  return true;
-}
-
 // The paper's Table I, then (unless quick) a 4 x 5 grid over the grill
 // region at height `h`, m.
 std::vector<std::pair<std::string, Eigen::Vector3d>> FlipLocations(bool quick, double h) {
@@ -193,7 +176,7 @@ double TotalCost(const planner::Plan& plan) {
   return c;
 }
 
-FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& options,
+FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& options,
                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations,
                        const planner::PlanLibrary* library) {
   FlipFigures out;
@@ -253,7 +236,7 @@ FlipFigures BenchFlips(const BenchWorld& w, const planner::PlannerOptions& optio
 
 // Fig. 6: three key points over the grill (height `h`, m), three over the
 // tray; translate from each to the next with the burger on the flat blade.
-Samples BenchTranslates(const BenchWorld& w, const planner::PlannerOptions& options, bool quick, double h) {
+Samples BenchTranslates(const PlannerKitchen& w, const planner::PlannerOptions& options, bool quick, double h) {
   const std::vector<Eigen::Vector3d> key_points = {
       {0.65, -0.30, h + 0.05}, {0.80, -0.10, h + 0.05}, {0.70, 0.10, h + 0.05},
       {0.45, 0.50, 0.11},      {0.55, 0.62, 0.11},      {0.60, 0.48, 0.11}};
@@ -385,9 +368,9 @@ nlohmann::json FiveBurgers(const Samples& full) {
 
 int RunBench(const BenchArgs& args) {
   std::string error;
-  BenchWorld w;
+  PlannerKitchen w;
   planner::PlannerOptions options = args.planner;
-  if (!LoadBenchWorld(args.model, &w, &error) || !ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error) ||
+  if (!LoadPlannerKitchen(args.model, &w, &error) || !ParseIpoptOptions(args.ipopt, &options.solver.ipopt, &error) ||
       !options.IsValid(&error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
     return 2;

@@ -40,6 +40,15 @@ void AddRunCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
 void AddServiceCommand(CLI::App* app, int* exit_code);
 
+/// The kitchen at `path` as the planner sees it: the model, the planner's
+/// world and the patty. False with `*error` on a bad model.
+struct PlannerKitchen {
+  sim::ModelPtr model;
+  planner::PlannerWorld world;
+  planner::BurgerParams burger;
+};
+bool LoadPlannerKitchen(const std::string& path, PlannerKitchen* out, std::string* error);
+
 /// Where a command finds the plan library: --library FILE (default
 /// planner::kDefaultPlanLibraryPath) and --no-library.
 struct PlanLibraryArgs {

@@ -31,28 +31,11 @@ int Fail(const char* command, const std::string& message, int code = 2) {
   return code;
 }
 
-struct LibraryWorld {
-  sim::ModelPtr model;
-  planner::PlannerWorld world;
-  planner::BurgerParams burger;
-};
-
-bool LoadWorld(const std::string& path, LibraryWorld* out, std::string* error) {
-  out->model = sim::LoadModelFromFile(path, error);
-  sim::KitchenLayout layout;
-  if (!out->model || !sim::ResolveKitchenLayout(out->model.get(), path, &layout, error) ||
-      !trials::MakePlannerWorld(out->model.get(), layout, &out->world, error)) {
-    return false;
-  }
-  out->burger = trials::BurgerParamsFromModel(out->model.get());
-  return true;
-}
-
 int RunBuild(const LibraryArgs& args) {
   std::string error;
   if (!args.planner.IsValid(&error)) return Fail("build", error);
-  LibraryWorld w;
-  if (!LoadWorld(args.model, &w, &error)) return Fail("build", error);
+  PlannerKitchen w;
+  if (!LoadPlannerKitchen(args.model, &w, &error)) return Fail("build", error);
   if (!args.force && std::filesystem::exists(args.out)) {
     planner::PlanLibrary existing;
     std::string why;
@@ -83,8 +66,8 @@ int RunBuild(const LibraryArgs& args) {
 int RunCheck(const LibraryArgs& args) {
   std::string error;
   if (!args.planner.IsValid(&error)) return Fail("check", error);
-  LibraryWorld w;
-  if (!LoadWorld(args.model, &w, &error)) return Fail("check", error);
+  PlannerKitchen w;
+  if (!LoadPlannerKitchen(args.model, &w, &error)) return Fail("check", error);
   planner::PlanLibrary library;
   if (!planner::ReadPlanLibrary(args.out, &library, &error)) return Fail("check", error, 1);
   std::string why;
@@ -101,6 +84,17 @@ void AddCommonOptions(CLI::App* cmd, LibraryArgs* args, const char* file_help) {
 }
 
 }  // namespace
+
+bool LoadPlannerKitchen(const std::string& path, PlannerKitchen* out, std::string* error) {
+  out->model = sim::LoadModelFromFile(path, error);
+  sim::KitchenLayout layout;
+  if (!out->model || !sim::ResolveKitchenLayout(out->model.get(), path, &layout, error) ||
+      !trials::MakePlannerWorld(out->model.get(), layout, &out->world, error)) {
+    return false;
+  }
+  out->burger = trials::BurgerParamsFromModel(out->model.get());
+  return true;
+}
 
 void AddPlanLibraryOptions(CLI::App* command, PlanLibraryArgs* args) {
   command->add_option("--library", args->path, "plan library to warm-start from, when present and current")
@@ -124,8 +118,8 @@ std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArg
     *note = "plan library: not used, " + error + "; planning cold";
     return nullptr;
   }
-  LibraryWorld w;
-  if (!LoadWorld(model_path, &w, &error)) {
+  PlannerKitchen w;
+  if (!LoadPlannerKitchen(model_path, &w, &error)) {
     *note = "plan library: not used, " + error + "; planning cold";
     return nullptr;
   }
