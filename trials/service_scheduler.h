@@ -67,7 +67,7 @@ struct ApproachGeometry {
   /// Turned this far or more, the blade is shifted at most
   /// max_offset_when_turned_m sideways. Over 40 shifts on two layouts the
   /// flips turned >= 0.3 rad and shifted >= 1 cm landed 5-7.5 cm off their
-  /// aim in 5 of 8 (off the 5 cm margin), those turned as far and shifted
+  /// aim in 5 of 10 (off the 5 cm margin), those turned as far and shifted
   /// less in none of 25, those shifted as far and turned less in none of 19.
   double turned_yaw_rad = 0.3;
   double max_offset_when_turned_m = 0.0075;
