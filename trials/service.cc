@@ -92,17 +92,21 @@ constexpr double kTransferLeadGuessS = 1.25, kTransferDurationGuessS = 4.3;
 // spacing check), and the nearest pairs are matched first.
 constexpr double kMatchRadiusM = 0.09;
 // Where finished patties go: two spots on the arc about the robot's base
-// through the tray's centre, 13 cm apart along it, the second toward the
+// through the tray's centre, 15 cm apart along it, the second toward the
 // base's +y side. The blade sets a patty down pointing away from the base
 // and withdraws toward it, so the neighbour on the tray is beside it: the
-// blade's edge (6 cm from its centre line) and its rim (5 cm) clear by 2 cm.
+// blade's edge (6 cm from its centre line) and its rim (5 cm) clear by 4 cm.
+// At 13 cm (2 cm to spare) the blade touched the patty on the other spot as
+// it came down onto the tray in 2 of 10 shifts of a layout whose patties
+// came from elsewhere on the grill than service.yaml's (it does not come
+// down pointing exactly away from the base).
 // A third spot on the arc, at (0.59, 0.48), is one the arm cannot set down
 // on: stretched out low, its shoulder saturates and the blade leaves the
 // plan by 11 cm (the tray's far half is the same). A patty is taken from the
 // tray (served) kServedAfterS after it is set down, and its spot is free
 // again; transfers come 7 s apart at the busiest in scenarios/service.yaml.
 constexpr int kNumTraySpots = 2;
-constexpr double kTraySpotSpacingM = 0.13;
+constexpr double kTraySpotSpacingM = 0.15;
 constexpr double kServedAfterS = 8.0;
 
 Eigen::Vector3d TraySpot(const Eigen::Vector3d& tray_W, int k) {
