@@ -72,6 +72,30 @@ TEST(ServiceTest, TwoPattiesAreFlippedAndSetDownOnTime) {
   EXPECT_NEAR(r.idle_s, r.shift_s - r.busy_s, 1e-9);
 }
 
+// Two patties that end up touching on the grill (as a flip landing on its
+// neighbour would leave them): the contact is a collision of both, named.
+// Put down 10.4 cm apart, the second's true placement 6 mm nearer the first.
+TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
+  ServiceOptions o = TwoPatties();
+  o.burgers[1].location_W = Eigen::Vector3d(0.804, -0.15, 0.072);
+  o.burgers[1].placement_offset_W = Eigen::Vector2d(-0.006, 0.0);
+  o.burgers[1].at_s = 0;
+  o.cook_side1_s = 10;
+  o.cook_side2_s = 30;
+  o.overrun_s = 0;
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
+  Print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_GE(r.collisions, 1);
+  EXPECT_GE(r.burgers[0].collisions, 1);
+  EXPECT_GE(r.burgers[1].collisions, 1);
+  bool named = false;
+  for (const ServiceTask& t : r.tasks) {
+    for (const std::string& c : t.collisions) named |= c.find("burger1 touches burger2") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+}
+
 }  // namespace
 }  // namespace spatula::trials
 
