@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -26,6 +27,28 @@ ServiceOptions TwoPatties() {
   b.location_W = Eigen::Vector3d(0.82, -0.40, 0.072);
   o.burgers = {a, b};
   return o;
+}
+
+// TwoPatties with the second put down with the first, at `second_W`: the
+// first is flipped at 10 s, and the shift ends with the last due transfer.
+ServiceOptions NeighbourAtOnce(const Eigen::Vector3d& second_W) {
+  ServiceOptions o = TwoPatties();
+  o.burgers[1].location_W = second_W;
+  o.burgers[1].at_s = 0;
+  o.cook_side1_s = 10;
+  o.cook_side2_s = 30;
+  o.overrun_s = 0;
+  return o;
+}
+
+// Whether a task's collision lines name `what`.
+bool ACollisionNames(const ServiceShiftResult& r, const std::string& what) {
+  for (const ServiceTask& t : r.tasks) {
+    for (const std::string& c : t.collisions) {
+      if (c.find(what) != std::string::npos) return true;
+    }
+  }
+  return false;
 }
 
 void Print(const ServiceShiftResult& r) {
@@ -76,24 +99,15 @@ TEST(ServiceTest, TwoPattiesAreFlippedAndSetDownOnTime) {
 // neighbour would leave them): the contact is a collision of both, named.
 // Put down 10.4 cm apart, the second's true placement 6 mm nearer the first.
 TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
-  ServiceOptions o = TwoPatties();
-  o.burgers[1].location_W = Eigen::Vector3d(0.804, -0.15, 0.072);
+  ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.804, -0.15, 0.072));
   o.burgers[1].placement_offset_W = Eigen::Vector2d(-0.006, 0.0);
-  o.burgers[1].at_s = 0;
-  o.cook_side1_s = 10;
-  o.cook_side2_s = 30;
-  o.overrun_s = 0;
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
   Print(r);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_GE(r.collisions, 1);
   EXPECT_GE(r.burgers[0].collisions, 1);
   EXPECT_GE(r.burgers[1].collisions, 1);
-  bool named = false;
-  for (const ServiceTask& t : r.tasks) {
-    for (const std::string& c : t.collisions) named |= c.find("burger1 touches burger2") != std::string::npos;
-  }
-  EXPECT_TRUE(named);
+  EXPECT_TRUE(ACollisionNames(r, "burger1 touches burger2"));
 }
 
 }  // namespace
@@ -150,12 +164,7 @@ TEST(ServiceTest, ANeighbourBesideTheWayIsClearedByTurningTheApproach) {
 // the pickup's 2 cm forward run into it. The robot sees there is no clear
 // approach and says so, and the touch is booked as a collision of both.
 TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
-  ServiceOptions o = TwoPatties();
-  o.burgers[1].location_W = Eigen::Vector3d(0.81, -0.15, 0.072);
-  o.burgers[1].at_s = 0;
-  o.cook_side1_s = 10;
-  o.cook_side2_s = 30;
-  o.overrun_s = 0;
+  const ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.81, -0.15, 0.072));
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
   Print(r);
   ASSERT_TRUE(r.ok) << r.message;
@@ -164,11 +173,7 @@ TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
   for (const std::string& c : r.conflicts) no_clear_approach |= c.find("no clear approach") != std::string::npos;
   EXPECT_TRUE(no_clear_approach);
   EXPECT_GE(r.burgers[1].collisions, 1);
-  bool named = false;
-  for (const ServiceTask& t : r.tasks) {
-    for (const std::string& c : t.collisions) named |= c.find("burger2") != std::string::npos;
-  }
-  EXPECT_TRUE(named);
+  EXPECT_TRUE(ACollisionNames(r, "burger2"));
 }
 
 }  // namespace
