@@ -19,6 +19,7 @@ add_library(spatula_planner
   sequence_planner.cc
   plan_library.cc
   plan_io.cc
+  trajectory_json.cc
   motion_metrics.cc
 )
 add_library(spatula::planner ALIAS spatula_planner)

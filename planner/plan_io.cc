@@ -5,34 +5,15 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
+#include "planner/trajectory_json.h"
 
 namespace spatula::planner {
 namespace {
 
 using nlohmann::json;
 
-json MatrixJson(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    json row = json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-bool MatrixFromJson(const json& j, int cols, Eigen::MatrixXd* m) {
-  if (!j.is_array()) return false;
-  m->resize(static_cast<int>(j.size()), cols);
-  for (size_t r = 0; r < j.size(); ++r) {
-    if (!j[r].is_array() || static_cast<int>(j[r].size()) != cols) return false;
-    for (int c = 0; c < cols; ++c) {
-      if (!j[r][c].is_number()) return false;
-      (*m)(static_cast<int>(r), c) = j[r][c].get<double>();
-    }
-  }
-  return true;
-}
+using internal::AddTrajectoryJson;
+using internal::TrajectoryFromJson;
 
 }  // namespace
 
@@ -63,14 +44,9 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
     seg["max_violation"] = s.result.max_violation;
     seg["message"] = s.message;
     if (tr.num_nodes() > 0) {
-      seg["T"] = tr.T;
+      AddTrajectoryJson(tr, &seg);
       seg["t"] = json::array();
       for (int i = 0; i < tr.num_nodes(); ++i) seg["t"].push_back(tr.T * i / (tr.num_nodes() - 1));
-      seg["q"] = MatrixJson(tr.q);
-      seg["qd"] = MatrixJson(tr.qd);
-      seg["qdd"] = MatrixJson(tr.qdd);
-      seg["u"] = MatrixJson(tr.u);
-      seg["alpha"] = MatrixJson(tr.alpha);
     }
     doc["segments"].push_back(seg);
   }
@@ -107,23 +83,8 @@ bool ReadPlanJson(const std::string& path, PlanFileHeader* header, std::vector<N
     const json& s = doc["segments"][k];
     const std::string where = "segments[" + std::to_string(k) + "]";
     NodeTrajectory tr;
-    Eigen::MatrixXd q, qd, qdd, u, alpha;
-    if (!s.contains("T") || !s["T"].is_number()) return fail(where + ".T missing or not a number");
-    if (!MatrixFromJson(s.value("q", json()), kNumJoints, &q)) return fail(where + ".q is not an n x 6 array");
-    if (!MatrixFromJson(s.value("qd", json()), kNumJoints, &qd) || qd.rows() != q.rows())
-      return fail(where + ".qd is not an n x 6 array");
-    if (!MatrixFromJson(s.value("qdd", json()), kNumJoints, &qdd) || qdd.rows() != q.rows())
-      return fail(where + ".qdd is not an n x 6 array");
-    if (!MatrixFromJson(s.value("u", json()), kNumJoints, &u) || u.rows() != q.rows())
-      return fail(where + ".u is not an n x 6 array");
-    if (!MatrixFromJson(s.value("alpha", json()), kNumJoints, &alpha) || alpha.rows() != kBezierCoeffs)
-      return fail(where + ".alpha is not a 7 x 6 array");
-    tr.q = q;
-    tr.qd = qd;
-    tr.qdd = qdd;
-    tr.u = u;
-    tr.alpha = alpha;
-    tr.T = s["T"].get<double>();
+    std::string what;
+    if (!TrajectoryFromJson(s, &tr, &what)) return fail(where + what);
     segments->push_back(tr);
     names->push_back(s.value("name", ""));
   }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
+#include "planner/trajectory_json.h"
 
 namespace spatula::planner {
 namespace {
@@ -17,28 +18,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "spatula plan library";
-constexpr int kVersion = 1;
-
-json Flat(const Eigen::MatrixXd& m) {
-  std::vector<double> v(static_cast<size_t>(m.size()));
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), m.rows(), m.cols()) = m;
-  return v;
-}
-
-// A rows x cols matrix from a flat row-major array; false on a wrong shape.
-template <typename Matrix>
-bool FromFlat(const json& j, int rows, int cols, Matrix* m) {
-  if (!j.is_array() || j.size() != static_cast<size_t>(rows) * cols) return false;
-  m->resize(rows, cols);
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const json& x = j[static_cast<size_t>(r) * cols + c];
-      if (!x.is_number()) return false;
-      (*m)(r, c) = x.get<double>();
-    }
-  }
-  return true;
-}
+constexpr int kVersion = 2;  // 2: trajectories as rows (planner/trajectory_json.h)
 
 bool Numbers(const json& j, std::vector<double>* v) {
   if (!j.is_array()) return false;
@@ -167,18 +147,12 @@ bool WritePlanLibrary(const std::string& path, const PlanLibrary& library, std::
     p["costs"] = plan.costs;
     p["segments"] = json::array();
     for (const SegmentSeed& s : plan.seeds) {
-      const NodeTrajectory& tr = s.trajectory;
-      p["segments"].push_back({{"name", s.name},
-                               {"num_nodes", tr.num_nodes()},
-                               {"T", tr.T},
-                               {"q", Flat(tr.q)},
-                               {"qd", Flat(tr.qd)},
-                               {"qdd", Flat(tr.qdd)},
-                               {"u", Flat(tr.u)},
-                               {"alpha", Flat(tr.alpha)},
-                               {"lambda", s.multipliers.lambda},
-                               {"z_L", s.multipliers.z_L},
-                               {"z_U", s.multipliers.z_U}});
+      json seg = {{"name", s.name},
+                  {"lambda", s.multipliers.lambda},
+                  {"z_L", s.multipliers.z_L},
+                  {"z_U", s.multipliers.z_U}};
+      internal::AddTrajectoryJson(s.trajectory, &seg);
+      p["segments"].push_back(std::move(seg));
     }
     doc["plans"].push_back(std::move(p));
   }
@@ -235,25 +209,15 @@ bool ReadPlanLibrary(const std::string& path, PlanLibrary* library, std::string*
       const json& s = p["segments"][k];
       const std::string seg_at = at + ".segments[" + std::to_string(k) + "]";
       if (!s.is_object() || !s.contains("name") || !s["name"].is_string()) return fail(seg_at + ".name must be text");
-      if (!s.contains("num_nodes") || !s["num_nodes"].is_number_integer() || s["num_nodes"].get<int>() < 3 ||
-          s["num_nodes"].get<int>() > 1001) {
-        return fail(seg_at + ".num_nodes must be an integer in [3, 1001]");
-      }
-      if (!s.contains("T") || !s["T"].is_number()) return fail(seg_at + ".T must be a number");
       SegmentSeed seed;
       seed.name = s["name"].get<std::string>();
-      const int n = s["num_nodes"].get<int>();
-      seed.trajectory.T = s["T"].get<double>();
-      for (const char* field : {"q", "qd", "qdd", "u", "alpha", "lambda", "z_L", "z_U"}) {
+      std::string what;
+      if (!internal::TrajectoryFromJson(s, &seed.trajectory, &what)) return fail(seg_at + what);
+      if (seed.trajectory.num_nodes() < 3 || seed.trajectory.num_nodes() > 1001) {
+        return fail(seg_at + ".q must have 3 to 1001 rows (nodes)");
+      }
+      for (const char* field : {"lambda", "z_L", "z_U"}) {
         if (!s.contains(field)) return fail(seg_at + "." + field + " is missing");
-      }
-      if (!FromFlat(s["q"], n, kNumJoints, &seed.trajectory.q) || !FromFlat(s["qd"], n, kNumJoints, &seed.trajectory.qd) ||
-          !FromFlat(s["qdd"], n, kNumJoints, &seed.trajectory.qdd) || !FromFlat(s["u"], n, kNumJoints, &seed.trajectory.u)) {
-        return fail(seg_at + ": q, qd, qdd and u must each be num_nodes x " + std::to_string(kNumJoints) + " numbers");
-      }
-      if (!FromFlat(s["alpha"], kBezierCoeffs, kNumJoints, &seed.trajectory.alpha)) {
-        return fail(seg_at + ".alpha must be " + std::to_string(kBezierCoeffs) + " x " + std::to_string(kNumJoints) +
-                    " numbers");
       }
       if (!Numbers(s["lambda"], &seed.multipliers.lambda) || !Numbers(s["z_L"], &seed.multipliers.z_L) ||
           !Numbers(s["z_U"], &seed.multipliers.z_U) || seed.multipliers.z_L.size() != seed.multipliers.z_U.size()) {
