@@ -296,24 +296,18 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
     o.SetIntegerValue("file_print_level", 5);
     o.SetIntegerValue("max_iter", 1);
   }
-  // A warm start only from multipliers of this problem's sizes.
-  const size_t n = static_cast<size_t>(nlp->num_vars()), m = static_cast<size_t>(nlp->num_constraints());
-  if (warm != nullptr && (warm->lambda.size() != m || warm->z_L.size() != n || warm->z_U.size() != n)) {
+  // A warm start only from multipliers of this problem's sizes, and never
+  // under the derivative test.
+  if (warm != nullptr && (options.derivative_test || !warm->Fits(nlp->num_vars(), nlp->num_constraints()))) {
     warm = nullptr;
   }
-  if (warm != nullptr && !options.derivative_test) {
-    // From a neighbour's solution: start near the central path's end rather
-    // than at mu_init = 0.1, which would undo most of what the guess gives,
-    // and keep the guess where it is rather than pushing it off its bounds.
-    for (const auto& [name, value] : WarmStartIpoptOptions()) {
-      if (!ApplyExtraOptions(app, {{name, value}}, &error)) {
-        result.message = nlp->spec().name + ": " + error;
-        result.trajectory = guess;
-        return result;
-      }
-    }
-  } else {
-    warm = nullptr;
+  // From a neighbour's solution: start near the central path's end rather
+  // than at mu_init = 0.1, which would undo most of what the guess gives,
+  // and keep the guess where it is rather than pushing it off its bounds.
+  if (warm != nullptr && !ApplyExtraOptions(app, WarmStartIpoptOptions(), &error)) {
+    result.message = nlp->spec().name + ": " + error;
+    result.trajectory = guess;
+    return result;
   }
   if (!ApplyExtraOptions(app, options.ipopt, &error)) {
     result.message = nlp->spec().name + ": " + error;

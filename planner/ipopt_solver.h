@@ -34,6 +34,11 @@ struct SolverOptions {
 struct Multipliers {
   std::vector<double> lambda, z_L, z_U;
   bool empty() const { return lambda.empty(); }
+  /// Of a problem with `num_vars` variables and `num_constraints` rows.
+  bool Fits(int num_vars, int num_constraints) const {
+    return lambda.size() == static_cast<size_t>(num_constraints) && z_L.size() == static_cast<size_t>(num_vars) &&
+           z_U.size() == static_cast<size_t>(num_vars);
+  }
 };
 
 /// Outcome of one segment solve: never throws, never crashes.

@@ -69,7 +69,7 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
   // Warm from the seed first, when it fits this problem.
   if (seed != nullptr && seed->name == problem.spec.name &&
       seed->trajectory.num_nodes() == problem.spec.num_nodes &&
-      seed->multipliers.lambda.size() == static_cast<size_t>(nlp.num_constraints())) {
+      seed->multipliers.Fits(nlp.num_vars(), nlp.num_constraints())) {
     out.result = SolveSegment(&nlp, seed->trajectory, options.solver, &seed->multipliers);
     if (out.result.success) {
       out.attempts = 1;
