@@ -61,6 +61,11 @@ void AddPlanLibraryOptions(CLI::App* command, PlanLibraryArgs* args);
 /// otherwise null, and the command plans cold. `*note` says which and why.
 std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args, const std::string& model_path,
                                                             const planner::PlannerOptions& options, std::string* note);
+/// The same for a command that has the planner's world and patty already.
+std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args,
+                                                            const planner::PlannerWorld& world,
+                                                            const planner::BurgerParams& burger,
+                                                            const planner::PlannerOptions& options, std::string* note);
 
 /// Parses repeated "--ipopt NAME=VALUE" texts and checks them against
 /// Ipopt's registered options; false, with a message, on the first bad one.

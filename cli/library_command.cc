@@ -102,29 +102,48 @@ void AddPlanLibraryOptions(CLI::App* command, PlanLibraryArgs* args) {
   command->add_flag("--no-library", args->off, "plan cold, without the plan library");
 }
 
-std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args, const std::string& model_path,
-                                                            const planner::PlannerOptions& options, std::string* note) {
+namespace {
+
+// False, with the note, when the command is to plan cold anyway.
+bool LibraryWanted(const PlanLibraryArgs& args, std::string* note) {
   if (args.off) {
     *note = "plan library: off (--no-library); planning cold";
-    return nullptr;
+    return false;
   }
   if (!std::filesystem::exists(args.path)) {
     *note = "plan library: " + args.path + " is not there (spatula library build makes it); planning cold";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args, const std::string& model_path,
+                                                            const planner::PlannerOptions& options, std::string* note) {
+  if (!LibraryWanted(args, note)) return nullptr;
+  PlannerKitchen w;
+  std::string error;
+  if (!LoadPlannerKitchen(model_path, &w, &error)) {
+    *note = "plan library: not used, " + error + "; planning cold";
     return nullptr;
   }
+  return LoadPlanLibrary(args, w.world, w.burger, options, note);
+}
+
+std::shared_ptr<const planner::PlanLibrary> LoadPlanLibrary(const PlanLibraryArgs& args,
+                                                            const planner::PlannerWorld& world,
+                                                            const planner::BurgerParams& burger,
+                                                            const planner::PlannerOptions& options, std::string* note) {
+  if (!LibraryWanted(args, note)) return nullptr;
   auto library = std::make_shared<planner::PlanLibrary>();
   std::string error;
   if (!planner::ReadPlanLibrary(args.path, library.get(), &error)) {
     *note = "plan library: not used, " + error + "; planning cold";
     return nullptr;
   }
-  PlannerKitchen w;
-  if (!LoadPlannerKitchen(model_path, &w, &error)) {
-    *note = "plan library: not used, " + error + "; planning cold";
-    return nullptr;
-  }
   std::string why;
-  if (!planner::PlanLibraryIsCurrent(*library, w.world, options, w.burger, &why)) {
+  if (!planner::PlanLibraryIsCurrent(*library, world, options, burger, &why)) {
     *note = "plan library: " + args.path + " not used, " + why + " (spatula library build --force rebuilds it); planning cold";
     return nullptr;
   }

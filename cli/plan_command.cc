@@ -97,11 +97,12 @@ int RunPlan(const PlanArgs& args) {
     // The grill's ranges are the world's: checked now that it is loaded.
     if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
     header.burger.assign(args.burger.begin(), args.burger.end());
+    const planner::BurgerParams burger = trials::BurgerParamsFromModel(model.get());
     std::string note;
-    const std::shared_ptr<const planner::PlanLibrary> library = LoadPlanLibrary(args.library, args.model, options, &note);
+    const std::shared_ptr<const planner::PlanLibrary> library =
+        LoadPlanLibrary(args.library, world, burger, options, &note);
     std::printf("%s\n", note.c_str());
-    plan = planner::PlanPickupAndFlipFromLibrary(world, options, trials::BurgerParamsFromModel(model.get()), p_b, start,
-                                                 library.get());
+    plan = planner::PlanPickupAndFlipFromLibrary(world, options, burger, p_b, start, library.get());
   } else if (args.behavior == "translate") {
     const std::vector<double>& p = args.to;
     if (p.size() != 3 && p.size() != 6) {
