@@ -74,6 +74,23 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
                    "natural: sum u^2 + a joint-speed term (direct, unique motions), or paper: eq. (6), sum u^2 alone")
       ->transform(CLI::CheckedTransformer(costs, CLI::ignore_case))
       ->default_str(planner::CostModelName(options->cost));
+  std::map<std::string, planner::Transcription> transcriptions;
+  for (const planner::Transcription t : {planner::Transcription::kPaper, planner::Transcription::kCondensed}) {
+    transcriptions[planner::TranscriptionName(t)] = t;
+  }
+  command
+      ->add_option("--transcription", options->transcription,
+                   "paper: the paper's Hermite-Simpson NLP, or condensed: q = P(t), 31 variables per segment")
+      ->transform(CLI::CheckedTransformer(transcriptions, CLI::ignore_case))
+      ->default_str(planner::TranscriptionName(options->transcription));
+  command->add_flag(
+      "!--no-screening", options->screen_rows,
+      "condensed: give Ipopt every row, not only those near their bounds (each screened solve re-checks every row)");
+  command
+      ->add_option("--screen-distance", options->solver.screen_distance,
+                   "condensed: rows within this first-order distance of a bound enter the first solve, in the "
+                   "variables' units (rad, s)")
+      ->check(CLI::Range(0.0, 100.0));
   command
       ->add_option("--velocity-weight", options->velocity_weight,
                    "weight of the joint-speed term of the natural cost, (N m s/rad)^2")

@@ -3,6 +3,7 @@ add_library(spatula_planner
   friction_cone.cc
   bezier.cc
   segment_nlp.cc
+  condensed_nlp.cc
   ipopt_solver.cc
   inverse_kinematics.cc
   constraints.cc

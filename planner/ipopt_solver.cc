@@ -1,5 +1,6 @@
 #include "planner/ipopt_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -48,10 +49,10 @@ const char* StatusName(Ipopt::ApplicationReturnStatus s) {
   return "unknown";
 }
 
-// The TNLP view of a SegmentNlp.
+// The TNLP view of a segment transcription.
 class SegmentTnlp : public Ipopt::TNLP {
  public:
-  SegmentTnlp(SegmentNlp* nlp, const NodeTrajectory& guess, const Multipliers* warm, double max_wall_time_s)
+  SegmentTnlp(SegmentTranscription* nlp, const NodeTrajectory& guess, const Multipliers* warm, double max_wall_time_s)
       : nlp_(nlp), warm_(warm), max_wall_time_s_(max_wall_time_s), start_(std::chrono::steady_clock::now()) {
     x0_.resize(nlp->num_vars());
     nlp->Pack(guess, x0_.data());
@@ -138,7 +139,7 @@ class SegmentTnlp : public Ipopt::TNLP {
   int iterations() const { return iterations_; }
 
  private:
-  SegmentNlp* nlp_;
+  SegmentTranscription* nlp_;
   const Multipliers* warm_;
   double max_wall_time_s_;
   std::chrono::steady_clock::time_point start_;
@@ -204,6 +205,9 @@ bool SolverOptions::IsValid(std::string* error) const {
   else if (!(constraint_tolerance > 0)) msg << "constraint_tolerance = " << constraint_tolerance << " must be > 0";
   else if (!(max_wall_time_s > 0)) msg << "max_wall_time_s = " << max_wall_time_s << " must be > 0";
   else if (print_level < 0 || print_level > 12) msg << "print_level = " << print_level << " must be in [0, 12]";
+  else if (!(screen_distance >= 0) || !std::isfinite(screen_distance)) {
+    msg << "screen_distance = " << screen_distance << " must be finite and >= 0";
+  }
   *error = msg.str();
   return error->empty();
 }
@@ -246,7 +250,7 @@ bool ValidateIpoptOptions(const std::vector<std::pair<std::string, std::string>>
   return ApplyExtraOptions(app, ipopt, error);
 }
 
-double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* node) {
+double MaxViolation(SegmentTranscription* nlp, const double* x, std::string* group, int* node) {
   const int m = nlp->num_constraints();
   std::vector<double> g(m), lo(m), hi(m);
   nlp->Constraints(x, g.data());
@@ -267,8 +271,189 @@ double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* n
   return worst;
 }
 
-SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+namespace {
+
+// A transcription's rows `rows` (ascending) alone: what Ipopt sees of a
+// screened problem. The Hessian keeps the full structure; the rows left out
+// enter it with zero multipliers.
+class RowSubset final : public SegmentTranscription {
+ public:
+  RowSubset(SegmentTranscription* full, std::vector<int> rows) : full_(full), rows_(std::move(rows)) {
+    std::vector<int> position(full_->num_constraints(), -1);
+    for (int k = 0; k < static_cast<int>(rows_.size()); ++k) position[rows_[k]] = k;
+    std::vector<int> jr(full_->jacobian_nonzeros()), jc(full_->jacobian_nonzeros());
+    full_->JacobianStructure(jr.data(), jc.data());
+    for (int nz = 0; nz < static_cast<int>(jr.size()); ++nz) {
+      if (position[jr[nz]] < 0) continue;
+      nonzeros_.push_back(nz);
+      jac_rows_.push_back(position[jr[nz]]);
+      jac_cols_.push_back(jc[nz]);
+    }
+    for (int r : rows_) info_.push_back(full_->row_info()[r]);
+    g_full_.resize(full_->num_constraints());
+    jac_full_.resize(full_->jacobian_nonzeros());
+    lambda_full_.assign(full_->num_constraints(), 0.0);
+  }
+  int num_vars() const override { return full_->num_vars(); }
+  int num_constraints() const override { return static_cast<int>(rows_.size()); }
+  int jacobian_nonzeros() const override { return static_cast<int>(nonzeros_.size()); }
+  int hessian_nonzeros() const override { return full_->hessian_nonzeros(); }
+  const SegmentSpec& spec() const override { return full_->spec(); }
+  const std::vector<RowInfo>& row_info() const override { return info_; }
+  void VariableBounds(double* lo, double* hi) const override { full_->VariableBounds(lo, hi); }
+  void ConstraintBounds(double* lo, double* hi) const override {
+    std::vector<double> l(full_->num_constraints()), h(full_->num_constraints());
+    full_->ConstraintBounds(l.data(), h.data());
+    for (int k = 0; k < num_constraints(); ++k) {
+      lo[k] = l[rows_[k]];
+      hi[k] = h[rows_[k]];
+    }
+  }
+  void JacobianStructure(int* rows, int* cols) const override {
+    std::copy(jac_rows_.begin(), jac_rows_.end(), rows);
+    std::copy(jac_cols_.begin(), jac_cols_.end(), cols);
+  }
+  void HessianStructure(int* rows, int* cols) const override { full_->HessianStructure(rows, cols); }
+  double Cost(const double* x) override { return full_->Cost(x); }
+  void CostGradient(const double* x, double* grad) override { full_->CostGradient(x, grad); }
+  void Constraints(const double* x, double* g) override {
+    full_->Constraints(x, g_full_.data());
+    for (int k = 0; k < num_constraints(); ++k) g[k] = g_full_[rows_[k]];
+  }
+  void JacobianValues(const double* x, double* values) override {
+    full_->JacobianValues(x, jac_full_.data());
+    for (int k = 0; k < jacobian_nonzeros(); ++k) values[k] = jac_full_[nonzeros_[k]];
+  }
+  void HessianValues(const double* x, double sigma, const double* lambda, double* values) override {
+    for (int k = 0; k < num_constraints(); ++k) lambda_full_[rows_[k]] = lambda[k];
+    full_->HessianValues(x, sigma, lambda_full_.data(), values);
+  }
+  void Pack(const NodeTrajectory& traj, double* x) const override { full_->Pack(traj, x); }
+  NodeTrajectory Unpack(const double* x) override { return full_->Unpack(x); }
+  std::vector<std::pair<std::string, std::string>> IpoptOptions() const override { return full_->IpoptOptions(); }
+
+ private:
+  SegmentTranscription* full_;
+  std::vector<int> rows_;
+  std::vector<int> nonzeros_, jac_rows_, jac_cols_;
+  std::vector<RowInfo> info_;
+  std::vector<double> g_full_, jac_full_, lambda_full_;
+};
+
+SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+                      const Multipliers* warm);
+
+// The rows a screened solve from `x` keeps: every equality row, every row
+// with a multiplier in `warm`, and the inequality rows within `distance` of
+// a bound to first order (slack / |gradient row|; violated rows have none).
+std::vector<int> ScreenRows(SegmentTranscription* nlp, const double* x, double distance,
+                            const Multipliers* warm) {
+  const int m = nlp->num_constraints();
+  std::vector<double> g(m), lo(m), hi(m), values(nlp->jacobian_nonzeros()), norm2(m, 0.0);
+  std::vector<int> jr(nlp->jacobian_nonzeros()), jc(nlp->jacobian_nonzeros());
+  nlp->Constraints(x, g.data());
+  nlp->ConstraintBounds(lo.data(), hi.data());
+  nlp->JacobianStructure(jr.data(), jc.data());
+  nlp->JacobianValues(x, values.data());
+  for (size_t nz = 0; nz < values.size(); ++nz) norm2[jr[nz]] += values[nz] * values[nz];
+  std::vector<int> rows;
+  for (int r = 0; r < m; ++r) {
+    const double slack = std::min(g[r] - lo[r], hi[r] - g[r]);
+    const bool keep = lo[r] == hi[r] || !(slack > distance * std::sqrt(norm2[r])) ||
+                      (warm != nullptr && warm->lambda[r] != 0.0 && std::abs(warm->lambda[r]) > 1e-8);
+    if (keep) rows.push_back(r);
+  }
+  return rows;
+}
+
+Multipliers Gather(const Multipliers& full, const std::vector<int>& rows) {
+  Multipliers sub;
+  sub.z_L = full.z_L;
+  sub.z_U = full.z_U;
+  for (int r : rows) sub.lambda.push_back(full.lambda[r]);
+  return sub;
+}
+
+Multipliers Scatter(const Multipliers& sub, const std::vector<int>& rows, int num_constraints) {
+  Multipliers full;
+  full.z_L = sub.z_L;
+  full.z_U = sub.z_U;
+  full.lambda.assign(num_constraints, 0.0);
+  for (size_t k = 0; k < rows.size(); ++k) full.lambda[rows[k]] = sub.lambda[k];
+  return full;
+}
+
+}  // namespace
+
+SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
                          const Multipliers* warm) {
+  if (!options.screen_rows || options.derivative_test) return SolveOnce(nlp, guess, options, warm);
+  if (warm != nullptr && !warm->Fits(nlp->num_vars(), nlp->num_constraints())) warm = nullptr;
+  const int m = nlp->num_constraints();
+  std::vector<double> x(nlp->num_vars());
+  nlp->Pack(guess, x.data());
+  std::vector<int> rows = ScreenRows(nlp, x.data(), options.screen_distance, warm);
+  std::vector<double> g(m), lo(m), hi(m);
+  nlp->ConstraintBounds(lo.data(), hi.data());
+  constexpr int kMaxRounds = 6;
+  NodeTrajectory start = guess;
+  Multipliers start_multipliers;
+  if (warm != nullptr) start_multipliers = *warm;
+  double time_s = 0;
+  int iterations = 0;
+  SolveResult result;
+  for (int round = 1;; ++round) {
+    const bool all_rows = static_cast<int>(rows.size()) == m || round == kMaxRounds;
+    if (all_rows && static_cast<int>(rows.size()) != m) {
+      rows.resize(m);
+      for (int r = 0; r < m; ++r) rows[r] = r;
+    }
+    RowSubset subset(nlp, rows);
+    const Multipliers sub_warm = start_multipliers.empty() ? Multipliers{} : Gather(start_multipliers, rows);
+    result = SolveOnce(&subset, start, options, start_multipliers.empty() ? nullptr : &sub_warm);
+    time_s += result.solve_time_s;
+    iterations += result.iterations;
+    result.screening_rounds = round;
+    result.screened_rows = static_cast<int>(rows.size());
+    if (!result.success && !all_rows) {
+      // The screened problem failed: the whole problem decides, from the
+      // same start.
+      rows.resize(m);
+      for (int r = 0; r < m; ++r) rows[r] = r;
+      continue;
+    }
+    if (!result.success) break;
+    // Every row, at the solution: add the ones the screened solve violated.
+    nlp->Pack(result.trajectory, x.data());
+    nlp->Constraints(x.data(), g.data());
+    std::vector<char> in(m, 0);
+    for (int r : rows) in[r] = 1;
+    std::vector<int> added;
+    for (int r = 0; r < m; ++r) {
+      if (!in[r] && !(g[r] >= lo[r] - options.constraint_tolerance && g[r] <= hi[r] + options.constraint_tolerance)) {
+        added.push_back(r);
+      }
+    }
+    result.multipliers = Scatter(result.multipliers, rows, m);
+    if (added.empty()) break;
+    rows.insert(rows.end(), added.begin(), added.end());
+    std::sort(rows.begin(), rows.end());
+    start = result.trajectory;
+    start_multipliers = result.multipliers;
+  }
+  result.solve_time_s = time_s;
+  result.iterations = iterations;
+  result.warm_started = warm != nullptr;
+  if (result.multipliers.lambda.size() != static_cast<size_t>(m)) result.multipliers = Multipliers{};
+  nlp->Pack(result.trajectory, x.data());
+  result.max_violation = MaxViolation(nlp, x.data(), &result.worst_group, &result.worst_node);
+  return result;
+}
+
+namespace {
+
+SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+                      const Multipliers* warm) {
   SolveResult result;
   std::string error;
   if (!options.IsValid(&error)) {
@@ -279,7 +464,8 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& o = *app->Options();
-  if (!ApplyExtraOptions(app, BaseIpoptOptions(options), &error)) {
+  if (!ApplyExtraOptions(app, BaseIpoptOptions(options), &error) ||
+      !ApplyExtraOptions(app, nlp->IpoptOptions(), &error)) {
     result.message = nlp->spec().name + ": " + error;
     result.trajectory = guess;
     return result;
@@ -352,5 +538,7 @@ SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const Sol
   result.message = msg.str();
   return result;
 }
+
+}  // namespace
 
 }  // namespace spatula::planner

@@ -25,6 +25,14 @@ struct SolverOptions {
   /// not know, or a value outside its range, fails the solve with a message
   /// naming both, before Ipopt runs.
   std::vector<std::pair<std::string, std::string>> ipopt;
+  /// Row screening: Ipopt sees the equality rows and the inequality rows
+  /// within `screen_distance` of a bound at the start (distance measured to
+  /// first order in the variables: slack / |gradient|); after each solve every
+  /// row is checked at the solution, the violated ones are added and the
+  /// solve is repeated from there, warm, until none is. Without it every row
+  /// is in every solve.
+  bool screen_rows = false;
+  double screen_distance = 0.5;
   bool IsValid(std::string* error) const;
 };
 
@@ -59,6 +67,10 @@ struct SolveResult {
   NodeTrajectory trajectory;  ///< the final iterate (even on failure)
   Multipliers multipliers;    ///< at the final iterate
   bool warm_started = false;  ///< the solve started from given multipliers
+  /// With row screening: the solves it took (1 when the first one's solution
+  /// kept every screened-out row) and the rows of the last.
+  int screening_rounds = 0;
+  int screened_rows = 0;
 };
 
 /// Checks options.ipopt against Ipopt's registered options (names, types,
@@ -79,10 +91,10 @@ std::vector<std::pair<std::string, std::string>> WarmStartIpoptOptions();
 /// problem's sizes, Ipopt starts from them (warm_start_init_point) with a
 /// small barrier parameter instead of from mu_init = 0.1; of other sizes
 /// they are ignored and the solve is cold.
-SolveResult SolveSegment(SegmentNlp* nlp, const NodeTrajectory& guess, const SolverOptions& options,
+SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
                          const Multipliers* warm = nullptr);
 
 /// Largest bound violation of the constraints at `x` (and where it is).
-double MaxViolation(SegmentNlp* nlp, const double* x, std::string* group, int* node);
+double MaxViolation(SegmentTranscription* nlp, const double* x, std::string* group, int* node);
 
 }  // namespace spatula::planner

@@ -169,7 +169,7 @@ void SegmentNlp::HessianStructure(int* rows, int* cols) const {
   std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
 }
 
-double SegmentNlp::Cost(const double* x) const {
+double SegmentNlp::Cost(const double* x) {
   double sum = 0, speed = 0;
   for (int i = 0; i < spec_.num_nodes; ++i) {
     for (int j = 0; j < kNumJoints; ++j) {
@@ -180,7 +180,7 @@ double SegmentNlp::Cost(const double* x) const {
   return spec_.torque_weight * sum + spec_.velocity_weight * speed + spec_.time_weight * x[T_index()];
 }
 
-void SegmentNlp::CostGradient(const double* x, double* grad) const {
+void SegmentNlp::CostGradient(const double* x, double* grad) {
   std::fill(grad, grad + num_vars_, 0.0);
   for (int i = 0; i < spec_.num_nodes; ++i) {
     for (int j = 0; j < kNumJoints; ++j) {
@@ -427,31 +427,21 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   // Node blocks: the Hessian of sum_r lambda_r f_r(q_i, qd_i, qdd_i) over the
   // dynamics and behaviour rows, by sweeping each node's tape back with the
   // multipliers (forward-over-reverse).
-  std::vector<NodeFwd>& adjoint = adjoint_;
+  std::vector<double> weights;
   for (int i = 0; i < n; ++i) {
-    // Zeroed as raw bytes: a jet is 19 doubles (and alignment padding), all
-    // bits zero is 0.0, and assigning a zero jet element by element took 5 %
-    // of a plan.
-    adjoint.resize(tapes_[i].size());
-    std::memset(static_cast<void*>(adjoint.data()), 0, adjoint.size() * sizeof(NodeFwd));
-    for (int j = 0; j < kNumJoints; ++j) {
-      const int id = output_ids_[i][j];
-      if (id >= 0) adjoint[id] += NodeFwd(lambda[kNumJoints * i + j]);
-    }
+    weights.assign(node_values_[i].size(), 0.0);
+    for (int j = 0; j < kNumJoints; ++j) weights[j] = lambda[kNumJoints * i + j];
     int offset = kNumJoints;
     for (const auto& [c, first] : node_constraints_[i]) {
-      for (int r = 0; r < spec_.constraints[c]->rows(); ++r) {
-        const int id = output_ids_[i][offset + r];
-        if (id >= 0) adjoint[id] += NodeFwd(lambda[first + r]);
-      }
+      for (int r = 0; r < spec_.constraints[c]->rows(); ++r) weights[offset + r] = lambda[first + r];
       offset += spec_.constraints[c]->rows();
     }
-    tapes_[i].Reverse(&adjoint);
+    SweepNodeTape(i, weights.data());
     // The two halves of a mixed partial agree to round-off; average them.
     const std::array<int, kJetVars>& in = input_ids_[i];
     for (int a = 0; a < kJetVars; ++a) {
       for (int b = 0; b <= a; ++b) {
-        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] += 0.5 * (adjoint[in[a]].g[b] + adjoint[in[b]].g[a]);
+        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] += 0.5 * (adjoint_[in[a]].g[b] + adjoint_[in[b]].g[a]);
       }
     }
   }
@@ -493,6 +483,33 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
   SPATULA_DEMAND(row == node_constraint_row_);
 }
 
+void SegmentNlp::SweepNodeTape(int i, const double* weights) {
+  // Zeroed as raw bytes: a jet is 19 doubles (and alignment padding), all
+  // bits zero is 0.0, and assigning a zero jet element by element took 5 %
+  // of a plan.
+  std::vector<NodeFwd>& adjoint = adjoint_;
+  adjoint.resize(tapes_[i].size());
+  std::memset(static_cast<void*>(adjoint.data()), 0, adjoint.size() * sizeof(NodeFwd));
+  for (int r = 0; r < static_cast<int>(output_ids_[i].size()); ++r) {
+    const int id = output_ids_[i][r];
+    if (id >= 0 && weights[r] != 0) adjoint[id] += NodeFwd(weights[r]);
+  }
+  tapes_[i].Reverse(&adjoint);
+}
+
+void SegmentNlp::NodeHessian(int i, const double* weights, NodeHessianMatrix* hessian) {
+  SPATULA_DEMAND(cached_derivatives_);
+  SweepNodeTape(i, weights);
+  const std::array<int, kJetVars>& in = input_ids_[i];
+  for (int a = 0; a < kJetVars; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      const double h = 0.5 * (adjoint_[in[a]].g[b] + adjoint_[in[b]].g[a]);
+      (*hessian)(a, b) = h;
+      (*hessian)(b, a) = h;
+    }
+  }
+}
+
 void SegmentNlp::Pack(const NodeTrajectory& traj, double* x) const {
   SPATULA_DEMAND(traj.num_nodes() == spec_.num_nodes);
   for (int i = 0; i < spec_.num_nodes; ++i) {
@@ -509,7 +526,7 @@ void SegmentNlp::Pack(const NodeTrajectory& traj, double* x) const {
   x[T_index()] = traj.T;
 }
 
-NodeTrajectory SegmentNlp::Unpack(const double* x) const {
+NodeTrajectory SegmentNlp::Unpack(const double* x) {
   const int n = spec_.num_nodes;
   NodeTrajectory traj;
   traj.q.resize(n, kNumJoints);

@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,38 +49,70 @@ struct RowInfo {
   int node = -1;  ///< -1 when the row is not tied to one node
 };
 
-/// The transcription of a SegmentSpec into an NLP with exact sparse first and
-/// second derivatives. Variables, per node i: (q_i, qd_i, qdd_i, u_i), then
+/// What Ipopt needs of a segment's NLP, whichever transcription of the
+/// SegmentSpec it is: sizes, bounds, values and exact sparse first and second
+/// derivatives, and the mapping to and from the node trajectory.
+class SegmentTranscription {
+ public:
+  virtual ~SegmentTranscription() = default;
+  virtual int num_vars() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual int jacobian_nonzeros() const = 0;
+  virtual int hessian_nonzeros() const = 0;
+  virtual const SegmentSpec& spec() const = 0;
+  virtual const std::vector<RowInfo>& row_info() const = 0;
+
+  virtual void VariableBounds(double* x_lower, double* x_upper) const = 0;
+  virtual void ConstraintBounds(double* g_lower, double* g_upper) const = 0;
+  virtual void JacobianStructure(int* rows, int* cols) const = 0;
+  /// Lower triangle (row >= col).
+  virtual void HessianStructure(int* rows, int* cols) const = 0;
+
+  virtual double Cost(const double* x) = 0;
+  virtual void CostGradient(const double* x, double* grad) = 0;
+  virtual void Constraints(const double* x, double* g) = 0;
+  virtual void JacobianValues(const double* x, double* values) = 0;
+  /// sigma * Hessian(cost) + sum_r lambda_r Hessian(g_r), lower triangle.
+  virtual void HessianValues(const double* x, double sigma, const double* lambda, double* values) = 0;
+
+  virtual void Pack(const NodeTrajectory& traj, double* x) const = 0;
+  virtual NodeTrajectory Unpack(const double* x) = 0;
+
+  /// Ipopt options this transcription is solved with, set after
+  /// BaseIpoptOptions and before a warm start's and the caller's.
+  virtual std::vector<std::pair<std::string, std::string>> IpoptOptions() const { return {}; }
+};
+
+/// The paper's transcription of a SegmentSpec into an NLP with exact sparse
+/// first and second derivatives. Variables, per node i: (q_i, qd_i, qdd_i, u_i), then
 /// alpha (7 x 6, row-major by coefficient), then T: 21*24 + 42 + 1 = 547.
 /// Constraint rows, in order: dynamics (eq. 7) per node; Hermite-Simpson per
 /// interval (eqs. 8-9: the midpoint defect, then Simpson's rule); outputs
 /// (eq. 18) per node; y(0) = 0 and ydot(0) = 0; then the node constraints.
-class SegmentNlp {
+class SegmentNlp final : public SegmentTranscription {
  public:
   SegmentNlp(const RobotModel& robot, SegmentSpec spec);
 
-  int num_vars() const { return num_vars_; }
-  int num_constraints() const { return static_cast<int>(rows_.size()); }
-  int jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
-  int hessian_nonzeros() const { return static_cast<int>(hess_rows_.size()); }
-  const SegmentSpec& spec() const { return spec_; }
-  const std::vector<RowInfo>& row_info() const { return rows_; }
+  int num_vars() const override { return num_vars_; }
+  int num_constraints() const override { return static_cast<int>(rows_.size()); }
+  int jacobian_nonzeros() const override { return static_cast<int>(jac_rows_.size()); }
+  int hessian_nonzeros() const override { return static_cast<int>(hess_rows_.size()); }
+  const SegmentSpec& spec() const override { return spec_; }
+  const std::vector<RowInfo>& row_info() const override { return rows_; }
 
-  void VariableBounds(double* x_lower, double* x_upper) const;
-  void ConstraintBounds(double* g_lower, double* g_upper) const;
-  void JacobianStructure(int* rows, int* cols) const;
-  /// Lower triangle (row >= col).
-  void HessianStructure(int* rows, int* cols) const;
+  void VariableBounds(double* x_lower, double* x_upper) const override;
+  void ConstraintBounds(double* g_lower, double* g_upper) const override;
+  void JacobianStructure(int* rows, int* cols) const override;
+  void HessianStructure(int* rows, int* cols) const override;
 
-  double Cost(const double* x) const;
-  void CostGradient(const double* x, double* grad) const;
-  void Constraints(const double* x, double* g);
-  void JacobianValues(const double* x, double* values);
-  /// sigma * Hessian(cost) + sum_r lambda_r Hessian(g_r), lower triangle.
-  void HessianValues(const double* x, double sigma, const double* lambda, double* values);
+  double Cost(const double* x) override;
+  void CostGradient(const double* x, double* grad) override;
+  void Constraints(const double* x, double* g) override;
+  void JacobianValues(const double* x, double* values) override;
+  void HessianValues(const double* x, double sigma, const double* lambda, double* values) override;
 
-  void Pack(const NodeTrajectory& traj, double* x) const;
-  NodeTrajectory Unpack(const double* x) const;
+  void Pack(const NodeTrajectory& traj, double* x) const override;
+  NodeTrajectory Unpack(const double* x) override;
 
   /// Node times t_i = i T / N for duration T.
   Eigen::VectorXd NodeTimes(double T) const;
@@ -99,9 +132,27 @@ class SegmentNlp {
     return c < kNumJoints ? qd_index(node, c) : qdd_index(node, c - kNumJoints);
   }
 
+  // Node-level results, shared with the condensed transcription, which
+  // evaluates the same rows at the nodes of its own trajectory.
+  static constexpr int kJetVars = 3 * kNumJoints;
+  using NodeHessianMatrix = Eigen::Matrix<double, kJetVars, kJetVars>;
+  /// Evaluates every node's rows at `x` (cached: a no-op when `x` is unchanged).
+  void EvaluateNodeRows(const double* x, bool with_derivatives) { EvaluateNodes(x, with_derivatives); }
+  /// Node i's rows: the 6 inverse-dynamics torques, then its node
+  /// constraints' rows in the order of node_constraints(i).
+  const std::vector<double>& node_values(int i) const { return node_values_[i]; }
+  /// Their gradients with respect to (q_i, qd_i, qdd_i); after derivatives.
+  const std::vector<NodeFwd::Grad>& node_gradients(int i) const { return node_grads_[i]; }
+  /// (constraint index, first row of the NLP) per node constraint at node i.
+  const std::vector<std::pair<int, int>>& node_constraints(int i) const { return node_constraints_[i]; }
+  /// sum_r weights[r] Hessian(row r of node i) over (q_i, qd_i, qdd_i), full
+  /// symmetric; after derivatives.
+  void NodeHessian(int i, const double* weights, NodeHessianMatrix* hessian);
+
  private:
   static constexpr int kNodeVars = 4 * kNumJoints;
-  static constexpr int kJetVars = 3 * kNumJoints;
+  // Sweeps node i's tape back from `weights` on its rows into adjoint_.
+  void SweepNodeTape(int i, const double* weights);
 
   // The dynamics and node-constraint rows at every node for the point `x`:
   // values only (doubles, cheap: line-search trial points) or with exact

@@ -1,9 +1,11 @@
 #include "planner/sequence_planner.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "common/quantities.h"
+#include "planner/condensed_nlp.h"
 #include "planner/initial_guess.h"
 
 namespace spatula::planner {
@@ -65,12 +67,20 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     out.result.status_name = "Not_Solved (no initial guess)";
     return out;
   }
-  SegmentNlp nlp(world.robot, problem.spec);
+  std::unique_ptr<SegmentTranscription> transcription;
+  if (options.transcription == Transcription::kCondensed) {
+    transcription = std::make_unique<CondensedNlp>(world.robot, problem.spec);
+  } else {
+    transcription = std::make_unique<SegmentNlp>(world.robot, problem.spec);
+  }
+  SegmentTranscription& nlp = *transcription;
+  SolverOptions solver = options.solver;
+  if (options.transcription == Transcription::kCondensed && options.screen_rows) solver.screen_rows = true;
   // Warm from the seed first, when it fits this problem.
   if (seed != nullptr && seed->name == problem.spec.name &&
       seed->trajectory.num_nodes() == problem.spec.num_nodes &&
       seed->multipliers.Fits(nlp.num_vars(), nlp.num_constraints())) {
-    out.result = SolveSegment(&nlp, seed->trajectory, options.solver, &seed->multipliers);
+    out.result = SolveSegment(&nlp, seed->trajectory, solver, &seed->multipliers);
     if (out.result.success) {
       out.attempts = 1;
       out.message = out.result.message + " (warm)";
@@ -81,7 +91,7 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
   NodeTrajectory guess = problem.guess;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     out.attempts = attempt;
-    SolveResult r = SolveSegment(&nlp, guess, options.solver);
+    SolveResult r = SolveSegment(&nlp, guess, solver);
     const double previous_time = out.result.solve_time_s;
     out.result = std::move(r);
     out.result.solve_time_s += previous_time;  // time of every attempt counts

@@ -21,6 +21,19 @@ bool ParseCostModel(const std::string& name, CostModel* out) {
   return true;
 }
 
+const char* TranscriptionName(Transcription t) { return t == Transcription::kCondensed ? "condensed" : "paper"; }
+
+bool ParseTranscription(const std::string& name, Transcription* out) {
+  if (name == "paper") {
+    *out = Transcription::kPaper;
+  } else if (name == "condensed") {
+    *out = Transcription::kCondensed;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool PlannerWorld::IsValid(std::string* error) const {
   std::ostringstream msg;
   auto range = [&](const char* name, double lo, double hi) {

@@ -61,12 +61,29 @@ const char* CostModelName(CostModel c);
 /// "natural" or "paper"; false for anything else.
 bool ParseCostModel(const std::string& name, CostModel* out);
 
+/// How each segment's NLP is transcribed for Ipopt.
+enum class Transcription {
+  /// The paper's (Section III): per-node states, accelerations and torques,
+  /// Hermite-Simpson defects, implicit inverse dynamics and output rows.
+  kPaper,
+  /// q = P(t) with alpha_0, alpha_1 pinned by the start state: 31 variables,
+  /// torques by inverse dynamics at the nodes (planner/condensed_nlp.h).
+  kCondensed,
+};
+const char* TranscriptionName(Transcription t);
+/// "paper" or "condensed"; false for anything else.
+bool ParseTranscription(const std::string& name, Transcription* out);
+
 /// How to plan: the paper's choices are the defaults. IsValid checks the
 /// ranges of common/quantities.h (kNumNodes, kBladeFriction for mu, ...).
 struct PlannerOptions {
   int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
   double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
   CostModel cost = CostModel::kNatural;
+  Transcription transcription = Transcription::kPaper;
+  /// With the condensed transcription: Ipopt sees only the rows near their
+  /// bounds, every row re-checked after each solve (SolverOptions::screen_rows).
+  bool screen_rows = true;
   /// The natural cost's weight on the segment's duration T, (N m)^2 / s:
   /// time_weight * T. Eq. (6) sums u^2 over the nodes, which falls as T
   /// grows, so with torque (and speed) alone every segment ran to its T_max:

@@ -1,0 +1,240 @@
+#include "planner/condensed_nlp.h"
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "planner/behaviors.h"
+#include "planner/ipopt_solver.h"
+#include "planner/segment_nlp.h"
+#include "planner/sequence_planner.h"
+#include "test/planner/planner_fixture.h"
+
+namespace spatula::planner {
+namespace {
+
+constexpr double kFdStep = 1e-6;
+constexpr double kFdRelTol = 1e-5;
+
+class CondensedNlpTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_NO_FATAL_FAILURE(kitchen_.Load()); }
+
+  // Every behaviour's problem at a location, each starting where the
+  // previous one's end pose is (by IK), with a start velocity on the scoop
+  // and the flip so that alpha_1's dependence on T is exercised.
+  std::vector<SegmentProblem> AllProblems(bool moving_starts = true) {
+    const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
+    const PlannerWorld& w = kitchen_.world;
+    std::vector<SegmentProblem> problems;
+    SegmentStart s{w.q_home, JointVec<double>::Zero()};
+    problems.push_back(MakeGoToProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    if (moving_starts) s.qd << 0.05, -0.1, 0.08, 0.2, -0.15, 0.1;
+    problems.push_back(MakeScoopProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    s.qd.setZero();
+    problems.push_back(MakePickupProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    if (moving_starts) s.qd << -0.05, 0.1, 0.05, -0.1, 0.1, 0.2;
+    problems.push_back(MakeFlipProblem(w, options_, kitchen_.burger, p_b, s));
+    s.q = problems.back().q_goal;
+    s.qd.setZero();
+    problems.push_back(MakeTurnBackProblem(w, options_, s));
+    for (const SegmentProblem& p : problems) EXPECT_TRUE(p.ok) << p.spec.name << ": " << p.message;
+    return problems;
+  }
+
+  static std::vector<double> PerturbedGuess(CondensedNlp* nlp, const NodeTrajectory& guess, uint32_t seed) {
+    std::vector<double> x(nlp->num_vars());
+    nlp->Pack(guess, x.data());
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    for (double& v : x) v += u(rng);
+    return x;
+  }
+
+  test::KitchenPlanner kitchen_;
+  PlannerOptions options_;
+};
+
+TEST_F(CondensedNlpTest, ThirtyOneVariablesAlphaTwoToSixAndT) {
+  for (SegmentProblem& p : AllProblems()) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    EXPECT_EQ(nlp.num_vars(), 31) << p.spec.name;
+  }
+}
+
+TEST_F(CondensedNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
+  for (SegmentProblem& p : AllProblems()) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 11);
+    const int m = nlp.num_constraints();
+    std::vector<int> rows(nlp.jacobian_nonzeros()), cols(nlp.jacobian_nonzeros());
+    std::vector<double> values(nlp.jacobian_nonzeros());
+    nlp.JacobianStructure(rows.data(), cols.data());
+    nlp.JacobianValues(x.data(), values.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, nlp.num_vars());
+    for (size_t k = 0; k < values.size(); ++k) J(rows[k], cols[k]) += values[k];
+    std::vector<double> gp(m), gm(m);
+    for (int v = 0; v < nlp.num_vars(); ++v) {
+      const double x0 = x[v];
+      x[v] = x0 + kFdStep;
+      nlp.Constraints(x.data(), gp.data());
+      x[v] = x0 - kFdStep;
+      nlp.Constraints(x.data(), gm.data());
+      x[v] = x0;
+      for (int r = 0; r < m; ++r) {
+        const double fd = (gp[r] - gm[r]) / (2 * kFdStep);
+        ASSERT_NEAR(J(r, v), fd, kFdRelTol * (1 + std::abs(fd)))
+            << p.spec.name << ": d(" << nlp.row_info()[r].group << " row " << r << ")/dz" << v;
+      }
+    }
+  }
+}
+
+TEST_F(CondensedNlpTest, CostGradientMatchesCentralDifferences) {
+  ASSERT_GT(options_.velocity_weight, 0);
+  ASSERT_GT(options_.time_weight, 0);
+  for (SegmentProblem& p : AllProblems()) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 21);
+    std::vector<double> grad(nlp.num_vars());
+    nlp.CostGradient(x.data(), grad.data());
+    constexpr double kStep = 1e-6;
+    for (int v = 0; v < nlp.num_vars(); ++v) {
+      const double x0 = x[v];
+      x[v] = x0 + kStep;
+      const double fp = nlp.Cost(x.data());
+      x[v] = x0 - kStep;
+      const double fm = nlp.Cost(x.data());
+      x[v] = x0;
+      const double fd = (fp - fm) / (2 * kStep);
+      // Round-off of the differences: eps |f| / h.
+      ASSERT_NEAR(grad[v], fd, kFdRelTol * (1 + std::abs(fd)) + 4e-16 * std::abs(fp) / kStep)
+          << p.spec.name << ": variable " << v;
+    }
+  }
+}
+
+// Every column: the condensed Hessian is dense and the T column carries the
+// node states' own curvature in T.
+TEST_F(CondensedNlpTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
+  std::mt19937 rng(12);
+  for (SegmentProblem& p : AllProblems()) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 13);
+    const int n = nlp.num_vars(), m = nlp.num_constraints();
+    std::vector<double> lambda(m);
+    std::normal_distribution<double> normal;
+    for (double& l : lambda) l = normal(rng);
+    const double sigma = 0.7;
+    std::vector<int> rows(nlp.hessian_nonzeros()), cols(nlp.hessian_nonzeros());
+    std::vector<double> values(nlp.hessian_nonzeros());
+    nlp.HessianStructure(rows.data(), cols.data());
+    nlp.HessianValues(x.data(), sigma, lambda.data(), values.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (size_t k = 0; k < values.size(); ++k) {
+      ASSERT_GE(rows[k], cols[k]);
+      H(rows[k], cols[k]) += values[k];
+      if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
+    }
+    std::vector<int> jr(nlp.jacobian_nonzeros()), jc(nlp.jacobian_nonzeros());
+    nlp.JacobianStructure(jr.data(), jc.data());
+    auto lagrangian_gradient = [&](const std::vector<double>& at) {
+      std::vector<double> jv(nlp.jacobian_nonzeros()), grad(n);
+      nlp.JacobianValues(at.data(), jv.data());
+      nlp.CostGradient(at.data(), grad.data());
+      Eigen::VectorXd g = sigma * Eigen::Map<Eigen::VectorXd>(grad.data(), n);
+      for (size_t k = 0; k < jv.size(); ++k) g[jc[k]] += lambda[jr[k]] * jv[k];
+      return g;
+    };
+    // The differences' round-off: eps |grad L| / h, with |grad L| ~ 1e5
+    // from the torque cost (the step's truncation is ~h^2 |L'''| ~ 1e-8).
+    const double round_off = 1e-15 * lagrangian_gradient(x).cwiseAbs().maxCoeff() / kFdStep;
+    for (int v = 0; v < n; ++v) {
+      std::vector<double> xp = x, xm = x;
+      xp[v] += kFdStep;
+      xm[v] -= kFdStep;
+      const Eigen::VectorXd fd = (lagrangian_gradient(xp) - lagrangian_gradient(xm)) / (2 * kFdStep);
+      for (int r = 0; r < n; ++r) {
+        ASSERT_NEAR(H(r, v), fd[r], kFdRelTol * (1 + std::abs(fd[r])) + round_off)
+            << p.spec.name << ": H(" << r << ", " << v << "), round-off " << round_off;
+      }
+    }
+  }
+}
+
+// The two transcriptions of the same task reach the same plan: the paper's
+// node states follow P(t) to Hermite-Simpson accuracy, the condensed ones
+// exactly.
+TEST_F(CondensedNlpTest, PlansTheSameMotionAsThePapersTranscription) {
+  const SegmentStart home{kitchen_.world.q_home, JointVec<double>::Zero()};
+  for (const Eigen::Vector3d& p_b : {Eigen::Vector3d(0.75, 0.0, 0.072), Eigen::Vector3d(0.66, -0.31, 0.072)}) {
+    PlannerOptions paper = options_, condensed = options_;
+    paper.transcription = Transcription::kPaper;
+    condensed.transcription = Transcription::kCondensed;
+    const Plan a = PlanPickupAndFlip(kitchen_.world, paper, kitchen_.burger, p_b, home);
+    const Plan b = PlanPickupAndFlip(kitchen_.world, condensed, kitchen_.burger, p_b, home);
+    ASSERT_TRUE(a.success) << a.message;
+    ASSERT_TRUE(b.success) << b.message;
+    ASSERT_EQ(a.segments.size(), b.segments.size());
+    for (size_t k = 0; k < a.segments.size(); ++k) {
+      const SolveResult& ra = a.segments[k].result;
+      const SolveResult& rb = b.segments[k].result;
+      const std::string what = a.segments[k].name + " at " + std::to_string(p_b.x()) + ", " + std::to_string(p_b.y());
+      EXPECT_NEAR(rb.cost, ra.cost, 2e-3 * ra.cost) << what;
+      EXPECT_NEAR(rb.trajectory.T, ra.trajectory.T, 0.01) << what;
+      EXPECT_LT((rb.trajectory.q - ra.trajectory.q).cwiseAbs().maxCoeff(), 0.02) << what;
+      EXPECT_LT((rb.trajectory.u - ra.trajectory.u).cwiseAbs().maxCoeff(), 2.0) << what;
+      // The condensed plan is the polynomial itself: its nodes are P(t_i).
+      const NodeTrajectory& t = rb.trajectory;
+      for (int i = 0; i < t.num_nodes(); ++i) {
+        const BernsteinBasis B = EvaluateBernstein(static_cast<double>(i) / (t.num_nodes() - 1));
+        for (int j = 0; j < kNumJoints; ++j) {
+          double P = 0, dP = 0;
+          for (int c = 0; c < kBezierCoeffs; ++c) {
+            P += t.alpha(c, j) * B.b[c];
+            dP += t.alpha(c, j) * B.db[c];
+          }
+          ASSERT_NEAR(t.q(i, j), P, 1e-12) << what;
+          ASSERT_NEAR(t.qd(i, j), dP / t.T, 1e-10) << what;
+        }
+      }
+    }
+  }
+}
+
+// Screening changes what Ipopt sees, not the answer: the screened solve ends
+// where the full one does, and every row holds at its solution. With the
+// default distance every segment's solve leaves rows out; with distance 0
+// (the equality rows and the ones violated at the guess alone) the first
+// solution breaks rows it did not see, and the re-check adds them.
+TEST_F(CondensedNlpTest, ScreenedSolveEndsWhereTheFullSolveDoes) {
+  int rechecked = 0;
+  for (const double distance : {SolverOptions{}.screen_distance, 0.0}) {
+    for (SegmentProblem& p : AllProblems(/*moving_starts=*/false)) {
+      const std::string what = p.spec.name + " at distance " + std::to_string(distance);
+      CondensedNlp nlp(kitchen_.world.robot, p.spec);
+      SolverOptions full, screened;
+      screened.screen_rows = true;
+      screened.screen_distance = distance;
+      const SolveResult a = SolveSegment(&nlp, p.guess, full);
+      const SolveResult b = SolveSegment(&nlp, p.guess, screened);
+      ASSERT_TRUE(a.success) << what << ": " << a.message;
+      ASSERT_TRUE(b.success) << what << ": " << b.message;
+      EXPECT_NEAR(b.cost, a.cost, 1e-5 * a.cost) << what;
+      EXPECT_LT(b.max_violation, 1e-5) << what << ": " << b.worst_group;
+      EXPECT_EQ(b.multipliers.lambda.size(), static_cast<size_t>(nlp.num_constraints())) << what;
+      EXPECT_GE(b.screening_rounds, 1) << what;
+      if (distance > 0) EXPECT_LT(b.screened_rows, nlp.num_constraints()) << what;
+      if (distance == 0 && b.screening_rounds >= 2) ++rechecked;
+    }
+  }
+  EXPECT_GE(rechecked, 2) << "no segment needed the re-check: the test would not see it fail";
+}
+
+}  // namespace
+}  // namespace spatula::planner
