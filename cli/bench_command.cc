@@ -40,6 +40,9 @@ struct BenchArgs {
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
   std::string library = planner::kDefaultPlanLibraryPath;  ///< warm starts too, when present
   bool no_library = false;
+  /// Each location planned cold with this transcription too, right after
+  /// the default plan: the baseline of the same run ("none": skip).
+  std::string baseline = "paper";
 };
 
 struct Samples {
@@ -167,6 +170,11 @@ struct FlipFigures {
   std::map<std::string, Samples> warm_per_segment, warm_per_set;
   std::vector<double> warm_distance_m;
   int warm_same_cost = 0;  ///< warm plans whose total cost is the cold one's within 0.5 %
+  /// With a baseline transcription: the same plans cold in it.
+  Samples baseline_full;
+  std::map<std::string, Samples> baseline_per_segment;
+  std::string baseline_name;
+  int baseline_same_cost = 0;  ///< baseline plans whose total cost is the default one's within 0.5 %
   nlohmann::json runs = nlohmann::json::array();
 };
 
@@ -178,8 +186,9 @@ double TotalCost(const planner::Plan& plan) {
 
 FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& options,
                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations,
-                       const planner::PlanLibrary* library) {
+                       const planner::PlanLibrary* library, const planner::Transcription* baseline) {
   FlipFigures out;
+  if (baseline != nullptr) out.baseline_name = planner::TranscriptionName(*baseline);
   const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
@@ -203,6 +212,24 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
       warm_json = {{"success", warm.success}, {"total_solve_time_s", warm.total_solve_time_s},
                    {"iterations", warm_iterations}, {"nearest_library_plan_m", d}, {"same_cost", same},
                    {"cost", TotalCost(warm)}};
+    }
+    nlohmann::json baseline_json;
+    if (baseline != nullptr) {
+      planner::PlannerOptions base_options = options;
+      base_options.transcription = *baseline;
+      const planner::Plan base = planner::PlanPickupAndFlip(w.world, base_options, w.burger, p_b, home);
+      int base_iterations = 0;
+      for (const planner::PlannedSegment& s : base.segments) {
+        out.baseline_per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
+        base_iterations += s.result.iterations;
+      }
+      out.baseline_full.Add(base.success, base.total_solve_time_s, base_iterations);
+      const bool same = base.success && plan.success &&
+                        std::abs(TotalCost(base) - TotalCost(plan)) <= 5e-3 * std::abs(TotalCost(plan));
+      out.baseline_same_cost += same ? 1 : 0;
+      baseline_json = {{"transcription", out.baseline_name}, {"success", base.success},
+                       {"total_solve_time_s", base.total_solve_time_s}, {"iterations", base_iterations},
+                       {"same_cost", same}, {"cost", TotalCost(base)}};
     }
     int iterations = 0;
     double motion_s = 0;
@@ -230,6 +257,7 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
                         {"total_solve_time_s", plan.total_solve_time_s}, {"motion_time_s", motion_s},
                         {"cost", TotalCost(plan)}, {"segments", segs}});
     if (library != nullptr) out.runs.back()["warm"] = warm_json;
+    if (baseline != nullptr) out.runs.back()["baseline"] = baseline_json;
   }
   return out;
 }
@@ -279,6 +307,37 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
   PrintRow("pickup-and-flip (5)", flips.full);
   for (const auto& [set, samples] : flips.per_set) PrintRow("  at " + set, samples);
   return segments_json;
+}
+
+// The default transcription against the baseline one, cold, the same
+// locations in the same run.
+nlohmann::json PrintBaselineTable(const FlipFigures& flips) {
+  if (flips.baseline_full.runs == 0) return nlohmann::json::object();
+  std::printf("\n  baseline: the %s transcription, cold (each right after the default plan):\n",
+              flips.baseline_name.c_str());
+  nlohmann::json j;
+  j["transcription"] = flips.baseline_name;
+  for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
+    const auto it = flips.baseline_per_segment.find(name);
+    if (it == flips.baseline_per_segment.end()) continue;
+    PrintRow(std::string(flips.baseline_name) + " " + name, it->second);
+    j["segments"][name] = SummaryJson(it->second);
+    const auto own = flips.per_segment.find(name);
+    if (own != flips.per_segment.end()) {
+      const double base = Summarise(it->second.time_s).median, ours = Summarise(own->second.time_s).median;
+      j["segments"][name]["default_over_baseline_median"] = base > 0 ? ours / base : 0.0;
+    }
+  }
+  PrintRow(flips.baseline_name + " pickup-and-flip", flips.baseline_full);
+  const double base = Summarise(flips.baseline_full.time_s).median, ours = Summarise(flips.full.time_s).median;
+  std::printf("  median default %.3f s, %s %.3f s: the default takes %.2fx the baseline's time; %d of %d baseline "
+              "plans at the default plan's cost (0.5 %%)\n",
+              ours, flips.baseline_name.c_str(), base, base > 0 ? ours / base : 0.0, flips.baseline_same_cost,
+              flips.baseline_full.runs);
+  j["pickup_and_flip"] = SummaryJson(flips.baseline_full);
+  j["default_over_baseline_median"] = base > 0 ? ours / base : 0.0;
+  j["same_cost_as_default"] = flips.baseline_same_cost;
+  return j;
 }
 
 // Warm from the library against cold, the same locations in the same run.
@@ -390,11 +449,21 @@ int RunBench(const BenchArgs& args) {
     std::printf("plan library %s (%zu plans): %s%s\n", args.library.c_str(), library.plans.size(), why.c_str(),
                 have_library ? "; warm plans too" : "; cold plans only");
   }
-  const FlipFigures flips = BenchFlips(w, options, locations, have_library ? &library : nullptr);
+  planner::Transcription baseline = planner::Transcription::kPaper;
+  const bool with_baseline = args.baseline != "none";
+  if (with_baseline && !planner::ParseTranscription(args.baseline, &baseline)) {
+    std::fprintf(stderr, "spatula bench: --baseline %s: expected paper, condensed, auto or none\n",
+                 args.baseline.c_str());
+    return 2;
+  }
+  const bool run_baseline = with_baseline && baseline != options.transcription;
+  const FlipFigures flips =
+      BenchFlips(w, options, locations, have_library ? &library : nullptr, run_baseline ? &baseline : nullptr);
   const Samples translate = BenchTranslates(w, options, args.quick, h);
   const nlohmann::json segments_json = PrintTable(flips, translate);
   const nlohmann::json motion_json = PrintMotionTable(flips);
   const nlohmann::json five = FiveBurgers(flips.full);
+  const nlohmann::json baseline_json = PrintBaselineTable(flips);
   const nlohmann::json warm_json = PrintWarmTable(flips);
 
   nlohmann::json ipopt_json = nlohmann::json::object();
@@ -405,6 +474,8 @@ int RunBench(const BenchArgs& args) {
        {{"num_nodes", options.num_nodes},
         {"mu", options.mu},
         {"cost", planner::CostModelName(options.cost)},
+        {"transcription", planner::TranscriptionName(options.transcription)},
+        {"screen_rows", options.screen_rows},
         {"velocity_weight", options.velocity_weight},
         {"time_weight", options.time_weight},
         {"flip_max_height_m", options.flip_max_height_m},
@@ -415,6 +486,7 @@ int RunBench(const BenchArgs& args) {
       {"pickup_and_flip", SummaryJson(flips.full)},
       {"five_burgers", five},
       {"warm_from_library", warm_json},
+      {"baseline", baseline_json},
       {"runs", flips.runs}};
   if (!WriteFileAtomically(args.out, doc.dump(1) + "\n", &error)) {
     std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
@@ -444,6 +516,10 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--library", args->library, "plan library: warm plans from it too, when present and current")
       ->capture_default_str();
   cmd->add_flag("--no-library", args->no_library, "cold plans only");
+  cmd->add_option("--baseline", args->baseline,
+                  "plan every location cold with this transcription too (paper, condensed, auto) and print the "
+                  "ratio, or none")
+      ->capture_default_str();
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }
 

@@ -75,12 +75,14 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
       ->transform(CLI::CheckedTransformer(costs, CLI::ignore_case))
       ->default_str(planner::CostModelName(options->cost));
   std::map<std::string, planner::Transcription> transcriptions;
-  for (const planner::Transcription t : {planner::Transcription::kPaper, planner::Transcription::kCondensed}) {
+  for (const planner::Transcription t :
+       {planner::Transcription::kPaper, planner::Transcription::kCondensed, planner::Transcription::kAuto}) {
     transcriptions[planner::TranscriptionName(t)] = t;
   }
   command
       ->add_option("--transcription", options->transcription,
-                   "paper: the paper's Hermite-Simpson NLP, or condensed: q = P(t), 31 variables per segment")
+                   "paper: the paper's Hermite-Simpson NLP; condensed: q = P(t), 31 variables per segment; auto: condensed "
+                   "but for the flip")
       ->transform(CLI::CheckedTransformer(transcriptions, CLI::ignore_case))
       ->default_str(planner::TranscriptionName(options->transcription));
   command->add_flag(

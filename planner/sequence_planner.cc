@@ -67,15 +67,18 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     out.result.status_name = "Not_Solved (no initial guess)";
     return out;
   }
+  const bool condensed = options.transcription == Transcription::kCondensed ||
+                         (options.transcription == Transcription::kAuto && problem.spec.name != kFlip);
+  out.transcription = condensed ? Transcription::kCondensed : Transcription::kPaper;
   std::unique_ptr<SegmentTranscription> transcription;
-  if (options.transcription == Transcription::kCondensed) {
+  if (condensed) {
     transcription = std::make_unique<CondensedNlp>(world.robot, problem.spec);
   } else {
     transcription = std::make_unique<SegmentNlp>(world.robot, problem.spec);
   }
   SegmentTranscription& nlp = *transcription;
   SolverOptions solver = options.solver;
-  if (options.transcription == Transcription::kCondensed && options.screen_rows) solver.screen_rows = true;
+  if (condensed && options.screen_rows) solver.screen_rows = true;
   // Warm from the seed first, when it fits this problem.
   if (seed != nullptr && seed->name == problem.spec.name &&
       seed->trajectory.num_nodes() == problem.spec.num_nodes &&

@@ -18,6 +18,7 @@ struct PlannedSegment {
   SolveResult result;   ///< status, iterations, time, trajectory
   int attempts = 0;     ///< initial guesses tried
   std::string message;
+  Transcription transcription = Transcription::kPaper;  ///< the one it was solved in (kPaper or kCondensed)
 };
 
 /// A chain of segments, each starting at the previous one's end state

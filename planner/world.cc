@@ -21,13 +21,22 @@ bool ParseCostModel(const std::string& name, CostModel* out) {
   return true;
 }
 
-const char* TranscriptionName(Transcription t) { return t == Transcription::kCondensed ? "condensed" : "paper"; }
+const char* TranscriptionName(Transcription t) {
+  switch (t) {
+    case Transcription::kPaper: return "paper";
+    case Transcription::kCondensed: return "condensed";
+    case Transcription::kAuto: return "auto";
+  }
+  return "unknown";
+}
 
 bool ParseTranscription(const std::string& name, Transcription* out) {
   if (name == "paper") {
     *out = Transcription::kPaper;
   } else if (name == "condensed") {
     *out = Transcription::kCondensed;
+  } else if (name == "auto") {
+    *out = Transcription::kAuto;
   } else {
     return false;
   }

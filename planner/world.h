@@ -69,9 +69,17 @@ enum class Transcription {
   /// q = P(t) with alpha_0, alpha_1 pinned by the start state: 31 variables,
   /// torques by inverse dynamics at the nodes (planner/condensed_nlp.h).
   kCondensed,
+  /// The condensed transcription for every segment but the flip, which keeps
+  /// the paper's: the default. Measured cold over 60 grill locations (2-core
+  /// machine, one core): condensed go_to, scoop, pickup and turn_back take
+  /// 0.4-0.6x the paper's time at the same optimum, but the condensed flip's
+  /// reduced Hessian is strongly indefinite where the landing aim bites (up
+  /// to 148 iterations, 0.72 s, against 36-64 and at most 0.42 s for the
+  /// paper's flip).
+  kAuto,
 };
 const char* TranscriptionName(Transcription t);
-/// "paper" or "condensed"; false for anything else.
+/// "paper", "condensed" or "auto"; false for anything else.
 bool ParseTranscription(const std::string& name, Transcription* out);
 
 /// How to plan: the paper's choices are the defaults. IsValid checks the
@@ -80,7 +88,7 @@ struct PlannerOptions {
   int num_nodes = 21;           ///< N + 1 (Fig. 5: N = 20)
   double epsilon = 10.0;        ///< Constraint 7 output rate, 1/s
   CostModel cost = CostModel::kNatural;
-  Transcription transcription = Transcription::kPaper;
+  Transcription transcription = Transcription::kAuto;
   /// With the condensed transcription: Ipopt sees only the rows near their
   /// bounds, every row re-checked after each solve (SolverOptions::screen_rows).
   bool screen_rows = true;

@@ -472,7 +472,16 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     std::vector<std::string> keys;
     for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
     keys.push_back("cost");
+    keys.push_back("transcription");
     CheckKeys(p, "planner.", keys);
+    if (const YAML::Node t = p["transcription"]) {
+      planner::Transcription transcription;
+      const std::string name = Text(t, "planner.transcription");
+      if (!planner::ParseTranscription(name, &transcription)) {
+        Throw(t, "planner.transcription", "expected paper, condensed or auto, got " + Show(t));
+      }
+      s.planner.transcription = transcription;
+    }
     if (const YAML::Node c = p["cost"]) {
       planner::CostModel cost;
       const std::string name = Text(c, "planner.cost");
@@ -704,6 +713,7 @@ const std::array<PlannerSetting, 6>& PlannerSettings() {
 planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec) {
   planner::PlannerOptions options;
   if (spec.cost) options.cost = *spec.cost;
+  if (spec.transcription) options.transcription = *spec.transcription;
   for (const PlannerSetting& k : PlannerSettings()) {
     if (spec.*k.spec) options.*k.options = *(spec.*k.spec);
   }
@@ -716,6 +726,11 @@ nlohmann::json PlannerSpecJson(const PlannerSpec& spec, bool with_unset) {
     j["cost"] = planner::CostModelName(*spec.cost);
   } else if (with_unset) {
     j["cost"] = nullptr;
+  }
+  if (spec.transcription) {
+    j["transcription"] = planner::TranscriptionName(*spec.transcription);
+  } else if (with_unset) {
+    j["transcription"] = nullptr;
   }
   for (const PlannerSetting& k : PlannerSettings()) {
     const std::optional<double>& v = spec.*k.spec;

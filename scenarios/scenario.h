@@ -41,6 +41,8 @@ struct PlannerSpec {
   std::optional<double> velocity_weight;        ///< the natural cost's joint-speed term
   std::optional<double> time_weight;            ///< the natural cost's weight on T
   std::optional<planner::CostModel> cost;       ///< `cost: natural` or `cost: paper` (eq. 6)
+  /// `transcription: paper`, `condensed` or `auto` (planner::Transcription).
+  std::optional<planner::Transcription> transcription;
 };
 
 /// One `planner:` key of a scenario file: the PlannerSpec field it fills, the

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/behaviors.h"
+#include "planner/bezier.h"
 #include "planner/sequence_planner.h"
 #include "test/planner/planner_fixture.h"
 
@@ -139,9 +140,31 @@ TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
         EXPECT_LE(tr.q(i, j), world.robot.q_max()[j] + 1e-6);
       }
     }
-    // Hermite-Simpson defects, implemented again here.
+    // The default plans the flip in the paper's transcription and every other
+    // segment condensed: both branches below are checked.
+    EXPECT_EQ(seg.transcription, seg.name == kFlip ? Transcription::kPaper : Transcription::kCondensed) << seg.name;
+    // The condensed transcription's nodes are the Bezier path itself:
+    // q_i = P(s_i), qd_i = P'(s_i) / T, qdd_i = P''(s_i) / T^2.
+    if (seg.transcription == Transcription::kCondensed) {
+      for (int i = 0; i < n; ++i) {
+        const BernsteinBasis B = EvaluateBernstein(static_cast<double>(i) / (n - 1));
+        for (int j = 0; j < kNumJoints; ++j) {
+          double P = 0, dP = 0, ddP = 0;
+          for (int c = 0; c < kBezierCoeffs; ++c) {
+            P += tr.alpha(c, j) * B.b[c];
+            dP += tr.alpha(c, j) * B.db[c];
+            ddP += tr.alpha(c, j) * B.ddb[c];
+          }
+          EXPECT_NEAR(tr.q(i, j), P, 1e-12) << seg.name;
+          EXPECT_NEAR(tr.qd(i, j), dP / tr.T, 1e-10) << seg.name;
+          EXPECT_NEAR(tr.qdd(i, j), ddP / (tr.T * tr.T), 1e-9) << seg.name;
+        }
+      }
+    }
+    // Hermite-Simpson defects, implemented again here: the paper's
+    // transcription satisfies them (eqs. 8-9).
     const double h = 2 * tr.T / (n - 1);
-    for (int a = 0; a + 2 < n; a += 2) {
+    for (int a = 0; seg.transcription == Transcription::kPaper && a + 2 < n; a += 2) {
       const int m = a + 1, b = a + 2;
       for (int j = 0; j < kNumJoints; ++j) {
         const double q_mid = 0.5 * (tr.q(a, j) + tr.q(b, j)) + h / 8 * (tr.qd(a, j) - tr.qd(b, j));
