@@ -40,6 +40,11 @@ VENV_PYTHON = os.path.join(VENV_DIR, "bin", "python")
 # different minimum apart) and the duration T within this many seconds.
 COST_RELATIVE_TOLERANCE = 1e-4
 DURATION_TOLERANCE_S = 1e-3
+# spatula's default solves go_to in the condensed transcription (q = P(t)):
+# the same task, its optimum within the Hermite-Simpson error of the paper
+# NLP's (cost to 0.2 %, T to 10 ms, as the project's tests hold it).
+FORMULATION_COST_TOLERANCE = 2e-3
+FORMULATION_DURATION_TOLERANCE_S = 1e-2
 # The rebuilt NLP agrees with spatula's at the guess to round-off: the
 # constraint rows are torques (N m) and positions (m) of order 1-100.
 GUESS_VALUE_TOLERANCE = 1e-8
@@ -404,15 +409,25 @@ def main():
               flush=True)
 
     ref = statistics.median(s["solve_time_s"] for s in runs["spatula"])
-    ref_run = runs["spatula"][0]
+    # CasADi solves the paper's NLP: its optimum is the paper transcription's
+    # (spatula_paper_solve). spatula's timed solve is its default, which may be
+    # another transcription of the same task (condensed: q = P(t)), whose
+    # optimum differs from the paper NLP's by the Hermite-Simpson error.
+    paper_run = problem["spatula_paper_solve"]
+    transcription = runs["spatula"][0].get("transcription", "paper")
+    print(f"\n  spatula's timed solve: the {transcription} transcription; same optimum: against the paper NLP's "
+          f"optimum (cost {paper_run['cost']:.6f}, T {paper_run['T_s']:.4f} s)")
     print(f"\n  {'solver':<22} {'median s':>9} {'min s':>8} {'ratio':>6} {'iters':>6} {'cost':>14} {'T s':>7}  same optimum")
     summary = {}
     for name, rs in runs.items():
         med = statistics.median(s["solve_time_s"] for s in rs)
         best = min(s["solve_time_s"] for s in rs)
         last = rs[-1]
-        same = (abs(last["cost"] - ref_run["cost"]) <= COST_RELATIVE_TOLERANCE * abs(ref_run["cost"])
-                and abs(last["T_s"] - ref_run["T_s"]) <= DURATION_TOLERANCE_S)
+        other_formulation = name == "spatula" and transcription != "paper"
+        cost_tol = FORMULATION_COST_TOLERANCE if other_formulation else COST_RELATIVE_TOLERANCE
+        t_tol = FORMULATION_DURATION_TOLERANCE_S if other_formulation else DURATION_TOLERANCE_S
+        same = (abs(last["cost"] - paper_run["cost"]) <= cost_tol * abs(paper_run["cost"])
+                and abs(last["T_s"] - paper_run["T_s"]) <= t_tol)
         ok = all(s["success"] for s in rs)
         iters = sorted({s["iterations"] for s in rs})
         print(f"  {name:<22} {med:9.3f} {best:8.3f} {med / ref:6.2f} {'/'.join(map(str, iters)):>6} "
@@ -428,6 +443,7 @@ def main():
     if args.json:
         with open(args.json, "w") as out_file:
             json.dump({"casadi_version": ca.__version__, "burger": args.burger, "rounds": args.rounds,
+                       "spatula_transcription": transcription, "paper_optimum": paper_run,
                        "setup_s": setup_s, "solvers": summary}, out_file, indent=1)
             out_file.write("\n")
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct ExportArgs {
   /// Burger bottom centre, m, world: Table I's first location by default.
   std::array<double, 3> burger = {0.64, -0.33, 0.073};
   bool solve_only = false;
+  /// The transcription spatula's timed solve uses (the default: auto, which
+  /// solves go_to condensed); the exported NLP is always the paper's.
+  planner::Transcription transcription = planner::PlannerOptions{}.transcription;
 };
 
 int Fail(const std::string& message, int code = 2) {
@@ -164,19 +168,28 @@ int RunExport(const ExportArgs& args) {
     nlp_json = NlpJson(world, problem, targets.scoop_ready, targets.grill_height_m, &described);
   }
 
-  // One cold solve from the guess, one attempt (no retries: the peer gets
-  // one too), exactly as SolveProblem's first, on an NLP of its own so that
-  // no value cached above helps it.
-  planner::SegmentNlp nlp(world.robot, problem.spec);
-  const planner::SolveResult result = planner::SolveSegment(&nlp, problem.guess, options.solver);
+  // One cold solve from the guess in spatula's chosen transcription, one
+  // attempt (no retries: the peer gets one too): SolveProblem's first, on an
+  // NLP of its own so that no value cached above helps it.
+  planner::PlannerOptions timed_options = options;
+  timed_options.transcription = args.transcription;
+  timed_options.max_attempts = 1;
+  const planner::PlannedSegment timed = planner::SolveProblem(world, timed_options, problem);
+  const planner::SolveResult& result = timed.result;
   nlohmann::json solve = SolveJson(result);
+  solve["transcription"] = planner::TranscriptionName(timed.transcription);
   if (args.solve_only) {
     std::printf("%s\n", solve.dump().c_str());
     return result.success ? 0 : 1;
   }
+  // The paper transcription's own solution of the exported NLP: what the
+  // peer, solving that NLP, must reach.
+  planner::SegmentNlp nlp(world.robot, problem.spec);
+  const planner::SolveResult paper = planner::SolveSegment(&nlp, problem.guess, options.solver);
+  nlohmann::json paper_solve = SolveJson(paper);
   std::vector<double> x(nlp.num_vars());
-  nlp.Pack(result.trajectory, x.data());
-  solve["x"] = Numbers(x);
+  nlp.Pack(paper.trajectory, x.data());
+  paper_solve["x"] = Numbers(x);
 
   nlohmann::json ipopt = nlohmann::json::array();
   for (const auto& [name, value] : planner::BaseIpoptOptions(options.solver)) ipopt.push_back({name, value});
@@ -186,7 +199,8 @@ int RunExport(const ExportArgs& args) {
                         {"nlp", nlp_json},
                         {"ipopt_options", ipopt},
                         {"ipopt_max_wall_time_s", options.solver.max_wall_time_s},
-                        {"spatula_solve", solve}};
+                        {"spatula_solve", solve},
+                        {"spatula_paper_solve", paper_solve}};
   if (!WriteFileAtomically(args.out, doc.dump(1) + "\n", &error)) return Fail(error, 1);
   std::printf("go_to at (%.3f, %.3f, %.3f): %s\nwrote %s\n", p_b.x(), p_b.y(), p_b.z(), result.message.c_str(),
               args.out.c_str());
@@ -203,6 +217,15 @@ void AddExportGoToCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "JSON to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   AddPointOption(cmd, "--burger", &args->burger, "burger bottom centre X,Y,Z, m (default: Table I's first)");
+  std::map<std::string, planner::Transcription> transcriptions;
+  for (const planner::Transcription t :
+       {planner::Transcription::kPaper, planner::Transcription::kCondensed, planner::Transcription::kAuto}) {
+    transcriptions[planner::TranscriptionName(t)] = t;
+  }
+  cmd->add_option("--transcription", args->transcription,
+                  "the transcription of spatula's timed solve (the exported NLP is the paper's)")
+      ->transform(CLI::CheckedTransformer(transcriptions, CLI::ignore_case))
+      ->default_str(planner::TranscriptionName(args->transcription));
   cmd->add_flag("--solve-only", args->solve_only,
                 "write nothing: solve once, cold, and print the solve (time, iterations, cost, T) as one JSON line");
   cmd->callback([args, exit_code] { *exit_code = RunExport(*args); });

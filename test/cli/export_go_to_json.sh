@@ -40,11 +40,19 @@ assert core + sum(len(c["nodes"]) * len(c["lower"]) for c in nlp["node_constrain
 options = dict(d["ipopt_options"])
 assert options["hessian_approximation"] == "exact" and options["linear_solver"] == "mumps", options
 assert float(options["tol"]) > 0 and d["ipopt_max_wall_time_s"] > 0
+p = d["spatula_paper_solve"]
+assert p["success"] and p["iterations"] > 0 and p["solve_time_s"] > 0 and len(p["x"]) == n, p["status"]
+assert nlp["t_min_s"] <= p["T_s"] <= nlp["t_max_s"] and p["cost"] > 0
+# The timed solve is the default's (go_to condensed): the same task, its
+# optimum within the two transcriptions' difference of the paper NLP's.
 s = d["spatula_solve"]
-assert s["success"] and s["iterations"] > 0 and s["solve_time_s"] > 0 and len(s["x"]) == n, s["status"]
-assert nlp["t_min_s"] <= s["T_s"] <= nlp["t_max_s"] and s["cost"] > 0
+assert s["transcription"] == "condensed", s["transcription"]
+assert s["success"] and s["iterations"] > 0 and s["solve_time_s"] > 0, s["status"]
+assert abs(s["cost"] - p["cost"]) <= 2e-3 * p["cost"] and abs(s["T_s"] - p["T_s"]) <= 0.01, (s, p["cost"], p["T_s"])
 PY
 line=$("$spatula" export-go-to --solve-only | tail -n 1) || { echo "--solve-only failed" >&2; exit 1; }
-python3 -c 'import json, sys; s = json.loads(sys.argv[1]); assert s["success"] and s["solve_time_s"] > 0 and s["iterations"] > 0 and s["T_s"] > 0 and s["cost"] > 0, s' "$line" || exit 1
+python3 -c 'import json, sys; s = json.loads(sys.argv[1]); assert s["success"] and s["solve_time_s"] > 0 and s["iterations"] > 0 and s["T_s"] > 0 and s["cost"] > 0 and s["transcription"] == "condensed", s' "$line" || exit 1
+line=$("$spatula" export-go-to --solve-only --transcription paper | tail -n 1) || { echo "--solve-only --transcription paper failed" >&2; exit 1; }
+python3 -c 'import json, sys; s = json.loads(sys.argv[1]); assert s["success"] and s["transcription"] == "paper", s' "$line" || exit 1
 test ! -e go_to_nlp.json || { echo "--solve-only wrote a file" >&2; exit 1; }
 echo "export-go-to: valid JSON, $(wc -c < "$scratch/go_to_nlp.json") bytes"
