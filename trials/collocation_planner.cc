@@ -81,11 +81,30 @@ bool CollocationPlanner::ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, st
   return planner::ValidateBurgerLocation(world_, p_b_W, error);
 }
 
+void CollocationPlanner::RememberFlip(const planner::PlannedSegment& flip) {
+  constexpr size_t kMaxSeeds = 8;  // the landing aim replans a few times per trial
+  if (!flip.result.success || flip.result.multipliers.empty()) return;
+  if (flip_seeds_.size() == kMaxSeeds) flip_seeds_.erase(flip_seeds_.begin());
+  flip_seeds_.push_back({flip.name, flip.result.trajectory, flip.result.multipliers});
+}
+
+const planner::SegmentSeed* CollocationPlanner::FlipSeedOf(const NodeTrajectory& flip) const {
+  for (const planner::SegmentSeed& seed : flip_seeds_) {
+    if (seed.trajectory.T == flip.T && seed.trajectory.q == flip.q && seed.trajectory.qd == flip.qd) return &seed;
+  }
+  return nullptr;
+}
+
 PlannedMotion CollocationPlanner::PlanPickupAndFlip(const FlipRequest& request) {
   planner::SegmentStart start;
   start.q = request.q_start;
-  return FromPlanner(
-      planner::PlanPickupAndFlipFromLibrary(world_, OptionsFor(request), burger_, request.p_b_W, start, library_.get()));
+  const planner::Plan plan =
+      planner::PlanPickupAndFlipFromLibrary(world_, OptionsFor(request), burger_, request.p_b_W, start, library_.get());
+  flip_seeds_.clear();
+  for (const planner::PlannedSegment& s : plan.segments) {
+    if (s.name == planner::kFlip) RememberFlip(s);
+  }
+  return FromPlanner(plan);
 }
 
 PlannedMotionSegment CollocationPlanner::ReplanFlip(const FlipRequest& request, const PlannedMotion& plan) {
@@ -95,7 +114,13 @@ PlannedMotionSegment CollocationPlanner::ReplanFlip(const FlipRequest& request, 
   planner::SegmentProblem problem = planner::MakeFlipProblem(world_, options, burger_, request.p_b_W,
                                                              planner::EndOf(plan.segments[pickup].trajectory));
   if (problem.ok && flip >= 0) problem.guess = plan.segments[flip].trajectory;  // warm start
-  return FromPlanner(planner::SolveProblem(world_, options, std::move(problem)));
+  // With the multipliers too when `plan`'s flip is the one solved last here
+  // (the same trajectory): a shifted aim moves the optimum a little, and a
+  // start from the old one's multipliers skips the cold barrier schedule.
+  const planner::SegmentSeed* seed = flip >= 0 ? FlipSeedOf(plan.segments[flip].trajectory) : nullptr;
+  const planner::PlannedSegment solved = planner::SolveProblem(world_, options, std::move(problem), seed);
+  RememberFlip(solved);
+  return FromPlanner(solved);
 }
 
 PlannedMotionSegment CollocationPlanner::PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) {

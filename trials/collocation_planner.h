@@ -2,8 +2,10 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "planner/plan_library.h"
+#include "planner/sequence_planner.h"
 #include "planner/world.h"
 #include "trials/trial_planner.h"
 
@@ -20,7 +22,8 @@ class CollocationPlanner : public TrialPlanner {
   std::string name() const override { return "collocation"; }
   bool ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, std::string* error) const override;
   PlannedMotion PlanPickupAndFlip(const FlipRequest& request) override;
-  /// Warm-started from `plan`'s flip.
+  /// Warm-started from `plan`'s flip: from its solution and, when it is the
+  /// last flip this planner solved, its multipliers too.
   PlannedMotionSegment ReplanFlip(const FlipRequest& request, const PlannedMotion& plan) override;
   PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) override;
   PlannedMotionSegment PlanTranslate(const TranslateRequest& request) override;
@@ -46,6 +49,12 @@ class CollocationPlanner : public TrialPlanner {
   planner::PlannerOptions options_;
   planner::BurgerParams burger_;
   std::shared_ptr<const planner::PlanLibrary> library_;
+  // The flips solved for the current pickup-and-flip (PlanPickupAndFlip,
+  // then each ReplanFlip): a replan from one of them for a shifted aim
+  // starts from its solution and multipliers.
+  std::vector<planner::SegmentSeed> flip_seeds_;
+  void RememberFlip(const planner::PlannedSegment& flip);
+  const planner::SegmentSeed* FlipSeedOf(const NodeTrajectory& flip) const;
 };
 
 }  // namespace spatula::trials
