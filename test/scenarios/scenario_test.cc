@@ -370,6 +370,23 @@ TEST(ScenarioTest, PlannerCostReadsAndReachesTheOptions) {
               HasSubstr("planner.velocity_weight: velocity_weight = -1 is out of range [0, 1000000]"));
 }
 
+TEST(ScenarioTest, PlannerTranscriptionReadsAndReachesTheOptions) {
+  std::string error;
+  const std::optional<Scenario> paper =
+      ParseScenario(std::string(kGood) + "planner:\n  transcription: paper\n", "good.yaml", &error);
+  ASSERT_TRUE(paper.has_value()) << error;
+  ASSERT_TRUE(paper->planner.transcription.has_value());
+  EXPECT_EQ(ScenarioPlannerOptions(paper->planner).transcription, planner::Transcription::kPaper);
+  EXPECT_EQ(PlannerSpecJson(paper->planner, false).dump(), R"({"transcription":"paper"})");
+  const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(plain.has_value()) << error;
+  EXPECT_EQ(ScenarioPlannerOptions(plain->planner).transcription, planner::PlannerOptions{}.transcription);
+  EXPECT_EQ(planner::PlannerOptions{}.transcription, planner::Transcription::kAuto);
+  EXPECT_NE(ScenarioFingerprint(*paper), ScenarioFingerprint(*plain));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  transcription: fast\n"),
+              StartsWith("bad.yaml:15:18: planner.transcription: expected paper, condensed or auto, got 'fast'"));
+}
+
 // One table of validated quantities: a scenario file, the world
 // perturbation, the flip trial's options and the planner's options reject the
 // same value with the same message (the command line's tests in
