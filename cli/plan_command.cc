@@ -39,8 +39,9 @@ int Fail(const std::string& message, int code = 2) {
 }
 
 void PrintSegment(const planner::PlannedSegment& s) {
-  std::printf("  %-10s %-28s iters %4d  %7.3f s  T %.3f s  cost %10.2f  violation %.1e%s%s\n",
-              s.name.c_str(), s.result.status_name.c_str(), s.result.iterations, s.result.solve_time_s,
+  std::printf("  %-10s %-9s %-28s iters %4d  %7.3f s  T %.3f s  cost %10.2f  violation %.1e%s%s\n",
+              s.name.c_str(), planner::TranscriptionName(s.transcription), s.result.status_name.c_str(),
+              s.result.iterations, s.result.solve_time_s,
               s.result.trajectory.T, s.result.cost, s.result.max_violation,
               s.attempts > 1 ? ("  (" + std::to_string(s.attempts) + " attempts)").c_str() : "",
               s.result.warm_started ? "  (warm)" : "");

@@ -39,6 +39,7 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
     seg["success"] = s.result.success;
     seg["iterations"] = s.result.iterations;
     seg["attempts"] = s.attempts;
+    seg["transcription"] = TranscriptionName(s.transcription);
     seg["solve_time_s"] = s.result.solve_time_s;
     seg["cost"] = s.result.cost;
     seg["max_violation"] = s.result.max_violation;

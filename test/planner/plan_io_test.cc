@@ -20,6 +20,7 @@ Plan OneSegmentPlan() {
   seg.result.status_name = "Solve_Succeeded";
   seg.result.iterations = 12;
   seg.result.solve_time_s = 0.25;
+  seg.transcription = Transcription::kCondensed;
   NodeTrajectory& tr = seg.result.trajectory;
   tr.q = Eigen::MatrixXd::Random(21, 6);
   tr.qd = Eigen::MatrixXd::Random(21, 6);
@@ -49,6 +50,7 @@ TEST(PlanIoTest, WritesTheNamedFieldsAndReadsThemBack) {
   for (const char* key : {"name", "status", "iterations", "solve_time_s", "T", "t", "q", "qd", "qdd", "u", "alpha"}) {
     EXPECT_TRUE(seg.contains(key)) << key;
   }
+  EXPECT_EQ(seg["transcription"], "condensed");
   EXPECT_EQ(seg["t"].size(), 21u);
   EXPECT_DOUBLE_EQ(seg["t"][20].get<double>(), 0.8);
   EXPECT_EQ(seg["alpha"].size(), 7u);
