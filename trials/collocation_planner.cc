@@ -23,6 +23,7 @@ PlannedMotionSegment FromPlanner(const planner::PlannedSegment& s) {
   out.iterations = s.result.iterations;
   out.solve_time_s = s.result.solve_time_s;
   out.warm_started = s.result.warm_started;
+  out.transcription = planner::TranscriptionName(s.transcription);
   out.message = s.message.empty() ? s.result.message : s.message;
   out.trajectory = s.result.trajectory;
   return out;

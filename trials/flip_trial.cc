@@ -15,7 +15,8 @@ namespace {
 std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
   std::vector<PlanningReport> out;
   for (const PlannedMotionSegment& s : plan.segments) {
-    out.push_back({s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started});
+    out.push_back(
+        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription});
   }
   return out;
 }

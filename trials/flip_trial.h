@@ -72,6 +72,7 @@ struct PlanningReport {
   double solve_time_s = 0;
   double duration_s = 0;  ///< T of the segment, s
   bool warm_started = false;  ///< from the plan library
+  std::string transcription;  ///< the NLP it was solved in ("paper", "condensed"); empty if not planner's
 };
 
 /// What a flip trial did: the judged run (sim/track_and_judge.h) and how it

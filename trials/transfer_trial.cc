@@ -179,7 +179,8 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   for (int j = 0; j < sim::kNumArmJoints; ++j) request.q_start[j] = data->qpos[layout.qpos_adr[j]];
   const PlannedMotion plan = planner.PlanTransfer(request);
   for (const PlannedMotionSegment& s : plan.segments) {
-    out.planning.push_back({s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started});
+    out.planning.push_back(
+        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription});
   }
   out.plan_solve_time_s = plan.solve_time_s();
   if (!plan.success) return fail(kPlanFailed, "planning failed: " + plan.message);

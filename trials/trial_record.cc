@@ -37,8 +37,15 @@ const char* StatusName(FlipTrialResult::Status s) {
 nlohmann::json Planning(const std::vector<PlanningReport>& planning) {
   nlohmann::json out = nlohmann::json::array();
   for (const PlanningReport& p : planning) {
-    out.push_back({{"name", p.name}, {"status", p.status}, {"success", p.success}, {"iterations", p.iterations},
-                   {"solve_time_s", p.solve_time_s}, {"duration_s", p.duration_s}, {"warm_started", p.warm_started}});
+    nlohmann::json entry = {{"name", p.name},
+                            {"status", p.status},
+                            {"success", p.success},
+                            {"iterations", p.iterations},
+                            {"solve_time_s", p.solve_time_s},
+                            {"duration_s", p.duration_s},
+                            {"warm_started", p.warm_started}};
+    if (!p.transcription.empty()) entry["transcription"] = p.transcription;
+    out.push_back(entry);
   }
   return out;
 }

@@ -103,6 +103,11 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
     EXPECT_TRUE(r["scoop"].contains("success"));
     EXPECT_TRUE(r["flip"].contains("offset_x_m"));
     EXPECT_EQ(r["planning"].size(), 5u);
+    // Each planned segment names the NLP that solved it: the default plans
+    // the flip in the paper's transcription and the rest condensed.
+    for (const nlohmann::json& p : r["planning"]) {
+      EXPECT_EQ(p.value("transcription", std::string()), p["name"] == "flip" ? "paper" : "condensed") << p.dump();
+    }
     // The forward model's aim is recorded: one predicted miss per simulated
     // flip, or none when the nominal world's pickup did not hold the burger.
     ASSERT_TRUE(r.contains("landing_aim")) << r.dump(2);
