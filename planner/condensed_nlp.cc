@@ -91,6 +91,7 @@ CondensedNlp::CondensedNlp(const RobotModel& robot, SegmentSpec spec) : nodes_(r
   }
   x_paper_.assign(nodes_.num_vars(), 0.0);
   state_.resize(n);
+  sums_.resize(n);
 }
 
 void CondensedNlp::VariableBounds(double* lo, double* hi) const {
@@ -144,6 +145,8 @@ const std::vector<double>& CondensedNlp::NodePoint(const double* z) {
         s2 += a * B.ddb[k];
       }
       // alpha_1 = q_start + T qd_start / 6.
+      sums_[i][j] = s1;
+      sums_[i][kNumJoints + j] = s2;
       state_[i][j] = s0 + T * v * B.b[1] / kBezierDegree;
       state_[i][kNumJoints + j] = s1 / T + v * B.db[1] / kBezierDegree;
       state_[i][2 * kNumJoints + j] = s2 / (T * T) + v * B.ddb[1] / (kBezierDegree * T);
@@ -163,18 +166,14 @@ void CondensedNlp::Evaluate(const double* z, bool with_derivatives) {
   nodes_.EvaluateNodeRows(x_paper_.data(), with_derivatives);
 }
 
-CondensedNlp::NodeJacobian CondensedNlp::NodeStateJacobian(int i, const double* z) const {
+CondensedNlp::NodeJacobian CondensedNlp::NodeStateJacobian(int i, double T) const {
   const SegmentSpec& sp = nodes_.spec();
   const BernsteinBasis& B = basis_[i];
-  const double T = z[T_index()];
   NodeJacobian J = NodeJacobian::Zero();
   for (int j = 0; j < kNumJoints; ++j) {
-    const double q0 = sp.q_start[j], v = sp.qd_start[j];
-    double s1 = q0 * (B.db[0] + B.db[1]), s2 = q0 * (B.ddb[0] + B.ddb[1]);
+    const double v = sp.qd_start[j];
+    const double s1 = sums_[i][j], s2 = sums_[i][kNumJoints + j];
     for (int k = 2; k < kBezierCoeffs; ++k) {
-      const double a = z[alpha_index(k, j)];
-      s1 += a * B.db[k];
-      s2 += a * B.ddb[k];
       J(j, alpha_index(k, j)) = B.b[k];
       J(kNumJoints + j, alpha_index(k, j)) = B.db[k] / T;
       J(2 * kNumJoints + j, alpha_index(k, j)) = B.ddb[k] / (T * T);
@@ -213,7 +212,7 @@ void CondensedNlp::CostGradient(const double* z, double* grad) {
       gx += 2 * sp.torque_weight * u[j] * du[j];
       gx[kNumJoints + j] += 2 * sp.velocity_weight * state_[i][kNumJoints + j];
     }
-    g += NodeStateJacobian(i, z).transpose() * gx;
+    g += NodeStateJacobian(i, z[T_index()]).transpose() * gx;
   }
   g[T_index()] += sp.time_weight;
 }
@@ -242,7 +241,7 @@ void CondensedNlp::JacobianValues(const double* z, double* values) {
   int nz = 0;
   for (int i = 0; i < sp.num_nodes; ++i) {
     const NodeBlock& block = blocks_[i];
-    const NodeJacobian J = NodeStateJacobian(i, z);
+    const NodeJacobian J = NodeStateJacobian(i, z[T_index()]);
     const std::vector<NodeFwd::Grad>& grads = nodes_.node_gradients(i);
     for (int r = 0; r < block.num_node_rows; ++r) {
       Eigen::Map<Eigen::Matrix<double, 1, kNumVars>>(values + nz) = grads[r].transpose() * J;
@@ -288,17 +287,13 @@ void CondensedNlp::HessianValues(const double* z, double sigma, const double* la
       first_order[kNumJoints + j] += 2 * sigma * sp.velocity_weight * state_[i][kNumJoints + j];
     }
     for (const auto& [kind, j, row] : block.state_rows) first_order[kNumJoints * kind + j] += lambda[row];
-    const NodeJacobian J = NodeStateJacobian(i, z);
+    const NodeJacobian J = NodeStateJacobian(i, z[T_index()]);
     H.noalias() += J.transpose() * node_hessian * J;
     // The node states' own curvature in T: qd = S1 / T + ..., qdd = S2 / T^2 + ...
     const BernsteinBasis& B = basis_[i];
     for (int j = 0; j < kNumJoints; ++j) {
-      const double q0 = sp.q_start[j], v = sp.qd_start[j];
-      double s1 = q0 * (B.db[0] + B.db[1]), s2 = q0 * (B.ddb[0] + B.ddb[1]);
-      for (int k = 2; k < kBezierCoeffs; ++k) {
-        s1 += z[alpha_index(k, j)] * B.db[k];
-        s2 += z[alpha_index(k, j)] * B.ddb[k];
-      }
+      const double v = sp.qd_start[j];
+      const double s1 = sums_[i][j], s2 = sums_[i][kNumJoints + j];
       const double e_qd = first_order[kNumJoints + j], e_qdd = first_order[2 * kNumJoints + j];
       H(T_index(), T_index()) += e_qd * 2 * s1 / (T * T * T) +
                                  e_qdd * (6 * s2 / (T * T * T * T) + v * B.ddb[1] / (3 * T * T * T));

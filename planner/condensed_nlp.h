@@ -92,8 +92,9 @@ class CondensedNlp final : public SegmentTranscription {
   // The paper-layout point of z: node states (q, qd, qdd) filled in, u zero.
   const std::vector<double>& NodePoint(const double* z);
   void Evaluate(const double* z, bool with_derivatives);
-  // d(q_i, qd_i, qdd_i)/dz at node i.
-  NodeJacobian NodeStateJacobian(int i, const double* z) const;
+  // d(q_i, qd_i, qdd_i)/dz at node i, at the point NodePoint last filled
+  // in (whose duration is T).
+  NodeJacobian NodeStateJacobian(int i, double T) const;
   double StateValue(int i, int kind, int j) const;
 
   SegmentNlp nodes_;  // evaluates the node rows on its tapes
@@ -107,6 +108,10 @@ class CondensedNlp final : public SegmentTranscription {
   std::vector<double> z_cached_;
   // Node states at the cached z: row i = (q, qd, qdd).
   std::vector<Eigen::Matrix<double, kJetVars, 1>> state_;
+  // At the cached z, per node: S1_j = sum_k alpha_kj B'_k(s_i) and S2_j the
+  // same with B'', alpha_1 taken as q_start (its T qd_start / 6 part apart):
+  // qd = S1 / T + ..., qdd = S2 / T^2 + ... (entries j and 6 + j).
+  std::vector<std::array<double, 2 * kNumJoints>> sums_;
 };
 
 }  // namespace spatula::planner
