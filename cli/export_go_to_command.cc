@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -217,15 +216,8 @@ void AddExportGoToCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "JSON to write")->capture_default_str();
   cmd->add_option("--model", args->model, "MJCF world")->capture_default_str();
   AddPointOption(cmd, "--burger", &args->burger, "burger bottom centre X,Y,Z, m (default: Table I's first)");
-  std::map<std::string, planner::Transcription> transcriptions;
-  for (const planner::Transcription t :
-       {planner::Transcription::kPaper, planner::Transcription::kCondensed, planner::Transcription::kAuto}) {
-    transcriptions[planner::TranscriptionName(t)] = t;
-  }
-  cmd->add_option("--transcription", args->transcription,
-                  "the transcription of spatula's timed solve (the exported NLP is the paper's)")
-      ->transform(CLI::CheckedTransformer(transcriptions, CLI::ignore_case))
-      ->default_str(planner::TranscriptionName(args->transcription));
+  AddTranscriptionOption(cmd, &args->transcription,
+                         "the transcription of spatula's timed solve (the exported NLP is the paper's)");
   cmd->add_flag("--solve-only", args->solve_only,
                 "write nothing: solve once, cold, and print the solve (time, iterations, cost, T) as one JSON line");
   cmd->callback([args, exit_code] { *exit_code = RunExport(*args); });

@@ -64,6 +64,18 @@ CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std
       ->check(FiniteNumber());
 }
 
+CLI::Option* AddTranscriptionOption(CLI::App* command, planner::Transcription* transcription,
+                                    const std::string& help) {
+  std::map<std::string, planner::Transcription> names;
+  for (const planner::Transcription t :
+       {planner::Transcription::kPaper, planner::Transcription::kCondensed, planner::Transcription::kAuto}) {
+    names[planner::TranscriptionName(t)] = t;
+  }
+  return command->add_option("--transcription", *transcription, help)
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->default_str(planner::TranscriptionName(*transcription));
+}
+
 void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
   std::map<std::string, planner::CostModel> costs;
   for (const planner::CostModel c : {planner::CostModel::kNatural, planner::CostModel::kPaper}) {
@@ -74,17 +86,9 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
                    "natural: sum u^2 + a joint-speed term (direct, unique motions), or paper: eq. (6), sum u^2 alone")
       ->transform(CLI::CheckedTransformer(costs, CLI::ignore_case))
       ->default_str(planner::CostModelName(options->cost));
-  std::map<std::string, planner::Transcription> transcriptions;
-  for (const planner::Transcription t :
-       {planner::Transcription::kPaper, planner::Transcription::kCondensed, planner::Transcription::kAuto}) {
-    transcriptions[planner::TranscriptionName(t)] = t;
-  }
-  command
-      ->add_option("--transcription", options->transcription,
-                   "paper: the paper's Hermite-Simpson NLP; condensed: q = P(t), 31 variables per segment; auto: condensed "
-                   "but for the flip")
-      ->transform(CLI::CheckedTransformer(transcriptions, CLI::ignore_case))
-      ->default_str(planner::TranscriptionName(options->transcription));
+  AddTranscriptionOption(command, &options->transcription,
+                         "paper: the paper's Hermite-Simpson NLP; condensed: q = P(t), 31 variables per segment; auto: "
+                         "condensed but for the flip");
   command->add_flag(
       "!--no-screening", options->screen_rows,
       "condensed: give Ipopt every row, not only those near their bounds (each screened solve re-checks every row)");

@@ -34,6 +34,11 @@ CLI::Option* AddPointOption(CLI::App* command, const std::string& name, std::arr
 CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std::vector<double>* values,
                                  int min_count, int max_count, const std::string& help);
 
+/// Adds `--transcription paper|condensed|auto` (planner::Transcription, its
+/// current value the default) into `*transcription`.
+CLI::Option* AddTranscriptionOption(CLI::App* command, planner::Transcription* transcription,
+                                    const std::string& help);
+
 /// Adds `--cost natural|paper` (the planner's CostModel, default natural),
 /// `--velocity-weight W` and `--time-weight W` (the natural cost's
 /// joint-speed and duration terms), all into `*options`.
