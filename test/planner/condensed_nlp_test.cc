@@ -11,12 +11,10 @@
 #include "planner/segment_nlp.h"
 #include "planner/sequence_planner.h"
 #include "test/planner/planner_fixture.h"
+#include "test/planner/transcription_checks.h"
 
 namespace spatula::planner {
 namespace {
-
-constexpr double kFdStep = 1e-6;
-constexpr double kFdRelTol = 1e-5;
 
 class CondensedNlpTest : public ::testing::Test {
  protected:
@@ -70,28 +68,7 @@ TEST_F(CondensedNlpTest, ThirtyOneVariablesAlphaTwoToSixAndT) {
 TEST_F(CondensedNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
   for (SegmentProblem& p : AllProblems()) {
     CondensedNlp nlp(kitchen_.world.robot, p.spec);
-    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 11);
-    const int m = nlp.num_constraints();
-    std::vector<int> rows(nlp.jacobian_nonzeros()), cols(nlp.jacobian_nonzeros());
-    std::vector<double> values(nlp.jacobian_nonzeros());
-    nlp.JacobianStructure(rows.data(), cols.data());
-    nlp.JacobianValues(x.data(), values.data());
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, nlp.num_vars());
-    for (size_t k = 0; k < values.size(); ++k) J(rows[k], cols[k]) += values[k];
-    std::vector<double> gp(m), gm(m);
-    for (int v = 0; v < nlp.num_vars(); ++v) {
-      const double x0 = x[v];
-      x[v] = x0 + kFdStep;
-      nlp.Constraints(x.data(), gp.data());
-      x[v] = x0 - kFdStep;
-      nlp.Constraints(x.data(), gm.data());
-      x[v] = x0;
-      for (int r = 0; r < m; ++r) {
-        const double fd = (gp[r] - gm[r]) / (2 * kFdStep);
-        ASSERT_NEAR(J(r, v), fd, kFdRelTol * (1 + std::abs(fd)))
-            << p.spec.name << ": d(" << nlp.row_info()[r].group << " row " << r << ")/dz" << v;
-      }
-    }
+    test::ExpectJacobianMatchesCentralDifferences(&nlp, PerturbedGuess(&nlp, p.guess, 11), p.spec.name);
   }
 }
 
@@ -113,7 +90,7 @@ TEST_F(CondensedNlpTest, CostGradientMatchesCentralDifferences) {
       x[v] = x0;
       const double fd = (fp - fm) / (2 * kStep);
       // Round-off of the differences: eps |f| / h.
-      ASSERT_NEAR(grad[v], fd, kFdRelTol * (1 + std::abs(fd)) + 4e-16 * std::abs(fp) / kStep)
+      ASSERT_NEAR(grad[v], fd, test::kFdRelTol * (1 + std::abs(fd)) + 4e-16 * std::abs(fp) / kStep)
           << p.spec.name << ": variable " << v;
     }
   }
@@ -125,45 +102,18 @@ TEST_F(CondensedNlpTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   std::mt19937 rng(12);
   for (SegmentProblem& p : AllProblems()) {
     CondensedNlp nlp(kitchen_.world.robot, p.spec);
-    std::vector<double> x = PerturbedGuess(&nlp, p.guess, 13);
-    const int n = nlp.num_vars(), m = nlp.num_constraints();
-    std::vector<double> lambda(m);
+    const std::vector<double> x = PerturbedGuess(&nlp, p.guess, 13);
+    std::vector<double> lambda(nlp.num_constraints());
     std::normal_distribution<double> normal;
     for (double& l : lambda) l = normal(rng);
     const double sigma = 0.7;
-    std::vector<int> rows(nlp.hessian_nonzeros()), cols(nlp.hessian_nonzeros());
-    std::vector<double> values(nlp.hessian_nonzeros());
-    nlp.HessianStructure(rows.data(), cols.data());
-    nlp.HessianValues(x.data(), sigma, lambda.data(), values.data());
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-    for (size_t k = 0; k < values.size(); ++k) {
-      ASSERT_GE(rows[k], cols[k]);
-      H(rows[k], cols[k]) += values[k];
-      if (rows[k] != cols[k]) H(cols[k], rows[k]) += values[k];
-    }
-    std::vector<int> jr(nlp.jacobian_nonzeros()), jc(nlp.jacobian_nonzeros());
-    nlp.JacobianStructure(jr.data(), jc.data());
-    auto lagrangian_gradient = [&](const std::vector<double>& at) {
-      std::vector<double> jv(nlp.jacobian_nonzeros()), grad(n);
-      nlp.JacobianValues(at.data(), jv.data());
-      nlp.CostGradient(at.data(), grad.data());
-      Eigen::VectorXd g = sigma * Eigen::Map<Eigen::VectorXd>(grad.data(), n);
-      for (size_t k = 0; k < jv.size(); ++k) g[jc[k]] += lambda[jr[k]] * jv[k];
-      return g;
-    };
     // The differences' round-off: eps |grad L| / h, with |grad L| ~ 1e5
     // from the torque cost (the step's truncation is ~h^2 |L'''| ~ 1e-8).
-    const double round_off = 1e-15 * lagrangian_gradient(x).cwiseAbs().maxCoeff() / kFdStep;
-    for (int v = 0; v < n; ++v) {
-      std::vector<double> xp = x, xm = x;
-      xp[v] += kFdStep;
-      xm[v] -= kFdStep;
-      const Eigen::VectorXd fd = (lagrangian_gradient(xp) - lagrangian_gradient(xm)) / (2 * kFdStep);
-      for (int r = 0; r < n; ++r) {
-        ASSERT_NEAR(H(r, v), fd[r], kFdRelTol * (1 + std::abs(fd[r])) + round_off)
-            << p.spec.name << ": H(" << r << ", " << v << "), round-off " << round_off;
-      }
-    }
+    const double round_off =
+        1e-15 * test::LagrangianGradient(&nlp, x, sigma, lambda).cwiseAbs().maxCoeff() / test::kFdStep;
+    std::vector<int> columns(nlp.num_vars());
+    for (int v = 0; v < nlp.num_vars(); ++v) columns[v] = v;
+    test::ExpectHessianColumnsMatchDifferences(&nlp, x, sigma, lambda, columns, round_off, p.spec.name);
   }
 }
 
