@@ -52,7 +52,9 @@ TEST(LandingAimTest, FullTrialAtTableILocationLandsUpsideDownWithinTheMargin) {
   // planning time counts the replans.
   EXPECT_GT(aim.forward_model_s, 0.0);
   EXPECT_NEAR(aim.forward_model_s + aim.solve_time_s, aim.wall_time_s, 1e-9);
-  if (aim.replans > 0) EXPECT_GT(aim.solve_time_s, 0.0);
+  if (aim.replans > 0) {
+    EXPECT_GT(aim.solve_time_s, 0.0);
+  }
   EXPECT_DOUBLE_EQ(r.total_solve_time_s(), r.plan_solve_time_s + aim.solve_time_s);
   // The nominal world is this trial's world (no perturbation): the miss of
   // the kept plan, predicted there, is within the tolerance, and the trial

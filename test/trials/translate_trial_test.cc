@@ -39,6 +39,10 @@ TEST(TranslateTrialTest, WithTheConeTheBurgerRidesToTheTarget) {
   EXPECT_EQ(r.legs_passed, 1);
   EXPECT_TRUE(r.bad_contacts.empty());
   EXPECT_TRUE(TranslateTrialResultToJson(r)["failed_stage"].is_null());
+  // Each leg's planning report names the NLP that solved it.
+  ASSERT_EQ(r.planning.size(), 1u);
+  EXPECT_FALSE(r.planning[0].transcription.empty());
+  EXPECT_FALSE(r.planning[0].warm_started);
 }
 
 TEST(TranslateTrialTest, AFastCarryWithoutTheConeMakesTheBurgerSlip) {
