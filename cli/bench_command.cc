@@ -170,6 +170,7 @@ struct FlipFigures {
   std::map<std::string, Samples> warm_per_segment, warm_per_set;
   std::vector<double> warm_distance_m;
   int warm_same_cost = 0;  ///< warm plans whose total cost is the cold one's within 0.5 %
+  int warm_blended = 0;    ///< warm plans seeded by a blend of four library plans
   /// With a baseline transcription: the same plans cold in it.
   Samples baseline_full;
   std::map<std::string, Samples> baseline_per_segment;
@@ -196,6 +197,9 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
     nlohmann::json warm_json;
     if (library != nullptr) {
       const planner::LibraryPlan* near = library->Nearest(p_b, planner::kDefaultLibraryReachM);
+      int corners = 0;
+      library->SeedsFor(p_b, planner::kDefaultLibraryReachM, &corners);
+      out.warm_blended += corners == 4 ? 1 : 0;
       const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(w.world, options, w.burger, p_b, home, library);
       int warm_iterations = 0;
       for (const planner::PlannedSegment& s : warm.segments) {
@@ -210,7 +214,8 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
                         std::abs(TotalCost(warm) - TotalCost(plan)) <= 5e-3 * std::abs(TotalCost(plan));
       out.warm_same_cost += same ? 1 : 0;
       warm_json = {{"success", warm.success}, {"total_solve_time_s", warm.total_solve_time_s},
-                   {"iterations", warm_iterations}, {"nearest_library_plan_m", d}, {"same_cost", same},
+                   {"iterations", warm_iterations}, {"nearest_library_plan_m", d}, {"seed_library_plans", corners},
+                   {"same_cost", same},
                    {"cost", TotalCost(warm)}};
     }
     nlohmann::json baseline_json;
@@ -359,12 +364,15 @@ nlohmann::json PrintWarmTable(const FlipFigures& flips) {
   const double cold = Summarise(flips.full.time_s).median, warm = Summarise(flips.warm_full.time_s).median;
   const Summary d = Summarise(flips.warm_distance_m);
   std::printf("  median cold %.3f s, warm %.3f s: warm takes %.2fx the cold time; nearest library plan median %.3f m "
-              "(max %.3f m); %d of %d warm plans at the cold plan's cost (0.5 %%)\n",
-              cold, warm, cold > 0 ? warm / cold : 0.0, d.median, d.max, flips.warm_same_cost, flips.warm_full.runs);
+              "(max %.3f m); %d of %d warm plans at the cold plan's cost (0.5 %%); %d seeded by a blend of four "
+              "library plans, the others by the nearest\n",
+              cold, warm, cold > 0 ? warm / cold : 0.0, d.median, d.max, flips.warm_same_cost, flips.warm_full.runs,
+              flips.warm_blended);
   j["pickup_and_flip"] = SummaryJson(flips.warm_full);
   j["warm_over_cold_median"] = cold > 0 ? warm / cold : 0.0;
   j["nearest_library_plan_m"] = ToJson(d);
   j["same_cost_as_cold"] = flips.warm_same_cost;
+  j["blended"] = flips.warm_blended;
   return j;
 }
 

@@ -1,6 +1,7 @@
 #include "planner/plan_library.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -44,6 +45,86 @@ const LibraryPlan* PlanLibrary::Nearest(const Eigen::Vector3d& p_b_W, double max
     }
   }
   return best;
+}
+
+namespace {
+
+// Whether two plans' seeds can be blended: the same segments, trajectories
+// of the same length, multipliers of the same size.
+bool SameShape(const PlanSeeds& a, const PlanSeeds& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const SegmentSeed& x = a[k];
+    const SegmentSeed& y = b[k];
+    if (x.name != y.name || x.trajectory.num_nodes() != y.trajectory.num_nodes() ||
+        x.multipliers.lambda.size() != y.multipliers.lambda.size() ||
+        x.multipliers.z_L.size() != y.multipliers.z_L.size() ||
+        x.multipliers.z_U.size() != y.multipliers.z_U.size()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+PlanSeeds PlanLibrary::SeedsFor(const Eigen::Vector3d& p_b_W, double max_distance_m, int* corners) const {
+  if (corners != nullptr) *corners = 0;
+  // The nearest plan in each quadrant around p_b, indexed (x side) + 2 (y
+  // side), a side 1 where the plan's coordinate is at least p_b's: on a grid
+  // point, that plan is corner 3 and takes the whole weight.
+  std::array<const LibraryPlan*, 4> corner{};
+  std::array<double, 4> distance{};
+  distance.fill(max_distance_m);
+  for (const LibraryPlan& plan : plans) {
+    const Eigen::Vector2d d = (plan.p_b_W - p_b_W).head<2>();
+    const int q = (d.x() >= 0 ? 1 : 0) + (d.y() >= 0 ? 2 : 0);
+    if (d.norm() <= distance[q]) {
+      distance[q] = d.norm();
+      corner[q] = &plan;
+    }
+  }
+  const bool all = corner[0] != nullptr && corner[1] != nullptr && corner[2] != nullptr && corner[3] != nullptr;
+  if (all) {
+    constexpr double kSameM = 1e-9;
+    const Eigen::Vector3d& lo = corner[0]->p_b_W;
+    const Eigen::Vector3d& hi = corner[3]->p_b_W;
+    bool cell = std::abs(corner[1]->p_b_W.x() - hi.x()) <= kSameM && std::abs(corner[1]->p_b_W.y() - lo.y()) <= kSameM &&
+                std::abs(corner[2]->p_b_W.x() - lo.x()) <= kSameM && std::abs(corner[2]->p_b_W.y() - hi.y()) <= kSameM &&
+                hi.x() - lo.x() > kSameM && hi.y() - lo.y() > kSameM;
+    for (int c = 1; cell && c < 4; ++c) cell = SameShape(corner[0]->seeds, corner[c]->seeds);
+    if (cell) {
+      const double tx = (p_b_W.x() - lo.x()) / (hi.x() - lo.x());
+      const double ty = (p_b_W.y() - lo.y()) / (hi.y() - lo.y());
+      const std::array<double, 4> w = {(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty};
+      const int nearest = static_cast<int>(std::min_element(distance.begin(), distance.end()) - distance.begin());
+      PlanSeeds out = corner[nearest]->seeds;  // names and multipliers
+      for (size_t k = 0; k < out.size(); ++k) {
+        NodeTrajectory& t = out[k].trajectory;
+        t.q.setZero();
+        t.qd.setZero();
+        t.qdd.setZero();
+        t.u.setZero();
+        t.alpha.setZero();
+        t.T = 0;
+        for (int c = 0; c < 4; ++c) {
+          const NodeTrajectory& from = corner[c]->seeds[k].trajectory;
+          t.q += w[c] * from.q;
+          t.qd += w[c] * from.qd;
+          t.qdd += w[c] * from.qdd;
+          t.u += w[c] * from.u;
+          t.alpha += w[c] * from.alpha;
+          t.T += w[c] * from.T;
+        }
+      }
+      if (corners != nullptr) *corners = 4;
+      return out;
+    }
+  }
+  const LibraryPlan* near = Nearest(p_b_W, max_distance_m);
+  if (near == nullptr) return {};
+  if (corners != nullptr) *corners = 1;
+  return near->seeds;
 }
 
 std::vector<Eigen::Vector3d> LibraryGrid(const PlannerWorld& world, double step_m, double inset_m) {
@@ -233,11 +314,11 @@ bool ReadPlanLibrary(const std::string& path, PlanLibrary* library, std::string*
 Plan PlanPickupAndFlipFromLibrary(const PlannerWorld& world, const PlannerOptions& options,
                                   const BurgerParams& burger, const Eigen::Vector3d& p_b, const SegmentStart& start,
                                   const PlanLibrary* library, double max_distance_m) {
-  const LibraryPlan* near = nullptr;
+  PlanSeeds seeds;
   if (library != nullptr && (start.q - library->q_start).norm() <= 1e-9 && start.qd.norm() <= 1e-9) {
-    near = library->Nearest(p_b, max_distance_m);
+    seeds = library->SeedsFor(p_b, max_distance_m);
   }
-  return PlanPickupAndFlip(world, options, burger, p_b, start, near != nullptr ? &near->seeds : nullptr);
+  return PlanPickupAndFlip(world, options, burger, p_b, start, seeds.empty() ? nullptr : &seeds);
 }
 
 }  // namespace spatula::planner

@@ -1,9 +1,9 @@
 #pragma once
 
 // A library of solved pickup-and-flip plans over the grill, each from home,
-// kept to warm-start the plan for a patty near one of them: Ipopt starts from
-// the neighbour's solution and multipliers (SegmentSeed) instead of an IK
-// guess and mu_init = 0.1.
+// kept to warm-start the plan for a patty near them: Ipopt starts from the
+// neighbours' solutions, blended, and the nearest one's multipliers
+// (PlanLibrary::SeedsFor) instead of an IK guess and mu_init = 0.1.
 
 #include <string>
 #include <vector>
@@ -43,6 +43,21 @@ struct PlanLibrary {
   /// The plan whose p_b is nearest `p_b_W` in x and y, within
   /// `max_distance_m`; nullptr if none is.
   const LibraryPlan* Nearest(const Eigen::Vector3d& p_b_W, double max_distance_m) const;
+  /// Warm-start seeds for a patty at `p_b_W`. When the four plans at the
+  /// corners of the library's grid cell around it are all there, within
+  /// `max_distance_m`, with segments of the same shapes: their trajectories
+  /// and durations blended bilinearly in x and y, with the multipliers of the
+  /// corner nearest p_b. Otherwise the nearest plan's seeds within
+  /// `max_distance_m`; empty if there is none. `corners` (optional) gets how
+  /// many plans went into the trajectories: 4, 1 or 0.
+  ///
+  /// Why a blend: the optimum moves smoothly with the patty, so the blend is
+  /// off by second order in the grid step where the nearest plan is off by
+  /// first order. Why the nearest corner's multipliers: a blend of them makes
+  /// every row active at any corner partly active, and the flip took longer
+  /// from it (bench, 60 locations: flip median 7.5 iterations and max 89
+  /// from blended multipliers, 4 and 51 from the nearest corner's).
+  PlanSeeds SeedsFor(const Eigen::Vector3d& p_b_W, double max_distance_m, int* corners = nullptr) const;
 };
 
 /// Where a library plans: a grid over the world's grill region, `step_m`
@@ -74,8 +89,9 @@ bool WritePlanLibrary(const std::string& path, const PlanLibrary& library, std::
 bool ReadPlanLibrary(const std::string& path, PlanLibrary* library, std::string* error);
 
 /// Plans a pickup-and-flip at p_b from `start`, warm from the library's
-/// nearest plan within `max_distance_m` when `library` is given and `start`
-/// is its start; cold otherwise (and wherever a warm segment fails).
+/// seeds for p_b (PlanLibrary::SeedsFor, within `max_distance_m`) when
+/// `library` is given and `start` is its start; cold otherwise (and wherever
+/// a warm segment fails).
 Plan PlanPickupAndFlipFromLibrary(const PlannerWorld& world, const PlannerOptions& options,
                                   const BurgerParams& burger, const Eigen::Vector3d& p_b, const SegmentStart& start,
                                   const PlanLibrary* library, double max_distance_m = kDefaultLibraryReachM);

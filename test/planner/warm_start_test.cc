@@ -202,5 +202,92 @@ TEST_F(PlanLibraryTest, ABadFileIsRefusedWithItsPathAndNothingIsKept) {
   EXPECT_TRUE(library.plans.empty());
 }
 
+// SeedsFor on a library of made-up plans (no solving): inside a full grid
+// cell the trajectories are the bilinear blend of its four corners and the
+// multipliers the nearest corner's; anywhere else the nearest plan's seeds.
+namespace {
+LibraryPlan MadeUpPlan(double x, double y, int num_nodes = 3, int num_rows = 2) {
+  LibraryPlan plan;
+  plan.p_b_W = Eigen::Vector3d(x, y, 0.072);
+  SegmentSeed seed;
+  seed.name = "go_to";
+  NodeTrajectory& t = seed.trajectory;
+  // Each value linear in x and y with its own slopes, so that a bilinear
+  // blend reproduces it exactly.
+  const double v = 1 + 2 * x - 3 * y;
+  t.q.setConstant(num_nodes, kNumJoints, v);
+  t.qd.setConstant(num_nodes, kNumJoints, 2 * v);
+  t.qdd.setConstant(num_nodes, kNumJoints, 3 * v);
+  t.u.setConstant(num_nodes, kNumJoints, 4 * v);
+  t.alpha.setConstant(5 * v);
+  t.T = 0.5 + x + y;
+  seed.multipliers.lambda.assign(num_rows, 100 * x + y);
+  seed.multipliers.z_L.assign(1, x);
+  seed.multipliers.z_U.assign(1, y);
+  plan.seeds = {seed};
+  return plan;
+}
+}  // namespace
+
+TEST(PlanLibrarySeeds, ACellBlendsItsCornersAndElsewhereTheNearestPlanIsTaken) {
+  PlanLibrary library;
+  for (double x : {0.60, 0.65, 0.70}) {
+    for (double y : {-0.10, -0.05}) library.plans.push_back(MadeUpPlan(x, y));
+  }
+  int corners = -1;
+  // Inside the cell (0.65..0.70) x (-0.10..-0.05), nearest corner (0.70, -0.10).
+  const Eigen::Vector3d p(0.69, -0.09, 0.072);
+  PlanSeeds seeds = library.SeedsFor(p, 0.1, &corners);
+  EXPECT_EQ(corners, 4);
+  ASSERT_EQ(seeds.size(), 1u);
+  const double v = 1 + 2 * p.x() - 3 * p.y();
+  const NodeTrajectory& t = seeds[0].trajectory;
+  EXPECT_EQ(seeds[0].name, "go_to");
+  EXPECT_NEAR(t.q(1, 2), v, 1e-12);
+  EXPECT_NEAR(t.qd(0, 5), 2 * v, 1e-12);
+  EXPECT_NEAR(t.qdd(2, 0), 3 * v, 1e-12);
+  EXPECT_NEAR(t.u(1, 1), 4 * v, 1e-12);
+  EXPECT_NEAR(t.alpha(6, 3), 5 * v, 1e-12);
+  EXPECT_NEAR(t.T, 0.5 + p.x() + p.y(), 1e-12);
+  EXPECT_NEAR(seeds[0].multipliers.lambda[1], 100 * 0.70 - 0.10, 1e-12);
+  EXPECT_NEAR(seeds[0].multipliers.z_L[0], 0.70, 1e-12);
+  EXPECT_NEAR(seeds[0].multipliers.z_U[0], -0.10, 1e-12);
+
+  // On a grid point: that plan, whole, as the far corner of the cell below
+  // it; on the grid's lower edge, as the nearest plan.
+  seeds = library.SeedsFor(Eigen::Vector3d(0.65, -0.05, 0.072), 0.1, &corners);
+  EXPECT_EQ(corners, 4);
+  EXPECT_NEAR(seeds[0].trajectory.T, 0.5 + 0.65 - 0.05, 1e-12);
+  EXPECT_NEAR(seeds[0].multipliers.lambda[0], 100 * 0.65 - 0.05, 1e-12);
+  seeds = library.SeedsFor(Eigen::Vector3d(0.65, -0.10, 0.072), 0.1, &corners);
+  EXPECT_EQ(corners, 1);
+  EXPECT_NEAR(seeds[0].trajectory.T, 0.5 + 0.65 - 0.10, 1e-12);
+
+  // Outside every cell (beyond the grid's last row): the nearest plan.
+  seeds = library.SeedsFor(Eigen::Vector3d(0.66, -0.02, 0.072), 0.1, &corners);
+  EXPECT_EQ(corners, 1);
+  ASSERT_EQ(seeds.size(), 1u);
+  EXPECT_NEAR(seeds[0].trajectory.T, 0.5 + 0.65 - 0.05, 1e-12);
+
+  // A corner out of reach: the nearest plan within it.
+  seeds = library.SeedsFor(p, 0.03, &corners);
+  EXPECT_EQ(corners, 1);
+  EXPECT_NEAR(seeds[0].trajectory.T, 0.5 + 0.70 - 0.10, 1e-12);
+
+  // Nothing within reach: no seeds.
+  EXPECT_TRUE(library.SeedsFor(Eigen::Vector3d(0.9, 0.3, 0.072), 0.1, &corners).empty());
+  EXPECT_EQ(corners, 0);
+
+  // A corner of another shape (more rows): not blended.
+  for (LibraryPlan& plan : library.plans) {
+    if (std::abs(plan.p_b_W.x() - 0.65) < 1e-9 && std::abs(plan.p_b_W.y() + 0.05) < 1e-9) {
+      plan = MadeUpPlan(0.65, -0.05, 3, 3);
+    }
+  }
+  seeds = library.SeedsFor(p, 0.1, &corners);
+  EXPECT_EQ(corners, 1);
+  EXPECT_NEAR(seeds[0].trajectory.T, 0.5 + 0.70 - 0.10, 1e-12);
+}
+
 }  // namespace
 }  // namespace spatula::planner
