@@ -20,6 +20,7 @@
 #include "common/demand.h"
 #include "common/random.h"
 #include "common/stats.h"
+#include "planner/blas_threads.h"
 #include "planner/motion_metrics.h"
 #include "planner/plan_library.h"
 #include "planner/sequence_planner.h"
@@ -465,6 +466,12 @@ int RunBench(const BenchArgs& args) {
     return 2;
   }
   const bool run_baseline = with_baseline && baseline != options.transcription;
+  const int blas_threads = planner::BlasThreads();
+  if (blas_threads > 0) {
+    std::printf("OpenBLAS threads: %d (OPENBLAS_NUM_THREADS to change)\n", blas_threads);
+  } else {
+    std::printf("BLAS: not OpenBLAS; its threads are its own\n");
+  }
   const FlipFigures flips =
       BenchFlips(w, options, locations, have_library ? &library : nullptr, run_baseline ? &baseline : nullptr);
   const Samples translate = BenchTranslates(w, options, args.quick, h);
@@ -478,6 +485,7 @@ int RunBench(const BenchArgs& args) {
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
   const nlohmann::json doc = {
       {"model", args.model},
+      {"blas_threads", blas_threads},
       {"options",
        {{"num_nodes", options.num_nodes},
         {"mu", options.mu},

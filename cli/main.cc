@@ -5,8 +5,12 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "planner/blas_threads.h"
 
 int main(int argc, char** argv) {
+  // One BLAS thread per process (planner/blas_threads.h): the planner's
+  // figures are one core's, and `run --jobs N` shares the cores by process.
+  spatula::planner::LimitBlasThreads(1);
   CLI::App app{"spatula: direct-collocation planning and simulation of burger flipping"};
   app.require_subcommand(1);
   int exit_code = 0;

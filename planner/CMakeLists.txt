@@ -22,6 +22,7 @@ add_library(spatula_planner
   plan_io.cc
   trajectory_json.cc
   motion_metrics.cc
+  blas_threads.cc
 )
 add_library(spatula::planner ALIAS spatula_planner)
 target_include_directories(spatula_planner PUBLIC ${PROJECT_SOURCE_DIR})
@@ -33,4 +34,4 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in.
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
-target_link_libraries(spatula_planner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(spatula_planner PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

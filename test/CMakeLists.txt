@@ -66,6 +66,9 @@ spatula_test(planner_reverse_ad_test
 spatula_test(planner_jet2_test
   SOURCES planner/jet2_test.cc
   LABELS unit LIBS spatula::planner)
+spatula_test(planner_blas_threads_test
+  SOURCES planner/blas_threads_test.cc
+  LABELS unit LIBS spatula::planner)
 spatula_test(planner_bezier_test
   SOURCES planner/bezier_test.cc
   LABELS unit LIBS spatula::planner)
