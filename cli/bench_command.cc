@@ -449,14 +449,15 @@ int RunBench(const BenchArgs& args) {
   planner::PlanLibrary library;
   bool have_library = false;
   if (!args.no_library && std::filesystem::exists(args.library)) {
+    // As plan, trial and run: a library that cannot be read is not used.
     if (!planner::ReadPlanLibrary(args.library, &library, &error)) {
-      std::fprintf(stderr, "spatula bench: %s\n", error.c_str());
-      return 2;
+      std::printf("plan library: not used, %s; cold plans only\n", error.c_str());
+    } else {
+      std::string why;
+      have_library = planner::PlanLibraryIsCurrent(library, w.world, options, w.burger, &why);
+      std::printf("plan library %s (%zu plans): %s%s\n", args.library.c_str(), library.plans.size(), why.c_str(),
+                  have_library ? "; warm plans too" : "; cold plans only");
     }
-    std::string why;
-    have_library = planner::PlanLibraryIsCurrent(library, w.world, options, w.burger, &why);
-    std::printf("plan library %s (%zu plans): %s%s\n", args.library.c_str(), library.plans.size(), why.c_str(),
-                have_library ? "; warm plans too" : "; cold plans only");
   }
   planner::Transcription baseline = planner::Transcription::kPaper;
   const bool with_baseline = args.baseline != "none";

@@ -48,4 +48,9 @@ grep -qF "$dir/bad.cbor" <<<"$out" || fail "the bad file's path is not named"
 out=$("$spatula" plan --behavior flip --burger 0.65,-0.18,0.072 --library "$dir/bad.cbor" --out "$dir/bad.json" 2>&1) ||
   fail "a bad library stopped the plan: $out"
 grep -q "not used" <<<"$out" || fail "plan did not say the bad library was not used"
+out=$("$spatula" bench --quick --baseline none --library "$dir/bad.cbor" --out "$dir/bad_bench.json" 2>&1) ||
+  fail "a bad library stopped the bench: $out"
+grep -q "not used" <<<"$out" || fail "bench did not say the bad library was not used"
+grep -qF "$dir/bad.cbor" <<<"$out" || fail "bench did not name the bad library"
+grep -q "warm from the plan library" <<<"$out" && fail "bench planned warm from a bad library"
 echo "plan_library.sh: ok"
