@@ -22,6 +22,7 @@ struct ServiceArgs {
   int jobs = 0;
   bool save_frames = false;
   bool quiet = false;
+  PlanLibraryArgs library;
 };
 
 int Fail(const std::string& message, int code) {
@@ -53,6 +54,10 @@ int RunServiceCommand(const ServiceArgs& args) {
   options.jobs = std::min(args.jobs > 0 ? args.jobs : cores, scenario->shifts);
   options.save_frames = args.save_frames;
   options.progress = !args.quiet;
+  std::string note;
+  options.plan_library =
+      LoadPlanLibrary(args.library, scenario->model, scenarios::ScenarioPlannerOptions(scenario->planner), &note);
+  if (!args.quiet) std::fprintf(stderr, "spatula service: %s\n", note.c_str());
   if (!args.quiet) {
     std::fprintf(stderr, "spatula service: %s: %d shifts of %zu patties, %d jobs -> %s\n", scenario->name.c_str(),
                  scenario->shifts, scenario->burgers.size(), options.jobs, args.out.c_str());
@@ -80,6 +85,7 @@ void AddServiceCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--jobs", args->jobs, "shifts at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--save-frames", args->save_frames, "per shift, a frame of each camera after each task in DIR/frames/");
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary");
+  AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunServiceCommand(*args); });
 }
 

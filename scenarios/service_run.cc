@@ -122,7 +122,8 @@ int RunService(const Scenario& scenario, const std::string& scenario_text, const
   if (const int status = PrepareServiceDir(scenario, scenario_text, paths, error); status != 0) return status;
 
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<trials::ServiceOptions> shifts = DrawShifts(scenario);
+  std::vector<trials::ServiceOptions> shifts = DrawShifts(scenario);
+  for (trials::ServiceOptions& shift : shifts) shift.plan_library = options.plan_library;
   std::vector<PoolJob> work;
   for (size_t i = 0; i < shifts.size(); ++i) work.push_back(ShiftJob(scenario, static_cast<int>(i), shifts[i], options));
   const int fd = ::open(paths.jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);

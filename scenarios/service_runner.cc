@@ -39,6 +39,7 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"lift_s", Num(t.lift_s)},
           {"end_s", Num(t.end_s)},
           {"iterations", t.iterations},
+          {"warm_segments", t.warm_segments},
           {"planned", t.planned},
           {"success", t.success},
           {"message", t.message},

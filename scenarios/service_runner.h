@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,8 @@ struct ServiceRunOptions {
   int jobs = 1;              ///< shift processes at once
   bool save_frames = false;  ///< DIR/frames/shift_NN/ at the end of each task
   bool progress = true;      ///< a line on stderr per finished shift
+  /// Every shift's pickup-and-flips from home warm-start from it; none: cold.
+  std::shared_ptr<const planner::PlanLibrary> plan_library;
 };
 
 /// `spatula service`: every shift in its own process, `jobs` at a time, each

@@ -221,6 +221,7 @@ class Shift {
         std::min(planner_options.approach_line_band_m, ApproachGeometry{}.descent_band_m);
     if (!planner_options.IsValid(error)) return false;
     planner_ = std::make_unique<CollocationPlanner>(world, planner_options, BurgerParamsFromModel(believed_.get()));
+    planner_->set_plan_library(o_.plan_library);
     q_home_ = world.q_home;
     {
       // The feed-forward that holds the arm at home: gravity, by the robot's model.
@@ -751,6 +752,7 @@ class Shift {
     spot_ = plan.spot;
     for (const PlannedMotionSegment& s : motion.segments) {
       task.iterations += s.iterations;
+      task.warm_segments += s.warm_started ? 1 : 0;
       task.segments.emplace_back(s.name, s.trajectory.T);
     }
     // The plan is ready when the planner is done with it; the shift's clock

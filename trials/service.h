@@ -3,12 +3,14 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "planner/plan_library.h"
 #include "planner/world.h"
 #include "sim/judges.h"
 #include "sim/perturbation.h"
@@ -57,6 +59,9 @@ struct ServiceOptions {
   sim::WorldPerturbation world;
   Belief belief;
   planner::PlannerOptions planner;
+  /// Solved plans the pickup-and-flips planned from home warm-start from
+  /// (planner/plan_library.h); none: every plan cold.
+  std::shared_ptr<const planner::PlanLibrary> plan_library;
   sim::TrackerOptions tracker;  ///< the controller and its sensing (the real servo's)
   sim::JudgeOptions judge;
   sim::TransferCriteria transfer;  ///< the transfer's judge (sim/judges.h)
@@ -103,6 +108,7 @@ struct ServiceTask {
   double lift_s = 0;        ///< planned moment the patty leaves the grill (end of scoop)
   double end_s = 0;         ///< motion end (back at home)
   int iterations = 0;       ///< Ipopt iterations, all segments
+  int warm_segments = 0;    ///< segments solved warm from the plan library (ServiceOptions::plan_library)
   bool planned = false;     ///< every segment solved
   bool success = false;     ///< planned, run, and judged a success
   std::string message;      ///< why it failed, or the verdict's summary

@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "planner/plan_library.h"
+#include "test/planner/planner_fixture.h"
 #include "test/test_models.h"
 #include "trials/service_scheduler.h"
 
@@ -93,6 +95,40 @@ TEST(ServiceTest, TwoPattiesAreFlippedAndSetDownOnTime) {
   }
   EXPECT_NEAR(r.busy_s, busy, 1e-9);
   EXPECT_NEAR(r.idle_s, r.shift_s - r.busy_s, 1e-9);
+}
+
+// With a plan library the shift's flips from home start warm from it (the
+// first patty sits inside a cell of four library plans) and still succeed.
+TEST(ServiceTest, FlipsFromHomeStartWarmFromAPlanLibrary) {
+  test::KitchenPlanner kitchen;
+  ASSERT_NO_FATAL_FAILURE(kitchen.Load());
+  ServiceOptions o = TwoPatties();
+  // Built at the planner's default friction: a library's mu is exempt from
+  // its currency check (the believed blade friction differs by trial).
+  const planner::PlannerOptions options = o.planner;
+  std::vector<Eigen::Vector3d> cell;
+  for (double x : {0.68, 0.73}) {
+    for (double y : {-0.17, -0.12}) cell.emplace_back(x, y, 0.072);
+  }
+  std::vector<std::string> failed;
+  auto library = std::make_shared<planner::PlanLibrary>(
+      planner::BuildPlanLibrary(kitchen.world, options, kitchen.burger, cell, &failed));
+  ASSERT_EQ(library->plans.size(), 4u) << (failed.empty() ? "" : failed.front());
+  o.plan_library = library;
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.burgers.size(), 2u);
+  EXPECT_TRUE(r.burgers[0].flipped) << r.burgers[0].flip_message;
+  EXPECT_TRUE(r.burgers[0].transferred) << r.burgers[0].transfer_message;
+  int first_flip_warm = -1;
+  for (const ServiceTask& t : r.tasks) {
+    if (t.kind == ServiceTaskKind::kFlip && t.burger == 0) first_flip_warm = t.warm_segments;
+    if (t.kind != ServiceTaskKind::kFlip) {
+      EXPECT_EQ(t.warm_segments, 0) << "a transfer has no library";
+    }
+  }
+  // go_to, scoop, pickup and flip at least (turn_back too when it fits).
+  EXPECT_GE(first_flip_warm, 4);
 }
 
 // Two patties that end up touching on the grill (as a flip landing on its
