@@ -108,7 +108,7 @@ struct ServiceTask {
   double lift_s = 0;        ///< planned moment the patty leaves the grill (end of scoop)
   double end_s = 0;         ///< motion end (back at home)
   int iterations = 0;       ///< Ipopt iterations, all segments
-  int warm_segments = 0;    ///< segments solved warm from the plan library (ServiceOptions::plan_library)
+  int warm_segments = 0;    ///< segments solved warm: from the plan library, or a flip replan from the flip before it
   bool planned = false;     ///< every segment solved
   bool success = false;     ///< planned, run, and judged a success
   std::string message;      ///< why it failed, or the verdict's summary

@@ -34,7 +34,7 @@ struct PlannedMotionSegment {
   std::string status;  ///< the solver's status name
   int iterations = 0;
   double solve_time_s = 0;  ///< wall time of every attempt at this segment, s
-  bool warm_started = false;  ///< solved warm from a plan library's seed
+  bool warm_started = false;  ///< solved warm: from a plan library's seed, or a flip replan from the flip before it
   std::string transcription;  ///< the NLP it was solved in ("paper", "condensed"); empty for other planners
   std::string message;
   NodeTrajectory trajectory;  ///< its duration T is the segment's, s
