@@ -199,9 +199,9 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
     if (library != nullptr) {
       const planner::LibraryPlan* near = library->Nearest(p_b, planner::kDefaultLibraryReachM);
       int corners = 0;
-      library->SeedsFor(p_b, planner::kDefaultLibraryReachM, &corners);
+      const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(
+          w.world, options, w.burger, p_b, home, library, planner::kDefaultLibraryReachM, &corners);
       out.warm_blended += corners == 4 ? 1 : 0;
-      const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(w.world, options, w.burger, p_b, home, library);
       int warm_iterations = 0;
       for (const planner::PlannedSegment& s : warm.segments) {
         out.warm_per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);

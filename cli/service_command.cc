@@ -57,8 +57,8 @@ int RunServiceCommand(const ServiceArgs& args) {
   std::string note;
   options.plan_library =
       LoadPlanLibrary(args.library, scenario->model, scenarios::ScenarioPlannerOptions(scenario->planner), &note);
-  if (!args.quiet) std::fprintf(stderr, "spatula service: %s\n", note.c_str());
   if (!args.quiet) {
+    std::fprintf(stderr, "spatula service: %s\n", note.c_str());
     std::fprintf(stderr, "spatula service: %s: %d shifts of %zu patties, %d jobs -> %s\n", scenario->name.c_str(),
                  scenario->shifts, scenario->burgers.size(), options.jobs, args.out.c_str());
   }

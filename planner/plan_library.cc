@@ -313,10 +313,11 @@ bool ReadPlanLibrary(const std::string& path, PlanLibrary* library, std::string*
 
 Plan PlanPickupAndFlipFromLibrary(const PlannerWorld& world, const PlannerOptions& options,
                                   const BurgerParams& burger, const Eigen::Vector3d& p_b, const SegmentStart& start,
-                                  const PlanLibrary* library, double max_distance_m) {
+                                  const PlanLibrary* library, double max_distance_m, int* seed_plans) {
   PlanSeeds seeds;
+  if (seed_plans != nullptr) *seed_plans = 0;
   if (library != nullptr && (start.q - library->q_start).norm() <= 1e-9 && start.qd.norm() <= 1e-9) {
-    seeds = library->SeedsFor(p_b, max_distance_m);
+    seeds = library->SeedsFor(p_b, max_distance_m, seed_plans);
   }
   return PlanPickupAndFlip(world, options, burger, p_b, start, seeds.empty() ? nullptr : &seeds);
 }

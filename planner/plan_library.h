@@ -91,9 +91,11 @@ bool ReadPlanLibrary(const std::string& path, PlanLibrary* library, std::string*
 /// Plans a pickup-and-flip at p_b from `start`, warm from the library's
 /// seeds for p_b (PlanLibrary::SeedsFor, within `max_distance_m`) when
 /// `library` is given and `start` is its start; cold otherwise (and wherever
-/// a warm segment fails).
+/// a warm segment fails). `seed_plans` (optional) gets how many library
+/// plans went into the seeds (SeedsFor's `corners`; 0 when planned cold).
 Plan PlanPickupAndFlipFromLibrary(const PlannerWorld& world, const PlannerOptions& options,
                                   const BurgerParams& burger, const Eigen::Vector3d& p_b, const SegmentStart& start,
-                                  const PlanLibrary* library, double max_distance_m = kDefaultLibraryReachM);
+                                  const PlanLibrary* library, double max_distance_m = kDefaultLibraryReachM,
+                                  int* seed_plans = nullptr);
 
 }  // namespace spatula::planner

@@ -152,20 +152,28 @@ TEST_F(PlanLibraryTest, WrittenReadBackCurrentAndUsed) {
   std::printf("with the paper's cost: %s\n", why.c_str());
   // Used: the nearest plan seeds a plan 3 cm away; far away, cold.
   const Eigen::Vector3d near(0.77, -0.13, 0.072);
+  int seed_plans = -1;
   const Plan warm = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger, near,
-                                                 SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read);
+                                                 SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read,
+                                                 kDefaultLibraryReachM, &seed_plans);
   ASSERT_TRUE(warm.success) << warm.message;
   for (const PlannedSegment& s : warm.segments) EXPECT_TRUE(s.result.warm_started) << s.name;
+  EXPECT_EQ(seed_plans, 1);  // two plans make no grid cell: the nearest
   const Plan far = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger,
                                                 Eigen::Vector3d(0.70, 0.15, 0.072),
-                                                SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read);
+                                                SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()}, &read,
+                                                kDefaultLibraryReachM, &seed_plans);
   ASSERT_TRUE(far.success) << far.message;
   for (const PlannedSegment& s : far.segments) EXPECT_FALSE(s.result.warm_started) << s.name;
+  EXPECT_EQ(seed_plans, 0);
   // From another start, cold too: the seeds are plans from home.
   SegmentStart elsewhere{kitchen_.world.q_home, JointVec<double>::Zero()};
   elsewhere.q[0] += 0.1;
-  const Plan other = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger, near, elsewhere, &read);
+  seed_plans = -1;
+  const Plan other = PlanPickupAndFlipFromLibrary(kitchen_.world, options_, kitchen_.burger, near, elsewhere, &read,
+                                                  kDefaultLibraryReachM, &seed_plans);
   ASSERT_FALSE(other.segments.empty());
+  EXPECT_EQ(seed_plans, 0);
   EXPECT_FALSE(other.segments.front().result.warm_started);
 }
 
