@@ -175,7 +175,9 @@ struct FlipFigures {
   /// With a baseline transcription: the same plans cold in it.
   Samples baseline_full;
   std::map<std::string, Samples> baseline_per_segment;
-  std::string baseline_name;
+  std::string baseline_name;           ///< --baseline: a transcription, or mumps
+  std::string baseline_transcription;  ///< the baseline plans' transcription
+  std::string baseline_linear_solver;  ///< and linear solver
   int baseline_same_cost = 0;  ///< baseline plans whose total cost is the default one's within 0.5 %
   nlohmann::json runs = nlohmann::json::array();
 };
@@ -188,9 +190,14 @@ double TotalCost(const planner::Plan& plan) {
 
 FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& options,
                        const std::vector<std::pair<std::string, Eigen::Vector3d>>& locations,
-                       const planner::PlanLibrary* library, const planner::Transcription* baseline) {
+                       const planner::PlanLibrary* library, const planner::PlannerOptions* baseline,
+                       const std::string& baseline_name) {
   FlipFigures out;
-  if (baseline != nullptr) out.baseline_name = planner::TranscriptionName(*baseline);
+  if (baseline != nullptr) {
+    out.baseline_name = baseline_name;
+    out.baseline_transcription = planner::TranscriptionName(baseline->transcription);
+    out.baseline_linear_solver = planner::LinearSolverName(baseline->solver.linear_solver);
+  }
   const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
@@ -221,9 +228,7 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
     }
     nlohmann::json baseline_json;
     if (baseline != nullptr) {
-      planner::PlannerOptions base_options = options;
-      base_options.transcription = *baseline;
-      const planner::Plan base = planner::PlanPickupAndFlip(w.world, base_options, w.burger, p_b, home);
+      const planner::Plan base = planner::PlanPickupAndFlip(w.world, *baseline, w.burger, p_b, home);
       int base_iterations = 0;
       for (const planner::PlannedSegment& s : base.segments) {
         out.baseline_per_segment[s.name].Add(s.result.success, s.result.solve_time_s, s.result.iterations);
@@ -233,7 +238,9 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
       const bool same = base.success && plan.success &&
                         std::abs(TotalCost(base) - TotalCost(plan)) <= 5e-3 * std::abs(TotalCost(plan));
       out.baseline_same_cost += same ? 1 : 0;
-      baseline_json = {{"transcription", out.baseline_name}, {"success", base.success},
+      baseline_json = {{"transcription", planner::TranscriptionName(baseline->transcription)},
+                       {"linear_solver", planner::LinearSolverName(baseline->solver.linear_solver)},
+                       {"baseline", out.baseline_name}, {"success", base.success},
                        {"total_solve_time_s", base.total_solve_time_s}, {"iterations", base_iterations},
                        {"same_cost", same}, {"cost", TotalCost(base)}};
     }
@@ -319,10 +326,13 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
 // locations in the same run.
 nlohmann::json PrintBaselineTable(const FlipFigures& flips) {
   if (flips.baseline_full.runs == 0) return nlohmann::json::object();
-  std::printf("\n  baseline: the %s transcription, cold (each right after the default plan):\n",
-              flips.baseline_name.c_str());
+  std::printf("\n  baseline: %s, cold (each right after the default plan):\n",
+              flips.baseline_name == "mumps" ? "MUMPS for every KKT system"
+                                             : (std::string("the ") + flips.baseline_name + " transcription").c_str());
   nlohmann::json j;
-  j["transcription"] = flips.baseline_name;
+  j["baseline"] = flips.baseline_name;
+  j["transcription"] = flips.baseline_transcription;
+  j["linear_solver"] = flips.baseline_linear_solver;
   for (const char* name : {planner::kGoTo, planner::kScoop, planner::kPickup, planner::kFlip, planner::kTurnBack}) {
     const auto it = flips.baseline_per_segment.find(name);
     if (it == flips.baseline_per_segment.end()) continue;
@@ -459,14 +469,22 @@ int RunBench(const BenchArgs& args) {
                   have_library ? "; warm plans too" : "; cold plans only");
     }
   }
-  planner::Transcription baseline = planner::Transcription::kPaper;
+  // The baseline: the same plans cold in another transcription, or with
+  // MUMPS for every KKT system ("mumps").
+  planner::PlannerOptions baseline = options;
   const bool with_baseline = args.baseline != "none";
-  if (with_baseline && !planner::ParseTranscription(args.baseline, &baseline)) {
-    std::fprintf(stderr, "spatula bench: --baseline %s: expected paper, condensed, auto or none\n",
-                 args.baseline.c_str());
-    return 2;
+  bool run_baseline = false;
+  if (args.baseline == "mumps") {
+    baseline.solver.linear_solver = planner::LinearSolver::kMumps;
+    run_baseline = options.solver.linear_solver != planner::LinearSolver::kMumps;
+  } else if (with_baseline) {
+    if (!planner::ParseTranscription(args.baseline, &baseline.transcription)) {
+      std::fprintf(stderr, "spatula bench: --baseline %s: expected paper, condensed, auto, mumps or none\n",
+                   args.baseline.c_str());
+      return 2;
+    }
+    run_baseline = baseline.transcription != options.transcription;
   }
-  const bool run_baseline = with_baseline && baseline != options.transcription;
   const int blas_threads = planner::BlasThreads();
   if (blas_threads > 0) {
     std::printf("OpenBLAS threads: %d (OPENBLAS_NUM_THREADS to change)\n", blas_threads);
@@ -474,7 +492,8 @@ int RunBench(const BenchArgs& args) {
     std::printf("BLAS: not OpenBLAS; its threads are its own\n");
   }
   const FlipFigures flips =
-      BenchFlips(w, options, locations, have_library ? &library : nullptr, run_baseline ? &baseline : nullptr);
+      BenchFlips(w, options, locations, have_library ? &library : nullptr, run_baseline ? &baseline : nullptr,
+                 args.baseline);
   const Samples translate = BenchTranslates(w, options, args.quick, h);
   const nlohmann::json segments_json = PrintTable(flips, translate);
   const nlohmann::json motion_json = PrintMotionTable(flips);
@@ -493,6 +512,7 @@ int RunBench(const BenchArgs& args) {
         {"cost", planner::CostModelName(options.cost)},
         {"transcription", planner::TranscriptionName(options.transcription)},
         {"screen_rows", options.screen_rows},
+        {"linear_solver", planner::LinearSolverName(options.solver.linear_solver)},
         {"velocity_weight", options.velocity_weight},
         {"time_weight", options.time_weight},
         {"flip_max_height_m", options.flip_max_height_m},
@@ -534,8 +554,8 @@ void AddBenchCommand(CLI::App* app, int* exit_code) {
       ->capture_default_str();
   cmd->add_flag("--no-library", args->no_library, "cold plans only");
   cmd->add_option("--baseline", args->baseline,
-                  "plan every location cold with this transcription too (paper, condensed, auto) and print the "
-                  "ratio, or none")
+                  "plan every location cold with this transcription too (paper, condensed, auto), or with MUMPS for "
+                  "every KKT system (mumps), and print the ratio; or none")
       ->capture_default_str();
   cmd->callback([args, exit_code] { *exit_code = RunBench(*args); });
 }

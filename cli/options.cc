@@ -89,6 +89,18 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
   AddTranscriptionOption(command, &options->transcription,
                          "paper: the paper's Hermite-Simpson NLP; condensed: q = P(t), 31 variables per segment; auto: "
                          "condensed but for the flip");
+  std::map<std::string, planner::LinearSolver> solvers;
+  for (const planner::LinearSolver l :
+       {planner::LinearSolver::kMumps, planner::LinearSolver::kDense, planner::LinearSolver::kAuto}) {
+    solvers[planner::LinearSolverName(l)] = l;
+  }
+  command
+      ->add_option("--linear-solver", options->solver.linear_solver,
+                   "Ipopt's KKT solves: mumps (sparse), dense (slacks eliminated, LAPACK; NLPs of at most " +
+                       std::to_string(planner::kDenseKktMaxVars) +
+                       " variables) or auto: dense for the condensed segments, MUMPS for the rest")
+      ->transform(CLI::CheckedTransformer(solvers, CLI::ignore_case))
+      ->default_str(planner::LinearSolverName(options->solver.linear_solver));
   command->add_flag(
       "!--no-screening", options->screen_rows,
       "condensed: give Ipopt every row, not only those near their bounds (each screened solve re-checks every row)");

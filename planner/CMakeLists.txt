@@ -5,6 +5,7 @@ add_library(spatula_planner
   segment_nlp.cc
   condensed_nlp.cc
   ipopt_solver.cc
+  dense_kkt.cc
   inverse_kinematics.cc
   constraints.cc
   initial_guess.cc
@@ -35,3 +36,15 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
 target_link_libraries(spatula_planner PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# The dense KKT solver needs Ipopt's AugSystemSolver interface, whose headers
+# Debian does not install: third_party/ipopt-3.11.9 has them from that
+# release, so it is built only against that release (planner/dense_kkt.h).
+if(IPOPT_VERSION VERSION_EQUAL "3.11.9")
+  set_source_files_properties(dense_kkt.cc PROPERTIES
+    COMPILE_DEFINITIONS SPATULA_DENSE_KKT
+    INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/third_party/ipopt-3.11.9")
+  message(STATUS "Ipopt ${IPOPT_VERSION}: dense KKT solver on")
+else()
+  message(STATUS "Ipopt ${IPOPT_VERSION}: no dense KKT solver (it needs 3.11.9's headers); MUMPS only")
+endif()

@@ -17,6 +17,7 @@
 #include <IpTNLP.hpp>
 
 #include "common/demand.h"
+#include "planner/dense_kkt.h"
 
 namespace spatula::planner {
 namespace {
@@ -198,6 +199,25 @@ bool ApplyExtraOptions(const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app,
 
 }  // namespace
 
+const char* LinearSolverName(LinearSolver s) {
+  switch (s) {
+    case LinearSolver::kMumps: return "mumps";
+    case LinearSolver::kDense: return "dense";
+    case LinearSolver::kAuto: return "auto";
+  }
+  return "?";
+}
+
+bool ParseLinearSolver(const std::string& name, LinearSolver* out) {
+  for (LinearSolver s : {LinearSolver::kMumps, LinearSolver::kDense, LinearSolver::kAuto}) {
+    if (name == LinearSolverName(s)) {
+      *out = s;
+      return true;
+    }
+  }
+  return false;
+}
+
 bool SolverOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   if (max_iterations < 1) msg << "max_iterations = " << max_iterations << " must be >= 1";
@@ -207,6 +227,9 @@ bool SolverOptions::IsValid(std::string* error) const {
   else if (print_level < 0 || print_level > 12) msg << "print_level = " << print_level << " must be in [0, 12]";
   else if (!(screen_distance >= 0) || !std::isfinite(screen_distance)) {
     msg << "screen_distance = " << screen_distance << " must be finite and >= 0";
+  }
+  else if (linear_solver == LinearSolver::kDense && !DenseKktAvailable()) {
+    msg << "linear_solver = dense is not in this build (it needs Ipopt 3.11.9's headers)";
   }
   *error = msg.str();
   return error->empty();
@@ -495,10 +518,31 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
     result.trajectory = guess;
     return result;
   }
+  // The dense KKT solver for small NLPs (Ipopt's "custom" linear solver);
+  // an explicit linear_solver in options.ipopt, set after this, still wins.
+  bool dense = false;
+  if (options.linear_solver == LinearSolver::kDense) {
+    if (nlp->num_vars() > kDenseKktMaxVars) {
+      result.message = nlp->spec().name + ": linear_solver = dense takes at most " +
+                       std::to_string(kDenseKktMaxVars) + " variables, this NLP has " +
+                       std::to_string(nlp->num_vars());
+      result.trajectory = guess;
+      return result;
+    }
+    dense = true;
+  } else if (options.linear_solver == LinearSolver::kAuto) {
+    dense = DenseKktAvailable() && nlp->num_vars() <= kDenseKktMaxVars;
+  }
+  if (dense) o.SetStringValue("linear_solver", "custom");
   if (!ApplyExtraOptions(app, options.ipopt, &error)) {
     result.message = nlp->spec().name + ": " + error;
     result.trajectory = guess;
     return result;
+  }
+  if (dense) {
+    std::string chosen;
+    o.GetStringValue("linear_solver", chosen, "");
+    dense = chosen == "custom";
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.message = nlp->spec().name + ": Ipopt failed to initialise";
@@ -507,7 +551,10 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
   }
   Ipopt::SmartPtr<SegmentTnlp> tnlp = new SegmentTnlp(nlp, guess, warm, options.max_wall_time_s);
   const auto start = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  const Ipopt::SmartPtr<Ipopt::TNLP> as_tnlp(GetRawPtr(tnlp));
+  const Ipopt::ApplicationReturnStatus status =
+      dense ? static_cast<Ipopt::ApplicationReturnStatus>(OptimizeWithDenseKkt(*app, GetRawPtr(as_tnlp)))
+            : app->OptimizeTNLP(as_tnlp);
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.status = static_cast<int>(status);
   result.status_name = StatusName(status);
@@ -517,6 +564,7 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
   result.trajectory = nlp->Unpack(tnlp->x_final().data());
   result.multipliers = tnlp->multipliers();
   result.warm_started = warm != nullptr;
+  result.dense_kkt = dense;
   result.max_violation = MaxViolation(nlp, tnlp->x_final().data(), &result.worst_group, &result.worst_node);
   if (options.derivative_test) {
     std::ifstream in(report_path);

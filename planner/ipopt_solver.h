@@ -8,7 +8,26 @@
 
 namespace spatula::planner {
 
-/// Ipopt (MUMPS) settings for one segment solve.
+/// The linear solver for Ipopt's KKT systems.
+enum class LinearSolver {
+  kMumps,  ///< MUMPS (sparse), for every NLP
+  /// planner/dense_kkt.h: the slacks and inequality multipliers eliminated,
+  /// the rest factorised dense by LAPACK. For NLPs of at most
+  /// kDenseKktMaxVars variables (the condensed segments).
+  kDense,
+  /// Dense for NLPs of at most kDenseKktMaxVars variables when the build has
+  /// it (planner/dense_kkt.h), MUMPS otherwise: the default.
+  kAuto,
+};
+/// Past this many variables the dense reduced system (n + equality rows,
+/// factorised in O(n^3)) costs more than MUMPS: the paper transcription's
+/// 529 variables would make a 1033-row dense factorisation.
+inline constexpr int kDenseKktMaxVars = 100;
+const char* LinearSolverName(LinearSolver s);
+/// "mumps", "dense" or "auto"; false for anything else.
+bool ParseLinearSolver(const std::string& name, LinearSolver* out);
+
+/// Ipopt settings for one segment solve.
 struct SolverOptions {
   int max_iterations = 300;
   double tolerance = 1e-6;             ///< Ipopt `tol`
@@ -33,6 +52,7 @@ struct SolverOptions {
   /// is in every solve.
   bool screen_rows = false;
   double screen_distance = 0.5;
+  LinearSolver linear_solver = LinearSolver::kAuto;
   bool IsValid(std::string* error) const;
 };
 
@@ -67,6 +87,7 @@ struct SolveResult {
   NodeTrajectory trajectory;  ///< the final iterate (even on failure)
   Multipliers multipliers;    ///< at the final iterate
   bool warm_started = false;  ///< the solve started from given multipliers
+  bool dense_kkt = false;     ///< the KKT systems were solved dense (planner/dense_kkt.h), not by MUMPS
   /// With row screening: the solves it took (1 when the first one's solution
   /// kept every screened-out row) and the rows of the last.
   int screening_rounds = 0;

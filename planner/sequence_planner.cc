@@ -67,8 +67,7 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     out.result.status_name = "Not_Solved (no initial guess)";
     return out;
   }
-  const bool condensed = options.transcription == Transcription::kCondensed ||
-                         (options.transcription == Transcription::kAuto && problem.spec.name != kFlip);
+  const bool condensed = SegmentTranscriptionFor(options, problem.spec.name) == Transcription::kCondensed;
   out.transcription = condensed ? Transcription::kCondensed : Transcription::kPaper;
   std::unique_ptr<SegmentTranscription> transcription;
   if (condensed) {

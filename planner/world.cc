@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "common/quantities.h"
+#include "planner/behaviors.h"
+#include "planner/dense_kkt.h"
 
 namespace spatula::planner {
 
@@ -19,6 +21,12 @@ bool ParseCostModel(const std::string& name, CostModel* out) {
     return false;
   }
   return true;
+}
+
+Transcription SegmentTranscriptionFor(const PlannerOptions& options, const std::string& segment) {
+  if (options.transcription != Transcription::kAuto) return options.transcription;
+  const bool dense = DenseKktAvailable() && options.solver.linear_solver != LinearSolver::kMumps;
+  return dense || segment != kFlip ? Transcription::kCondensed : Transcription::kPaper;
 }
 
 const char* TranscriptionName(Transcription t) {

@@ -69,13 +69,17 @@ enum class Transcription {
   /// q = P(t) with alpha_0, alpha_1 pinned by the start state: 31 variables,
   /// torques by inverse dynamics at the nodes (planner/condensed_nlp.h).
   kCondensed,
-  /// The condensed transcription for every segment but the flip, which keeps
-  /// the paper's: the default. Measured cold over 60 grill locations (2-core
-  /// machine, one core): condensed go_to, scoop, pickup and turn_back take
-  /// 0.4-0.6x the paper's time at the same optimum, but the condensed flip's
-  /// reduced Hessian is strongly indefinite where the landing aim bites (up
-  /// to 148 iterations, 0.72 s, against 36-64 and at most 0.42 s for the
-  /// paper's flip).
+  /// The default: the condensed transcription for every segment when its
+  /// KKT systems are solved dense (planner/dense_kkt.h: the build has the
+  /// dense solver and SolverOptions::linear_solver is not kMumps); with
+  /// MUMPS, every segment but the flip, which keeps the paper's.
+  /// Measured cold over 70 grill locations (2-core machine, one core, same
+  /// run): with MUMPS, the condensed flip's reduced Hessian is strongly
+  /// indefinite where the landing aim bites, and it took up to 148
+  /// iterations (0.72 s) against at most 72 for the paper's flip. Solved
+  /// dense, its iterations cost a third of the paper flip's: median 0.168 s
+  /// against 0.310 s, p95 0.373 against 0.515, max 0.618 s (176 iterations)
+  /// against 0.956 s, every plan at the same cost within 0.5 %.
   kAuto,
 };
 const char* TranscriptionName(Transcription t);
@@ -231,5 +235,9 @@ struct PlannerOptions {
   int max_attempts = 3;  ///< Ipopt retries with other initial guesses
   bool IsValid(std::string* error) const;
 };
+
+/// The transcription `options` give the segment named `segment`: kPaper or
+/// kCondensed, with kAuto resolved as Transcription::kAuto says.
+Transcription SegmentTranscriptionFor(const PlannerOptions& options, const std::string& segment);
 
 }  // namespace spatula::planner

@@ -78,6 +78,9 @@ spatula_test(planner_segment_nlp_test
 spatula_test(planner_condensed_nlp_test
   SOURCES planner/condensed_nlp_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
+spatula_test(planner_dense_kkt_test
+  SOURCES planner/dense_kkt_test.cc
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_burger_flight_test
   SOURCES planner/burger_flight_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)

@@ -11,6 +11,7 @@
 
 #include "planner/behaviors.h"
 #include "planner/bezier.h"
+#include "planner/dense_kkt.h"
 #include "planner/sequence_planner.h"
 #include "test/planner/planner_fixture.h"
 
@@ -115,7 +116,11 @@ class PlanVerificationTest : public ::testing::TestWithParam<int> {
 TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
   const Eigen::Vector3d p_b = TableOneLocations()[GetParam()];
   const PlannerWorld& world = kitchen_.world;
-  const PlannerOptions options;
+  // Every other location with MUMPS alone, which plans the flip in the
+  // paper's transcription; the default (with the dense KKT solver) plans
+  // every segment condensed. Both transcriptions are checked below.
+  PlannerOptions options;
+  if (GetParam() % 2 == 1) options.solver.linear_solver = LinearSolver::kMumps;
   const Plan plan = PlanPickupAndFlip(world, options, kitchen_.burger, p_b,
                                       SegmentStart{world.q_home, JointVec<double>::Zero()});
   ASSERT_TRUE(plan.success) << plan.message;
@@ -140,9 +145,10 @@ TEST_P(PlanVerificationTest, PickupAndFlipSolvesAndMuJoCoAgrees) {
         EXPECT_LE(tr.q(i, j), world.robot.q_max()[j] + 1e-6);
       }
     }
-    // The default plans the flip in the paper's transcription and every other
-    // segment condensed: both branches below are checked.
-    EXPECT_EQ(seg.transcription, seg.name == kFlip ? Transcription::kPaper : Transcription::kCondensed) << seg.name;
+    const bool paper_flip = options.solver.linear_solver == LinearSolver::kMumps || !DenseKktAvailable();
+    EXPECT_EQ(seg.transcription,
+              seg.name == kFlip && paper_flip ? Transcription::kPaper : Transcription::kCondensed)
+        << seg.name;
     // The condensed transcription's nodes are the Bezier path itself:
     // q_i = P(s_i), qd_i = P'(s_i) / T, qdd_i = P''(s_i) / T^2.
     if (seg.transcription == Transcription::kCondensed) {

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "planner/dense_kkt.h"
 #include "scenarios/scenario.h"
 
 namespace spatula::scenarios {
@@ -104,9 +105,12 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
     EXPECT_TRUE(r["flip"].contains("offset_x_m"));
     EXPECT_EQ(r["planning"].size(), 5u);
     // Each planned segment names the NLP that solved it: the default plans
-    // the flip in the paper's transcription and the rest condensed.
+    // every segment condensed with the dense KKT solver, and the flip in the
+    // paper's transcription without it.
     for (const nlohmann::json& p : r["planning"]) {
-      EXPECT_EQ(p.value("transcription", std::string()), p["name"] == "flip" ? "paper" : "condensed") << p.dump();
+      EXPECT_EQ(p.value("transcription", std::string()),
+                p["name"] == "flip" && !planner::DenseKktAvailable() ? "paper" : "condensed")
+          << p.dump();
     }
     // The forward model's aim is recorded: one predicted miss per simulated
     // flip, or none when the nominal world's pickup did not hold the burger.
