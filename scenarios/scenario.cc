@@ -473,7 +473,16 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
     for (const PlannerSetting& k : PlannerSettings()) keys.push_back(k.key);
     keys.push_back("cost");
     keys.push_back("transcription");
+    keys.push_back("linear_solver");
     CheckKeys(p, "planner.", keys);
+    if (const YAML::Node l = p["linear_solver"]) {
+      planner::LinearSolver solver;
+      const std::string name = Text(l, "planner.linear_solver");
+      if (!planner::ParseLinearSolver(name, &solver)) {
+        Throw(l, "planner.linear_solver", "expected mumps, dense or auto, got " + Show(l));
+      }
+      s.planner.linear_solver = solver;
+    }
     if (const YAML::Node t = p["transcription"]) {
       planner::Transcription transcription;
       const std::string name = Text(t, "planner.transcription");
@@ -714,6 +723,7 @@ planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec) {
   planner::PlannerOptions options;
   if (spec.cost) options.cost = *spec.cost;
   if (spec.transcription) options.transcription = *spec.transcription;
+  if (spec.linear_solver) options.solver.linear_solver = *spec.linear_solver;
   for (const PlannerSetting& k : PlannerSettings()) {
     if (spec.*k.spec) options.*k.options = *(spec.*k.spec);
   }
@@ -732,6 +742,9 @@ nlohmann::json PlannerSpecJson(const PlannerSpec& spec, bool with_unset) {
   } else if (with_unset) {
     j["transcription"] = nullptr;
   }
+  // Added after the others: unset, it stays out even with_unset, so that
+  // the fingerprints of scenarios that do not set it did not change.
+  if (spec.linear_solver) j["linear_solver"] = planner::LinearSolverName(*spec.linear_solver);
   for (const PlannerSetting& k : PlannerSettings()) {
     const std::optional<double>& v = spec.*k.spec;
     if (v) {

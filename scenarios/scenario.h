@@ -43,6 +43,9 @@ struct PlannerSpec {
   std::optional<planner::CostModel> cost;       ///< `cost: natural` or `cost: paper` (eq. 6)
   /// `transcription: paper`, `condensed` or `auto` (planner::Transcription).
   std::optional<planner::Transcription> transcription;
+  /// `linear_solver: mumps`, `dense` or `auto` (planner::LinearSolver). In
+  /// the scenario's JSON (and so its fingerprint) only when set.
+  std::optional<planner::LinearSolver> linear_solver;
 };
 
 /// One `planner:` key of a scenario file: the PlannerSpec field it fills, the

@@ -387,6 +387,24 @@ TEST(ScenarioTest, PlannerTranscriptionReadsAndReachesTheOptions) {
               StartsWith("bad.yaml:15:18: planner.transcription: expected paper, condensed or auto, got 'fast'"));
 }
 
+TEST(ScenarioTest, PlannerLinearSolverReadsAndReachesTheOptions) {
+  std::string error;
+  const std::optional<Scenario> mumps =
+      ParseScenario(std::string(kGood) + "planner:\n  linear_solver: mumps\n", "good.yaml", &error);
+  ASSERT_TRUE(mumps.has_value()) << error;
+  ASSERT_TRUE(mumps->planner.linear_solver.has_value());
+  EXPECT_EQ(ScenarioPlannerOptions(mumps->planner).solver.linear_solver, planner::LinearSolver::kMumps);
+  EXPECT_EQ(PlannerSpecJson(mumps->planner, false).dump(), R"({"linear_solver":"mumps"})");
+  const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(plain.has_value()) << error;
+  EXPECT_EQ(ScenarioPlannerOptions(plain->planner).solver.linear_solver, planner::LinearSolver::kAuto);
+  // Unset, it is not in the scenario's JSON: older fingerprints still hold.
+  EXPECT_EQ(PlannerSpecJson(plain->planner, true).count("linear_solver"), 0u);
+  EXPECT_NE(ScenarioFingerprint(*mumps), ScenarioFingerprint(*plain));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  linear_solver: ma27\n"),
+              StartsWith("bad.yaml:15:18: planner.linear_solver: expected mumps, dense or auto, got 'ma27'"));
+}
+
 // One table of validated quantities: a scenario file, the world
 // perturbation, the flip trial's options and the planner's options reject the
 // same value with the same message (the command line's tests in
