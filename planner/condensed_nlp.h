@@ -67,9 +67,13 @@ class CondensedNlp final : public SegmentTranscription {
   /// and the scaled problem took twice the iterations (the flip at a Table I
   /// location: 64 scaled, 33 unscaled; the whole pickup-and-flip 0.51 s
   /// against 0.27 s).
-  std::vector<std::pair<std::string, std::string>> IpoptOptions() const override {
-    return {{"nlp_scaling_method", "none"}};
-  }
+  /// The flip also sets kappa_d 0: no linear damping of the variables and
+  /// slacks bounded on one side (Ipopt's default 1e-5). Its iterations' tail
+  /// was the condensed flip's weak point, and this cut it on two draws of 60
+  /// locations, cold (seeds 5 and 9: p95 98 -> 89 and 96 -> 84 iterations,
+  /// max 201 -> 119 and 139 -> 119), the median unchanged (42 -> 40, 39 ->
+  /// 40); on the other segments it changed nothing, and it is not set there.
+  std::vector<std::pair<std::string, std::string>> IpoptOptions() const override;
 
   /// Index of control point alpha_k (k = 2..6) of joint j, and of T.
   static int alpha_index(int k, int j) { return kNumJoints * (k - 2) + j; }

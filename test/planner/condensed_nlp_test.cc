@@ -1,5 +1,6 @@
 #include "planner/condensed_nlp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -63,6 +64,24 @@ TEST_F(CondensedNlpTest, ThirtyOneVariablesAlphaTwoToSixAndT) {
     CondensedNlp nlp(kitchen_.world.robot, p.spec);
     EXPECT_EQ(nlp.num_vars(), 31) << p.spec.name;
   }
+}
+
+// Every condensed NLP is solved unscaled, and only the flip drops Ipopt's
+// damping of one-sided bounds (CondensedNlp::IpoptOptions).
+TEST_F(CondensedNlpTest, SolvesUnscaledAndTheFlipUndamped) {
+  int flips = 0;
+  for (SegmentProblem& p : AllProblems()) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    const std::vector<std::pair<std::string, std::string>> options = nlp.IpoptOptions();
+    const auto has = [&](const char* name, const char* value) {
+      return std::find(options.begin(), options.end(), std::make_pair(std::string(name), std::string(value))) !=
+             options.end();
+    };
+    EXPECT_TRUE(has("nlp_scaling_method", "none")) << p.spec.name;
+    EXPECT_EQ(has("kappa_d", "0"), p.spec.name == kFlip) << p.spec.name;
+    flips += p.spec.name == kFlip ? 1 : 0;
+  }
+  EXPECT_EQ(flips, 1);
 }
 
 TEST_F(CondensedNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {
