@@ -21,29 +21,8 @@ class CondensedNlpTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_NO_FATAL_FAILURE(kitchen_.Load()); }
 
-  // Every behaviour's problem at a location, each starting where the
-  // previous one's end pose is (by IK), with a start velocity on the scoop
-  // and the flip so that alpha_1's dependence on T is exercised.
   std::vector<SegmentProblem> AllProblems(bool moving_starts = true) {
-    const Eigen::Vector3d p_b(0.75, 0.0, 0.072);
-    const PlannerWorld& w = kitchen_.world;
-    std::vector<SegmentProblem> problems;
-    SegmentStart s{w.q_home, JointVec<double>::Zero()};
-    problems.push_back(MakeGoToProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    if (moving_starts) s.qd << 0.05, -0.1, 0.08, 0.2, -0.15, 0.1;
-    problems.push_back(MakeScoopProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    s.qd.setZero();
-    problems.push_back(MakePickupProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    if (moving_starts) s.qd << -0.05, 0.1, 0.05, -0.1, 0.1, 0.2;
-    problems.push_back(MakeFlipProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    s.qd.setZero();
-    problems.push_back(MakeTurnBackProblem(w, options_, s));
-    for (const SegmentProblem& p : problems) EXPECT_TRUE(p.ok) << p.spec.name << ": " << p.message;
-    return problems;
+    return kitchen_.AllSegmentProblems(options_, Eigen::Vector3d(0.75, 0.0, 0.072), moving_starts);
   }
 
   static std::vector<double> PerturbedGuess(CondensedNlp* nlp, const NodeTrajectory& guess, uint32_t seed) {

@@ -24,27 +24,8 @@ class DenseKktTest : public ::testing::Test {
     ASSERT_NO_FATAL_FAILURE(kitchen_.Load());
   }
 
-  // Every behaviour's problem at `p_b`, each from the previous one's end
-  // pose, the scoop and the flip from a moving start.
   std::vector<SegmentProblem> AllProblems(const Eigen::Vector3d& p_b, bool moving_starts = true) {
-    const PlannerWorld& w = kitchen_.world;
-    std::vector<SegmentProblem> problems;
-    SegmentStart s{w.q_home, JointVec<double>::Zero()};
-    problems.push_back(MakeGoToProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    if (moving_starts) s.qd << 0.05, -0.1, 0.08, 0.2, -0.15, 0.1;
-    problems.push_back(MakeScoopProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    s.qd.setZero();
-    problems.push_back(MakePickupProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    if (moving_starts) s.qd << -0.05, 0.1, 0.05, -0.1, 0.1, 0.2;
-    problems.push_back(MakeFlipProblem(w, options_, kitchen_.burger, p_b, s));
-    s.q = problems.back().q_goal;
-    s.qd.setZero();
-    problems.push_back(MakeTurnBackProblem(w, options_, s));
-    for (const SegmentProblem& p : problems) EXPECT_TRUE(p.ok) << p.spec.name << ": " << p.message;
-    return problems;
+    return kitchen_.AllSegmentProblems(options_, p_b, moving_starts);
   }
 
   test::KitchenPlanner kitchen_;
