@@ -137,7 +137,9 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
 
   Index NumberOfNegEVals() const override { return num_neg_; }
   bool ProvidesInertia() const override { return true; }
-  bool IncreaseQuality() override { return false; }  // the factorisation is already a full-pivot dense one
+  // No better factorisation to fall back on: Bunch-Kaufman already pivots
+  // for stability, and a singular system is left to Ipopt to perturb.
+  bool IncreaseQuality() override { return false; }
 
  private:
   // Dense copies of W (n x n, column-major), J_c (m_c x n) and J_d (m_d x n)

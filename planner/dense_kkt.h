@@ -8,16 +8,19 @@
 // 640 for a scoop), and took about 5 ms per factorisation, half of each
 // condensed solve. Eliminating the slacks and the inequality multipliers
 // leaves a dense symmetric system of dimension n + m_c (43 for a scoop),
-// which LAPACK's Bunch-Kaufman factorisation (dsytrf) takes in microseconds;
-// its inertia is the full system's, by Sylvester's law, less the m_d
-// negative eigenvalues of the eliminated inequality block.
+// factorised by LAPACK's Bunch-Kaufman (dsytrf); its inertia is the full
+// system's, by Sylvester's law, less the m_d negative eigenvalues of the
+// eliminated inequality block. Ipopt's own time per scoop iteration, the
+// products that build the dense copies included, went from about 5.5 ms to
+// about 2 ms.
 //
 // Ipopt takes such a solver through its "custom" linear solver, whose
 // interface (AugSystemSolver, AlgorithmBuilder) Debian's coinor-libipopt-dev
-// does not install. third_party/ipopt-3.11.9 holds those headers from the
-// same release, so the dense solver is built only against Ipopt 3.11.9
-// (CMake checks the version); elsewhere DenseKktAvailable() is false and
-// every solve uses MUMPS.
+// does not declare in the headers it installs. third_party/ipopt-3.11.9
+// holds AugSystemSolver's from the same release (dense_kkt.cc declares the
+// part of AlgorithmBuilder it uses), so the dense solver is built only
+// against Ipopt 3.11.9 (CMake checks the version); elsewhere
+// DenseKktAvailable() is false and every solve uses MUMPS.
 
 namespace Ipopt {
 class IpoptApplication;
