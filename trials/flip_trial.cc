@@ -16,7 +16,8 @@ std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
   std::vector<PlanningReport> out;
   for (const PlannedMotionSegment& s : plan.segments) {
     out.push_back(
-        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription});
+        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription,
+         s.linear_solver});
   }
   return out;
 }

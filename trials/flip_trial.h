@@ -73,6 +73,7 @@ struct PlanningReport {
   double duration_s = 0;  ///< T of the segment, s
   bool warm_started = false;  ///< from the plan library
   std::string transcription;  ///< the NLP it was solved in ("paper", "condensed"); empty if not planner's
+  std::string linear_solver;  ///< of its KKT systems ("dense", "mumps"); empty if not planner's
 };
 
 /// What a flip trial did: the judged run (sim/track_and_judge.h) and how it

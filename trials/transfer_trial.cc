@@ -180,7 +180,8 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   const PlannedMotion plan = planner.PlanTransfer(request);
   for (const PlannedMotionSegment& s : plan.segments) {
     out.planning.push_back(
-        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription});
+        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription,
+         s.linear_solver});
   }
   out.plan_solve_time_s = plan.solve_time_s();
   if (!plan.success) return fail(kPlanFailed, "planning failed: " + plan.message);

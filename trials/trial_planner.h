@@ -36,6 +36,7 @@ struct PlannedMotionSegment {
   double solve_time_s = 0;  ///< wall time of every attempt at this segment, s
   bool warm_started = false;  ///< solved warm: from a plan library's seed, or a flip replan from the flip before it
   std::string transcription;  ///< the NLP it was solved in ("paper", "condensed"); empty for other planners
+  std::string linear_solver;  ///< of its KKT systems ("dense", "mumps"); empty for other planners
   std::string message;
   NodeTrajectory trajectory;  ///< its duration T is the segment's, s
 };

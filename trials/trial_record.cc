@@ -45,6 +45,7 @@ nlohmann::json Planning(const std::vector<PlanningReport>& planning) {
                             {"duration_s", p.duration_s},
                             {"warm_started", p.warm_started}};
     if (!p.transcription.empty()) entry["transcription"] = p.transcription;
+    if (!p.linear_solver.empty()) entry["linear_solver"] = p.linear_solver;
     out.push_back(entry);
   }
   return out;

@@ -21,6 +21,7 @@ Plan OneSegmentPlan() {
   seg.result.iterations = 12;
   seg.result.solve_time_s = 0.25;
   seg.transcription = Transcription::kCondensed;
+  seg.result.dense_kkt = true;
   NodeTrajectory& tr = seg.result.trajectory;
   tr.q = Eigen::MatrixXd::Random(21, 6);
   tr.qd = Eigen::MatrixXd::Random(21, 6);
@@ -51,6 +52,7 @@ TEST(PlanIoTest, WritesTheNamedFieldsAndReadsThemBack) {
     EXPECT_TRUE(seg.contains(key)) << key;
   }
   EXPECT_EQ(seg["transcription"], "condensed");
+  EXPECT_EQ(seg["linear_solver"], "dense");
   EXPECT_EQ(seg["t"].size(), 21u);
   EXPECT_DOUBLE_EQ(seg["t"][20].get<double>(), 0.8);
   EXPECT_EQ(seg["alpha"].size(), 7u);

@@ -111,6 +111,8 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
       EXPECT_EQ(p.value("transcription", std::string()),
                 p["name"] == "flip" && !planner::DenseKktAvailable() ? "paper" : "condensed")
           << p.dump();
+      EXPECT_EQ(p.value("linear_solver", std::string()), planner::DenseKktAvailable() ? "dense" : "mumps")
+          << p.dump();
     }
     // The forward model's aim is recorded: one predicted miss per simulated
     // flip, or none when the nominal world's pickup did not hold the burger.
