@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "common/demand.h"
-#include "planner/behaviors.h"
 
 namespace spatula::planner {
 
@@ -13,9 +12,7 @@ constexpr int kQ = 0, kQd = 1, kQdd = 2;  // StateRow kinds, as offsets of 6 in 
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> CondensedNlp::IpoptOptions() const {
-  std::vector<std::pair<std::string, std::string>> options = {{"nlp_scaling_method", "none"}};
-  if (spec().name == kFlip) options.push_back({"kappa_d", "0"});
-  return options;
+  return {{"nlp_scaling_method", "none"}, {"kappa_d", "0"}};
 }
 
 CondensedNlp::CondensedNlp(const RobotModel& robot, SegmentSpec spec) : nodes_(robot, std::move(spec)) {

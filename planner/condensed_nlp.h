@@ -67,12 +67,14 @@ class CondensedNlp final : public SegmentTranscription {
   /// and the scaled problem took twice the iterations (the flip at a Table I
   /// location: 64 scaled, 33 unscaled; the whole pickup-and-flip 0.51 s
   /// against 0.27 s).
-  /// The flip also sets kappa_d 0: no linear damping of the variables and
-  /// slacks bounded on one side (Ipopt's default 1e-5). Its iterations' tail
-  /// was the condensed flip's weak point, and this cut it on two draws of 60
-  /// locations, cold (seeds 5 and 9: p95 98 -> 89 and 96 -> 84 iterations,
-  /// max 201 -> 119 and 139 -> 119), the median unchanged (42 -> 40, 39 ->
-  /// 40); on the other segments it changed nothing, and it is not set there.
+  /// Also kappa_d 0: no linear damping of the variables and slacks bounded
+  /// on one side (Ipopt's default 1e-5). The condensed flip's iteration tail
+  /// was its weak point, and this cut it on two draws of 60 locations, cold
+  /// (seeds 5 and 9: p95 98 -> 89 and 96 -> 84 iterations, max 201 -> 119
+  /// and 139 -> 119), the median unchanged (42 -> 40, 39 -> 40); the other
+  /// segments' iterations did not change. Set on the flip alone it gave p95
+  /// 101 and 78, max 137 and 137: the flip's tail moves with round-off in
+  /// its start, which the other segments' damping changes.
   std::vector<std::pair<std::string, std::string>> IpoptOptions() const override;
 
   /// Index of control point alpha_k (k = 2..6) of joint j, and of T.

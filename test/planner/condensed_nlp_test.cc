@@ -45,10 +45,10 @@ TEST_F(CondensedNlpTest, ThirtyOneVariablesAlphaTwoToSixAndT) {
   }
 }
 
-// Every condensed NLP is solved unscaled, and only the flip drops Ipopt's
-// damping of one-sided bounds (CondensedNlp::IpoptOptions).
-TEST_F(CondensedNlpTest, SolvesUnscaledAndTheFlipUndamped) {
-  int flips = 0;
+// Every condensed NLP is solved unscaled and without Ipopt's damping of
+// one-sided bounds (CondensedNlp::IpoptOptions).
+TEST_F(CondensedNlpTest, SolvesUnscaledAndUndamped) {
+  int segments = 0;
   for (SegmentProblem& p : AllProblems()) {
     CondensedNlp nlp(kitchen_.world.robot, p.spec);
     const std::vector<std::pair<std::string, std::string>> options = nlp.IpoptOptions();
@@ -57,10 +57,10 @@ TEST_F(CondensedNlpTest, SolvesUnscaledAndTheFlipUndamped) {
              options.end();
     };
     EXPECT_TRUE(has("nlp_scaling_method", "none")) << p.spec.name;
-    EXPECT_EQ(has("kappa_d", "0"), p.spec.name == kFlip) << p.spec.name;
-    flips += p.spec.name == kFlip ? 1 : 0;
+    EXPECT_TRUE(has("kappa_d", "0")) << p.spec.name;
+    ++segments;
   }
-  EXPECT_EQ(flips, 1);
+  EXPECT_EQ(segments, 5);
 }
 
 TEST_F(CondensedNlpTest, JacobianMatchesCentralDifferencesForEveryBehaviour) {

@@ -42,12 +42,12 @@ TEST_F(DenseKktTest, TakesMumpsStepsToMumpsOptimumOnEveryCondensedSegment) {
         mumps.linear_solver = LinearSolver::kMumps;
         dense.linear_solver = LinearSolver::kDense;
         mumps.screen_rows = dense.screen_rows = screened;
-        // The flip's own kappa_d 0 (CondensedNlp::IpoptOptions) leaves its
-        // iterations more sensitive to round-off: MUMPS and the dense solve
-        // then part after a few dozen iterations (40 and 42 at 0.66, -0.31).
-        // Ipopt's default damping keeps the two in step, which is what this
-        // test is about.
-        if (p.spec.name == kFlip) mumps.ipopt = dense.ipopt = {{"kappa_d", "1e-5"}};
+        // The condensed NLPs' kappa_d 0 (CondensedNlp::IpoptOptions) leaves
+        // the flip's iterations more sensitive to round-off: MUMPS and the
+        // dense solve then part after a few dozen iterations (40 and 42 at
+        // 0.66, -0.31). Ipopt's default damping keeps the two in step, which
+        // is what this test is about.
+        mumps.ipopt = dense.ipopt = {{"kappa_d", "1e-5"}};
         const SolveResult a = SolveSegment(&nlp, p.guess, mumps);
         const SolveResult b = SolveSegment(&nlp, p.guess, dense);
         const std::string what = p.spec.name + " at " + std::to_string(p_b.x()) + ", " + std::to_string(p_b.y()) +
