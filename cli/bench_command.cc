@@ -326,9 +326,9 @@ nlohmann::json PrintTable(const FlipFigures& flips, const Samples& translate) {
 // locations in the same run.
 nlohmann::json PrintBaselineTable(const FlipFigures& flips) {
   if (flips.baseline_full.runs == 0) return nlohmann::json::object();
-  std::printf("\n  baseline: %s, cold (each right after the default plan):\n",
-              flips.baseline_name == "mumps" ? "MUMPS for every KKT system"
-                                             : (std::string("the ") + flips.baseline_name + " transcription").c_str());
+  const std::string what = flips.baseline_name == "mumps" ? "MUMPS for every KKT system"
+                                                          : "the " + flips.baseline_name + " transcription";
+  std::printf("\n  baseline: %s, cold (each right after the default plan):\n", what.c_str());
   nlohmann::json j;
   j["baseline"] = flips.baseline_name;
   j["transcription"] = flips.baseline_transcription;

@@ -41,7 +41,7 @@ class CondensedNlp final : public SegmentTranscription {
  public:
   CondensedNlp(const RobotModel& robot, SegmentSpec spec);
 
-  int num_vars() const override { return kNumFree + 1; }
+  int num_vars() const override { return kNumVars; }
   int num_constraints() const override { return static_cast<int>(rows_.size()); }
   int jacobian_nonzeros() const override { return static_cast<int>(jac_rows_.size()); }
   int hessian_nonzeros() const override { return kNumVars * (kNumVars + 1) / 2; }
@@ -77,13 +77,15 @@ class CondensedNlp final : public SegmentTranscription {
   /// its start, which the other segments' damping changes.
   std::vector<std::pair<std::string, std::string>> IpoptOptions() const override;
 
+  /// alpha_2..alpha_6 of every joint, and T.
+  static constexpr int kNumFree = (kBezierCoeffs - 2) * kNumJoints;
+  static constexpr int kNumVars = kNumFree + 1;
+
   /// Index of control point alpha_k (k = 2..6) of joint j, and of T.
   static int alpha_index(int k, int j) { return kNumJoints * (k - 2) + j; }
   static int T_index() { return kNumFree; }
 
  private:
-  static constexpr int kNumFree = (kBezierCoeffs - 2) * kNumJoints;  // alpha_2..alpha_6
-  static constexpr int kNumVars = kNumFree + 1;
   static constexpr int kJetVars = SegmentNlp::kJetVars;
   using NodeJacobian = Eigen::Matrix<double, kJetVars, kNumVars>;
   using HessianMatrix = Eigen::Matrix<double, kNumVars, kNumVars>;

@@ -143,10 +143,10 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
 
  private:
   // Dense copies of W (n x n, column-major), J_c (m_c x n) and J_d (m_d x n)
-  // by products with the unit vectors, remade when Ipopt's tags change.
+  // by products with the unit vectors; Factor calls it when Ipopt's tags say
+  // they changed.
   bool MakeDense(const SymMatrix& W, const Matrix& J_c, const Matrix& J_d, const Vector& like_x, const Vector& like_c,
                  const Vector& like_d) {
-    if (have_dense_ && !W.HasChanged(w_tag_) && !J_c.HasChanged(jc_tag_) && !J_d.HasChanged(jd_tag_)) return true;
     n_ = like_x.Dim();
     mc_ = like_c.Dim();
     md_ = like_d.Dim();
@@ -200,7 +200,7 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
         tag_of(D_c) == dc_tag_ && tag_of(D_d) == dd_tag_) {
       return factor_status_;
     }
-    if (!MakeDense(*W, *J_c, *J_d, like_x, like_c, like_d)) return Ipopt::SYMSOLVER_FATAL_ERROR;
+    if (!dense_same && !MakeDense(*W, *J_c, *J_d, like_x, like_c, like_d)) return Ipopt::SYMSOLVER_FATAL_ERROR;
     const Number* dxv = D_x == nullptr ? nullptr : Values(*D_x);
     const Number* dsv = D_s == nullptr ? nullptr : Values(*D_s);
     const Number* dcv = D_c == nullptr ? nullptr : Values(*D_c);

@@ -218,6 +218,15 @@ bool ParseLinearSolver(const std::string& name, LinearSolver* out) {
   return false;
 }
 
+bool UsesDenseKkt(const SolverOptions& options, int num_vars) {
+  switch (options.linear_solver) {
+    case LinearSolver::kDense: return true;
+    case LinearSolver::kAuto: return DenseKktAvailable() && num_vars <= kDenseKktMaxVars;
+    case LinearSolver::kMumps: return false;
+  }
+  return false;
+}
+
 bool SolverOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   if (max_iterations < 1) msg << "max_iterations = " << max_iterations << " must be >= 1";
@@ -520,18 +529,12 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
   }
   // The dense KKT solver for small NLPs (Ipopt's "custom" linear solver);
   // an explicit linear_solver in options.ipopt, set after this, still wins.
-  bool dense = false;
-  if (options.linear_solver == LinearSolver::kDense) {
-    if (nlp->num_vars() > kDenseKktMaxVars) {
-      result.message = nlp->spec().name + ": linear_solver = dense takes at most " +
-                       std::to_string(kDenseKktMaxVars) + " variables, this NLP has " +
-                       std::to_string(nlp->num_vars());
-      result.trajectory = guess;
-      return result;
-    }
-    dense = true;
-  } else if (options.linear_solver == LinearSolver::kAuto) {
-    dense = DenseKktAvailable() && nlp->num_vars() <= kDenseKktMaxVars;
+  bool dense = UsesDenseKkt(options, nlp->num_vars());
+  if (dense && nlp->num_vars() > kDenseKktMaxVars) {
+    result.message = nlp->spec().name + ": linear_solver = dense takes at most " + std::to_string(kDenseKktMaxVars) +
+                     " variables, this NLP has " + std::to_string(nlp->num_vars());
+    result.trajectory = guess;
+    return result;
   }
   if (dense) o.SetStringValue("linear_solver", "custom");
   if (!ApplyExtraOptions(app, options.ipopt, &error)) {

@@ -56,6 +56,11 @@ struct SolverOptions {
   bool IsValid(std::string* error) const;
 };
 
+/// Whether `options` solve an NLP of `num_vars` variables with the dense KKT
+/// solver: kDense always (SolveSegment refuses one past kDenseKktMaxVars),
+/// kAuto when the build has it and the NLP is small enough.
+bool UsesDenseKkt(const SolverOptions& options, int num_vars);
+
 /// Ipopt's multipliers at a solution: lambda for the constraint rows, z_L and
 /// z_U for the variables' lower and upper bounds. With the solution they
 /// warm-start a solve of a neighbouring problem of the same structure.
@@ -88,6 +93,8 @@ struct SolveResult {
   Multipliers multipliers;    ///< at the final iterate
   bool warm_started = false;  ///< the solve started from given multipliers
   bool dense_kkt = false;     ///< the KKT systems were solved dense (planner/dense_kkt.h), not by MUMPS
+  /// "dense" or "mumps", as plan.json and trials.jsonl record it.
+  const char* kkt_solver_name() const { return dense_kkt ? "dense" : "mumps"; }
   /// With row screening: the solves it took (1 when the first one's solution
   /// kept every screened-out row) and the rows of the last.
   int screening_rounds = 0;

@@ -40,7 +40,7 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
     seg["iterations"] = s.result.iterations;
     seg["attempts"] = s.attempts;
     seg["transcription"] = TranscriptionName(s.transcription);
-    seg["linear_solver"] = s.result.dense_kkt ? "dense" : "mumps";  // of its KKT systems
+    seg["linear_solver"] = s.result.kkt_solver_name();
     seg["solve_time_s"] = s.result.solve_time_s;
     seg["cost"] = s.result.cost;
     seg["max_violation"] = s.result.max_violation;

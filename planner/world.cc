@@ -6,7 +6,7 @@
 
 #include "common/quantities.h"
 #include "planner/behaviors.h"
-#include "planner/dense_kkt.h"
+#include "planner/condensed_nlp.h"
 
 namespace spatula::planner {
 
@@ -25,7 +25,8 @@ bool ParseCostModel(const std::string& name, CostModel* out) {
 
 Transcription SegmentTranscriptionFor(const PlannerOptions& options, const std::string& segment) {
   if (options.transcription != Transcription::kAuto) return options.transcription;
-  const bool dense = DenseKktAvailable() && options.solver.linear_solver != LinearSolver::kMumps;
+  // The condensed flip only where its KKT systems would be solved dense.
+  const bool dense = UsesDenseKkt(options.solver, CondensedNlp::kNumVars);
   return dense || segment != kFlip ? Transcription::kCondensed : Transcription::kPaper;
 }
 

@@ -24,7 +24,7 @@ PlannedMotionSegment FromPlanner(const planner::PlannedSegment& s) {
   out.solve_time_s = s.result.solve_time_s;
   out.warm_started = s.result.warm_started;
   out.transcription = planner::TranscriptionName(s.transcription);
-  out.linear_solver = s.result.dense_kkt ? "dense" : "mumps";
+  out.linear_solver = s.result.kkt_solver_name();
   out.message = s.message.empty() ? s.result.message : s.message;
   out.trajectory = s.result.trajectory;
   return out;
