@@ -88,7 +88,7 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options) {
       ->default_str(planner::CostModelName(options->cost));
   AddTranscriptionOption(command, &options->transcription,
                          "paper: the paper's Hermite-Simpson NLP; condensed: q = P(t), 31 variables per segment; auto: "
-                         "condensed but for the flip");
+                         "condensed, but the paper's flip when its KKT systems go to MUMPS");
   std::map<std::string, planner::LinearSolver> solvers;
   for (const planner::LinearSolver l :
        {planner::LinearSolver::kMumps, planner::LinearSolver::kDense, planner::LinearSolver::kAuto}) {
