@@ -26,6 +26,8 @@ int OptimizeWithDenseKkt(Ipopt::IpoptApplication&, Ipopt::TNLP*) { return Ipopt:
 // From third_party/ipopt-3.11.9 (Ipopt's own headers of the installed
 // release, which Debian does not install).
 #include "IpAugSystemSolver.hpp"
+#include "IpGenTMatrix.hpp"
+#include "IpSymTMatrix.hpp"
 
 extern "C" {
 // LAPACK, Fortran calling convention (gfortran: the character argument's
@@ -142,9 +144,8 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
   bool IncreaseQuality() override { return false; }
 
  private:
-  // Dense copies of W (n x n, column-major), J_c (m_c x n) and J_d (m_d x n)
-  // by products with the unit vectors; Factor calls it when Ipopt's tags say
-  // they changed.
+  // Dense copies of W (n x n, column-major), J_c (m_c x n) and J_d (m_d x n);
+  // Factor calls it when Ipopt's tags say they changed.
   bool MakeDense(const SymMatrix& W, const Matrix& J_c, const Matrix& J_d, const Vector& like_x, const Vector& like_c,
                  const Vector& like_d) {
     n_ = like_x.Dim();
@@ -153,6 +154,57 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
     w_.assign(static_cast<size_t>(n_) * n_, 0.0);
     jc_.assign(static_cast<size_t>(mc_) * n_, 0.0);
     jd_.assign(static_cast<size_t>(md_) * n_, 0.0);
+    // The TNLP's own triplets, when Ipopt hands them over unwrapped (no NLP
+    // scaling, outside the restoration phase): read directly. Otherwise
+    // products with the unit vectors, which work for any Matrix.
+    const bool w_read = ReadTriplets(W, &w_);
+    const bool jc_read = ReadTriplets(J_c, mc_, &jc_);
+    const bool jd_read = ReadTriplets(J_d, md_, &jd_);
+    if (!(w_read && jc_read && jd_read) &&
+        !MultiplyOut(W, J_c, J_d, like_x, like_c, like_d, !w_read, !jc_read, !jd_read)) {
+      return false;
+    }
+    w_tag_ = W.GetTag();
+    jc_tag_ = J_c.GetTag();
+    jd_tag_ = J_d.GetTag();
+    have_dense_ = true;
+    have_factor_ = false;
+    return true;
+  }
+
+  // A symmetric triplet matrix (one triangle, Fortran indices, repeats
+  // summed) into the column-major n x n `dense`. False if W is another kind.
+  bool ReadTriplets(const SymMatrix& W, std::vector<double>* dense) const {
+    const auto* t = dynamic_cast<const Ipopt::SymTMatrix*>(&W);
+    if (t == nullptr || t->Dim() != n_) return false;
+    const Index* rows = t->Irows();
+    const Index* cols = t->Jcols();
+    const Number* values = t->Values();
+    for (Index k = 0; k < t->Nonzeros(); ++k) {
+      const Index r = rows[k] - 1, c = cols[k] - 1;
+      (*dense)[static_cast<size_t>(c) * n_ + r] += values[k];
+      if (r != c) (*dense)[static_cast<size_t>(r) * n_ + c] += values[k];
+    }
+    return true;
+  }
+
+  // A general triplet matrix of `m` rows into the row-major m x n `dense`.
+  bool ReadTriplets(const Matrix& J, Index m, std::vector<double>* dense) const {
+    if (m == 0) return true;
+    const auto* t = dynamic_cast<const Ipopt::GenTMatrix*>(&J);
+    if (t == nullptr || t->NRows() != m || t->NCols() != n_) return false;
+    const Index* rows = t->Irows();
+    const Index* cols = t->Jcols();
+    const Number* values = t->Values();
+    for (Index k = 0; k < t->Nonzeros(); ++k) {
+      (*dense)[static_cast<size_t>(rows[k] - 1) * n_ + (cols[k] - 1)] += values[k];
+    }
+    return true;
+  }
+
+  // The dense copies of the matrices flagged, column by column.
+  bool MultiplyOut(const SymMatrix& W, const Matrix& J_c, const Matrix& J_d, const Vector& like_x,
+                   const Vector& like_c, const Vector& like_d, bool do_w, bool do_c, bool do_d) {
     SmartPtr<Vector> e = like_x.MakeNew();
     SmartPtr<Vector> wx = like_x.MakeNew();
     SmartPtr<Vector> cx = like_c.MakeNew();
@@ -162,28 +214,25 @@ class DenseAugSystemSolver : public Ipopt::AugSystemSolver {
       Number* ev = MutableValues(*e);
       if (ev == nullptr) return false;
       ev[j] = 1.0;
-      W.MultVector(1.0, *e, 0.0, *wx);
-      const Number* wv = Values(*wx);
-      if (wv == nullptr) return false;
-      std::copy(wv, wv + n_, w_.begin() + static_cast<std::ptrdiff_t>(j) * n_);
-      if (mc_ > 0) {
+      if (do_w) {
+        W.MultVector(1.0, *e, 0.0, *wx);
+        const Number* wv = Values(*wx);
+        if (wv == nullptr) return false;
+        std::copy(wv, wv + n_, w_.begin() + static_cast<std::ptrdiff_t>(j) * n_);
+      }
+      if (do_c && mc_ > 0) {
         J_c.MultVector(1.0, *e, 0.0, *cx);
         const Number* cv = Values(*cx);
         if (cv == nullptr) return false;
         for (Index i = 0; i < mc_; ++i) jc_[static_cast<size_t>(i) * n_ + j] = cv[i];  // row-major
       }
-      if (md_ > 0) {
+      if (do_d && md_ > 0) {
         J_d.MultVector(1.0, *e, 0.0, *dx);
         const Number* dv = Values(*dx);
         if (dv == nullptr) return false;
         for (Index i = 0; i < md_; ++i) jd_[static_cast<size_t>(i) * n_ + j] = dv[i];  // row-major
       }
     }
-    w_tag_ = W.GetTag();
-    jc_tag_ = J_c.GetTag();
-    jd_tag_ = J_d.GetTag();
-    have_dense_ = true;
-    have_factor_ = false;
     return true;
   }
 
