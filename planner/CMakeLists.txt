@@ -6,6 +6,7 @@ add_library(spatula_planner
   condensed_nlp.cc
   ipopt_solver.cc
   dense_kkt.cc
+  ipopt_clock.cc
   inverse_kinematics.cc
   constraints.cc
   initial_guess.cc
@@ -31,7 +32,7 @@ target_include_directories(spatula_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spatula_planner PUBLIC Eigen3::Eigen mujoco::mujoco spatula::common)
 
 # Ipopt 3.11 from Debian: its cflags carry -DHAVE_CSTDDEF, which its headers need.
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
 # libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in.
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
@@ -45,6 +46,11 @@ if(IPOPT_VERSION VERSION_EQUAL "3.11.9")
     COMPILE_DEFINITIONS SPATULA_DENSE_KKT
     INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/third_party/ipopt-3.11.9")
   message(STATUS "Ipopt ${IPOPT_VERSION}: dense KKT solver on")
+  # Ipopt's task timers without a system call each (planner/ipopt_clock.h).
+  # Nothing calls the definitions by name, so the linker is told to take
+  # them from the archive: it does so before it reaches libipopt.
+  set_source_files_properties(ipopt_clock.cc PROPERTIES COMPILE_DEFINITIONS SPATULA_IPOPT_CLOCK)
+  target_link_options(spatula_planner INTERFACE "LINKER:--undefined=_ZN5Ipopt7CpuTimeEv")
 else()
   message(STATUS "Ipopt ${IPOPT_VERSION}: no dense KKT solver (it needs 3.11.9's headers); MUMPS only")
 endif()

@@ -81,6 +81,9 @@ spatula_test(planner_condensed_nlp_test
 spatula_test(planner_dense_kkt_test
   SOURCES planner/dense_kkt_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
+spatula_test(planner_ipopt_clock_test
+  SOURCES planner/ipopt_clock_test.cc
+  LABELS unit LIBS spatula::planner PkgConfig::IPOPT)
 spatula_test(planner_burger_flight_test
   SOURCES planner/burger_flight_test.cc
   LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
