@@ -164,6 +164,10 @@ struct FlipFigures {
   std::vector<double> motion_time_s;  ///< total motion of each full plan
   std::map<std::string, Samples> per_set;  ///< table1, grid, random
   Samples full;
+  /// Wall time of each whole PlanPickupAndFlip call, s, cold and warm:
+  /// building the problems (the IK guesses), row screening and its re-check,
+  /// Ipopt's set-up, and the solves (which are all `full` counts).
+  std::vector<double> wall_s, warm_wall_s;
   /// With a library: the same plans warm from its nearest plan, each right
   /// after its cold one; full, per segment and per set, and how far the
   /// nearest library plan was.
@@ -201,13 +205,20 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
   const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
+    const auto cold_start = std::chrono::steady_clock::now();
     const planner::Plan plan = planner::PlanPickupAndFlip(w.world, options, w.burger, p_b, home);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - cold_start).count();
+    if (plan.success) out.wall_s.push_back(wall_s);
     nlohmann::json warm_json;
     if (library != nullptr) {
       const planner::LibraryPlan* near = library->Nearest(p_b, planner::kDefaultLibraryReachM);
       int corners = 0;
+      const auto warm_start = std::chrono::steady_clock::now();
       const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(
           w.world, options, w.burger, p_b, home, library, planner::kDefaultLibraryReachM, &corners);
+      const double warm_wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count();
+      if (warm.success) out.warm_wall_s.push_back(warm_wall_s);
       out.warm_blended += corners == 4 ? 1 : 0;
       int warm_iterations = 0;
       for (const planner::PlannedSegment& s : warm.segments) {
@@ -222,6 +233,7 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
                         std::abs(TotalCost(warm) - TotalCost(plan)) <= 5e-3 * std::abs(TotalCost(plan));
       out.warm_same_cost += same ? 1 : 0;
       warm_json = {{"success", warm.success}, {"total_solve_time_s", warm.total_solve_time_s},
+                   {"wall_time_s", warm_wall_s},
                    {"iterations", warm_iterations}, {"nearest_library_plan_m", d}, {"seed_library_plans", corners},
                    {"same_cost", same},
                    {"cost", TotalCost(warm)}};
@@ -267,7 +279,8 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
                 p_b.z(), plan.success ? "ok" : "FAILED", plan.total_solve_time_s, motion_s,
                 plan.success ? "" : plan.message.c_str());
     out.runs.push_back({{"set", set}, {"burger", {p_b.x(), p_b.y(), p_b.z()}}, {"success", plan.success},
-                        {"total_solve_time_s", plan.total_solve_time_s}, {"motion_time_s", motion_s},
+                        {"total_solve_time_s", plan.total_solve_time_s}, {"wall_time_s", wall_s},
+                        {"motion_time_s", motion_s},
                         {"cost", TotalCost(plan)}, {"segments", segs}});
     if (library != nullptr) out.runs.back()["warm"] = warm_json;
     if (baseline != nullptr) out.runs.back()["baseline"] = baseline_json;
@@ -444,6 +457,25 @@ nlohmann::json FiveBurgers(const Samples& full) {
   return {{"first_five_s", first}, {"five_slowest_s", worst}, {"paper_budget_s", 90.0}};
 }
 
+// Ipopt's solve times against the wall time of whole plans (successful
+// ones), cold and warm.
+nlohmann::json PrintWallTimes(const FlipFigures& flips) {
+  if (flips.wall_s.empty()) return nlohmann::json::object();
+  const Summary cold = Summarise(flips.wall_s);
+  std::printf("\n  wall time of a whole pickup-and-flip plan (the problems and their IK guesses, row screening, "
+              "Ipopt's set-up and the solves):\n    cold median %.3f s (p95 %.3f, max %.3f), Ipopt's solves %.3f s",
+              cold.median, cold.p95, cold.max, Summarise(flips.full.time_s).median);
+  nlohmann::json j = {{"cold", ToJson(cold)}};
+  if (!flips.warm_wall_s.empty()) {
+    const Summary warm = Summarise(flips.warm_wall_s);
+    std::printf("; warm median %.3f s (p95 %.3f, max %.3f), Ipopt's solves %.3f s", warm.median, warm.p95, warm.max,
+                Summarise(flips.warm_full.time_s).median);
+    j["warm"] = ToJson(warm);
+  }
+  std::printf("\n");
+  return j;
+}
+
 int RunBench(const BenchArgs& args) {
   std::string error;
   PlannerKitchen w;
@@ -500,6 +532,7 @@ int RunBench(const BenchArgs& args) {
   const nlohmann::json five = FiveBurgers(flips.full);
   const nlohmann::json baseline_json = PrintBaselineTable(flips);
   const nlohmann::json warm_json = PrintWarmTable(flips);
+  const nlohmann::json wall_json = PrintWallTimes(flips);
 
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
@@ -521,6 +554,7 @@ int RunBench(const BenchArgs& args) {
       {"motion", motion_json},
       {"translate", SummaryJson(translate)},
       {"pickup_and_flip", SummaryJson(flips.full)},
+      {"pickup_and_flip_wall_time_s", wall_json},
       {"five_burgers", five},
       {"warm_from_library", warm_json},
       {"baseline", baseline_json},
