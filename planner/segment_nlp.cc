@@ -89,15 +89,14 @@ SegmentNlp::SegmentNlp(const RobotModel& robot, SegmentSpec spec)
 
   // Hessian structure: a dense lower block per node over (q, qd, qdd), the u
   // diagonal (cost), and the T row against every qd, qdd, alpha and T itself.
-  std::map<std::pair<int, int>, int> slots;
+  // These entries are distinct (the node blocks are disjoint, and none holds
+  // u or T), so each gets its own slot; the check after the loops holds the
+  // layout to that. (A map from (row, column) to slot was 9 % of a warm plan.)
   auto slot = [&](int r, int c) {
     if (r < c) std::swap(r, c);
-    auto [it, inserted] = slots.emplace(std::make_pair(r, c), static_cast<int>(hess_rows_.size()));
-    if (inserted) {
-      hess_rows_.push_back(r);
-      hess_cols_.push_back(c);
-    }
-    return it->second;
+    hess_rows_.push_back(r);
+    hess_cols_.push_back(c);
+    return static_cast<int>(hess_rows_.size()) - 1;
   };
   node_hess_slot_.assign(n, std::vector<int>(NodeJet::kPacked));
   u_diag_slot_.assign(n * kNumJoints, -1);
@@ -115,6 +114,10 @@ SegmentNlp::SegmentNlp(const RobotModel& robot, SegmentSpec spec)
     }
   }
   for (int v = alpha_offset_; v < num_vars_; ++v) t_row_slot_[v] = slot(T_index(), v);
+  std::vector<long long> keys(hess_rows_.size());
+  for (size_t k = 0; k < keys.size(); ++k) keys[k] = static_cast<long long>(hess_rows_[k]) * num_vars_ + hess_cols_[k];
+  std::sort(keys.begin(), keys.end());
+  SPATULA_DEMAND(std::adjacent_find(keys.begin(), keys.end()) == keys.end());
 }
 
 Eigen::VectorXd SegmentNlp::NodeTimes(double T) const {
