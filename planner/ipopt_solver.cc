@@ -484,6 +484,19 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
 
 namespace {
 
+// An IpoptApplication as IpoptApplicationFactory() makes one (a console
+// journal, empty options), but with the registry of Ipopt's options made once
+// per thread: registering its few hundred options (RegisterAllIpoptOptions)
+// for every solve was about 7 % of a warm plan. The registry is only read
+// after that.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> NewIpoptApplication() {
+  thread_local const Ipopt::SmartPtr<Ipopt::RegisteredOptions> registered = IpoptApplicationFactory()->RegOptions();
+  Ipopt::SmartPtr<Ipopt::Journalist> journalist = new Ipopt::Journalist();
+  journalist->AddFileJournal("console", "stdout", Ipopt::J_ITERSUMMARY)->SetPrintLevel(Ipopt::J_DBG, Ipopt::J_NONE);
+  Ipopt::SmartPtr<Ipopt::OptionsList> options = new Ipopt::OptionsList(registered, journalist);
+  return new Ipopt::IpoptApplication(registered, options, journalist);
+}
+
 SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
                       const Multipliers* warm) {
   SolveResult result;
@@ -493,7 +506,7 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
     result.trajectory = guess;
     return result;
   }
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = NewIpoptApplication();
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& o = *app->Options();
   if (!ApplyExtraOptions(app, BaseIpoptOptions(options), &error) ||
