@@ -90,6 +90,13 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     }
     // A failed warm attempt's time is counted with the cold ones below.
   }
+  // Cold: from the problem's own guess.
+  if (!EnsureGuess(&problem)) {
+    out.message = problem.message;
+    out.result.message = problem.message;
+    out.result.status_name = "Not_Solved (no initial guess)";
+    return out;
+  }
   NodeTrajectory guess = problem.guess;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     out.attempts = attempt;
@@ -119,9 +126,9 @@ std::vector<SegmentBuilder> PickupBuilders(const PlannerWorld& world, const Plan
   const BurgerParams* b = &burger;
   const Eigen::Vector3d* p = &p_b;
   return {
-      [=](const SegmentStart& s) { return MakeGoToProblem(*w, *o, *b, *p, s); },
-      [=](const SegmentStart& s) { return MakeScoopProblem(*w, *o, *b, *p, s); },
-      [=](const SegmentStart& s) { return MakePickupProblem(*w, *o, *b, *p, s); },
+      [=](const SegmentStart& s, GuessTiming t) { return MakeGoToProblem(*w, *o, *b, *p, s, t); },
+      [=](const SegmentStart& s, GuessTiming t) { return MakeScoopProblem(*w, *o, *b, *p, s, t); },
+      [=](const SegmentStart& s, GuessTiming t) { return MakePickupProblem(*w, *o, *b, *p, s, t); },
   };
 }
 
@@ -130,7 +137,8 @@ bool SolveChain(const PlannerWorld& world, const PlannerOptions& options, const 
   plan->success = true;
   for (size_t k = 0; k < builders.size(); ++k) {
     const SegmentSeed* seed = seeds != nullptr && k < seeds->size() ? &(*seeds)[k] : nullptr;
-    PlannedSegment seg = SolveProblem(world, options, builders[k](*start), seed);
+    PlannedSegment seg = SolveProblem(
+        world, options, builders[k](*start, seed != nullptr ? GuessTiming::kOnDemand : GuessTiming::kNow), seed);
     plan->total_solve_time_s += seg.result.solve_time_s;
     const bool ok = seg.result.success;
     if (ok) *start = EndOf(seg.result.trajectory);
@@ -158,8 +166,9 @@ Plan PlanPickupAndFlip(const PlannerWorld& world, const PlannerOptions& options,
     return plan;
   }
   std::vector<SegmentBuilder> builders = PickupBuilders(world, options, burger, p_b);
-  builders.push_back([&](const SegmentStart& s) { return MakeFlipProblem(world, options, burger, p_b, s); });
-  builders.push_back([&](const SegmentStart& s) { return MakeTurnBackProblem(world, options, s); });
+  builders.push_back(
+      [&](const SegmentStart& s, GuessTiming t) { return MakeFlipProblem(world, options, burger, p_b, s, t); });
+  builders.push_back([&](const SegmentStart& s, GuessTiming t) { return MakeTurnBackProblem(world, options, s, t); });
   SegmentStart s = start;
   if (!SolveChain(world, options, builders, &s, &plan, seeds)) return plan;
   plan.message = "pickup and flip planned in " + std::to_string(plan.total_solve_time_s) + " s";

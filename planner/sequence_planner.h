@@ -48,8 +48,10 @@ PlanSeeds SeedsOf(const Plan& plan);
 /// naming the value and the bound.
 bool ValidateBurgerLocation(const PlannerWorld& world, const Eigen::Vector3d& p_b, std::string* error);
 
-/// Builds one sub-behaviour's problem from the state it starts in.
-using SegmentBuilder = std::function<SegmentProblem(const SegmentStart&)>;
+/// Builds one sub-behaviour's problem from the state it starts in, its guess
+/// made when `timing` says (SolveChain asks for kOnDemand where it has a
+/// seed).
+using SegmentBuilder = std::function<SegmentProblem(const SegmentStart&, GuessTiming timing)>;
 
 /// The first three sub-behaviours of every behaviour that takes a burger off
 /// the grill: go_to, scoop, pickup for the burger at p_b (m, world; bottom

@@ -113,9 +113,14 @@ PlannedMotionSegment CollocationPlanner::ReplanFlip(const FlipRequest& request, 
   const int pickup = plan.Find(kPickup), flip = plan.Find(kFlip);
   if (pickup < 0) return TrialPlanner::ReplanFlip(request, plan);
   const planner::PlannerOptions options = OptionsFor(request);
-  planner::SegmentProblem problem = planner::MakeFlipProblem(world_, options, burger_, request.p_b_W,
-                                                             planner::EndOf(plan.segments[pickup].trajectory));
-  if (problem.ok && flip >= 0) problem.guess = plan.segments[flip].trajectory;  // warm start
+  // From the flip planned before when there is one (no IK guess needed).
+  planner::SegmentProblem problem = planner::MakeFlipProblem(
+      world_, options, burger_, request.p_b_W, planner::EndOf(plan.segments[pickup].trajectory),
+      flip >= 0 ? planner::GuessTiming::kOnDemand : planner::GuessTiming::kNow);
+  if (problem.ok && flip >= 0) {
+    problem.guess = plan.segments[flip].trajectory;  // warm start
+    problem.has_guess = true;
+  }
   // With the multipliers too when `plan`'s flip is the one solved last here
   // (the same trajectory): a shifted aim moves the optimum a little, and a
   // start from the old one's multipliers skips the cold barrier schedule.
@@ -201,8 +206,8 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
   // carry legs, the set-down and the withdraw, each named as the transfer
   // names it; then home.
   auto translate = [&](const char* name, const planner::SitePoseTarget& goal) -> planner::SegmentBuilder {
-    return [this, &carry, name, goal](const planner::SegmentStart& s) {
-      planner::SegmentProblem problem = planner::MakeTranslateProblem(world_, carry, s, goal);
+    return [this, &carry, name, goal](const planner::SegmentStart& s, planner::GuessTiming t) {
+      planner::SegmentProblem problem = planner::MakeTranslateProblem(world_, carry, s, goal, t);
       problem.spec.name = name;
       return problem;
     };
@@ -212,11 +217,11 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
   builders.push_back(translate(carry1.c_str(), over_wall));
   builders.push_back(translate(carry2.c_str(), over_spot));
   builders.push_back(translate(kSetDown, set_down));
-  builders.push_back([&](const planner::SegmentStart& s) {
-    return planner::MakeWithdrawProblem(world_, options_, s, withdrawn, surface_m);
+  builders.push_back([&](const planner::SegmentStart& s, planner::GuessTiming t) {
+    return planner::MakeWithdrawProblem(world_, options_, s, withdrawn, surface_m, t);
   });
-  builders.push_back([&](const planner::SegmentStart& s) {
-    planner::SegmentProblem problem = planner::MakeTurnBackProblem(world_, options_, s);
+  builders.push_back([&](const planner::SegmentStart& s, planner::GuessTiming t) {
+    planner::SegmentProblem problem = planner::MakeTurnBackProblem(world_, options_, s, t);
     // Over the side wall on the way home: from the withdrawn blade on the
     // tray, home's straight line crosses the wall's near end low. From a
     // third of the way on, the blade's corners stay 2 cm above its top.

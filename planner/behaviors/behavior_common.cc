@@ -1,10 +1,27 @@
 #include "planner/behaviors/behavior_common.h"
 
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Geometry>
 
 #include "planner/constraints.h"
+
+namespace spatula::planner {
+
+bool EnsureGuess(SegmentProblem* problem) {
+  if (!problem->ok || problem->has_guess) return problem->ok;
+  if (!problem->make_guess) {
+    problem->ok = false;
+    problem->message = problem->spec.name + ": no initial guess was given";
+    return false;
+  }
+  problem->ok = problem->make_guess(problem);
+  problem->has_guess = problem->ok;
+  return problem->ok;
+}
+
+}  // namespace spatula::planner
 
 namespace spatula::planner::internal {
 
@@ -51,6 +68,13 @@ double DurationFor(const PlannerWorld& world, const SegmentSpec& spec, const Joi
 }
 
 double SlowestDurationOrAuto(const SegmentSpec& spec) { return spec.time_weight == 0 ? spec.t_max_s : -1; }
+
+void SetGuess(SegmentProblem* problem, GuessTiming timing, std::function<bool(SegmentProblem*)> make_guess) {
+  problem->make_guess = std::move(make_guess);
+  problem->has_guess = false;
+  problem->ok = true;
+  if (timing == GuessTiming::kNow) EnsureGuess(problem);
+}
 
 bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
                      const JointVec<double>& seed, const SegmentStart& start, double T,

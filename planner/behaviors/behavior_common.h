@@ -2,6 +2,7 @@
 
 // Pieces every behaviour builder uses (internal to planner/behaviors/).
 
+#include <functional>
 #include <string>
 
 #include "planner/behaviors.h"
@@ -19,6 +20,11 @@ SegmentSpec BaseSpec(const PlannerWorld& world, const PlannerOptions& options, s
 bool GuessTowardPose(const PlannerWorld& world, const SitePoseTarget& goal,
                      const JointVec<double>& seed, const SegmentStart& start, double T,
                      SegmentProblem* problem);
+
+/// Sets problem->make_guess and ok = true (the spec is built), then makes
+/// the guess at once if `timing` is kNow. `make_guess` may refer to the
+/// world, which must outlive it.
+void SetGuess(SegmentProblem* problem, GuessTiming timing, std::function<bool(SegmentProblem*)> make_guess);
 
 /// The guess's duration for go_to and translate: T_max when the cost weighs
 /// torque alone (a slower motion is then always cheaper, and every segment's

@@ -11,7 +11,7 @@ namespace spatula::planner {
 
 SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& options,
                                const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                               const SegmentStart& start) {
+                               const SegmentStart& start, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.25, kMaxDurationS = 1.0;
   problem.spec = internal::BaseSpec(world, options, kFlip, start, kMinDurationS, kMaxDurationS);
@@ -90,7 +90,9 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   const Vec3<double> o = EulerZYXFromRotation<double>(R_WS);
   // Yawed as the approach was (PlannerOptions::approach_yaw_rad).
   goal.R_WS = RotationFromEulerZYX<double>(Vec3<double>(o.x(), 0.1, options.approach_yaw_rad));
-  internal::GuessTowardPose(world, goal, q_rolled, start, -1, &problem);
+  internal::SetGuess(&problem, timing, [&world, goal, q_rolled, start](SegmentProblem* p) {
+    return internal::GuessTowardPose(world, goal, q_rolled, start, -1, p);
+  });
   return problem;
 }
 

@@ -52,7 +52,7 @@ BurgerTargets ComputeBurgerTargets(const PlannerWorld& world, const PlannerOptio
 
 SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& options,
                                const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                               const SegmentStart& start) {
+                               const SegmentStart& start, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.3, kMaxDurationS = 1.5;
   problem.spec = internal::BaseSpec(world, options, kGoTo, start, kMinDurationS, kMaxDurationS);
@@ -101,7 +101,9 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
                                             Eigen::Vector3d(-kInf, -kInf, options.approach_yaw_rad - kYawBandRad),
                                             Eigen::Vector3d(kInf, kInf, options.approach_yaw_rad + kYawBandRad)));
   }
-  internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
+  internal::SetGuess(&problem, timing, [&world, goal, start](SegmentProblem* p) {
+    return internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(p->spec), p);
+  });
   return problem;
 }
 

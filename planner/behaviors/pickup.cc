@@ -7,7 +7,7 @@ namespace spatula::planner {
 
 SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions& options,
                                  const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                                 const SegmentStart& start) {
+                                 const SegmentStart& start, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.2, kMaxDurationS = 0.8;
   problem.spec = internal::BaseSpec(world, options, kPickup, start, kMinDurationS, kMaxDurationS);
@@ -30,7 +30,9 @@ SegmentProblem MakePickupProblem(const PlannerWorld& world, const PlannerOptions
   spec.constraints.push_back(BladeCornersAbove("blade above the grill", NodeRange(1, last),
                                                targets.grill_height_m, world.blade_length_m,
                                                world.blade_width_m));
-  internal::GuessTowardPose(world, goal, start.q, start, -1, &problem);
+  internal::SetGuess(&problem, timing, [&world, goal, start](SegmentProblem* p) {
+    return internal::GuessTowardPose(world, goal, start.q, start, -1, p);
+  });
   return problem;
 }
 

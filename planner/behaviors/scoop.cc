@@ -166,7 +166,7 @@ bool GuessAlongPath(const PlannerWorld& world, const ScoopPath& path, double tip
 
 SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions& options,
                                 const BurgerParams& burger, const Eigen::Vector3d& p_b,
-                                const SegmentStart& start) {
+                                const SegmentStart& start, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.2;
   const double max_duration_s = options.scoop_max_duration_s;
@@ -185,7 +185,9 @@ SegmentProblem MakeScoopProblem(const PlannerWorld& world, const PlannerOptions&
   AddStraightSteadyScoop(path, &spec);
   // The guess follows that path.
   const double T = 0.5 * (kMinDurationS + max_duration_s);
-  problem.ok = GuessAlongPath(world, path, tip_height, goal, start, T, &problem);
+  internal::SetGuess(&problem, timing, [&world, path, tip_height, goal, start, T](SegmentProblem* p) {
+    return GuessAlongPath(world, path, tip_height, goal, start, T, p);
+  });
   return problem;
 }
 

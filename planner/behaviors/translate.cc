@@ -9,7 +9,7 @@
 namespace spatula::planner {
 
 SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOptions& options,
-                                    const SegmentStart& start, const SitePoseTarget& goal) {
+                                    const SegmentStart& start, const SitePoseTarget& goal, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.3, kMaxDurationS = 3.0;
   problem.spec = internal::BaseSpec(world, options, kTranslate, start, kMinDurationS, kMaxDurationS);
@@ -39,7 +39,9 @@ SegmentProblem MakeTranslateProblem(const PlannerWorld& world, const PlannerOpti
     spec.constraints.push_back(
         FrictionCone(NodeRange(0, last), options.mu, options.cone, world.robot.gravity_W()));
   }
-  internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
+  internal::SetGuess(&problem, timing, [&world, goal, start](SegmentProblem* p) {
+    return internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(p->spec), p);
+  });
   return problem;
 }
 

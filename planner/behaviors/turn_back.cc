@@ -8,7 +8,7 @@
 namespace spatula::planner {
 
 SegmentProblem MakeTurnBackProblem(const PlannerWorld& world, const PlannerOptions& options,
-                                   const SegmentStart& start) {
+                                   const SegmentStart& start, GuessTiming timing) {
   SegmentProblem problem;
   constexpr double kMinDurationS = 0.3, kMaxDurationS = 1.5;
   problem.spec = internal::BaseSpec(world, options, kTurnBack, start, kMinDurationS, kMaxDurationS);
@@ -41,11 +41,13 @@ SegmentProblem MakeTurnBackProblem(const PlannerWorld& world, const PlannerOptio
   world.robot.SitePose<double>(world.q_home, &p_home, &R_home);
   internal::AddSiteCorridor(world, "turn_back corridor (Constraint 1)", start.q, p_home, kCorridorM, kCorridorUpM,
                             &spec);
-  problem.q_goal = world.q_home;
-  const double T = internal::DurationFor(world, spec, world.q_home);
-  problem.guess = TrajectoryFromControlPoints(world.robot, spec.num_nodes,
-                                              BlendControlPoints(start.q, start.qd, world.q_home, T), T);
-  problem.ok = true;
+  internal::SetGuess(&problem, timing, [&world, start](SegmentProblem* p) {
+    p->q_goal = world.q_home;
+    const double T = internal::DurationFor(world, p->spec, world.q_home);
+    p->guess = TrajectoryFromControlPoints(world.robot, p->spec.num_nodes,
+                                           BlendControlPoints(start.q, start.qd, world.q_home, T), T);
+    return true;
+  });
   return problem;
 }
 

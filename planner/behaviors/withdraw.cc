@@ -10,7 +10,8 @@
 namespace spatula::planner {
 
 SegmentProblem MakeWithdrawProblem(const PlannerWorld& world, const PlannerOptions& options,
-                                   const SegmentStart& start, const SitePoseTarget& goal, double floor_height_m) {
+                                   const SegmentStart& start, const SitePoseTarget& goal, double floor_height_m,
+                                   GuessTiming timing) {
   SegmentProblem problem;
   // Short bounds: the blade is pulled from under the patty fast enough that
   // it slips on the blade (its acceleration well above mu g), so that the
@@ -48,7 +49,9 @@ SegmentProblem MakeWithdrawProblem(const PlannerWorld& world, const PlannerOptio
   constexpr double kCorridorM = 0.01, kCorridorUpM = 0.005;
   internal::AddSiteCorridor(world, "withdraw corridor (Constraint 1)", start.q, goal.p_WS, kCorridorM, kCorridorUpM,
                             &spec);
-  internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(problem.spec), &problem);
+  internal::SetGuess(&problem, timing, [&world, goal, start](SegmentProblem* p) {
+    return internal::GuessTowardPose(world, goal, start.q, start, internal::SlowestDurationOrAuto(p->spec), p);
+  });
   return problem;
 }
 

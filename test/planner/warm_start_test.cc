@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "planner/behaviors.h"
 #include "planner/plan_library.h"
 #include "planner/sequence_planner.h"
 #include "test/planner/planner_fixture.h"
@@ -60,6 +61,91 @@ TEST_F(WarmStartTest, FromANeighbourTheSameOptimumInFewerIterations) {
   std::printf("total: cold %d iterations %.3f s, warm %d iterations %.3f s\n", Iterations(cold),
               cold.total_solve_time_s, Iterations(warm), warm.total_solve_time_s);
   EXPECT_LT(Iterations(warm), Iterations(cold));
+}
+
+TEST_F(WarmStartTest, AGuessOnDemandIsTheGuessMadeAtOnce) {
+  const Eigen::Vector3d p_b(0.70, -0.15, 0.072);
+  const std::vector<SegmentProblem> now = kitchen_.AllSegmentProblems(options_, p_b, /*moving_starts=*/true);
+  ASSERT_EQ(now.size(), 5u);
+  // The same problems, each from the start its eager twin had.
+  std::vector<SegmentProblem> later;
+  for (const SegmentProblem& p : now) {
+    const SegmentStart s{p.spec.q_start, p.spec.qd_start};
+    const std::string& name = p.spec.name;
+    const GuessTiming t = GuessTiming::kOnDemand;
+    const PlannerWorld& w = kitchen_.world;
+    if (name == kGoTo) later.push_back(MakeGoToProblem(w, options_, kitchen_.burger, p_b, s, t));
+    if (name == kScoop) later.push_back(MakeScoopProblem(w, options_, kitchen_.burger, p_b, s, t));
+    if (name == kPickup) later.push_back(MakePickupProblem(w, options_, kitchen_.burger, p_b, s, t));
+    if (name == kFlip) later.push_back(MakeFlipProblem(w, options_, kitchen_.burger, p_b, s, t));
+    if (name == kTurnBack) later.push_back(MakeTurnBackProblem(w, options_, s, t));
+  }
+  ASSERT_EQ(later.size(), now.size());
+  for (size_t k = 0; k < now.size(); ++k) {
+    SCOPED_TRACE(now[k].spec.name);
+    EXPECT_TRUE(now[k].has_guess);
+    EXPECT_TRUE(later[k].ok);
+    EXPECT_FALSE(later[k].has_guess);
+    EXPECT_EQ(later[k].guess.num_nodes(), 0);
+    ASSERT_TRUE(EnsureGuess(&later[k])) << later[k].message;
+    EXPECT_TRUE(later[k].has_guess);
+    EXPECT_EQ(later[k].guess.T, now[k].guess.T);
+    EXPECT_EQ(later[k].guess.q, now[k].guess.q);
+    EXPECT_EQ(later[k].guess.qd, now[k].guess.qd);
+    EXPECT_EQ(later[k].q_goal, now[k].q_goal);
+  }
+}
+
+TEST_F(WarmStartTest, AnUnreachablePoseFailsWhenItsGuessIsAskedFor) {
+  const SegmentStart home{kitchen_.world.q_home, JointVec<double>::Zero()};
+  SitePoseTarget far;
+  far.p_WS = Eigen::Vector3d(3.0, 0.0, 0.5);  // metres beyond the arm's reach
+  const SegmentProblem now = MakeTranslateProblem(kitchen_.world, options_, home, far);
+  EXPECT_FALSE(now.ok);
+  SegmentProblem later = MakeTranslateProblem(kitchen_.world, options_, home, far, GuessTiming::kOnDemand);
+  EXPECT_TRUE(later.ok);  // the spec is built; no IK has run
+  EXPECT_FALSE(EnsureGuess(&later));
+  EXPECT_FALSE(later.ok);
+  EXPECT_EQ(later.message, now.message);
+  // And solving it says so, as for the eager problem.
+  const PlannedSegment seg = SolveProblem(kitchen_.world, options_,
+                                          MakeTranslateProblem(kitchen_.world, options_, home, far,
+                                                               GuessTiming::kOnDemand));
+  EXPECT_FALSE(seg.result.success);
+  EXPECT_EQ(seg.message, now.message);
+}
+
+TEST_F(WarmStartTest, AWarmChainMakesNoGuessUnlessAWarmSolveFails) {
+  const Eigen::Vector3d p_b(0.70, -0.15, 0.072);
+  const Plan from = PlanAt(p_b);
+  ASSERT_TRUE(from.success) << from.message;
+  const PlanSeeds seeds = SeedsOf(from);
+  int made = 0;
+  std::vector<SegmentBuilder> builders = PickupBuilders(kitchen_.world, options_, kitchen_.burger, p_b);
+  for (SegmentBuilder& b : builders) {
+    b = [inner = b, &made](const SegmentStart& s, GuessTiming t) {
+      SegmentProblem p = inner(s, t);
+      p.make_guess = [guess = p.make_guess, &made](SegmentProblem* q) {
+        ++made;
+        return guess(q);
+      };
+      if (t == GuessTiming::kNow) {  // made inside, uncounted: make it again, counted
+        p.has_guess = false;
+        EnsureGuess(&p);
+      }
+      return p;
+    };
+  }
+  SegmentStart s{kitchen_.world.q_home, JointVec<double>::Zero()};
+  Plan warm;
+  ASSERT_TRUE(SolveChain(kitchen_.world, options_, builders, &s, &warm, &seeds)) << warm.message;
+  for (const PlannedSegment& seg : warm.segments) EXPECT_TRUE(seg.result.warm_started) << seg.name;
+  EXPECT_EQ(made, 0);
+  // Without seeds every segment makes its guess.
+  s = SegmentStart{kitchen_.world.q_home, JointVec<double>::Zero()};
+  Plan cold;
+  ASSERT_TRUE(SolveChain(kitchen_.world, options_, builders, &s, &cold)) << cold.message;
+  EXPECT_EQ(made, 3);
 }
 
 TEST_F(WarmStartTest, ASeedOfAnotherSegmentOrSizeIsIgnored) {
