@@ -170,23 +170,60 @@ void CondensedNlp::Evaluate(const double* z, bool with_derivatives) {
   nodes_.EvaluateNodeRows(x_paper_.data(), with_derivatives);
 }
 
-CondensedNlp::NodeJacobian CondensedNlp::NodeStateJacobian(int i, double T) const {
+CondensedNlp::NodeStateMap CondensedNlp::NodeStateJacobianParts(int i, double T) const {
   const SegmentSpec& sp = nodes_.spec();
   const BernsteinBasis& B = basis_[i];
-  NodeJacobian J = NodeJacobian::Zero();
+  NodeStateMap J;
+  for (int m = 0; m < kBezierCoeffs - 2; ++m) {
+    J.D(0, m) = B.b[m + 2];
+    J.D(1, m) = B.db[m + 2] / T;
+    J.D(2, m) = B.ddb[m + 2] / (T * T);
+  }
   for (int j = 0; j < kNumJoints; ++j) {
     const double v = sp.qd_start[j];
-    const double s1 = sums_[i][j], s2 = sums_[i][kNumJoints + j];
-    for (int k = 2; k < kBezierCoeffs; ++k) {
-      J(j, alpha_index(k, j)) = B.b[k];
-      J(kNumJoints + j, alpha_index(k, j)) = B.db[k] / T;
-      J(2 * kNumJoints + j, alpha_index(k, j)) = B.ddb[k] / (T * T);
-    }
-    J(j, T_index()) = v * B.b[1] / kBezierDegree;
-    J(kNumJoints + j, T_index()) = -s1 / (T * T);
-    J(2 * kNumJoints + j, T_index()) = -2 * s2 / (T * T * T) - v * B.ddb[1] / (kBezierDegree * T * T);
+    J.t[j] = v * B.b[1] / kBezierDegree;
+    J.t[kNumJoints + j] = -sums_[i][j] / (T * T);
+    J.t[2 * kNumJoints + j] = -2 * sums_[i][kNumJoints + j] / (T * T * T) - v * B.ddb[1] / (kBezierDegree * T * T);
   }
   return J;
+}
+
+CondensedNlp::ZVector CondensedNlp::ApplyTranspose(const NodeStateMap& J, const NodeVector& v) {
+  ZVector out;
+  // alpha_index(m + 2, j) = 6 m + j: block m of out is sum_a D(a, m) v_a.
+  for (int m = 0; m < kBezierCoeffs - 2; ++m) {
+    out.segment<kNumJoints>(kNumJoints * m) = J.D(0, m) * v.segment<kNumJoints>(0) +
+                                               J.D(1, m) * v.segment<kNumJoints>(kNumJoints) +
+                                               J.D(2, m) * v.segment<kNumJoints>(2 * kNumJoints);
+  }
+  out[T_index()] = J.t.dot(v);
+  return out;
+}
+
+void CondensedNlp::AddCongruence(const NodeStateMap& J, const Eigen::Matrix<double, kJetVars, kJetVars>& N,
+                                 HessianMatrix* H) {
+  constexpr int kM = kBezierCoeffs - 2, n6 = kNumJoints;
+  using Block = Eigen::Matrix<double, kNumJoints, kNumJoints>;
+  // P_(a, m') = sum_b N_ab D(b, m'): the 6 x 6 blocks of N (D (x) I).
+  Block P[3][kM];
+  for (int a = 0; a < 3; ++a) {
+    for (int mp = 0; mp < kM; ++mp) {
+      P[a][mp] = J.D(0, mp) * N.block<n6, n6>(n6 * a, 0) + J.D(1, mp) * N.block<n6, n6>(n6 * a, n6) +
+                 J.D(2, mp) * N.block<n6, n6>(n6 * a, 2 * n6);
+    }
+  }
+  // alpha-alpha: block (m, m') = sum_a D(a, m) P_(a, m').
+  for (int m = 0; m < kM; ++m) {
+    for (int mp = 0; mp < kM; ++mp) {
+      H->block<n6, n6>(n6 * m, n6 * mp) += J.D(0, m) * P[0][mp] + J.D(1, m) * P[1][mp] + J.D(2, m) * P[2][mp];
+    }
+  }
+  // The T row and column: J^T N t, and t^T N t.
+  const NodeVector Nt = N * J.t;
+  const ZVector c = ApplyTranspose(J, Nt);
+  H->col(T_index()).head<kNumFree>() += c.head<kNumFree>();
+  H->row(T_index()).head<kNumFree>() += c.head<kNumFree>().transpose();
+  (*H)(T_index(), T_index()) += c[T_index()];
 }
 
 double CondensedNlp::Cost(const double* z) {
@@ -216,7 +253,7 @@ void CondensedNlp::CostGradient(const double* z, double* grad) {
       gx += 2 * sp.torque_weight * u[j] * du[j];
       gx[kNumJoints + j] += 2 * sp.velocity_weight * state_[i][kNumJoints + j];
     }
-    g += NodeStateJacobian(i, z[T_index()]).transpose() * gx;
+    g += ApplyTranspose(NodeStateJacobianParts(i, z[T_index()]), gx);
   }
   g[T_index()] += sp.time_weight;
 }
@@ -245,16 +282,16 @@ void CondensedNlp::JacobianValues(const double* z, double* values) {
   int nz = 0;
   for (int i = 0; i < sp.num_nodes; ++i) {
     const NodeBlock& block = blocks_[i];
-    const NodeJacobian J = NodeStateJacobian(i, z[T_index()]);
+    const NodeStateMap J = NodeStateJacobianParts(i, z[T_index()]);
     const std::vector<NodeFwd::Grad>& grads = nodes_.node_gradients(i);
     for (int r = 0; r < block.num_node_rows; ++r) {
-      Eigen::Map<Eigen::Matrix<double, 1, kNumVars>>(values + nz) = grads[r].transpose() * J;
+      Eigen::Map<ZVector>(values + nz) = ApplyTranspose(J, grads[r]);
       nz += kNumVars;
     }
     for (const auto& [kind, j, row] : block.state_rows) {
       const int x_row = kNumJoints * kind + j;
-      for (int k = 2; k < kBezierCoeffs; ++k) values[nz++] = J(x_row, alpha_index(k, j));
-      values[nz++] = J(x_row, T_index());
+      for (int k = 2; k < kBezierCoeffs; ++k) values[nz++] = J.D(kind, k - 2);
+      values[nz++] = J.t[x_row];
     }
   }
   if (end_rest_row_ >= 0) {
@@ -291,8 +328,7 @@ void CondensedNlp::HessianValues(const double* z, double sigma, const double* la
       first_order[kNumJoints + j] += 2 * sigma * sp.velocity_weight * state_[i][kNumJoints + j];
     }
     for (const auto& [kind, j, row] : block.state_rows) first_order[kNumJoints * kind + j] += lambda[row];
-    const NodeJacobian J = NodeStateJacobian(i, z[T_index()]);
-    H.noalias() += J.transpose() * node_hessian * J;
+    AddCongruence(NodeStateJacobianParts(i, z[T_index()]), node_hessian, &H);
     // The node states' own curvature in T: qd = S1 / T + ..., qdd = S2 / T^2 + ...
     const BernsteinBasis& B = basis_[i];
     for (int j = 0; j < kNumJoints; ++j) {

@@ -87,8 +87,26 @@ class CondensedNlp final : public SegmentTranscription {
 
  private:
   static constexpr int kJetVars = SegmentNlp::kJetVars;
-  using NodeJacobian = Eigen::Matrix<double, kJetVars, kNumVars>;
   using HessianMatrix = Eigen::Matrix<double, kNumVars, kNumVars>;
+  using NodeVector = Eigen::Matrix<double, kJetVars, 1>;
+  using ZVector = Eigen::Matrix<double, kNumVars, 1>;
+
+  // d(q_i, qd_i, qdd_i)/dz at node i, at the point NodePoint last filled in
+  // (whose duration is T), has the form J = [D (x) I_6 | t]: state
+  // (kind a, joint j) depends on alpha_{m+2} of joint j alone, with the same
+  // weight D(a, m) for every joint (the Bernstein basis and its derivatives
+  // over T and T^2), and on T through t. The products below use that form:
+  // a fifth of the multiplications of the dense 18 x 31 matrix.
+  struct NodeStateMap {
+    Eigen::Matrix<double, 3, kBezierCoeffs - 2> D;
+    NodeVector t;
+  };
+  NodeStateMap NodeStateJacobianParts(int i, double T) const;
+  // J^T v for a node-state vector v.
+  static ZVector ApplyTranspose(const NodeStateMap& J, const NodeVector& v);
+  // H += J^T N J for a symmetric node matrix N.
+  static void AddCongruence(const NodeStateMap& J, const Eigen::Matrix<double, kJetVars, kJetVars>& N,
+                            HessianMatrix* H);
 
   struct NodeBlock {
     int first_row = 0;  // the node rows (torques, then node constraints)
@@ -100,9 +118,6 @@ class CondensedNlp final : public SegmentTranscription {
   // The paper-layout point of z: node states (q, qd, qdd) filled in, u zero.
   const std::vector<double>& NodePoint(const double* z);
   void Evaluate(const double* z, bool with_derivatives);
-  // d(q_i, qd_i, qdd_i)/dz at node i, at the point NodePoint last filled
-  // in (whose duration is T).
-  NodeJacobian NodeStateJacobian(int i, double T) const;
   double StateValue(int i, int kind, int j) const;
 
   SegmentNlp nodes_;  // evaluates the node rows on its tapes
