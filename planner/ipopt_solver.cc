@@ -116,10 +116,11 @@ class SegmentTnlp : public Ipopt::TNLP {
     }
     return true;
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number, Number, Number, Number,
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
+    if (mode == Ipopt::RestorationPhaseMode) ++restoration_iterations_;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     return elapsed < max_wall_time_s_;
@@ -138,6 +139,7 @@ class SegmentTnlp : public Ipopt::TNLP {
   const Multipliers& multipliers() const { return multipliers_; }
   double cost() const { return cost_; }
   int iterations() const { return iterations_; }
+  int restoration_iterations() const { return restoration_iterations_; }
 
  private:
   SegmentTranscription* nlp_;
@@ -148,6 +150,7 @@ class SegmentTnlp : public Ipopt::TNLP {
   Multipliers multipliers_;
   double cost_ = 0;
   int iterations_ = 0;
+  int restoration_iterations_ = 0;
 };
 
 // Sets each (name, value) by the type Ipopt registered for the name.
@@ -432,7 +435,7 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
   Multipliers start_multipliers;
   if (warm != nullptr) start_multipliers = *warm;
   double time_s = 0;
-  int iterations = 0;
+  int iterations = 0, restoration_iterations = 0;
   SolveResult result;
   for (int round = 1;; ++round) {
     const bool all_rows = static_cast<int>(rows.size()) == m || round == kMaxRounds;
@@ -445,6 +448,7 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
     result = SolveOnce(&subset, start, options, start_multipliers.empty() ? nullptr : &sub_warm);
     time_s += result.solve_time_s;
     iterations += result.iterations;
+    restoration_iterations += result.restoration_iterations;
     result.screening_rounds = round;
     result.screened_rows = static_cast<int>(rows.size());
     if (!result.success && !all_rows) {
@@ -475,6 +479,7 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
   }
   result.solve_time_s = time_s;
   result.iterations = iterations;
+  result.restoration_iterations = restoration_iterations;
   result.warm_started = warm != nullptr;
   if (result.multipliers.lambda.size() != static_cast<size_t>(m)) result.multipliers = Multipliers{};
   nlp->Pack(result.trajectory, x.data());
@@ -576,6 +581,7 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
   result.status_name = StatusName(status);
   result.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   result.iterations = tnlp->iterations();
+  result.restoration_iterations = tnlp->restoration_iterations();
   result.cost = tnlp->cost();
   result.trajectory = nlp->Unpack(tnlp->x_final().data());
   result.multipliers = tnlp->multipliers();

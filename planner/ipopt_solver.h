@@ -99,6 +99,8 @@ struct SolveResult {
   /// kept every screened-out row) and the rows of the last.
   int screening_rounds = 0;
   int screened_rows = 0;
+  /// Of `iterations`, those in Ipopt's feasibility restoration phase.
+  int restoration_iterations = 0;
 };
 
 /// Checks options.ipopt against Ipopt's registered options (names, types,

@@ -177,7 +177,9 @@ TEST_F(CondensedNlpTest, ScreenedSolveEndsWhereTheFullSolveDoes) {
       EXPECT_LT(b.max_violation, 1e-5) << what << ": " << b.worst_group;
       EXPECT_EQ(b.multipliers.lambda.size(), static_cast<size_t>(nlp.num_constraints())) << what;
       EXPECT_GE(b.screening_rounds, 1) << what;
-      if (distance > 0) EXPECT_LT(b.screened_rows, nlp.num_constraints()) << what;
+      if (distance > 0) {
+        EXPECT_LT(b.screened_rows, nlp.num_constraints()) << what;
+      }
       if (distance == 0 && b.screening_rounds >= 2) ++rechecked;
     }
   }

@@ -86,7 +86,10 @@ TEST_F(DenseKktTest, TakesMumpsStepsToMumpsOptimumOnEveryCondensedSegment) {
 // signs of D_c and D_d wrong, the inertia was wrong there and this solve
 // failed (Restoration_Failed) where MUMPS's succeeds.
 TEST_F(DenseKktTest, RestoresFeasibilityAsMumpsDoes) {
-  SegmentProblem p = AllProblems(Eigen::Vector3d(0.75, 0.0, 0.072), /*moving_starts=*/false)[3];
+  // At this Table I location the flip's solve from the rows active at its
+  // guess alone leaves rows violated, and the solve with them added starts
+  // infeasible and restores.
+  SegmentProblem p = AllProblems(Eigen::Vector3d(0.84, 0.12, 0.072), /*moving_starts=*/false)[3];
   ASSERT_EQ(p.spec.name, kFlip);
   CondensedNlp nlp(kitchen_.world.robot, p.spec);
   SolverOptions mumps = options_.solver, dense = options_.solver;
@@ -98,7 +101,9 @@ TEST_F(DenseKktTest, RestoresFeasibilityAsMumpsDoes) {
   const SolveResult b = SolveSegment(&nlp, p.guess, dense);
   ASSERT_TRUE(a.success) << a.message;
   ASSERT_TRUE(b.success) << b.message;
-  EXPECT_GE(b.screening_rounds, 2) << "the re-check added no row: no restoration to test";
+  EXPECT_GE(b.screening_rounds, 2) << "the re-check added no row";
+  EXPECT_GT(b.restoration_iterations, 0) << "no restoration to test";
+  EXPECT_GT(a.restoration_iterations, 0);
   EXPECT_NEAR(b.cost, a.cost, 1e-5 * a.cost);
   EXPECT_LT(b.max_violation, 1e-5) << b.worst_group;
 }
