@@ -14,15 +14,16 @@ namespace {
 
 std::vector<PlanningReport> Reports(const PlannedMotion& plan) {
   std::vector<PlanningReport> out;
-  for (const PlannedMotionSegment& s : plan.segments) {
-    out.push_back(
-        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription,
-         s.linear_solver});
-  }
+  for (const PlannedMotionSegment& s : plan.segments) out.push_back(ReportOf(s));
   return out;
 }
 
 }  // namespace
+
+PlanningReport ReportOf(const PlannedMotionSegment& s) {
+  return {s.name,         s.status,         s.success,       s.iterations,   s.solve_time_s,
+          s.trajectory.T, s.warm_started,   s.transcription, s.linear_solver};
+}
 
 bool FlipTrialOptions::IsValid(std::string* error) const {
   std::ostringstream msg;

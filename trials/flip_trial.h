@@ -75,6 +75,8 @@ struct PlanningReport {
   std::string transcription;  ///< the NLP it was solved in ("paper", "condensed"); empty if not planner's
   std::string linear_solver;  ///< of its KKT systems ("dense", "mumps"); empty if not planner's
 };
+/// The report of one planned segment.
+PlanningReport ReportOf(const PlannedMotionSegment& s);
 
 /// What a flip trial did: the judged run (sim/track_and_judge.h) and how it
 /// was located and planned.

@@ -178,11 +178,7 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   request.set_down_lead_m = options.set_down_lead_m;
   for (int j = 0; j < sim::kNumArmJoints; ++j) request.q_start[j] = data->qpos[layout.qpos_adr[j]];
   const PlannedMotion plan = planner.PlanTransfer(request);
-  for (const PlannedMotionSegment& s : plan.segments) {
-    out.planning.push_back(
-        {s.name, s.status, s.success, s.iterations, s.solve_time_s, s.trajectory.T, s.warm_started, s.transcription,
-         s.linear_solver});
-  }
+  for (const PlannedMotionSegment& s : plan.segments) out.planning.push_back(ReportOf(s));
   out.plan_solve_time_s = plan.solve_time_s();
   if (!plan.success) return fail(kPlanFailed, "planning failed: " + plan.message);
 

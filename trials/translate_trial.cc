@@ -80,9 +80,7 @@ bool PlanLegs(CollocationPlanner* planner, const std::vector<Eigen::Vector3d>& p
     request.name = "leg" + std::to_string(k + 1);
     request.p_WS_goal = points[k + 1];
     const PlannedMotionSegment leg = planner->PlanTranslate(request);
-    planning->push_back({leg.name, leg.status, leg.success, leg.iterations, leg.solve_time_s, leg.trajectory.T,
-                         leg.warm_started, leg.transcription,
-                         leg.linear_solver});
+    planning->push_back(ReportOf(leg));
     if (!leg.success) {
       *error = "planning leg " + std::to_string(k + 1) + " failed: " + leg.message;
       return false;
