@@ -17,10 +17,11 @@
 // Ipopt takes such a solver through its "custom" linear solver, whose
 // interface (AugSystemSolver, AlgorithmBuilder) Debian's coinor-libipopt-dev
 // does not declare in the headers it installs. third_party/ipopt-3.11.9
-// holds AugSystemSolver's from the same release (dense_kkt.cc declares the
-// part of AlgorithmBuilder it uses), so the dense solver is built only
-// against Ipopt 3.11.9 (CMake checks the version); elsewhere
-// DenseKktAvailable() is false and every solve uses MUMPS.
+// holds AugSystemSolver's from the same release, and those of the triplet
+// matrices (GenTMatrix, SymTMatrix) whose values the solver reads
+// (dense_kkt.cc declares the part of AlgorithmBuilder it uses), so the dense
+// solver is built only against Ipopt 3.11.9 (CMake checks the version);
+// elsewhere DenseKktAvailable() is false and every solve uses MUMPS.
 
 namespace Ipopt {
 class IpoptApplication;

@@ -61,12 +61,14 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
                             const SegmentSeed* seed) {
   PlannedSegment out;
   out.name = problem.spec.name;
-  if (!problem.ok) {
+  // A problem that could not be built, or whose guess could not be made.
+  const auto not_solved = [&]() {
     out.message = problem.message;
     out.result.message = problem.message;
     out.result.status_name = "Not_Solved (no initial guess)";
     return out;
-  }
+  };
+  if (!problem.ok) return not_solved();
   const bool condensed = SegmentTranscriptionFor(options, problem.spec.name) == Transcription::kCondensed;
   out.transcription = condensed ? Transcription::kCondensed : Transcription::kPaper;
   std::unique_ptr<SegmentTranscription> transcription;
@@ -91,12 +93,7 @@ PlannedSegment SolveProblem(const PlannerWorld& world, const PlannerOptions& opt
     // A failed warm attempt's time is counted with the cold ones below.
   }
   // Cold: from the problem's own guess.
-  if (!EnsureGuess(&problem)) {
-    out.message = problem.message;
-    out.result.message = problem.message;
-    out.result.status_name = "Not_Solved (no initial guess)";
-    return out;
-  }
+  if (!EnsureGuess(&problem)) return not_solved();
   NodeTrajectory guess = problem.guess;
   for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
     out.attempts = attempt;
