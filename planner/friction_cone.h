@@ -12,7 +12,14 @@ enum class ConeModel {
   /// Default, physically right: the specific force the blade exerts on the
   /// burger, f/m = a - g (gravity included), has a non-negative component
   /// along the blade normal n and lies inside the circular cone of half-angle
-  /// atan(mu) about n. Two smooth rows: n.f >= 0 and (1+mu^2)(n.f)^2 - |f|^2 >= 0.
+  /// atan(mu) about n. Two smooth rows, both in m/s^2: n.f >= 0 and the
+  /// second-order cone sqrt(1+mu^2) n.f - |f|_s >= 0, with |f|_s =
+  /// sqrt(|f|^2 + s^2) and s = kConeApexSmoothing (which only cuts the apex:
+  /// n.f >= s / sqrt(1+mu^2)). This row is concave in f, so its term in the
+  /// Lagrangian adds positive curvature in f; the same cone written as
+  /// (1+mu^2)(n.f)^2 - |f|^2 >= 0 adds -2 lambda mu^2 along n, and with the
+  /// large multipliers of a flip's first nodes that made Ipopt regularise its
+  /// Hessian by up to 1e6 for dozens of iterations.
   kPhysical,
   /// Eq. (5) as a four-sided pyramid in the blade frame: f_z >= 0,
   /// |f_x| <= mu f_z, |f_y| <= mu f_z, with f = R_WS^T (a - g). The paper prints
@@ -27,6 +34,10 @@ enum class ConeModel {
   /// cone's cos(atan mu) = 1/sqrt(1+mu^2). Offered to reproduce the paper.
   kPaperEq20,
 };
+
+/// kPhysical's rounding of the cone's apex, m/s^2 (and its square).
+inline constexpr double kConeApexSmoothing = 1e-2;
+inline constexpr double kConeApexSmoothing2 = kConeApexSmoothing * kConeApexSmoothing;
 
 /// Rows of the cone constraint for each model; every row must be >= 0.
 inline int ConeRowCount(ConeModel model) {
@@ -45,8 +56,7 @@ const char* ConeModelName(ConeModel model);
 /// Evaluates the cone rows (>= 0 inside) for a blade at orientation `R_WS`
 /// (its z column is the blade normal) accelerating at `a_WS` (m/s^2, world,
 /// without gravity) under gravity `g_W` (m/s^2). `rows` has ConeRowCount(model)
-/// entries; units are m/s^2 (linear rows), (m/s^2)^2 (the quadratic row) or
-/// dimensionless (kPaperEq20).
+/// entries; units are m/s^2, or dimensionless for kPaperEq20.
 template <typename T>
 void FrictionConeRows(ConeModel model, double mu, const Mat3<T>& R_WS, const Vec3<T>& a_WS,
                       const Eigen::Vector3d& g_W, T* rows) {
@@ -57,7 +67,7 @@ void FrictionConeRows(ConeModel model, double mu, const Mat3<T>& R_WS, const Vec
       const Vec3<T> f = a_WS - g_W.template cast<T>();
       const T f_n = R_WS.col(2).dot(f);
       rows[0] = f_n;
-      rows[1] = T(1 + mu * mu) * f_n * f_n - f.squaredNorm();
+      rows[1] = T(std::sqrt(1 + mu * mu)) * f_n - sqrt(f.squaredNorm() + T(kConeApexSmoothing2));
       return;
     }
     case ConeModel::kPyramid: {

@@ -19,7 +19,7 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "spatula plan library";
-constexpr int kVersion = 2;  // 2: trajectories as rows (planner/trajectory_json.h)
+constexpr int kVersion = 3;  // 2: trajectories as rows (planner/trajectory_json.h); 3: friction-cone rows in m/s^2
 
 bool Numbers(const json& j, std::vector<double>* v) {
   if (!j.is_array()) return false;

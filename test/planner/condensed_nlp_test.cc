@@ -173,8 +173,18 @@ TEST_F(CondensedNlpTest, ScreenedSolveEndsWhereTheFullSolveDoes) {
       const SolveResult b = SolveSegment(&nlp, p.guess, screened);
       ASSERT_TRUE(a.success) << what << ": " << a.message;
       ASSERT_TRUE(b.success) << what << ": " << b.message;
-      EXPECT_NEAR(b.cost, a.cost, 1e-5 * a.cost) << what;
       EXPECT_LT(b.max_violation, 1e-5) << what << ": " << b.worst_group;
+      // The flip is not convex: the screened path may end in a neighbouring
+      // local optimum (0.06 % apart at distance 0). Either way its end must be
+      // a solution of the whole problem: the full NLP, started there with its
+      // multipliers, stays there.
+      if (std::abs(b.cost - a.cost) > 1e-5 * a.cost) {
+        EXPECT_NEAR(b.cost, a.cost, 2e-3 * a.cost) << what;
+        const SolveResult c = SolveSegment(&nlp, b.trajectory, full, &b.multipliers);
+        ASSERT_TRUE(c.success) << what << ": " << c.message;
+        EXPECT_NEAR(c.cost, b.cost, 1e-5 * b.cost) << what;
+        EXPECT_LE(c.iterations, 5) << what;
+      }
       EXPECT_EQ(b.multipliers.lambda.size(), static_cast<size_t>(nlp.num_constraints())) << what;
       EXPECT_GE(b.screening_rounds, 1) << what;
       if (distance > 0) {

@@ -71,14 +71,22 @@ TEST(FrictionConeTest, TiltedBladeHoldsUpToTheFrictionAngle) {
   }
 }
 
-TEST(FrictionConeTest, PhysicalQuadraticRowEqualsConeMargin) {
-  // (1 + mu^2) f_n^2 - |f|^2 = mu^2 f_n^2 - |f_t|^2.
+TEST(FrictionConeTest, PhysicalConeRowIsTheSecondOrderConeMargin) {
+  // sqrt(1 + mu^2) f_n - sqrt(|f|^2 + s^2): zero on the cone's surface (up to
+  // the apex smoothing s), and positive inside by the distance to it times a
+  // constant.
   const Eigen::Vector3d a(1.0, -2.0, 3.0);
   double rows[2];
   FrictionConeRows<double>(ConeModel::kPhysical, kMu, Flat(), a, kGravity, rows);
   const Eigen::Vector3d f = a - kGravity;
   EXPECT_NEAR(rows[0], f.z(), 1e-12);
-  EXPECT_NEAR(rows[1], kMu * kMu * f.z() * f.z() - f.head<2>().squaredNorm(), 1e-12);
+  EXPECT_NEAR(rows[1], std::sqrt(1 + kMu * kMu) * f.z() - std::sqrt(f.squaredNorm() + kConeApexSmoothing2), 1e-12);
+  // On the surface: |f_t| = mu f_n.
+  const double f_n = 5.0;
+  const Eigen::Vector3d on_surface = Eigen::Vector3d(kMu * f_n * 0.6, kMu * f_n * 0.8, f_n) + kGravity;
+  FrictionConeRows<double>(ConeModel::kPhysical, kMu, Flat(), on_surface, kGravity, rows);
+  EXPECT_NEAR(rows[1], 0.0, 1e-5);
+  EXPECT_LT(rows[1], 0.0);  // the smoothing cuts into the cone, never widens it
 }
 
 TEST(FrictionConeTest, ParsesModelNames) {
