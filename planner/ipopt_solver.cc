@@ -379,8 +379,13 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
                       const Multipliers* warm);
 
 // The rows a screened solve from `x` keeps: every equality row, every row
-// with a multiplier in `warm`, and the inequality rows within `distance` of
-// a bound to first order (slack / |gradient row|; violated rows have none).
+// with a multiplier in `warm`, every row at node 0, and the inequality rows
+// within `distance` of a bound to first order (slack / |gradient row|;
+// violated rows have none). Node 0's position and velocity are the previous
+// segment's end, so its rows depend on the start acceleration alone, which a
+// solve moves far from an IK guess: screened by distance, the flip's cone at
+// node 0 was left out in 7 of 50 flips, ended 5-13 m/s^2 outside its bound,
+// and the re-check's second solve from there took 40 iterations.
 std::vector<int> ScreenRows(SegmentTranscription* nlp, const double* x, double distance,
                             const Multipliers* warm) {
   const int m = nlp->num_constraints();
@@ -391,10 +396,11 @@ std::vector<int> ScreenRows(SegmentTranscription* nlp, const double* x, double d
   nlp->JacobianStructure(jr.data(), jc.data());
   nlp->JacobianValues(x, values.data());
   for (size_t nz = 0; nz < values.size(); ++nz) norm2[jr[nz]] += values[nz] * values[nz];
+  const std::vector<RowInfo>& rows_info = nlp->row_info();
   std::vector<int> rows;
   for (int r = 0; r < m; ++r) {
     const double slack = std::min(g[r] - lo[r], hi[r] - g[r]);
-    const bool keep = lo[r] == hi[r] || !(slack > distance * std::sqrt(norm2[r])) ||
+    const bool keep = lo[r] == hi[r] || !(slack > distance * std::sqrt(norm2[r])) || rows_info[r].node == 0 ||
                       (warm != nullptr && warm->lambda[r] != 0.0 && std::abs(warm->lambda[r]) > 1e-8);
     if (keep) rows.push_back(r);
   }

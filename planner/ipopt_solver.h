@@ -44,7 +44,8 @@ struct SolverOptions {
   /// not know, or a value outside its range, fails the solve with a message
   /// naming both, before Ipopt runs.
   std::vector<std::pair<std::string, std::string>> ipopt;
-  /// Row screening: Ipopt sees the equality rows and the inequality rows
+  /// Row screening: Ipopt sees the equality rows, the rows at node 0 (whose
+  /// state is the previous segment's end) and the inequality rows
   /// within `screen_distance` of a bound at the start (distance measured to
   /// first order in the variables: slack / |gradient|); after each solve every
   /// row is checked at the solution, the violated ones are added and the
