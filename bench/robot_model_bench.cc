@@ -154,13 +154,13 @@ void BM_InverseDynamicsHessianTape(benchmark::State& state) {
   for (auto _ : state) {
     tape.Clear();
     ScopedTape<NodeFwd> scope(&tape);
-    JointVec<NodeRev> q, qd, qdd;
+    JointVec<NodeRevJet> q, qd, qdd;
     for (int i = 0; i < kNumJoints; ++i) {
-      q[i] = NodeRev::Input(NodeFwd::Variable(fx.q[i], i));
-      qd[i] = NodeRev::Input(NodeFwd::Variable(fx.qd[i], 6 + i));
-      qdd[i] = NodeRev::Input(NodeFwd::Variable(fx.qdd[i], 12 + i));
+      q[i] = NodeRevJet::Input(NodeFwd::Variable(fx.q[i], i));
+      qd[i] = NodeRevJet::Input(NodeFwd::Variable(fx.qd[i], 6 + i));
+      qdd[i] = NodeRevJet::Input(NodeFwd::Variable(fx.qdd[i], 12 + i));
     }
-    const JointVec<NodeRev> u = fx.robot.InverseDynamics<NodeRev>(q, qd, qdd);
+    const JointVec<NodeRevJet> u = fx.robot.InverseDynamics<NodeRevJet>(q, qd, qdd);
     adjoint.assign(tape.size(), NodeFwd(0.0));
     for (int i = 0; i < kNumJoints; ++i) adjoint[u[i].id] += NodeFwd(1.0 + i);
     tape.Reverse(&adjoint);
@@ -169,6 +169,33 @@ void BM_InverseDynamicsHessianTape(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseDynamicsHessianTape);
+
+// The same Hessian from the planner's tape of plain numbers: record, forward
+// tangents, reverse sweep.
+void BM_InverseDynamicsHessianTapeOfNumbers(benchmark::State& state) {
+  Fixture& fx = Get();
+  HessianTape<3 * kNumJoints> tape;
+  std::vector<double> tangent, adjoint, adjoint_tangent;
+  std::vector<char> touched;
+  for (auto _ : state) {
+    tape.Clear();
+    ScopedHessianTape<3 * kNumJoints> scope(&tape);
+    JointVec<NodeRev> q, qd, qdd;
+    for (int i = 0; i < kNumJoints; ++i) {
+      q[i] = NodeRev::Input(fx.q[i], i);
+      qd[i] = NodeRev::Input(fx.qd[i], 6 + i);
+      qdd[i] = NodeRev::Input(fx.qdd[i], 12 + i);
+    }
+    const JointVec<NodeRev> u = fx.robot.InverseDynamics<NodeRev>(q, qd, qdd);
+    tape.Forward(&tangent);
+    adjoint.assign(tape.size(), 0.0);
+    for (int i = 0; i < kNumJoints; ++i) adjoint[u[i].id] += 1.0 + i;
+    tape.Reverse(tangent, &adjoint, &adjoint_tangent, &touched);
+    benchmark::DoNotOptimize(adjoint_tangent[0]);
+    state.counters["tape_entries"] = tape.size();
+  }
+}
+BENCHMARK(BM_InverseDynamicsHessianTapeOfNumbers);
 
 }  // namespace
 }  // namespace spatula::planner

@@ -203,6 +203,7 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
   node_grads_.resize(n);
   node_values_.resize(n);
   tapes_.resize(n);
+  tangents_.resize(n);
   output_ids_.resize(n);
   input_ids_.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -211,14 +212,14 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
     std::vector<double>& values = node_values_[i];
     values.resize(count);
     if (with_derivatives) {
-      Tape<NodeFwd>& tape = tapes_[i];
+      HessianTape<kJetVars>& tape = tapes_[i];
       tape.Clear();
-      ScopedTape<NodeFwd> scope(&tape);
+      ScopedHessianTape<kJetVars> scope(&tape);
       NodeInput<NodeRev> in;
       for (int j = 0; j < kNumJoints; ++j) {
-        in.q[j] = NodeRev::Input(NodeFwd::Variable(x[q_index(i, j)], j));
-        in.qd[j] = NodeRev::Input(NodeFwd::Variable(x[qd_index(i, j)], kNumJoints + j));
-        in.qdd[j] = NodeRev::Input(NodeFwd::Variable(x[qdd_index(i, j)], 2 * kNumJoints + j));
+        in.q[j] = NodeRev::Input(x[q_index(i, j)], j);
+        in.qd[j] = NodeRev::Input(x[qd_index(i, j)], kNumJoints + j);
+        in.qdd[j] = NodeRev::Input(x[qdd_index(i, j)], 2 * kNumJoints + j);
         input_ids_[i][j] = in.q[j].id;
         input_ids_[i][kNumJoints + j] = in.qd[j].id;
         input_ids_[i][2 * kNumJoints + j] = in.qdd[j].id;
@@ -235,12 +236,20 @@ void SegmentNlp::EvaluateNodes(const double* x, bool with_derivatives) {
           offset += spec_.constraints[c]->rows();
         }
       }
+      // The Jacobian rows are the outputs' tangents.
+      std::vector<double>& tangent = tangents_[i];
+      tape.Forward(&tangent);
       node_grads_[i].resize(count);
       output_ids_[i].resize(count);
       for (int r = 0; r < count; ++r) {
-        values[r] = rows[r].v.v;
-        node_grads_[i][r] = rows[r].v.g;
-        output_ids_[i][r] = rows[r].id;
+        values[r] = rows[r].v;
+        const int id = rows[r].id;
+        output_ids_[i][r] = id;
+        if (id < 0) {
+          node_grads_[i][r].setZero();
+        } else {
+          node_grads_[i][r] = Eigen::Map<const NodeFwd::Grad>(tangent.data() + static_cast<size_t>(id) * kJetVars);
+        }
       }
     } else {
       NodeInput<double> in;
@@ -441,10 +450,9 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
     }
     SweepNodeTape(i, weights.data());
     // The two halves of a mixed partial agree to round-off; average them.
-    const std::array<int, kJetVars>& in = input_ids_[i];
     for (int a = 0; a < kJetVars; ++a) {
       for (int b = 0; b <= a; ++b) {
-        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] += 0.5 * (adjoint_[in[a]].g[b] + adjoint_[in[b]].g[a]);
+        values[node_hess_slot_[i][NodeJet::Packed(a, b)]] += 0.5 * (NodeHessianEntry(i, a, b) + NodeHessianEntry(i, b, a));
       }
     }
   }
@@ -487,26 +495,26 @@ void SegmentNlp::HessianValues(const double* x, double sigma, const double* lamb
 }
 
 void SegmentNlp::SweepNodeTape(int i, const double* weights) {
-  // Zeroed as raw bytes: a jet is 19 doubles (and alignment padding), all
-  // bits zero is 0.0, and assigning a zero jet element by element took 5 %
-  // of a plan.
-  std::vector<NodeFwd>& adjoint = adjoint_;
-  adjoint.resize(tapes_[i].size());
-  std::memset(static_cast<void*>(adjoint.data()), 0, adjoint.size() * sizeof(NodeFwd));
+  const HessianTape<kJetVars>& tape = tapes_[i];
+  adjoint_.assign(tape.size(), 0.0);
   for (int r = 0; r < static_cast<int>(output_ids_[i].size()); ++r) {
     const int id = output_ids_[i][r];
-    if (id >= 0 && weights[r] != 0) adjoint[id] += NodeFwd(weights[r]);
+    if (id >= 0) adjoint_[id] += weights[r];
   }
-  tapes_[i].Reverse(&adjoint);
+  tape.Reverse(tangents_[i], &adjoint_, &adjoint_tangent_, &touched_);
+}
+
+double SegmentNlp::NodeHessianEntry(int i, int a, int b) const {
+  const int id = input_ids_[i][a];
+  return touched_[id] ? adjoint_tangent_[static_cast<size_t>(id) * kJetVars + b] : 0.0;
 }
 
 void SegmentNlp::NodeHessian(int i, const double* weights, NodeHessianMatrix* hessian) {
   SPATULA_DEMAND(cached_derivatives_);
   SweepNodeTape(i, weights);
-  const std::array<int, kJetVars>& in = input_ids_[i];
   for (int a = 0; a < kJetVars; ++a) {
     for (int b = 0; b <= a; ++b) {
-      const double h = 0.5 * (adjoint_[in[a]].g[b] + adjoint_[in[b]].g[a]);
+      const double h = 0.5 * (NodeHessianEntry(i, a, b) + NodeHessianEntry(i, b, a));
       (*hessian)(a, b) = h;
       (*hessian)(b, a) = h;
     }

@@ -151,14 +151,17 @@ class SegmentNlp final : public SegmentTranscription {
 
  private:
   static constexpr int kNodeVars = 4 * kNumJoints;
-  // Sweeps node i's tape back from `weights` on its rows into adjoint_.
+  // Sweeps node i's tape back from `weights` on its rows into adjoint_ and
+  // adjoint_tangent_.
   void SweepNodeTape(int i, const double* weights);
+  // Hessian entry (a, b) of node i after SweepNodeTape(i, ...).
+  double NodeHessianEntry(int i, int a, int b) const;
 
   // The dynamics and node-constraint rows at every node for the point `x`:
   // values only (doubles, cheap: line-search trial points) or with exact
   // gradients. With derivatives each node's rows are recorded on its tape
-  // (NodeRev over NodeFwd): the forward values carry the Jacobian rows, and
-  // HessianValues only sweeps the tapes back with Ipopt's multipliers.
+  // (NodeRev, planner/hessian_tape.h): its forward tangents are the Jacobian
+  // rows, and HessianValues sweeps the tapes back with Ipopt's multipliers.
   // Recomputed only when x changes or derivatives are asked for.
   void EvaluateNodes(const double* x, bool with_derivatives);
   // Emits the Jacobian in one fixed order: structure when `values` is null.
@@ -188,8 +191,10 @@ class SegmentNlp final : public SegmentTranscription {
   // Per node: the 6 dynamics rows, then the node constraints' rows.
   std::vector<std::vector<double>> node_values_;
   std::vector<std::vector<NodeFwd::Grad>> node_grads_;  // d row / d (q, qd, qdd)
-  std::vector<Tape<NodeFwd>> tapes_;                    // per node
-  std::vector<NodeFwd> adjoint_;                        // scratch of HessianValues
+  std::vector<HessianTape<kJetVars>> tapes_;            // per node
+  std::vector<std::vector<double>> tangents_;           // per node: its tape's forward tangents
+  std::vector<double> adjoint_, adjoint_tangent_;       // scratch: one tape's reverse sweep
+  std::vector<char> touched_;                           // which rows of adjoint_tangent_ it set
   std::vector<std::vector<int>> output_ids_;            // per node and row: tape entry, -1 if constant
   std::vector<std::array<int, 3 * kNumJoints>> input_ids_;  // per node: tape entries of (q, qd, qdd)
 };

@@ -6,6 +6,7 @@
 
 #include "common/joints.h"
 #include "planner/jet1.h"
+#include "planner/hessian_tape.h"
 #include "planner/jet2.h"
 #include "planner/reverse_ad.h"
 
@@ -32,9 +33,13 @@ using NodeAutoDiff = AutoDiff<3 * kNumJoints>;
 
 /// First-order jet over one node's (q, qd, qdd): exact Jacobian rows.
 using NodeFwd = Jet1<3 * kNumJoints>;
-/// Taped scalar over NodeFwd: forward-over-reverse exact Hessians of
-/// lambda-weighted node functions (what Ipopt's eval_h needs).
-using NodeRev = Rev<NodeFwd>;
+/// Taped scalar over one node's (q, qd, qdd): exact Jacobian rows and
+/// forward-over-reverse exact Hessians of lambda-weighted node functions
+/// (what Ipopt's eval_jac_g and eval_h need), from a tape of plain numbers.
+using NodeRev = Taped<3 * kNumJoints>;
+/// The same forward-over-reverse with the jets carried through every
+/// operation (Rev over NodeFwd): the reference NodeRev is tested against.
+using NodeRevJet = Rev<NodeFwd>;
 /// Dense second-order jet over one node's (q, qd, qdd): the slow, simple
 /// reference the tape is tested against.
 using NodeJet = Jet2<3 * kNumJoints>;
@@ -46,6 +51,8 @@ template <int N>
 double ValueOf(const Jet1<N>& x) { return x.v; }
 template <typename V>
 double ValueOf(const Rev<V>& x) { return ValueOf(x.v); }
+template <int N>
+double ValueOf(const Taped<N>& x) { return x.v; }
 inline double ValueOf(double x) { return x; }
 template <typename D>
 double ValueOf(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }

@@ -63,6 +63,9 @@ spatula_test(planner_friction_cone_test
 spatula_test(planner_reverse_ad_test
   SOURCES planner/reverse_ad_test.cc
   LABELS unit LIBS spatula::planner)
+spatula_test(planner_hessian_tape_test
+  SOURCES planner/hessian_tape_test.cc
+  LABELS unit LIBS spatula::planner spatula::sim spatula::trials)
 spatula_test(planner_jet2_test
   SOURCES planner/jet2_test.cc
   LABELS unit LIBS spatula::planner)
