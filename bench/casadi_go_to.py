@@ -324,7 +324,16 @@ def make_solver(ca, x, f, g, ipopt, jit_flags):
         opts.update({"jit": True, "compiler": "shell", "jit_cleanup": True,
                      "jit_options": {"flags": jit_flags.split(), "compiler": "gcc", "verbose": False}})
     start = time.perf_counter()
-    solver = ca.nlpsol("go_to", "ipopt", {"x": x, "f": f, "g": g}, opts)
+    # The jit writes its C source and objects into the working directory
+    # (about 40 MB for this NLP, for the minutes gcc takes): compile in a
+    # temporary one, never in the caller's (a source tree, say).
+    cwd = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="spatula-casadi-jit-") as scratch:
+        os.chdir(scratch)
+        try:
+            solver = ca.nlpsol("go_to", "ipopt", {"x": x, "f": f, "g": g}, opts)
+        finally:
+            os.chdir(cwd)
     return solver, time.perf_counter() - start
 
 
