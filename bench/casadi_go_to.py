@@ -318,22 +318,22 @@ def ipopt_options(problem):
     return out
 
 
-def make_solver(ca, x, f, g, ipopt, jit_flags):
+def make_solver(ca, x, f, g, ipopt, jit_flags, scratch):
     opts = {"ipopt": ipopt, "print_time": False}
     if jit_flags is not None:
-        opts.update({"jit": True, "compiler": "shell", "jit_cleanup": True,
+        # Its files go in `scratch`, which the caller removes.
+        opts.update({"jit": True, "compiler": "shell", "jit_cleanup": False,
                      "jit_options": {"flags": jit_flags.split(), "compiler": "gcc", "verbose": False}})
     start = time.perf_counter()
     # The jit writes its C source and objects into the working directory
     # (about 40 MB for this NLP, for the minutes gcc takes): compile in a
     # temporary one, never in the caller's (a source tree, say).
     cwd = os.getcwd()
-    with tempfile.TemporaryDirectory(prefix="spatula-casadi-jit-") as scratch:
-        os.chdir(scratch)
-        try:
-            solver = ca.nlpsol("go_to", "ipopt", {"x": x, "f": f, "g": g}, opts)
-        finally:
-            os.chdir(cwd)
+    os.chdir(scratch)
+    try:
+        solver = ca.nlpsol("go_to", "ipopt", {"x": x, "f": f, "g": g}, opts)
+    finally:
+        os.chdir(cwd)
     return solver, time.perf_counter() - start
 
 
@@ -402,8 +402,10 @@ def main():
     if not args.no_jit:
         variants[f"CasADi jit {args.jit_flags}"] = args.jit_flags
     solvers, setup_s = {}, {}
+    # The jit's files, kept while its solver lives; removed at exit.
+    jit_dir = tempfile.TemporaryDirectory(prefix="spatula-casadi-jit-")
     for name, flags in variants.items():
-        solvers[name], setup_s[name] = make_solver(ca, x, f, g, ipopt, flags)
+        solvers[name], setup_s[name] = make_solver(ca, x, f, g, ipopt, flags, jit_dir.name)
     print(f"setup, not in the solve times: SX expressions {build_s:.2f} s; "
           + "; ".join(f"nlpsol {name} {s:.2f} s" for name, s in setup_s.items()))
 
