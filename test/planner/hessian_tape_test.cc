@@ -109,6 +109,30 @@ TEST(HessianTapeTest, ConstantsZerosAndOnesRecordNothing) {
   EXPECT_EQ(tape.size(), 2);
 }
 
+// Records the robot's torques, site position, orientation and acceleration
+// at x = (q, qd, qdd) on the active tape of scalar S; `in` gets the inputs'
+// entries.
+template <typename S, typename MakeInput>
+std::vector<S> RecordRobotRows(const RobotModel& robot, const double* x, MakeInput make_input, std::vector<int>* in) {
+  JointVec<S> q, qd, qdd;
+  for (int j = 0; j < kNumJoints; ++j) {
+    q[j] = make_input(x[j], j);
+    qd[j] = make_input(x[6 + j], 6 + j);
+    qdd[j] = make_input(x[12 + j], 12 + j);
+    (*in)[j] = q[j].id;
+    (*in)[6 + j] = qd[j].id;
+    (*in)[12 + j] = qdd[j].id;
+  }
+  SiteMotion<S> site;
+  const JointVec<S> tau = robot.InverseDynamicsAndSite<S>(q, qd, qdd, &site);
+  std::vector<S> out;
+  for (int j = 0; j < 6; ++j) out.push_back(tau[j]);
+  for (int k = 0; k < 3; ++k) out.push_back(site.p_WS[k]);
+  for (int k = 0; k < 9; ++k) out.push_back(site.R_WS(k % 3, k / 3));
+  for (int k = 0; k < 3; ++k) out.push_back(site.a_WS[k]);
+  return out;
+}
+
 // The robot's torques and site motion through both tapes: the tape of
 // numbers against the jets carried through every operation (Rev<Jet1>),
 // Jacobian rows and the Hessian of a weighted sum.
@@ -128,25 +152,12 @@ TEST(HessianTapeTest, RobotDynamicsAndSiteMatchTheJetTape) {
     for (int r = 0; r < 6 + 3 + 9 + 3; ++r) weights.push_back(u(rng));
     // Jet tape.
     Tape<NodeFwd> jet_tape;
-    std::vector<NodeRevJet> jet_out;
     std::vector<int> jet_in(kDirs);
+    std::vector<NodeRevJet> jet_out;
     {
       ScopedTape<NodeFwd> scope(&jet_tape);
-      JointVec<NodeRevJet> q, qd, qdd;
-      for (int j = 0; j < kNumJoints; ++j) {
-        q[j] = NodeRevJet::Input(NodeFwd::Variable(x[j], j));
-        qd[j] = NodeRevJet::Input(NodeFwd::Variable(x[6 + j], 6 + j));
-        qdd[j] = NodeRevJet::Input(NodeFwd::Variable(x[12 + j], 12 + j));
-        jet_in[j] = q[j].id;
-        jet_in[6 + j] = qd[j].id;
-        jet_in[12 + j] = qdd[j].id;
-      }
-      SiteMotion<NodeRevJet> site;
-      const JointVec<NodeRevJet> tau = robot->InverseDynamicsAndSite<NodeRevJet>(q, qd, qdd, &site);
-      for (int j = 0; j < 6; ++j) jet_out.push_back(tau[j]);
-      for (int k = 0; k < 3; ++k) jet_out.push_back(site.p_WS[k]);
-      for (int k = 0; k < 9; ++k) jet_out.push_back(site.R_WS(k % 3, k / 3));
-      for (int k = 0; k < 3; ++k) jet_out.push_back(site.a_WS[k]);
+      jet_out = RecordRobotRows<NodeRevJet>(
+          *robot, x, [](double v, int d) { return NodeRevJet::Input(NodeFwd::Variable(v, d)); }, &jet_in);
     }
     std::vector<NodeFwd> jet_adjoint(jet_tape.size(), NodeFwd(0.0));
     for (size_t r = 0; r < jet_out.size(); ++r) {
@@ -155,28 +166,14 @@ TEST(HessianTapeTest, RobotDynamicsAndSiteMatchTheJetTape) {
     jet_tape.Reverse(&jet_adjoint);
     // Tape of numbers.
     HessianTape<kDirs> tape;
-    std::vector<NodeRev> out;
     std::vector<int> in(kDirs);
+    std::vector<NodeRev> out;
     {
       ScopedHessianTape<kDirs> scope(&tape);
-      JointVec<NodeRev> q, qd, qdd;
-      for (int j = 0; j < kNumJoints; ++j) {
-        q[j] = NodeRev::Input(x[j], j);
-        qd[j] = NodeRev::Input(x[6 + j], 6 + j);
-        qdd[j] = NodeRev::Input(x[12 + j], 12 + j);
-        in[j] = q[j].id;
-        in[6 + j] = qd[j].id;
-        in[12 + j] = qdd[j].id;
-      }
-      SiteMotion<NodeRev> site;
-      const JointVec<NodeRev> tau = robot->InverseDynamicsAndSite<NodeRev>(q, qd, qdd, &site);
-      for (int j = 0; j < 6; ++j) out.push_back(tau[j]);
-      for (int k = 0; k < 3; ++k) out.push_back(site.p_WS[k]);
-      for (int k = 0; k < 9; ++k) out.push_back(site.R_WS(k % 3, k / 3));
-      for (int k = 0; k < 3; ++k) out.push_back(site.a_WS[k]);
+      out = RecordRobotRows<NodeRev>(*robot, x, [](double v, int d) { return NodeRev::Input(v, d); }, &in);
     }
     std::vector<double> tangent, adjoint, adjoint_tangent;
-  std::vector<char> touched;
+    std::vector<char> touched;
     tape.Forward(&tangent);
     adjoint.assign(tape.size(), 0.0);
     for (size_t r = 0; r < out.size(); ++r) {
