@@ -323,7 +323,8 @@ def make_solver(ca, x, f, g, ipopt, jit_flags, scratch):
     if jit_flags is not None:
         # Its files go in `scratch`, which the caller removes.
         opts.update({"jit": True, "compiler": "shell", "jit_cleanup": False,
-                     "jit_options": {"flags": jit_flags.split(), "compiler": "gcc", "verbose": False}})
+                     "jit_options": {"flags": jit_flags.split(), "compiler": "gcc", "verbose": False,
+                                     "cleanup": False}})
     start = time.perf_counter()
     # The jit writes its C source and objects into the working directory
     # (about 40 MB for this NLP, for the minutes gcc takes): compile in a
