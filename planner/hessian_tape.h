@@ -12,6 +12,46 @@
 
 namespace spatula::planner {
 
+/// Rows of kDirs doubles: out = sum c_i x_i, or out += it once `set`. The
+/// rows never overlap (a parent's row is never its child's), and saying so
+/// (__restrict) is what lets the compiler use packed arithmetic on them.
+template <int kDirs>
+struct TapeRows {
+  static void Set(double* __restrict out, double c, const double* __restrict x) {
+    SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] = c * x[d];
+  }
+  static void Set(double* __restrict out, double c, const double* __restrict x, double e,
+                  const double* __restrict y) {
+    SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] = c * x[d] + e * y[d];
+  }
+  static void Accumulate(double* __restrict out, char* set, double c, const double* __restrict x) {
+    if (*set) {
+      SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] += c * x[d];
+    } else {
+      Set(out, c, x);
+      *set = 1;
+    }
+  }
+  static void Accumulate(double* __restrict out, char* set, double c, const double* __restrict x, double e,
+                         const double* __restrict y) {
+    if (*set) {
+      SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] += c * x[d] + e * y[d];
+    } else {
+      Set(out, c, x, e, y);
+      *set = 1;
+    }
+  }
+  static void Accumulate(double* __restrict out, char* set, double c, const double* __restrict x, double e,
+                         const double* __restrict y, double f, const double* __restrict z) {
+    if (*set) {
+      SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] += c * x[d] + e * y[d] + f * z[d];
+    } else {
+      SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) out[d] = c * x[d] + e * y[d] + f * z[d];
+      *set = 1;
+    }
+  }
+};
+
 /// A tape of plain numbers for exact first and second derivatives of a
 /// function of kDirs inputs (one collocation node's q, qd, qdd).
 ///
@@ -71,12 +111,9 @@ class HessianTape {
       }
       const double* ta = t + static_cast<size_t>(e.a) * kDirs;
       if (e.b < 0) {
-        const double da = e.da;
-        SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) tk[d] = da * ta[d];
+        Row::Set(tk, e.da, ta);
       } else {
-        const double* tb = t + static_cast<size_t>(e.b) * kDirs;
-        const double da = e.da, db = e.db;
-        SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) tk[d] = da * ta[d] + db * tb[d];
+        Row::Set(tk, e.da, ta, e.db, t + static_cast<size_t>(e.b) * kDirs);
       }
     }
   }
@@ -99,15 +136,6 @@ class HessianTape {
     double* wt = adjoint_tangent->data();
     char* set = touched->data();
     const double* t = tangent.data();
-    const auto add = [set, wt](int parent, auto&& value) {
-      double* row = wt + static_cast<size_t>(parent) * kDirs;
-      if (set[parent]) {
-        SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) row[d] += value(d);
-      } else {
-        SPATULA_TAPE_LOOP for (int d = 0; d < kDirs; ++d) row[d] = value(d);
-        set[parent] = 1;
-      }
-    };
     for (int k = size() - 1; k >= 0; --k) {
       const Entry& e = entries_[k];
       if (e.a < 0) continue;
@@ -116,12 +144,14 @@ class HessianTape {
       if (!has_tangent && wk == 0.0) continue;  // nothing flows through k
       const double* wtk = wt + static_cast<size_t>(k) * kDirs;
       const double da = e.da, db = e.db;
+      double* row_a = wt + static_cast<size_t>(e.a) * kDirs;
+      double* row_b = e.b >= 0 ? wt + static_cast<size_t>(e.b) * kDirs : nullptr;
       w[e.a] += da * wk;
       if (e.b >= 0) w[e.b] += db * wk;
       if (e.second < 0 || wk == 0.0) {
         if (!has_tangent) continue;
-        add(e.a, [=](int d) { return da * wtk[d]; });
-        if (e.b >= 0) add(e.b, [=](int d) { return db * wtk[d]; });
+        Row::Accumulate(row_a, &set[e.a], da, wtk);
+        if (e.b >= 0) Row::Accumulate(row_b, &set[e.b], db, wtk);
         continue;
       }
       const double* s = second_.data() + e.second;
@@ -129,25 +159,37 @@ class HessianTape {
       const double waa = wk * s[0];
       if (e.b < 0) {
         if (has_tangent) {
-          add(e.a, [=](int d) { return da * wtk[d] + waa * ta[d]; });
+          Row::Accumulate(row_a, &set[e.a], da, wtk, waa, ta);
         } else {
-          add(e.a, [=](int d) { return waa * ta[d]; });
+          Row::Accumulate(row_a, &set[e.a], waa, ta);
         }
         continue;
       }
       const double* tb = t + static_cast<size_t>(e.b) * kDirs;
       const double wab = wk * s[1], wbb = wk * s[2];
+      if (s[0] == 0.0 && s[2] == 0.0) {  // a product a b: no second partials in a or b alone
+        if (has_tangent) {
+          Row::Accumulate(row_a, &set[e.a], da, wtk, wab, tb);
+          Row::Accumulate(row_b, &set[e.b], db, wtk, wab, ta);
+        } else {
+          Row::Accumulate(row_a, &set[e.a], wab, tb);
+          Row::Accumulate(row_b, &set[e.b], wab, ta);
+        }
+        continue;
+      }
       if (has_tangent) {
-        add(e.a, [=](int d) { return da * wtk[d] + waa * ta[d] + wab * tb[d]; });
-        add(e.b, [=](int d) { return db * wtk[d] + wab * ta[d] + wbb * tb[d]; });
+        Row::Accumulate(row_a, &set[e.a], da, wtk, waa, ta, wab, tb);
+        Row::Accumulate(row_b, &set[e.b], db, wtk, wab, ta, wbb, tb);
       } else {
-        add(e.a, [=](int d) { return waa * ta[d] + wab * tb[d]; });
-        add(e.b, [=](int d) { return wab * ta[d] + wbb * tb[d]; });
+        Row::Accumulate(row_a, &set[e.a], waa, ta, wab, tb);
+        Row::Accumulate(row_b, &set[e.b], wab, ta, wbb, tb);
       }
     }
   }
 
  private:
+  using Row = TapeRows<kDirs>;
+
   std::vector<Entry> entries_;
   std::vector<double> second_;
 };
