@@ -267,11 +267,17 @@ std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOp
   };
 }
 
+namespace {
+// How far a warm start's variables are moved off their bounds (Ipopt's
+// warm_start_bound_push and warm_start_bound_frac).
+constexpr double kWarmBoundPush = 1e-6;
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> WarmStartIpoptOptions() {
   return {
       {"warm_start_init_point", "yes"},
       {"mu_init", "1e-5"},
-      {"warm_start_bound_push", "1e-6"},
+      {"warm_start_bound_push", "1e-6"},  // kWarmBoundPush
       {"warm_start_bound_frac", "1e-6"},
       {"warm_start_slack_bound_push", "1e-6"},
       {"warm_start_slack_bound_frac", "1e-6"},
@@ -424,6 +430,49 @@ Multipliers Scatter(const Multipliers& sub, const std::vector<int>& rows, int nu
   return full;
 }
 
+// The margin Ipopt keeps x0 off its variable bounds, push and frac:
+// (warm_start_)bound_push and (warm_start_)bound_frac, ours unless
+// options.ipopt sets them (0 if it sets one to what is not a number).
+std::pair<double, double> BoundPush(const SolverOptions& options, bool warm) {
+  double push = warm ? kWarmBoundPush : 1e-2, frac = warm ? kWarmBoundPush : 1e-2;  // Ipopt's defaults, cold
+  const std::string prefix = warm ? "warm_start_" : "";
+  for (const auto& [name, value] : options.ipopt) {
+    if (name != prefix + "bound_push" && name != prefix + "bound_frac") continue;
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    const double set = end != value.c_str() && *end == '\0' && std::isfinite(v) ? v : 0.0;
+    (name == prefix + "bound_push" ? push : frac) = set;
+  }
+  return {push, frac};
+}
+
+// Moves x off its variable bounds (fixed variables aside) by Ipopt's margin,
+// min(push max(1, |bound|), frac (hi - lo)), from the bounds themselves
+// rather than from Ipopt's relaxed ones (1e-8 further out), so Ipopt's own
+// push leaves x where it is: it then starts where the row screening
+// evaluated, and the transcription's cached derivatives serve its first
+// iterate. Whether anything moved.
+bool PushOffBounds(SegmentTranscription* nlp, std::pair<double, double> push_frac, std::vector<double>* x) {
+  const auto [push, frac] = push_frac;
+  if (!(push > 0) || !(frac > 0) || push >= 0.5 || frac >= 0.5) return false;  // Ipopt's ranges: (0, 0.5]
+  const int n = nlp->num_vars();
+  std::vector<double> lo(n), hi(n);
+  nlp->VariableBounds(lo.data(), hi.data());
+  bool moved = false;
+  for (int k = 0; k < n; ++k) {
+    if (!(lo[k] < hi[k])) continue;
+    const double range = hi[k] - lo[k];
+    const double margin_lo = std::min(push * std::max(1.0, std::abs(lo[k])), frac * range);
+    const double margin_hi = std::min(push * std::max(1.0, std::abs(hi[k])), frac * range);
+    const double v = std::clamp((*x)[k], lo[k] + margin_lo, hi[k] - margin_hi);
+    if (v != (*x)[k]) {
+      (*x)[k] = v;
+      moved = true;
+    }
+  }
+  return moved;
+}
+
 }  // namespace
 
 SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess, const SolverOptions& options,
@@ -433,11 +482,12 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
   const int m = nlp->num_constraints();
   std::vector<double> x(nlp->num_vars());
   nlp->Pack(guess, x.data());
+  NodeTrajectory start = guess;
+  if (PushOffBounds(nlp, BoundPush(options, warm != nullptr), &x)) start = nlp->Unpack(x.data());
   std::vector<int> rows = ScreenRows(nlp, x.data(), options.screen_distance, warm);
   std::vector<double> g(m), lo(m), hi(m);
   nlp->ConstraintBounds(lo.data(), hi.data());
   constexpr int kMaxRounds = 6;
-  NodeTrajectory start = guess;
   Multipliers start_multipliers;
   if (warm != nullptr) start_multipliers = *warm;
   double time_s = 0;

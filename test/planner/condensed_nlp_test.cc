@@ -196,5 +196,72 @@ TEST_F(CondensedNlpTest, ScreenedSolveEndsWhereTheFullSolveDoes) {
   EXPECT_GE(rechecked, 2) << "no segment needed the re-check: the test would not see it fail";
 }
 
+// A transcription that notes where its Jacobian is asked for.
+class JacobianPoints final : public SegmentTranscription {
+ public:
+  explicit JacobianPoints(SegmentTranscription* nlp) : nlp_(nlp) {}
+  int num_vars() const override { return nlp_->num_vars(); }
+  int num_constraints() const override { return nlp_->num_constraints(); }
+  int jacobian_nonzeros() const override { return nlp_->jacobian_nonzeros(); }
+  int hessian_nonzeros() const override { return nlp_->hessian_nonzeros(); }
+  const SegmentSpec& spec() const override { return nlp_->spec(); }
+  const std::vector<RowInfo>& row_info() const override { return nlp_->row_info(); }
+  void VariableBounds(double* lo, double* hi) const override { nlp_->VariableBounds(lo, hi); }
+  void ConstraintBounds(double* lo, double* hi) const override { nlp_->ConstraintBounds(lo, hi); }
+  void JacobianStructure(int* rows, int* cols) const override { nlp_->JacobianStructure(rows, cols); }
+  void HessianStructure(int* rows, int* cols) const override { nlp_->HessianStructure(rows, cols); }
+  double Cost(const double* x) override { return nlp_->Cost(x); }
+  void CostGradient(const double* x, double* grad) override { nlp_->CostGradient(x, grad); }
+  void Constraints(const double* x, double* g) override { nlp_->Constraints(x, g); }
+  void JacobianValues(const double* x, double* values) override {
+    points.emplace_back(x, x + num_vars());
+    nlp_->JacobianValues(x, values);
+  }
+  void HessianValues(const double* x, double sigma, const double* lambda, double* values) override {
+    nlp_->HessianValues(x, sigma, lambda, values);
+  }
+  void Pack(const NodeTrajectory& traj, double* x) const override { nlp_->Pack(traj, x); }
+  NodeTrajectory Unpack(const double* x) override { return nlp_->Unpack(x); }
+  std::vector<std::pair<std::string, std::string>> IpoptOptions() const override { return nlp_->IpoptOptions(); }
+
+  std::vector<std::vector<double>> points;
+
+ private:
+  SegmentTranscription* nlp_;
+};
+
+// A screened solve moves its start off the variable bounds as Ipopt would,
+// before it screens: Ipopt's first iterate is then the point the screening
+// evaluated, to the bit, and the derivatives computed there serve it. From a
+// start with T on its lower bound, cold and warm (Ipopt's pushes differ:
+// 1e-2 and 1e-6).
+TEST_F(CondensedNlpTest, ScreenedSolveStartsWhereItScreened) {
+  for (SegmentProblem& p : AllProblems(/*moving_starts=*/false)) {
+    CondensedNlp nlp(kitchen_.world.robot, p.spec);
+    SolverOptions screened;
+    screened.screen_rows = true;
+    const SolveResult solved = SolveSegment(&nlp, p.guess, screened);
+    ASSERT_TRUE(solved.success) << p.spec.name << ": " << solved.message;
+    for (const bool warm : {false, true}) {
+      const std::string what = p.spec.name + (warm ? " warm" : " cold");
+      std::vector<double> x(nlp.num_vars());
+      nlp.Pack(warm ? solved.trajectory : p.guess, x.data());
+      x[CondensedNlp::T_index()] = p.spec.t_min_s;
+      const NodeTrajectory start = nlp.Unpack(x.data());
+      // Its first iterates are what counts here, not where they lead from
+      // a start this contrived.
+      SolverOptions first_steps = screened;
+      first_steps.max_iterations = 2;
+      JacobianPoints points(&nlp);
+      SolveSegment(&points, start, first_steps, warm ? &solved.multipliers : nullptr);
+      ASSERT_GE(points.points.size(), 2u) << what;
+      const double T_screened = points.points[0][CondensedNlp::T_index()];
+      EXPECT_GT(T_screened, p.spec.t_min_s) << what << ": the start was not moved off its bound";
+      EXPECT_LT(T_screened, p.spec.t_min_s + (warm ? 1e-5 : 2e-2) * std::max(1.0, p.spec.t_min_s)) << what;
+      EXPECT_EQ(points.points[1], points.points[0]) << what << ": Ipopt started elsewhere than the screening";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace spatula::planner
