@@ -267,17 +267,11 @@ std::vector<std::pair<std::string, std::string>> BaseIpoptOptions(const SolverOp
   };
 }
 
-namespace {
-// How far a warm start's variables are moved off their bounds (Ipopt's
-// warm_start_bound_push and warm_start_bound_frac).
-constexpr double kWarmBoundPush = 1e-6;
-}  // namespace
-
 std::vector<std::pair<std::string, std::string>> WarmStartIpoptOptions() {
   return {
       {"warm_start_init_point", "yes"},
       {"mu_init", "1e-5"},
-      {"warm_start_bound_push", "1e-6"},  // kWarmBoundPush
+      {"warm_start_bound_push", "1e-6"},
       {"warm_start_bound_frac", "1e-6"},
       {"warm_start_slack_bound_push", "1e-6"},
       {"warm_start_slack_bound_frac", "1e-6"},
@@ -431,17 +425,23 @@ Multipliers Scatter(const Multipliers& sub, const std::vector<int>& rows, int nu
 }
 
 // The margin Ipopt keeps x0 off its variable bounds, push and frac:
-// (warm_start_)bound_push and (warm_start_)bound_frac, ours unless
-// options.ipopt sets them (0 if it sets one to what is not a number).
-std::pair<double, double> BoundPush(const SolverOptions& options, bool warm) {
-  double push = warm ? kWarmBoundPush : 1e-2, frac = warm ? kWarmBoundPush : 1e-2;  // Ipopt's defaults, cold
+// (warm_start_)bound_push and (warm_start_)bound_frac as SolveOnce sets them,
+// Ipopt's defaults overridden by our options, the transcription's, the warm
+// start's and options.ipopt, in that order (0 where one is not a number).
+std::pair<double, double> BoundPush(SegmentTranscription* nlp, const SolverOptions& options, bool warm) {
+  double push = warm ? 1e-3 : 1e-2, frac = push;  // Ipopt's defaults
   const std::string prefix = warm ? "warm_start_" : "";
-  for (const auto& [name, value] : options.ipopt) {
-    if (name != prefix + "bound_push" && name != prefix + "bound_frac") continue;
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    const double set = end != value.c_str() && *end == '\0' && std::isfinite(v) ? v : 0.0;
-    (name == prefix + "bound_push" ? push : frac) = set;
+  using Options = std::vector<std::pair<std::string, std::string>>;
+  const Options base = BaseIpoptOptions(options), own = nlp->IpoptOptions();
+  const Options warm_options = warm ? WarmStartIpoptOptions() : Options{};
+  for (const auto* layer : {&base, &own, &warm_options, &options.ipopt}) {
+    for (const auto& [name, value] : *layer) {
+      if (name != prefix + "bound_push" && name != prefix + "bound_frac") continue;
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      const double set = end != value.c_str() && *end == '\0' && std::isfinite(v) ? v : 0.0;
+      (name == prefix + "bound_push" ? push : frac) = set;
+    }
   }
   return {push, frac};
 }
@@ -483,7 +483,7 @@ SolveResult SolveSegment(SegmentTranscription* nlp, const NodeTrajectory& guess,
   std::vector<double> x(nlp->num_vars());
   nlp->Pack(guess, x.data());
   NodeTrajectory start = guess;
-  if (PushOffBounds(nlp, BoundPush(options, warm != nullptr), &x)) start = nlp->Unpack(x.data());
+  if (PushOffBounds(nlp, BoundPush(nlp, options, warm != nullptr), &x)) start = nlp->Unpack(x.data());
   std::vector<int> rows = ScreenRows(nlp, x.data(), options.screen_distance, warm);
   std::vector<double> g(m), lo(m), hi(m);
   nlp->ConstraintBounds(lo.data(), hi.data());
