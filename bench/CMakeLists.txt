@@ -1,5 +1,17 @@
-find_package(benchmark REQUIRED)
+# The planning benchmark behind `spatula bench` (bench/planning_bench.h):
+# planner and common only.
+add_library(spatula_bench planning_bench.cc)
+spatula_library(spatula_bench bench EXPORT_NAME bench HEADERS planning_bench.h)
+target_link_libraries(spatula_bench PUBLIC spatula::planner PRIVATE nlohmann_json::nlohmann_json)
+
 # Micro-benchmarks of the planner's inner loops (Google Benchmark). Figures,
 # never pass/fail: run ./build/release/bench/spatula_micro_bench.
-add_executable(spatula_micro_bench robot_model_bench.cc)
-target_link_libraries(spatula_micro_bench PRIVATE spatula::planner spatula::sim benchmark::benchmark_main)
+if(SPATULA_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(spatula_micro_bench robot_model_bench.cc)
+    target_link_libraries(spatula_micro_bench PRIVATE spatula::planner spatula::sim benchmark::benchmark_main)
+  else()
+    message(STATUS "Google Benchmark not found: no spatula_micro_bench (SPATULA_BUILD_BENCH)")
+  endif()
+endif()

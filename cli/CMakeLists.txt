@@ -11,7 +11,9 @@ add_executable(spatula
   trial_command.cc
   run_command.cc
   service_command.cc
+  figures_command.cc
 )
-target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+spatula_header_root(spatula PRIVATE cli)
+target_link_libraries(spatula PRIVATE spatula::bench spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 # Put the tool at the top of the build tree: build/<preset>/spatula.
 set_target_properties(spatula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,10 +7,10 @@ add_library(spatula_common STATIC
   subprocess.cc
   quantities.cc
   stats.cc
+  proportion.cc
   utf8.cc
 )
-add_library(spatula::common ALIAS spatula_common)
-target_include_directories(spatula_common PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_common common EXPORT_NAME common)
 target_link_libraries(spatula_common PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 # The source tree, as the last place to look for data files; only
 # resources.cc is compiled with it.

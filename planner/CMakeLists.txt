@@ -26,8 +26,7 @@ add_library(spatula_planner
   motion_metrics.cc
   blas_threads.cc
 )
-add_library(spatula::planner ALIAS spatula_planner)
-target_include_directories(spatula_planner PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_planner planner EXPORT_NAME planner)
 # mujoco appears in robot_model.h (built from an mjModel), Eigen everywhere.
 target_link_libraries(spatula_planner PUBLIC Eigen3::Eigen mujoco::mujoco spatula::common)
 
@@ -36,7 +35,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
 # libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in.
 pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
 target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
-target_link_libraries(spatula_planner PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# trajectory_json.h reads and writes nlohmann::json.
+target_link_libraries(spatula_planner PUBLIC nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 
 # The dense KKT solver needs Ipopt's AugSystemSolver interface, whose headers
 # Debian does not install: third_party/ipopt-3.11.9 has them from that

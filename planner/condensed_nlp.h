@@ -61,20 +61,13 @@ class CondensedNlp final : public SegmentTranscription {
 
   void Pack(const NodeTrajectory& traj, double* x) const override;
   NodeTrajectory Unpack(const double* x) override;
-  /// No NLP scaling. Ipopt's gradient-based scaling divides the cost and
-  /// each row by its largest gradient entry at the start; here every torque
-  /// and node row depends on all 31 variables with gradients of 1e2..1e5,
-  /// and the scaled problem took twice the iterations (the flip at a Table I
-  /// location: 64 scaled, 33 unscaled; the whole pickup-and-flip 0.51 s
-  /// against 0.27 s).
-  /// Also kappa_d 0: no linear damping of the variables and slacks bounded
-  /// on one side (Ipopt's default 1e-5). The condensed flip's iteration tail
-  /// was its weak point, and this cut it on two draws of 60 locations, cold
-  /// (seeds 5 and 9: p95 98 -> 89 and 96 -> 84 iterations, max 201 -> 119
-  /// and 139 -> 119), the median unchanged (42 -> 40, 39 -> 40); the other
-  /// segments' iterations did not change. Set on the flip alone it gave p95
-  /// 101 and 78, max 137 and 137: the flip's tail moves with round-off in
-  /// its start, which the other segments' damping changes.
+  /// No NLP scaling: Ipopt's gradient-based scaling divides each row by its
+  /// largest gradient entry at the start, and here every torque and node
+  /// row depends on all 31 variables with gradients of 1e2..1e5, so scaling
+  /// distorts the problem (it doubled the iterations). Also kappa_d 0: no
+  /// linear damping of the variables and slacks bounded on one side
+  /// (Ipopt's default 1e-5), which shortens the condensed flip's tail of
+  /// slow solves and leaves the other segments alone.
   std::vector<std::pair<std::string, std::string>> IpoptOptions() const override;
 
   /// alpha_2..alpha_6 of every joint, and T.

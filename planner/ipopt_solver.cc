@@ -384,8 +384,8 @@ SolveResult SolveOnce(SegmentTranscription* nlp, const NodeTrajectory& guess, co
 // violated rows have none). Node 0's position and velocity are the previous
 // segment's end, so its rows depend on the start acceleration alone, which a
 // solve moves far from an IK guess: screened by distance, the flip's cone at
-// node 0 was left out in 7 of 50 flips, ended 5-13 m/s^2 outside its bound,
-// and the re-check's second solve from there took 40 iterations.
+// node 0 could be left out, end outside its bound, and cost the re-check a
+// second solve of tens of iterations.
 std::vector<int> ScreenRows(SegmentTranscription* nlp, const double* x, double distance,
                             const Multipliers* warm) {
   const int m = nlp->num_constraints();

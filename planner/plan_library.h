@@ -54,9 +54,8 @@ struct PlanLibrary {
   /// Why a blend: the optimum moves smoothly with the patty, so the blend is
   /// off by second order in the grid step where the nearest plan is off by
   /// first order. Why the nearest corner's multipliers: a blend of them makes
-  /// every row active at any corner partly active, and the flip took longer
-  /// from it (bench, 60 locations: flip median 7.5 iterations and max 89
-  /// from blended multipliers, 4 and 51 from the nearest corner's).
+  /// every row active at any corner partly active, and the flip takes
+  /// more iterations from it.
   PlanSeeds SeedsFor(const Eigen::Vector3d& p_b_W, double max_distance_m, int* corners = nullptr) const;
 };
 

@@ -10,9 +10,9 @@ add_library(spatula_scenarios
   service_run.cc
   service_report.cc
   service_timeline.cc
+  figures.cc
 )
-add_library(spatula::scenarios ALIAS spatula_scenarios)
-target_include_directories(spatula_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_scenarios scenarios EXPORT_NAME scenarios)
 target_link_libraries(spatula_scenarios
   PUBLIC spatula::trials nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)

@@ -11,8 +11,7 @@ add_library(spatula_sim
   track_and_judge.cc
   service_kitchen.cc
 )
-add_library(spatula::sim ALIAS spatula_sim)
-target_include_directories(spatula_sim PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_sim sim EXPORT_NAME sim)
 target_link_libraries(spatula_sim PUBLIC mujoco::mujoco spatula::common)
 # Off-screen rendering: link EGL and GL ourselves (libmujoco looks GL up at
 # run time, in the process). The renderer fills vision's camera and image

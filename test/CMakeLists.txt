@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(spatula_test_support INTERFACE)
-target_include_directories(spatula_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+# The suites' own helpers ("test/support/...", "test/test_models.h").
+spatula_header_root(spatula_test_support INTERFACE test)
 target_link_libraries(spatula_test_support INTERFACE GTest::gtest GTest::gtest_main GTest::gmock)
 
 # Sanitizer builds: LeakSanitizer and Mesa. Mesa unloads its DRI driver at
@@ -44,6 +45,9 @@ endfunction()
 
 spatula_test(common_stats_test
   SOURCES common/stats_test.cc
+  LABELS unit LIBS spatula::common)
+spatula_test(common_proportion_test
+  SOURCES common/proportion_test.cc
   LABELS unit LIBS spatula::common)
 spatula_test(common_quantities_test
   SOURCES common/quantities_test.cc
@@ -321,6 +325,9 @@ spatula_test(scenarios_scenario_fuzz_test
 spatula_test(scenarios_service_runner_test
   SOURCES scenarios/service_runner_test.cc
   LABELS unit LIBS spatula::scenarios opencv_core opencv_imgcodecs)
+spatula_test(scenarios_figures_test
+  SOURCES scenarios/figures_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_runner_test
   SOURCES scenarios/runner_test.cc
   LABELS "integration;scenarios" LIBS spatula::scenarios)
@@ -429,3 +436,17 @@ if(SPATULA_SANITIZED)
   set_tests_properties(cli.render_writes_png cli.detect_finds_the_burger cli.trial_plans_from_the_camera
                        cli.trial_saves_boundary_frames PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# The layering is the build's: forbidden includes fail to compile.
+include(${CMAKE_CURRENT_SOURCE_DIR}/layers/layers.cmake)
+
+# The installed package: an outside project (test/package/) finds it with
+# find_package(spatula), links spatula::planner and plans one go_to.
+add_test(NAME package.find_package_plans_a_go_to
+  COMMAND bash -c "set -e; rm -rf \"$1\" && ${CMAKE_COMMAND} --install \"$0\" --prefix \"$1/prefix\" >/dev/null && \
+    ${CMAKE_COMMAND} -S \"$2\" -B \"$1/build\" -G Ninja -DCMAKE_PREFIX_PATH=\"$1/prefix\" -DCMAKE_BUILD_TYPE=Release >/dev/null && \
+    ${CMAKE_COMMAND} --build \"$1/build\" && \
+    \"$1/build/plan_go_to\" \"$1/prefix/share/spatula/sim/models/kitchen.xml\""
+  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package ${CMAKE_CURRENT_SOURCE_DIR}/package)
+set_tests_properties(package.find_package_plans_a_go_to PROPERTIES
+  LABELS integration TIMEOUT 900)

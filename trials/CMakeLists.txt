@@ -19,9 +19,9 @@ add_library(spatula_trials
   service.cc
   service_scheduler.cc
 )
-add_library(spatula::trials ALIAS spatula_trials)
-target_include_directories(spatula_trials PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_trials trials EXPORT_NAME trials)
 target_link_libraries(spatula_trials
   PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
-  PRIVATE spatula::vision fmt::fmt)
-target_link_libraries(spatula_trials PUBLIC spatula::vision_types)
+  PRIVATE fmt::fmt)
+# camera_locator.h hands the detector's options and results through.
+target_link_libraries(spatula_trials PUBLIC spatula::vision spatula::vision_types)

@@ -4,8 +4,7 @@ add_library(spatula_vision_types
   camera_model.cc
   sensor_noise.cc
 )
-add_library(spatula::vision_types ALIAS spatula_vision_types)
-target_include_directories(spatula_vision_types PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_vision_types vision EXPORT_NAME vision_types HEADERS camera_model.h image.h sensor_noise.h)
 target_link_libraries(spatula_vision_types PUBLIC Eigen3::Eigen spatula::common)
 
 # Burger detection from an image and a camera model (OpenCV; no MuJoCo).
@@ -13,8 +12,7 @@ add_library(spatula_vision
   burger_detector.cc
   overlay.cc
 )
-add_library(spatula::vision ALIAS spatula_vision)
-target_include_directories(spatula_vision PUBLIC ${PROJECT_SOURCE_DIR})
+spatula_library(spatula_vision vision EXPORT_NAME vision HEADERS burger_detector.h overlay.h)
 target_link_libraries(spatula_vision
   PUBLIC spatula::vision_types Eigen3::Eigen
   PRIVATE opencv_core opencv_imgproc)

@@ -21,9 +21,9 @@ SegmentProblem MakeFlipProblem(const PlannerWorld& world, const PlannerOptions& 
   spec.end_at_rest = true;
   const int contact_last =
       static_cast<int>(std::floor(options.flip_contact_fraction * (spec.num_nodes - 1) + 1e-9));
-  // The cone holds where the burger rides, not at the blade centre: 4.5 cm
-  // out, the roll's centripetal and angular accelerations add up to 1.4-2.8
-  // m/s^2 over Table I.
+  // The cone holds where the burger rides, not at the blade centre: a few
+  // centimetres out, the roll's centripetal and angular accelerations add
+  // metres per second squared.
   const Eigen::Vector3d p_SB =
       options.flip_burger_on_blade_S +
       Eigen::Vector3d(0, 0, 0.5 * world.blade_thickness_m + 0.5 * burger.thickness_m);

@@ -78,8 +78,8 @@ SegmentProblem MakeGoToProblem(const PlannerWorld& world, const PlannerOptions& 
                                                world.blade_width_m));
   // And along the way: the blade centre stays in the box its start and the
   // scoop-ready pose span, grown by kCorridorM (kCorridorUpM upward, room to
-  // clear the grill's edges). Without it the blade swung back 11 cm toward
-  // the robot's base before going out (issue review of the Table I plans).
+  // clear the grill's edges). Without it the blade swung back toward the
+  // robot's base, where gravity's lever arm is short, before going out.
   internal::AddSiteCorridor(world, "go_to corridor (Constraint 1)", start.q, goal.p_WS, kCorridorM, kCorridorUpM,
                             &spec);
   // Down along the approach line (PlannerOptions::approach_line_band_m): in
