@@ -12,7 +12,8 @@ namespace spatula::trials {
 
 /// Renders the `side` and overhead cameras to DIR/NN_after_SEGMENT_CAMERA.png
 /// each time Save is called (an empty DIR saves nothing); the first failure
-/// (no EGL, an unwritable folder) is kept in error() and stops saving.
+/// (no EGL, an unwritable folder) is kept in error() and stops saving. It
+/// renders from a copy of `d`: saving frames never changes the simulation.
 class FrameSaver {
  public:
   explicit FrameSaver(std::string dir);
