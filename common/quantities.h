@@ -48,6 +48,20 @@ inline constexpr Quantity kGrillHeightSpreadM{"grill_height_spread_m", "m", 0.0,
 static_assert(kLocationHeightOffsetM.hi + kGrillHeightSpreadM.hi <= kGrillHeightOffsetM.hi &&
                   kLocationHeightOffsetM.lo - kGrillHeightSpreadM.hi >= kGrillHeightOffsetM.lo,
               "a location's height offset plus the drawn spread must be a valid grill height offset");
+// A realism profile's distributions (trials/realism.h): how far a cell is
+// from the ideal world, each a sigma, a spread or a [lo, hi] scale.
+inline constexpr Quantity kCameraPositionSigmaM{"camera_position_sigma_m", "m", 0.0, 0.01};
+inline constexpr Quantity kCameraRotationSigmaRad{"camera_rotation_sigma_rad", "rad", 0.0, 0.01};
+inline constexpr Quantity kPixelNoiseGrey{"pixel_noise_grey", "grey levels", 0.0, 20.0};
+inline constexpr Quantity kExposureVariation{"exposure_variation", "", 0.0, 0.5};
+inline constexpr Quantity kEncoderNoiseRad{"encoder_noise_rad", "rad", 0.0, 0.001};
+inline constexpr Quantity kEncoderResolutionRad{"encoder_resolution_rad", "rad", 0.0, 0.001};
+inline constexpr Quantity kLinkMassVariation{"link_mass_variation", "", 0.0, 0.3};
+/// Each link's centre of mass drawn uniformly in +- this per axis.
+inline constexpr Quantity kLinkComSpreadM{"link_com_offset_m", "m", 0.0, 0.02};
+inline constexpr Quantity kJointFrictionScale{"joint_friction_scale", "", 0.0, 3.0};
+/// The servo loop's delay, 1 ms steps.
+inline constexpr Quantity kControlDelaySteps{"control_delay_steps", "", 0, 10};
 /// Placement: a trial's burger lies uniformly within this radius of its location.
 inline constexpr Quantity kPlacementRadiusM{"placement_radius_m", "m", 0.0, 0.05};
 

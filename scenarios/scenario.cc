@@ -291,7 +291,7 @@ trials::RealismProfile ParseRealism(const YAML::Node& r) {
   for (const trials::RealismSetting& k : trials::RealismSettings()) {
     const YAML::Node v = r[k.key];
     if (!v) continue;
-    const Quantity q{k.key, k.unit, k.min, k.max};
+    const Quantity& q = *k.quantity;
     const std::string field = std::string("realism.") + k.key;
     if (k.hi == nullptr) {
       p.*k.lo = Number(v, field, q);
@@ -302,7 +302,7 @@ trials::RealismProfile ParseRealism(const YAML::Node& r) {
     }
   }
   if (const YAML::Node v = r["control_delay_steps"]) {
-    const Quantity q{"control_delay_steps", "", 0, static_cast<double>(trials::kMaxControlDelaySteps)};
+    const Quantity& q = kControlDelaySteps;
     if (v.IsSequence() && v.size() == 2) {
       p.control_delay_min_steps = static_cast<int>(Integer(v[0], "realism.control_delay_steps[0]", q));
       p.control_delay_max_steps = static_cast<int>(Integer(v[1], "realism.control_delay_steps[1]", q));

@@ -26,16 +26,24 @@ nlohmann::json Array(const Array6& v) {
 const std::vector<RealismSetting>& RealismSettings() {
   using P = RealismProfile;
   static const std::vector<RealismSetting> kSettings = {
-      {"camera_position_sigma_m", &P::camera_position_sigma_m, nullptr, 0, 0.01, "m"},
-      {"camera_rotation_sigma_rad", &P::camera_rotation_sigma_rad, nullptr, 0, 0.01, "rad"},
-      {"pixel_noise_grey", &P::pixel_noise_grey, nullptr, 0, 20, "grey levels"},
-      {"exposure_variation", &P::exposure_variation, nullptr, 0, 0.5, ""},
-      {"encoder_noise_rad", &P::encoder_noise_rad, nullptr, 0, 0.001, "rad"},
-      {"encoder_resolution_rad", &P::encoder_resolution_rad, nullptr, 0, 0.001, "rad"},
-      {"link_mass_variation", &P::link_mass_variation, nullptr, 0, 0.3, ""},
-      {"link_com_offset_m", &P::link_com_offset_m, nullptr, 0, 0.02, "m"},
-      {"joint_friction_scale", &P::joint_friction_scale_lo, &P::joint_friction_scale_hi, 0, 3, ""},
-      {"burger_thickness_m", &P::burger_thickness_lo_m, &P::burger_thickness_hi_m, 0.005, 0.03, "m"},
+      {"camera_position_sigma_m", &P::camera_position_sigma_m, nullptr, &kCameraPositionSigmaM,
+       "the overhead camera's position calibration error, one sigma per axis"},
+      {"camera_rotation_sigma_rad", &P::camera_rotation_sigma_rad, nullptr, &kCameraRotationSigmaRad,
+       "its rotation calibration error, one sigma per axis"},
+      {"pixel_noise_grey", &P::pixel_noise_grey, nullptr, &kPixelNoiseGrey, "the camera's read noise, one sigma (of 255)"},
+      {"exposure_variation", &P::exposure_variation, nullptr, &kExposureVariation,
+       "the camera's gain, uniform in 1 +- this"},
+      {"encoder_noise_rad", &P::encoder_noise_rad, nullptr, &kEncoderNoiseRad, "joint encoder noise, one sigma"},
+      {"encoder_resolution_rad", &P::encoder_resolution_rad, nullptr, &kEncoderResolutionRad,
+       "joint encoder resolution (0: exact)"},
+      {"link_mass_variation", &P::link_mass_variation, nullptr, &kLinkMassVariation,
+       "each link's mass, uniform in 1 +- this times the MJCF's"},
+      {"link_com_offset_m", &P::link_com_offset_m, nullptr, &kLinkComSpreadM,
+       "each link's centre of mass, uniform in +- this per axis"},
+      {"joint_friction_scale", &P::joint_friction_scale_lo, &P::joint_friction_scale_hi, &kJointFrictionScale,
+       "each joint's friction, uniform in [lo, hi] times the profile's nominal values"},
+      {"burger_thickness_m", &P::burger_thickness_lo_m, &P::burger_thickness_hi_m, &kBurgerThicknessM,
+       "the patty's thickness, uniform in [lo, hi] (ideal: the model's)"},
   };
   return kSettings;
 }
@@ -49,13 +57,13 @@ bool RealismProfile::IsValid(std::string* error) const {
   };
   for (const RealismSetting& k : RealismSettings()) {
     if (k.hi == nullptr) {
-      in(this->*k.lo, k.min, k.max, k.key);
+      in(this->*k.lo, k.quantity->lo, k.quantity->hi, k.key);
       continue;
     }
     // burger_thickness_m (0, 0): the model's.
     if (std::string(k.key) == "burger_thickness_m" && this->*k.lo == 0 && this->*k.hi == 0) continue;
-    in(this->*k.lo, k.min, k.max, std::string(k.key) + "[0]");
-    in(this->*k.hi, this->*k.lo, k.max, std::string(k.key) + "[1]");
+    in(this->*k.lo, k.quantity->lo, k.quantity->hi, std::string(k.key) + "[0]");
+    in(this->*k.hi, this->*k.lo, k.quantity->hi, std::string(k.key) + "[1]");
   }
   in(control_delay_min_steps, 0, kMaxControlDelaySteps, "control_delay_steps[0]");
   in(control_delay_max_steps, control_delay_min_steps, kMaxControlDelaySteps, "control_delay_steps[1]");

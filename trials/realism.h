@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/joints.h"
+#include "common/quantities.h"
 #include "sim/perturbation.h"
 #include "sim/tracker.h"
 #include "vision/sensor_noise.h"
@@ -53,12 +54,12 @@ struct RealismSetting {
   const char* key;
   double RealismProfile::*lo;
   double RealismProfile::*hi;  ///< nullptr: one number; else a range [lo, hi]
-  double min, max;             ///< allowed values
-  const char* unit;            ///< SI unit ("" for a plain number)
+  const Quantity* quantity;    ///< allowed values and unit (common/quantities.h)
+  const char* doc;             ///< one line, for the scenario reference
 };
 const std::vector<RealismSetting>& RealismSettings();
 /// The allowed control delay, 1 ms steps.
-inline constexpr int kMaxControlDelaySteps = 10;
+inline constexpr int kMaxControlDelaySteps = static_cast<int>(kControlDelaySteps.hi);
 
 /// The perfect world: exact sensing, no delay, the arm and camera as drawn.
 RealismProfile IdealProfile();
