@@ -2,6 +2,9 @@
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
+  scenario_values.cc
+  scenario_schema.cc
+  scenario_fields.cc
   runner.cc
   run_pool.cc
   process_pool.cc

@@ -56,6 +56,7 @@ struct PlannerSetting {
   std::optional<double> PlannerSpec::*spec;
   double planner::PlannerOptions::*options;
   const Quantity* quantity;
+  const char* doc;  ///< one line, for the scenario reference
 };
 /// Every `planner:` key; parsing, the fingerprint, the reports and the runner
 /// all go through this list.

@@ -315,6 +315,9 @@ spatula_test(scenarios_process_pool_test
 spatula_test(scenarios_report_test
   SOURCES scenarios/report_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_scenario_schema_test
+  SOURCES scenarios/scenario_schema_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_scenario_fuzz_test
   SOURCES scenarios/scenario_fuzz_test.cc
   LABELS unit LIBS spatula::scenarios)
