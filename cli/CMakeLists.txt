@@ -11,6 +11,7 @@ add_executable(spatula
   trial_command.cc
   run_command.cc
   service_command.cc
+  scenario_fields_command.cc
 )
 target_link_libraries(spatula PRIVATE spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 # Put the tool at the top of the build tree: build/<preset>/spatula.

@@ -39,6 +39,8 @@ void AddTrialCommand(CLI::App* app, int* exit_code);
 void AddRunCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
 void AddServiceCommand(CLI::App* app, int* exit_code);
+/// `spatula scenario-fields`: the scenario fields' reference (cli/scenario_fields_command.cc).
+void AddScenarioFieldsCommand(CLI::App* app, int* exit_code);
 
 /// The kitchen at `path` as the planner sees it: the model, the planner's
 /// world and the patty. False with `*error` on a bad model.

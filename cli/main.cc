@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddTrialCommand(&app, &exit_code);
   spatula::cli::AddRunCommand(&app, &exit_code);
   spatula::cli::AddServiceCommand(&app, &exit_code);
+  spatula::cli::AddScenarioFieldsCommand(&app, &exit_code);
   // The subcommands run inside parse(). Whatever they did not expect is a
   // message and exit 1, never an abort that leaves a half-written folder
   // without a word.

@@ -5,6 +5,7 @@ add_library(spatula_scenarios
   scenario_values.cc
   scenario_schema.cc
   scenario_fields.cc
+  scenario_reference.cc
   runner.cc
   run_pool.cc
   process_pool.cc

@@ -1,6 +1,7 @@
 // The scenario file's schema: one table of every field, which the parser,
-// the unknown-key check, the scenario's JSON (its fingerprint) and field
-// setting by path (for sweeps) all go through.
+// the unknown-key check, the scenario's JSON (its fingerprint), the
+// reference (`spatula scenario-fields`, scenarios/FIELDS.md) and field
+// setting by path (a sweep's --vary) all go through.
 #pragma once
 
 #include <array>
@@ -129,5 +130,9 @@ bool SetScenarioField(Scenario* scenario, const std::string& path, const YAML::N
 /// The same with the value as YAML text ("0.4", "[0.3, 0.5]", "paper").
 bool SetScenarioFieldFromText(Scenario* scenario, const std::string& path, const std::string& value,
                               std::string* error);
+
+/// The reference of every field as Markdown (scenarios/FIELDS.md is this
+/// text; `spatula scenario-fields` prints it).
+std::string ScenarioFieldsMarkdown();
 
 }  // namespace spatula::scenarios

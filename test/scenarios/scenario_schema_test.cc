@@ -1,6 +1,7 @@
 // The scenario schema table: every field reads from a file into the place
 // its JSON reads from, setting a field by path is writing it in the file,
-// and the shipped scenarios keep their fingerprints.
+// the shipped scenarios keep their fingerprints, and scenarios/FIELDS.md is
+// the table's current reference.
 #include "scenarios/scenario_schema.h"
 
 #include <cmath>
@@ -191,6 +192,22 @@ TEST(ScenarioSchemaTest, TheShippedScenariosKeepTheirFingerprints) {
     EXPECT_EQ(ScenarioFingerprint(*s), fingerprint.get<std::string>())
         << name << ": its fingerprint changed, so `spatula run --resume` refuses its existing run folders";
   }
+}
+
+TEST(ScenarioSchemaTest, TheCommittedReferenceIsCurrent) {
+  const std::string committed = ReadFile(FindResource("scenarios/FIELDS.md"));
+  EXPECT_EQ(committed, ScenarioFieldsMarkdown())
+      << "scenarios/FIELDS.md is not the schema table's reference; regenerate it with: "
+         "build/release/spatula scenario-fields > scenarios/FIELDS.md";
+}
+
+TEST(ScenarioSchemaTest, TheReferenceNamesEveryFieldWithItsRangeAndDefault) {
+  const std::string md = ScenarioFieldsMarkdown();
+  for (const ScenarioField& f : ScenarioFields()) EXPECT_THAT(md, HasSubstr("| `" + f.path + "` |"));
+  EXPECT_THAT(md, HasSubstr("| `perturb.blade_friction` | number or [lo, hi] |  | [0.05, 2] | the model's | all |"));
+  EXPECT_THAT(md, HasSubstr("| `trials` | integer |  | [1, 1000] | 1 | flip, translate |"));
+  EXPECT_THAT(md, HasSubstr("| `planner.flip_max_height_m` | number | m | [0.15, 1] | the planner's, 0.27 |"));
+  EXPECT_THAT(md, HasSubstr("| `realism.control_delay_steps` | integer or [lo, hi] |  | [0, 10] | [1, 2] |"));
 }
 
 }  // namespace
