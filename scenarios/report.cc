@@ -93,6 +93,10 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
                   {"max_height_above_rest_m", flip.max_height_above_rest_m}, {"max_speed_m_s", flip.max_speed_m_s},
                   {"still_there_after_s", flip.still_there_after_s}, {"max_drift_m", flip.max_drift_m},
                   {"min_contact_fraction", flip.min_contact_fraction}}}};
+  } else if (s.behavior == Behavior::kTranslate) {
+    const sim::TranslateVerdict leg;  // its thresholds are the judge's
+    report["criteria"] = {
+        {"translate", {{"max_slip_m", leg.max_slip_m}, {"max_target_error_m", leg.max_target_error_m}}}};
   }
   return report;
 }
@@ -227,6 +231,12 @@ nlohmann::json GrillExtent(const std::string& model_path) {
           {"top_z_m", pos[2] + size[2]}};
 }
 
+// A judge's threshold as the report records it (the run's), else the judge's own.
+double Criterion(const nlohmann::json& r, const char* judge, const char* key, double judge_default) {
+  if (!r.contains("criteria") || !r["criteria"].contains(judge)) return judge_default;
+  return r["criteria"][judge].value(key, judge_default);
+}
+
 // The judges' rules, with the thresholds the run was judged by.
 std::string SuccessRules(const nlohmann::json& r) {
   if (!r.contains("criteria")) return "Success as in Section V.";
@@ -325,7 +335,9 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     md << ".\n\n";
   }
   if (r.value("behavior", "") == "flip") {
-    md << "| Location p_b = (x, y, z) (m) | scoop | pickup | flip | flip, paper (>= 60 % contact) | failed stage |\n"
+    const double min_contact = Criterion(r, "flip", "min_contact_fraction", sim::FlipCriteria{}.min_contact_fraction);
+    md << "| Location p_b = (x, y, z) (m) | scoop | pickup | flip | flip, paper (>= " << Num(100 * min_contact, "%.0f")
+       << " % contact) | failed stage |\n"
        << "|---|---|---|---|---|---|\n";
     for (const nlohmann::json& row : r["locations"]) {
       const auto& p = row["location"];
@@ -361,8 +373,12 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     }
     const nlohmann::json& t = r["totals"];
     md << "| **total** | | | **" << Ratio(t, "legs_passed", "legs") << "** | | | |\n\n";
-    md << "A leg succeeds when the burger slips at most 10 mm on the blade and arrives within 20 mm of the key "
-          "point. Runs with every leg passed: "
+    const sim::TranslateVerdict judge;
+    md << "A leg succeeds when the burger slips at most "
+       << Num(1e3 * Criterion(r, "translate", "max_slip_m", judge.max_slip_m), "%.0f")
+       << " mm on the blade and arrives within "
+       << Num(1e3 * Criterion(r, "translate", "max_target_error_m", judge.max_target_error_m), "%.0f")
+       << " mm of the key point. Runs with every leg passed: "
        << Ratio(t, "runs_passed") << ".\n\n";
   }
   md << "Planning time per trial (s): median " << Num(r["planning_time_s"]["per_trial"]["median"].get<double>(), "%.2f")

@@ -10,6 +10,7 @@
 #include "common/demand.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "sim/judges.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -135,6 +136,25 @@ TEST(ReportChainTest, ATranslateRunWithACollisionIsNotARunPassed) {
   EXPECT_EQ(r["totals"]["runs_passed"], 1);
   EXPECT_EQ(r["totals"]["legs_passed"], 1);
   EXPECT_EQ(r["failures_by_stage"]["collision"], 1);
+}
+
+// The rules a report states are the judges' thresholds as the report
+// records them (sim/judges.h owns them), not copies.
+TEST(ReportChainTest, TheTranslateAndPaperFlipRulesStateTheJudgesThresholds) {
+  nlohmann::json leg = {{"trial", 0}, {"status", "ok"}, {"failed_stage", nullptr}};
+  leg["legs"] = {{{"success", true}, {"slip_m", 0.001}, {"target_error_m", 0.002}, {"tracking_error_m", 0.001}}};
+  nlohmann::json r = BuildReport(Parse(kTranslateScenario), {leg});
+  const sim::TranslateVerdict translate;
+  EXPECT_DOUBLE_EQ(r["criteria"]["translate"]["max_slip_m"].get<double>(), translate.max_slip_m);
+  EXPECT_DOUBLE_EQ(r["criteria"]["translate"]["max_target_error_m"].get<double>(), translate.max_target_error_m);
+  EXPECT_THAT(ReportMarkdown(r), HasSubstr("slips at most 10 mm on the blade and arrives within 20 mm of the key"));
+  r["criteria"]["translate"]["max_slip_m"] = 0.004;
+  EXPECT_THAT(ReportMarkdown(r), HasSubstr("slips at most 4 mm on the blade"));
+
+  nlohmann::json f = BuildReport(Parse(kFlipScenario), {FlipRecord(0, true, true, true, true, nullptr)});
+  EXPECT_THAT(ReportMarkdown(f), HasSubstr("| flip, paper (>= 60 % contact) |"));
+  f["criteria"]["flip"]["min_contact_fraction"] = 0.7;
+  EXPECT_THAT(ReportMarkdown(f), HasSubstr("| flip, paper (>= 70 % contact) |"));
 }
 
 }  // namespace
