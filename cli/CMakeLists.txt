@@ -12,6 +12,7 @@ add_executable(spatula
   run_command.cc
   service_command.cc
   figures_command.cc
+  scenario_fields_command.cc
 )
 spatula_header_root(spatula PRIVATE cli)
 target_link_libraries(spatula PRIVATE spatula::bench spatula::planner spatula::sim spatula::vision spatula::trials spatula::scenarios CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -41,6 +41,8 @@ void AddRunCommand(CLI::App* app, int* exit_code);
 void AddServiceCommand(CLI::App* app, int* exit_code);
 /// `spatula figures`: the README's current figures from runs (cli/figures_command.cc).
 void AddFiguresCommand(CLI::App* app, int* exit_code);
+/// `spatula scenario-fields`: the scenario fields' reference (cli/scenario_fields_command.cc).
+void AddScenarioFieldsCommand(CLI::App* app, int* exit_code);
 
 /// The kitchen at `path` as the planner sees it: the model, the planner's
 /// world and the patty. False with `*error` on a bad model.
