@@ -1,6 +1,7 @@
 # Plain C++ helpers every library may use: invariants, the joint types, the
 # timed joint trajectory, atomic file writes, child processes, data files,
-# the table of validated quantities, percentiles, UTF-8 checks.
+# the table of validated quantities, percentiles, UTF-8 checks, the CSV and
+# Markdown table writers, the stopwatch.
 add_library(spatula_common STATIC
   atomic_file.cc
   resources.cc
@@ -8,6 +9,8 @@ add_library(spatula_common STATIC
   quantities.cc
   stats.cc
   utf8.cc
+  csv.cc
+  markdown_table.cc
 )
 add_library(spatula::common ALIAS spatula_common)
 target_include_directories(spatula_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -51,6 +51,12 @@ spatula_test(common_quantities_test
 spatula_test(common_subprocess_test
   SOURCES common/subprocess_test.cc
   LABELS unit LIBS spatula::common)
+spatula_test(common_csv_test
+  SOURCES common/csv_test.cc
+  LABELS unit LIBS spatula::common)
+spatula_test(common_markdown_table_test
+  SOURCES common/markdown_table_test.cc
+  LABELS unit LIBS spatula::common)
 spatula_test(common_utf8_test
   SOURCES common/utf8_test.cc
   LABELS unit LIBS spatula::common nlohmann_json::nlohmann_json)
