@@ -2,6 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
+  draws.cc
   runner.cc
   run_pool.cc
   process_pool.cc

@@ -1,28 +1,15 @@
 #include "scenarios/runner.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <csignal>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <set>
-#include <sstream>
-
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "common/demand.h"
-#include "common/random.h"
+#include "common/stopwatch.h"
+#include "scenarios/draws.h"
+#include "scenarios/record_json.h"
 #include "trials/camera_locator.h"
 #include "trials/flip_placement.h"
 #include "trials/flip_trial.h"
@@ -34,23 +21,13 @@ namespace spatula::scenarios {
 namespace fs = std::filesystem;
 namespace {
 
-// A drawn value in `r`, or NaN when the scenario leaves it to the model. The
-// number is drawn even when absent, so that the other draws keep their values.
-double DrawIn(RandomStream* draw, const std::optional<Range>& r) {
-  const double u = draw->Uniform01();
-  return r ? r->lo + u * (r->hi - r->lo) : std::nan("");
-}
-
-nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json PerturbationJson(const TrialSpec& t) {
-  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
   return {{"offset_m", {t.offset_m.x(), t.offset_m.y()}},
           {"grill_height_offset_m", t.world.grill_height_offset_m},
-          {"blade_friction", num(t.world.blade_friction)},
-          {"grill_friction", num(t.world.grill_friction)},
-          {"burger_mass_kg", num(t.world.burger_mass_kg)},
-          {"burger_diameter_m", num(t.world.burger_diameter_m)}};
+          {"blade_friction", NumberOrNull(t.world.blade_friction)},
+          {"grill_friction", NumberOrNull(t.world.grill_friction)},
+          {"burger_mass_kg", NumberOrNull(t.world.burger_mass_kg)},
+          {"burger_diameter_m", NumberOrNull(t.world.burger_diameter_m)}};
 }
 
 nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
@@ -109,42 +86,44 @@ nlohmann::json RunTranslateTrial(const Scenario& s, const TrialSpec& t, const st
 
 }  // namespace
 
+TrialSpec DrawTrial(const Scenario& s, int index) {
+  SPATULA_DEMAND(s.behavior != Behavior::kService && index >= 0 && index < NumTrials(s));
+  TrialSpec t;
+  t.index = index;
+  t.location_index = index / s.trials;
+  t.repeat = index % s.trials;
+  t.seed = UnitSeed(s.seed, TrialKey(t.location_index, t.repeat));
+  DrawStream draw(t.seed);
+  t.offset_m = draw.InDisc(s.perturb.position_m);
+  t.world.grill_height_offset_m = draw.Within(s.perturb.grill_height_m);
+  t.world.blade_friction = draw.In(s.perturb.blade_friction);
+  t.world.grill_friction = draw.In(s.perturb.grill_friction);
+  t.world.burger_mass_kg = draw.In(s.perturb.burger_mass_kg);
+  t.world.burger_diameter_m = draw.In(s.perturb.burger_diameter_m);
+  if (s.behavior == Behavior::kTranslate) t.world.grill_height_offset_m = 0;
+  // The realism draw has a stream of its own (trials/realism.cc), so
+  // that the scenario's draws above keep their values whatever the profile.
+  t.realism = trials::DrawRealism(s.realism, t.seed);
+  trials::AddToTruth(t.realism, &t.world);
+  return t;
+}
+
+int NumTrials(const Scenario& s) {
+  // A service runs shifts, not trials (scenarios/service_runner.h DrawShifts).
+  if (s.behavior == Behavior::kService) return 0;
+  const int places = s.behavior == Behavior::kFlip ? static_cast<int>(s.locations.size()) : 1;
+  return places * s.trials;
+}
+
 std::vector<TrialSpec> DrawTrials(const Scenario& s) {
   std::vector<TrialSpec> out;
-  // A service runs shifts, not trials (scenarios/service_runner.h DrawShifts).
-  if (s.behavior == Behavior::kService) return out;
-  const int places = s.behavior == Behavior::kFlip ? static_cast<int>(s.locations.size()) : 1;
-  for (int l = 0; l < places; ++l) {
-    for (int r = 0; r < s.trials; ++r) {
-      TrialSpec t;
-      t.index = static_cast<int>(out.size());
-      t.location_index = l;
-      t.repeat = r;
-      t.seed = MixSeed(MixSeed(s.seed) ^ MixSeed(0x100000000ull * (l + 1) + static_cast<uint64_t>(r)));
-      RandomStream draw(t.seed);
-      // Uniform over the disc: radius sqrt(u) R.
-      const double radius = s.perturb.position_m * std::sqrt(draw.Uniform01());
-      const double angle = 2 * M_PI * draw.Uniform01();
-      t.offset_m = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      t.world.grill_height_offset_m = s.perturb.grill_height_m * (2 * draw.Uniform01() - 1);
-      t.world.blade_friction = DrawIn(&draw, s.perturb.blade_friction);
-      t.world.grill_friction = DrawIn(&draw, s.perturb.grill_friction);
-      t.world.burger_mass_kg = DrawIn(&draw, s.perturb.burger_mass_kg);
-      t.world.burger_diameter_m = DrawIn(&draw, s.perturb.burger_diameter_m);
-      if (s.behavior == Behavior::kTranslate) t.world.grill_height_offset_m = 0;
-      // The realism draw has a stream of its own (trials/realism.cc), so
-      // that the scenario's draws above keep their values whatever the profile.
-      t.realism = trials::DrawRealism(s.realism, t.seed);
-      trials::AddToTruth(t.realism, &t.world);
-      out.push_back(t);
-    }
-  }
+  for (int i = 0; i < NumTrials(s); ++i) out.push_back(DrawTrial(s, i));
   return out;
 }
 
 nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
                            std::shared_ptr<const planner::PlanLibrary> plan_library) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   if (!frames_dir.empty()) {
     std::error_code ec;
     fs::create_directories(frames_dir, ec);
@@ -156,10 +135,10 @@ nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::str
   head["location_index"] = t.location_index;
   head["repeat"] = t.repeat;
   head["seed"] = t.seed;
-  if (s.behavior == Behavior::kFlip) head["location"] = Vec3(s.locations[t.location_index]);
+  if (s.behavior == Behavior::kFlip) head["location"] = Vec3Json(s.locations[t.location_index]);
   head["perturbation"] = PerturbationJson(t);
   head["realism"] = trials::RealismToJson(s.realism, t.realism);
-  head["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  head["wall_time_s"] = watch.ElapsedS();
   head.update(rec);
   return head;
 }

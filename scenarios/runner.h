@@ -32,6 +32,15 @@ struct TrialSpec {
   trials::RealismDraw realism;
 };
 
+/// How many trials `scenario` has: its trials per location times its
+/// locations (flip) or its trials (translate); 0 for a service scenario.
+int NumTrials(const Scenario& scenario);
+
+/// Trial `index` of `scenario`, 0 <= index < NumTrials: its location and
+/// repeat (location-major), seed and draws, a function of the scenario and
+/// the index alone (scenarios/draws.h).
+TrialSpec DrawTrial(const Scenario& scenario, int index);
+
 /// Every trial of `scenario`, in index order (location-major); none for a
 /// service scenario (its shifts are DrawShifts').
 std::vector<TrialSpec> DrawTrials(const Scenario& scenario);

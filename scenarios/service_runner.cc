@@ -2,12 +2,13 @@
 // draws, how one runs in its process, and what it hands back.
 #include "scenarios/service_runner.h"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 
 #include "common/demand.h"
-#include "common/random.h"
+#include "common/stopwatch.h"
+#include "scenarios/draws.h"
+#include "scenarios/record_json.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "trials/frame_saver.h"
@@ -15,29 +16,18 @@
 namespace spatula::scenarios {
 namespace {
 
-// A drawn value in `r`, or NaN when the scenario leaves it to the model. The
-// number is drawn even when absent, so that the other draws keep their values.
-double DrawIn(RandomStream* draw, const std::optional<Range>& r) {
-  const double u = draw->Uniform01();
-  return r ? r->lo + u * (r->hi - r->lo) : std::nan("");
-}
-
-// NaN (a side not reached, a value left to the model) as JSON null.
-nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json TaskJson(const trials::ServiceTask& t) {
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& [name, duration_s] : t.segments) segments.push_back({{"name", name}, {"duration_s", duration_s}});
   return {{"kind", trials::ServiceTaskKindName(t.kind)},
           {"burger", t.burger + 1},  // 1-based, as the scenario lists them and messages name them (b1)
-          {"due_s", Num(t.due_s)},
-          {"decided_s", Num(t.decided_s)},
-          {"planning_s", Num(t.planning_s)},
-          {"plan_ready_s", Num(t.plan_ready_s)},
-          {"start_s", Num(t.start_s)},
-          {"lift_s", Num(t.lift_s)},
-          {"end_s", Num(t.end_s)},
+          {"due_s", NumberOrNull(t.due_s)},
+          {"decided_s", NumberOrNull(t.decided_s)},
+          {"planning_s", NumberOrNull(t.planning_s)},
+          {"plan_ready_s", NumberOrNull(t.plan_ready_s)},
+          {"start_s", NumberOrNull(t.start_s)},
+          {"lift_s", NumberOrNull(t.lift_s)},
+          {"end_s", NumberOrNull(t.end_s)},
           {"iterations", t.iterations},
           {"warm_segments", t.warm_segments},
           {"planned", t.planned},
@@ -46,23 +36,23 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"collisions", t.collisions},
           {"approach_offset_m", t.approach_offset_m},
           {"approach_yaw_rad", t.approach_yaw_rad},
-          {"approach_clearance_m", Num(t.approach_clearance_m)},
+          {"approach_clearance_m", NumberOrNull(t.approach_clearance_m)},
           {"land_offset", {t.land_offset_W.x(), t.land_offset_W.y()}},
           {"segments", segments}};
 }
 
 nlohmann::json BurgerJson(int index, const trials::ServiceBurgerResult& b) {
   return {{"burger", index + 1},  // 1-based
-          {"at_s", Num(b.at_s)},
-          {"true_location", Vec3(b.true_location_W)},
-          {"side1_s", Num(b.side1_s)},
-          {"side2_s", Num(b.side2_s)},
-          {"side1_error_s", Num(b.side1_error_s)},
-          {"side2_error_s", Num(b.side2_error_s)},
-          {"side1_start_s", Num(b.side1_start_s)},
-          {"side1_end_s", Num(b.side1_end_s)},
-          {"side2_start_s", Num(b.side2_start_s)},
-          {"side2_end_s", Num(b.side2_end_s)},
+          {"at_s", NumberOrNull(b.at_s)},
+          {"true_location", Vec3Json(b.true_location_W)},
+          {"side1_s", NumberOrNull(b.side1_s)},
+          {"side2_s", NumberOrNull(b.side2_s)},
+          {"side1_error_s", NumberOrNull(b.side1_error_s)},
+          {"side2_error_s", NumberOrNull(b.side2_error_s)},
+          {"side1_start_s", NumberOrNull(b.side1_start_s)},
+          {"side1_end_s", NumberOrNull(b.side1_end_s)},
+          {"side2_start_s", NumberOrNull(b.side2_start_s)},
+          {"side2_end_s", NumberOrNull(b.side2_end_s)},
           {"flipped", b.flipped},
           {"transferred", b.transferred},
           {"flip_message", b.flip_message},
@@ -75,15 +65,15 @@ nlohmann::json DrawsJson(const trials::ServiceOptions& o) {
   nlohmann::json burgers = nlohmann::json::array();
   for (const trials::ServiceBurger& b : o.burgers) {
     burgers.push_back({{"at_s", b.at_s},
-                       {"location", Vec3(b.location_W)},
+                       {"location", Vec3Json(b.location_W)},
                        {"offset_m", {b.placement_offset_W.x(), b.placement_offset_W.y()}},
-                       {"mass_kg", Num(b.mass_kg)},
-                       {"diameter_m", Num(b.diameter_m)}});
+                       {"mass_kg", NumberOrNull(b.mass_kg)},
+                       {"diameter_m", NumberOrNull(b.diameter_m)}});
   }
   return {{"grill_height_offset_m", o.world.grill_height_offset_m},
-          {"blade_friction", Num(o.world.blade_friction)},
-          {"grill_friction", Num(o.world.grill_friction)},
-          {"burger_thickness_m", Num(o.world.burger_thickness_m)},
+          {"blade_friction", NumberOrNull(o.world.blade_friction)},
+          {"grill_friction", NumberOrNull(o.world.grill_friction)},
+          {"burger_thickness_m", NumberOrNull(o.world.burger_thickness_m)},
           {"burgers", burgers}};
 }
 
@@ -97,52 +87,49 @@ std::string FileSafe(std::string label) {
 
 }  // namespace
 
-uint64_t ShiftSeed(const Scenario& s, int shift) {
-  // "SHIFT" in the high bits keeps these apart from DrawTrials' (location << 32) + repeat.
-  return MixSeed(MixSeed(s.seed) ^ MixSeed(0x5348494654000000ull + static_cast<uint64_t>(shift)));
+uint64_t ShiftSeed(const Scenario& s, int shift) { return UnitSeed(s.seed, ShiftKey(shift)); }
+
+trials::ServiceOptions DrawShift(const Scenario& s, int shift) {
+  SPATULA_DEMAND(s.behavior == Behavior::kService && shift >= 0 && shift < s.shifts);
+  const PerturbSpec& q = s.perturb;
+  trials::ServiceOptions o;
+  o.seed = ShiftSeed(s, shift);
+  o.cook_side1_s = s.cook_side1_s;
+  o.cook_side2_s = s.cook_side2_s;
+  o.tray_W = s.tray_W;
+  // The shift's world: one grill, one blade, one cell.
+  DrawStream draw(o.seed);
+  o.world.grill_height_offset_m = draw.Within(q.grill_height_m);
+  o.world.blade_friction = draw.In(q.blade_friction);
+  o.world.grill_friction = draw.In(q.grill_friction);
+  // The realism draw has a stream of its own (trials/realism.cc); the
+  // patty thickness it draws is the shift's (ServiceBurger has none).
+  const trials::RealismDraw realism = trials::DrawRealism(s.realism, o.seed);
+  trials::AddToTruth(realism, &o.world);
+  o.tracker.sensing = realism.sensing;
+  o.camera_noise = realism.camera;
+  // Each patty: a stream of its own, seeded by the shift and its index.
+  for (size_t i = 0; i < s.burgers.size(); ++i) {
+    DrawStream patty(SubSeed(o.seed, PattyKey(static_cast<int>(i))));
+    trials::ServiceBurger b;
+    b.at_s = s.burgers[i].at_s;
+    b.location_W = s.burgers[i].location_W;
+    b.placement_offset_W = patty.InDisc(q.position_m);
+    b.mass_kg = patty.In(q.burger_mass_kg);
+    b.diameter_m = patty.In(q.burger_diameter_m);
+    o.burgers.push_back(b);
+  }
+  // What the robot is told and how it plans and judges: the scenario's.
+  o.belief = TrialBelief(s, 0);
+  o.planner = ScenarioPlannerOptions(s.planner);
+  o.judge.flip.landing_margin_m = s.landing_margin_m;
+  return o;
 }
 
 std::vector<trials::ServiceOptions> DrawShifts(const Scenario& s) {
   std::vector<trials::ServiceOptions> out;
   if (s.behavior != Behavior::kService) return out;
-  const PerturbSpec& q = s.perturb;
-  for (int shift = 0; shift < s.shifts; ++shift) {
-    trials::ServiceOptions o;
-    o.seed = ShiftSeed(s, shift);
-    o.cook_side1_s = s.cook_side1_s;
-    o.cook_side2_s = s.cook_side2_s;
-    o.tray_W = s.tray_W;
-    // The shift's world: one grill, one blade, one cell.
-    RandomStream draw(o.seed);
-    o.world.grill_height_offset_m = q.grill_height_m * (2 * draw.Uniform01() - 1);
-    o.world.blade_friction = DrawIn(&draw, q.blade_friction);
-    o.world.grill_friction = DrawIn(&draw, q.grill_friction);
-    // The realism draw has a stream of its own (trials/realism.cc); the
-    // patty thickness it draws is the shift's (ServiceBurger has none).
-    const trials::RealismDraw realism = trials::DrawRealism(s.realism, o.seed);
-    trials::AddToTruth(realism, &o.world);
-    o.tracker.sensing = realism.sensing;
-    o.camera_noise = realism.camera;
-    // Each patty: a stream of its own, seeded by the shift and its index.
-    for (size_t i = 0; i < s.burgers.size(); ++i) {
-      RandomStream patty(MixSeed(o.seed ^ MixSeed(0x4255524745520000ull + i)));
-      trials::ServiceBurger b;
-      b.at_s = s.burgers[i].at_s;
-      b.location_W = s.burgers[i].location_W;
-      // Uniform over the disc: radius sqrt(u) R.
-      const double radius = q.position_m * std::sqrt(patty.Uniform01());
-      const double angle = 2 * M_PI * patty.Uniform01();
-      b.placement_offset_W = radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      b.mass_kg = DrawIn(&patty, q.burger_mass_kg);
-      b.diameter_m = DrawIn(&patty, q.burger_diameter_m);
-      o.burgers.push_back(b);
-    }
-    // What the robot is told and how it plans and judges: the scenario's.
-    o.belief = TrialBelief(s, 0);
-    o.planner = ScenarioPlannerOptions(s.planner);
-    o.judge.flip.landing_margin_m = s.landing_margin_m;
-    out.push_back(std::move(o));
-  }
+  for (int shift = 0; shift < s.shifts; ++shift) out.push_back(DrawShift(s, shift));
   return out;
 }
 
@@ -155,15 +142,15 @@ nlohmann::json ShiftRecord(const Scenario& s, int shift, const trials::ServiceOp
           {"seed", o.seed},
           {"ok", r.ok},
           {"message", r.message},
-          {"shift_s", Num(r.shift_s)},
-          {"busy_s", Num(r.busy_s)},
-          {"idle_s", Num(r.idle_s)},
-          {"planning_s", Num(r.planning_s)},
-          {"longest_plan_wait_s", Num(r.longest_plan_wait_s)},
-          {"longest_planning_s", Num(r.longest_planning_s)},
-          {"planning_charge_s", Num(o.planning_charge_s)},
+          {"shift_s", NumberOrNull(r.shift_s)},
+          {"busy_s", NumberOrNull(r.busy_s)},
+          {"idle_s", NumberOrNull(r.idle_s)},
+          {"planning_s", NumberOrNull(r.planning_s)},
+          {"longest_plan_wait_s", NumberOrNull(r.longest_plan_wait_s)},
+          {"longest_planning_s", NumberOrNull(r.longest_planning_s)},
+          {"planning_charge_s", NumberOrNull(o.planning_charge_s)},
           {"plans_over_charge", r.plans_over_charge},
-          {"wall_s", Num(r.wall_s)},
+          {"wall_s", NumberOrNull(r.wall_s)},
           {"collisions", r.collisions},
           {"conflicts", r.conflicts},
           {"tasks", tasks},
@@ -182,7 +169,7 @@ nlohmann::json FailedShiftRecord(int shift, uint64_t seed, const std::string& wh
 
 nlohmann::json RunOneShift(const Scenario& s, int shift, const trials::ServiceOptions& drawn,
                            const std::string& frames_dir) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   trials::ServiceOptions options = drawn;
   trials::ServiceShiftResult result;
   std::string error;
@@ -214,7 +201,7 @@ nlohmann::json RunOneShift(const Scenario& s, int shift, const trials::ServiceOp
     result = trials::RunServiceShift(s.model, options);
   }
   nlohmann::json rec = ShiftRecord(s, shift, options, result);
-  rec["process_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rec["process_wall_s"] = watch.ElapsedS();
   if (!frames.error().empty()) rec["frames_error"] = frames.error();
   return rec;
 }

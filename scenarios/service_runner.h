@@ -30,6 +30,9 @@ uint64_t ShiftSeed(const Scenario& scenario, int shift);
 /// height (the patties' z); RunOneShift adds the told height's offset from
 /// the model's grill, as PlaceBurgerAtLocation does for a flip trial.
 std::vector<trials::ServiceOptions> DrawShifts(const Scenario& scenario);
+/// Shift `shift` of DrawShifts, 0 <= shift < scenario.shifts, drawn alone: a
+/// function of the scenario and the index (scenarios/draws.h).
+trials::ServiceOptions DrawShift(const Scenario& scenario, int shift);
 
 /// Runs shift `shift` of `options` (DrawShifts' entry) in this process and
 /// returns its shifts.jsonl record (ShiftRecord). With `frames_dir` not

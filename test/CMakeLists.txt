@@ -318,6 +318,9 @@ spatula_test(scenarios_scenario_test
 spatula_test(scenarios_process_pool_test
   SOURCES scenarios/process_pool_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_draws_test
+  SOURCES scenarios/draws_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_report_test
   SOURCES scenarios/report_test.cc
   LABELS unit LIBS spatula::scenarios)
