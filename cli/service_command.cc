@@ -21,6 +21,7 @@ struct ServiceArgs {
   std::string out;
   int jobs = 0;
   bool save_frames = false;
+  bool resume = false;
   bool quiet = false;
   PlanLibraryArgs library;
 };
@@ -53,6 +54,7 @@ int RunServiceCommand(const ServiceArgs& args) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.jobs = std::min(args.jobs > 0 ? args.jobs : cores, scenario->shifts);
   options.save_frames = args.save_frames;
+  options.resume = args.resume;
   options.progress = !args.quiet;
   std::string note;
   options.plan_library =
@@ -84,6 +86,7 @@ void AddServiceCommand(CLI::App* app, int* exit_code) {
       ->required();
   cmd->add_option("--jobs", args->jobs, "shifts at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--save-frames", args->save_frames, "per shift, a frame of each camera after each task in DIR/frames/");
+  cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the shifts DIR/shifts.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary");
   AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunServiceCommand(*args); });

@@ -1,10 +1,14 @@
-# The scenario runner: YAML scenarios, trials in processes, reports.
+# The scenario runner: YAML scenarios, the run pipeline (a run folder, its
+# log, units in processes), trials and shifts through it, reports.
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
   draws.cc
   runner.cc
   run_pool.cc
+  run_folder.cc
+  run_log.cc
+  run_pipeline.cc
   process_pool.cc
   report.cc
   service_runner.cc

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -20,13 +19,10 @@
 #include <unistd.h>
 
 #include "common/atomic_file.h"
+#include "common/stopwatch.h"
 
 namespace spatula::scenarios {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 
 pid_t WaitFor(pid_t pid, int* status) {
@@ -43,7 +39,7 @@ struct Child {
   pid_t pid = -1;
   int fd = -1;  // the read end of its pipe
   std::string output;
-  Clock::time_point started;
+  Stopwatch since_fork;
   bool timed_out = false;
 };
 
@@ -120,7 +116,6 @@ class Pool {
     c.index = index;
     c.pid = pid;
     c.fd = fds[0];
-    c.started = Clock::now();
     running_[c.fd] = std::move(c);
     ++result_.started;
     return true;
@@ -134,7 +129,6 @@ class Pool {
     for (const auto& [fd, c] : running_) polls.push_back({fd, POLLIN, 0});
     const int period_ms = std::max(1, static_cast<int>(std::lround(1000 * options_.poll_period_s)));
     ::poll(polls.data(), polls.size(), period_ms);
-    const Clock::time_point now = Clock::now();
     for (const pollfd& p : polls) {
       Child& c = running_.at(p.fd);
       bool eof = false;
@@ -147,12 +141,12 @@ class Pool {
           eof = true;
         }
       }
-      if (!eof && !c.timed_out && SecondsBetween(c.started, now) > options_.timeout_s) {
+      if (!eof && !c.timed_out && c.since_fork.ElapsedS() > options_.timeout_s) {
         ::kill(c.pid, SIGKILL);
         c.timed_out = true;
       }
       if (!eof) continue;
-      const JobResult r = Reap(&c, now);
+      const JobResult r = Reap(&c);
       running_.erase(p.fd);
       ++result_.finished;
       if (!on_done_(r)) return false;
@@ -161,14 +155,14 @@ class Pool {
   }
 
   // The child's pipe closed: waits for it and says how it ended.
-  static JobResult Reap(Child* c, Clock::time_point now) {
+  static JobResult Reap(Child* c) {
     int status = 0;
     WaitFor(c->pid, &status);
     ::close(c->fd);
     JobResult r;
     r.index = c->index;
     r.output = std::move(c->output);
-    r.wall_time_s = SecondsBetween(c->started, now);
+    r.wall_time_s = c->since_fork.ElapsedS();
     if (WIFSIGNALED(status)) {
       r.signal = WTERMSIG(status);
     } else if (WIFEXITED(status)) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/plan_library.h"
+#include "scenarios/run_pipeline.h"
 #include "scenarios/scenario.h"
 #include "sim/perturbation.h"
 #include "trials/realism.h"
@@ -54,20 +55,20 @@ std::vector<TrialSpec> DrawTrials(const Scenario& scenario);
 nlohmann::json RunOneTrial(const Scenario& scenario, const TrialSpec& spec, const std::string& frames_dir,
                            std::shared_ptr<const planner::PlanLibrary> plan_library = nullptr);
 
-struct RunOptions {
-  std::string out_dir;
-  int jobs = 1;              ///< trial processes at once
+/// `spatula run`'s options: the run folder's and processes' (out_dir, jobs,
+/// resume, progress: run_pipeline.h), and the trials'.
+struct RunOptions : RunPipelineOptions {
   bool save_frames = false;  ///< DIR/frames/trial_NNNN/
-  bool resume = false;       ///< finish the trials DIR/trials.jsonl lacks
-  bool progress = true;      ///< a progress line on stderr
   /// Flip trials warm-start from it; null: cold.
   std::shared_ptr<const planner::PlanLibrary> plan_library;
 };
 
-/// `spatula run`: every trial in its own process, `jobs` at a time, each
-/// record appended to DIR/trials.jsonl as it finishes; then the reports.
-/// Returns the exit status (0 done, 1 could not write, 2 bad use of DIR) and
-/// sets `*error` when not 0.
+/// `spatula run`: the scenario's trials as the units of a run
+/// (run_pipeline.h RunPipeline): every trial in its own process, `jobs` at a
+/// time, each record appended to DIR/trials.jsonl as it finishes (with
+/// `resume`, only the trials it lacks); then report.json, report.csv,
+/// report.md and map.png. Returns the exit status (0 done, 1 could not
+/// write, 2 bad use of DIR) and sets `*error` when not 0.
 int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
                 std::string* error);
 

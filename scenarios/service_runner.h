@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/run_pipeline.h"
 #include "scenarios/scenario.h"
 #include "trials/realism.h"
 #include "trials/service.h"
@@ -49,20 +50,21 @@ nlohmann::json ShiftRecord(const Scenario& scenario, int shift, const trials::Se
 /// and `why` as its message, no burgers.
 nlohmann::json FailedShiftRecord(int shift, uint64_t seed, const std::string& why);
 
-struct ServiceRunOptions {
-  std::string out_dir;
-  int jobs = 1;              ///< shift processes at once
+/// `spatula service`'s options: the run folder's and processes' (out_dir,
+/// jobs, resume, progress: run_pipeline.h), and the shifts'.
+struct ServiceRunOptions : RunPipelineOptions {
   bool save_frames = false;  ///< DIR/frames/shift_NN/ at the end of each task
-  bool progress = true;      ///< a line on stderr per finished shift
   /// Every shift's pickup-and-flips from home warm-start from it; none: cold.
   std::shared_ptr<const planner::PlanLibrary> plan_library;
 };
 
-/// `spatula service`: every shift in its own process, `jobs` at a time, each
-/// record appended to DIR/shifts.jsonl as it finishes (a shift that crashes
-/// or fails is recorded with its reason and the run goes on); then
-/// DIR/service.json, service.md, service.csv and timeline.png. DIR must not
-/// hold a service run already (nothing is written then). Returns the exit
+/// `spatula service`: the scenario's shifts as the units of a run
+/// (run_pipeline.h RunPipeline): every shift in its own process, `jobs` at a
+/// time, each record appended to DIR/shifts.jsonl as it finishes (a shift
+/// that crashes or fails is recorded with its reason and the run goes on;
+/// with `resume`, only the shifts it lacks); then DIR/service.json,
+/// service.md, service.csv and timeline.png. DIR must not hold a service run
+/// already unless resumed (nothing is written then). Returns the exit
 /// status (0 done, 1 could not write, 2 bad use of DIR) and sets `*error`
 /// when not 0.
 int RunService(const Scenario& scenario, const std::string& scenario_text, const ServiceRunOptions& options,

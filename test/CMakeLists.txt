@@ -318,6 +318,9 @@ spatula_test(scenarios_scenario_test
 spatula_test(scenarios_process_pool_test
   SOURCES scenarios/process_pool_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_run_pipeline_test
+  SOURCES scenarios/run_pipeline_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_draws_test
   SOURCES scenarios/draws_test.cc
   LABELS unit LIBS spatula::scenarios)
@@ -393,7 +396,13 @@ set_tests_properties(cli.service_rejects_a_flip_scenario cli.run_rejects_a_servi
 add_test(NAME cli.service_small_scenario
   COMMAND bash -c "rm -rf \"$1\" && \"$0\" service \"$2\" --out \"$1\" --jobs 1 && for f in shifts.jsonl service.json service.csv service.md timeline.png; do test -s \"$1/$f\" || { echo missing $f; exit 1; }; done && grep -q '| shifts that ran | ' \"$1/service.md\" && test $(wc -l < \"$1/shifts.jsonl\") -eq 1"
           $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_service_small ${PROJECT_SOURCE_DIR}/scenarios/service_small.yaml)
-set_tests_properties(cli.service_small_scenario PROPERTIES LABELS integration)
+set_tests_properties(cli.service_small_scenario PROPERTIES LABELS integration FIXTURES_SETUP service_small)
+# --resume of a finished service run: no shift runs again, the reports say so.
+add_test(NAME cli.service_resume_of_a_finished_run_runs_no_shift
+  COMMAND bash -c "\"$0\" service \"$2\" --out \"$1\" --jobs 1 --resume --quiet && test $(wc -l < \"$1/shifts.jsonl\") -eq 1 && grep -q '\"resumed_shifts\": 1' \"$1/service.json\""
+          $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_service_small ${PROJECT_SOURCE_DIR}/scenarios/service_small.yaml)
+set_tests_properties(cli.service_resume_of_a_finished_run_runs_no_shift
+  PROPERTIES LABELS integration FIXTURES_REQUIRED service_small)
 add_test(NAME cli.run_missing_scenario
   COMMAND bash ${rejects} $<TARGET_FILE:spatula> no/such/scenario.yaml "cannot read the scenario file"
           ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing)

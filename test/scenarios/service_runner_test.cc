@@ -306,6 +306,16 @@ TEST(RunServiceTest, ABadOutputFolderIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(RunService(flip, "", options, &error), 2);
   EXPECT_THAT(error, HasSubstr("is not a service scenario"));
   EXPECT_FALSE(fs::exists(dir / "flip"));
+  // A folder holding a trial run (spatula run's).
+  const fs::path trials = dir / "trials";
+  fs::create_directories(trials);
+  std::ofstream(trials / "trials.jsonl") << "{\"trial\": 0}\n";
+  options.out_dir = trials.string();
+  options.resume = true;
+  EXPECT_EQ(RunService(s, kService, options, &error), 2);
+  EXPECT_THAT(error, HasSubstr("trials.jsonl exists (another kind of run is there)"));
+  EXPECT_FALSE(fs::exists(trials / "scenario.json"));
+  EXPECT_FALSE(fs::exists(trials / "shifts.jsonl"));
 }
 
 }  // namespace
