@@ -7,6 +7,8 @@
 
 #include <fmt/printf.h>
 
+#include "common/csv.h"
+#include "common/markdown_table.h"
 #include "common/stats.h"
 #include "scenarios/runner.h"
 #include "sim/judges.h"
@@ -272,6 +274,58 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   return report;
 }
 
+namespace {
+
+// Table I: a row per location, stages counted as a chain, and the totals.
+std::string FlipTable(const nlohmann::json& r) {
+  MarkdownTable table({"Location p_b = (x, y, z) (m)", "scoop", "pickup", "flip", "flip, paper (>= 60 % contact)",
+                       "failed stage"});
+  for (const nlohmann::json& row : r["locations"]) {
+    const auto& p = row["location"];
+    std::string failed;
+    for (const auto& [stage, n] : row["failures"].items()) {
+      failed += (failed.empty() ? "" : ", ") + stage + " " + std::to_string(n.get<int>());
+    }
+    table.Row({"(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2], "%.3f") + ")", Ratio(row, "scoop"),
+               Ratio(row, "pickup"), Ratio(row, "flip"), Ratio(row, "flip_paper"), failed.empty() ? "-" : failed});
+  }
+  const nlohmann::json& t = r["totals"];
+  auto bold = [](const std::string& text) { return "**" + text + "**"; };
+  table.Row({bold("total"), bold(Ratio(t, "scoop")), bold(Ratio(t, "pickup")), bold(Ratio(t, "flip")),
+             bold(Ratio(t, "flip_paper")), ""});
+  return table.text();
+}
+
+// A translate run's legs: success, slip, target and tracking errors, and the totals.
+std::string LegsTable(const nlohmann::json& r) {
+  MarkdownTable table({"leg", "from (m)", "to (m)", "success", "slip median / max (mm)",
+                       "target error median / max (mm)", "tracking error max (mm)"});
+  auto pt = [](const nlohmann::json& p) { return "(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2]) + ")"; };
+  auto mm = [](const nlohmann::json& v, const char* f) { return Num(1e3 * v.get<double>(), f); };
+  for (const nlohmann::json& leg : r["legs"]) {
+    table.Row({std::to_string(leg["leg"].get<int>()), pt(leg["from"]), pt(leg["to"]), Ratio(leg, "success"),
+               mm(leg["slip_m"]["median"], "%.1f") + " / " + mm(leg["slip_m"]["max"], "%.1f"),
+               mm(leg["target_error_m"]["median"], "%.1f") + " / " + mm(leg["target_error_m"]["max"], "%.1f"),
+               mm(leg["tracking_error_m"]["max"], "%.2f")});
+  }
+  table.Row({"**total**", "", "", "**" + Ratio(r["totals"], "legs_passed", "legs") + "**", "", "", ""});
+  return table.text();
+}
+
+// Planning time per segment, in the order the behaviour runs them.
+std::string SegmentTimesTable(const nlohmann::json& r) {
+  MarkdownTable table({"segment", "median (s)", "p95 (s)", "max (s)"});
+  for (const auto& name_json : r["planning_time_s"]["segment_order"]) {
+    const std::string name = name_json.get<std::string>();
+    const nlohmann::json& st = r["planning_time_s"]["segments"][name];
+    table.Row({name, Num(st["median"].get<double>(), "%.3f"), Num(st["p95"].get<double>(), "%.3f"),
+               Num(st["max"].get<double>(), "%.3f")});
+  }
+  return table.text();
+}
+
+}  // namespace
+
 // The realism profile and the belief, as stated under the table.
 static std::string WorldAndBelief(const nlohmann::json& r) {
   std::ostringstream md;
@@ -325,42 +379,15 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     md << ".\n\n";
   }
   if (r.value("behavior", "") == "flip") {
-    md << "| Location p_b = (x, y, z) (m) | scoop | pickup | flip | flip, paper (>= 60 % contact) | failed stage |\n"
-       << "|---|---|---|---|---|---|\n";
-    for (const nlohmann::json& row : r["locations"]) {
-      const auto& p = row["location"];
-      std::string failed;
-      for (const auto& [stage, n] : row["failures"].items()) {
-        failed += (failed.empty() ? "" : ", ") + stage + " " + std::to_string(n.get<int>());
-      }
-      md << "| (" << Num(p[0]) << ", " << Num(p[1]) << ", " << Num(p[2], "%.3f") << ") | " << Ratio(row, "scoop")
-         << " | " << Ratio(row, "pickup") << " | " << Ratio(row, "flip") << " | " << Ratio(row, "flip_paper") << " | "
-         << (failed.empty() ? "-" : failed) << " |\n";
-    }
-    const nlohmann::json& t = r["totals"];
-    md << "| **total** | **" << Ratio(t, "scoop") << "** | **" << Ratio(t, "pickup") << "** | **" << Ratio(t, "flip")
-       << "** | **" << Ratio(t, "flip_paper") << "** | |\n\n";
+    md << FlipTable(r) << "\n";
     md << "Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if its scoop "
           "succeeded, its flip (either rule) only if its pickup did. Each trial record in `trials.jsonl` keeps "
           "every judge's own verdict; `report.json` counts those too, under `alone`.\n\n";
     md << SuccessRules(r) << "\n\n";
     md << WorldAndBelief(r) << "\n\n";
   } else {
-    md << "| leg | from (m) | to (m) | success | slip median / max (mm) | target error median / max (mm) | "
-          "tracking error max (mm) |\n|---|---|---|---|---|---|---|\n";
-    for (const nlohmann::json& leg : r["legs"]) {
-      auto pt = [](const nlohmann::json& p) {
-        return "(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2]) + ")";
-      };
-      md << "| " << leg["leg"].get<int>() << " | " << pt(leg["from"]) << " | " << pt(leg["to"]) << " | "
-         << Ratio(leg, "success") << " | " << Num(1e3 * leg["slip_m"]["median"].get<double>(), "%.1f") << " / "
-         << Num(1e3 * leg["slip_m"]["max"].get<double>(), "%.1f") << " | "
-         << Num(1e3 * leg["target_error_m"]["median"].get<double>(), "%.1f") << " / "
-         << Num(1e3 * leg["target_error_m"]["max"].get<double>(), "%.1f") << " | "
-         << Num(1e3 * leg["tracking_error_m"]["max"].get<double>(), "%.2f") << " |\n";
-    }
+    md << LegsTable(r) << "\n";
     const nlohmann::json& t = r["totals"];
-    md << "| **total** | | | **" << Ratio(t, "legs_passed", "legs") << "** | | | |\n\n";
     md << "A leg succeeds when the burger slips at most 10 mm on the blade and arrives within 20 mm of the key "
           "point. Runs with every leg passed: "
        << Ratio(t, "runs_passed") << ".\n\n";
@@ -369,14 +396,7 @@ std::string ReportMarkdown(const nlohmann::json& r) {
      << ", p95 " << Num(r["planning_time_s"]["per_trial"]["p95"].get<double>(), "%.2f") << ", max "
      << Num(r["planning_time_s"]["per_trial"]["max"].get<double>(), "%.2f") << ".\n\n";
   if (r["planning_time_s"].contains("segments")) {
-    md << "| segment | median (s) | p95 (s) | max (s) |\n|---|---|---|---|\n";
-    for (const auto& name_json : r["planning_time_s"]["segment_order"]) {
-      const std::string name = name_json.get<std::string>();
-      const nlohmann::json& st = r["planning_time_s"]["segments"][name];
-      md << "| " << name << " | " << Num(st["median"].get<double>(), "%.3f") << " | "
-         << Num(st["p95"].get<double>(), "%.3f") << " | " << Num(st["max"].get<double>(), "%.3f") << " |\n";
-    }
-    md << "\n";
+    md << SegmentTimesTable(r) << "\n";
   }
   if (r.contains("wall_time_s")) {
     md << "Run wall time " << Num(r["wall_time_s"].get<double>(), "%.1f") << " s with " << r.value("jobs", 1)
@@ -386,28 +406,29 @@ std::string ReportMarkdown(const nlohmann::json& r) {
 }
 
 std::string ReportCsv(const nlohmann::json& r) {
-  std::ostringstream csv;
+  // Numbers as they always were: the locations in printf's %g, the rest as JSON writes them.
+  auto g = [](const nlohmann::json& v) { return fmt::sprintf("%g", v.get<double>()); };
   if (r.value("behavior", "") == "flip") {
-    csv << "location_index,x_m,y_m,z_m,trials,scoop,pickup,flip,flip_paper,plan_failed\n";
+    CsvWriter csv({"location_index", "x_m", "y_m", "z_m", "trials", "scoop", "pickup", "flip", "flip_paper",
+                   "plan_failed"});
     int i = 0;
     for (const nlohmann::json& row : r["locations"]) {
       const auto& p = row["location"];
-      csv << i++ << "," << p[0].get<double>() << "," << p[1].get<double>() << "," << p[2].get<double>() << ","
-          << row["trials"] << "," << row["scoop"] << "," << row["pickup"] << "," << row["flip"] << ","
-          << row["flip_paper"] << "," << row["plan_failed"] << "\n";
+      csv.Row({std::to_string(i++), g(p[0]), g(p[1]), g(p[2]), row["trials"].dump(), row["scoop"].dump(),
+               row["pickup"].dump(), row["flip"].dump(), row["flip_paper"].dump(), row["plan_failed"].dump()});
     }
-  } else {
-    csv << "leg,from_x_m,from_y_m,from_z_m,to_x_m,to_y_m,to_z_m,trials,success,slip_max_m,target_error_max_m,"
-           "tracking_error_max_m\n";
-    for (const nlohmann::json& leg : r["legs"]) {
-      const auto& a = leg["from"];
-      const auto& b = leg["to"];
-      csv << leg["leg"] << "," << a[0] << "," << a[1] << "," << a[2] << "," << b[0] << "," << b[1] << "," << b[2]
-          << "," << leg["trials"] << "," << leg["success"] << "," << leg["slip_m"]["max"] << ","
-          << leg["target_error_m"]["max"] << "," << leg["tracking_error_m"]["max"] << "\n";
-    }
+    return csv.text();
   }
-  return csv.str();
+  CsvWriter csv({"leg", "from_x_m", "from_y_m", "from_z_m", "to_x_m", "to_y_m", "to_z_m", "trials", "success",
+                 "slip_max_m", "target_error_max_m", "tracking_error_max_m"});
+  for (const nlohmann::json& leg : r["legs"]) {
+    const auto& a = leg["from"];
+    const auto& b = leg["to"];
+    csv.Row({leg["leg"].dump(), a[0].dump(), a[1].dump(), a[2].dump(), b[0].dump(), b[1].dump(), b[2].dump(),
+             leg["trials"].dump(), leg["success"].dump(), leg["slip_m"]["max"].dump(),
+             leg["target_error_m"]["max"].dump(), leg["tracking_error_m"]["max"].dump()});
+  }
+  return csv.text();
 }
 
 }  // namespace spatula::scenarios

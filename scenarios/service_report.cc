@@ -5,7 +5,10 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/printf.h>
 
+#include "common/csv.h"
+#include "common/markdown_table.h"
 #include "common/stats.h"
 #include "scenarios/service_runner.h"
 
@@ -57,23 +60,72 @@ std::string Verdict(bool ok, const std::string& why) {
   return why.empty() ? "no" : "no (" + why + ")";
 }
 
-// Markdown table cells hold no '|' or line breaks.
-std::string Cell(std::string text) {
-  for (char& c : text) {
-    if (c == '|' || c == '\n' || c == '\r') c = c == '|' ? '/' : ' ';
+// service.md's totals: a row per figure.
+std::string TotalsTable(const nlohmann::json& t, double cook1_s, double cook2_s) {
+  const int of = t["burgers"].get<int>();
+  auto ratio = [&](const char* key) {
+    return fmt::format("{}/{} ({:.0f} %)", t[key].get<int>(), of, Percent(t[key].get<int>(), of));
+  };
+  auto side = [&](const char* key, double cook_s) {
+    const nlohmann::json& e = t[key];
+    return fmt::format("{}/{} on time; error median {} s, largest {} s (target {:g} s)", e["within_tolerance"].get<int>(),
+                       of, Signed(Get(e, "median_s")), Fixed(Get(e, "max_abs_s")), cook_s);
+  };
+  auto median_max = [](const nlohmann::json& m) {
+    return fmt::format("median {} s, max {} s", Fixed(Get(m, "median"), "{:.2f}"), Fixed(Get(m, "max"), "{:.2f}"));
+  };
+  MarkdownTable table({"", ""});
+  table.Row({"shifts that ran", fmt::format("{}/{}", t["shifts_ok"].get<int>(), t["shifts_expected"].get<int>())});
+  table.Row({"patties flipped", ratio("flipped")});
+  table.Row({"patties on the tray", ratio("transferred")});
+  table.Row({"side 1", side("side1_error_s", cook1_s)});
+  table.Row({"side 2", side("side2_error_s", cook2_s)});
+  table.Row({"collisions", std::to_string(t["collisions"].get<int>())});
+  table.Row({"planning per shift", median_max(t["planning_s_per_shift"])});
+  table.Row({"arm busy per shift", median_max(t["busy_s_per_shift"])});
+  table.Row({"longest wait for a plan", Fixed(Get(t, "longest_plan_wait_s"), "{:.2f}") + " s"});
+  table.Row({"wall time per shift", median_max(t["wall_s_per_shift"])});
+  return table.text();
+}
+
+// service.md's shifts: a row per shift, whether it ran and its figures.
+std::string ShiftsTable(const nlohmann::json& r) {
+  const size_t patties = r["scenario"]["service"]["burgers"].size();
+  MarkdownTable table({"shift", "ran", "length (s)", "busy (s)", "idle (s)", "planning (s)", "longest plan wait (s)",
+                       "wall (s)", "flipped", "on tray", "collisions", "message"});
+  for (const nlohmann::json& sh : r["shifts"]) {
+    table.Row({std::to_string(sh["shift"].get<int>()), sh.value("ok", false) ? "yes" : "**no**",
+               Fixed(Get(sh, "shift_s")), Fixed(Get(sh, "busy_s")), Fixed(Get(sh, "idle_s")),
+               Fixed(Get(sh, "planning_s"), "{:.2f}"), Fixed(Get(sh, "longest_plan_wait_s"), "{:.2f}"),
+               Fixed(Get(sh, "wall_s")), fmt::format("{}/{}", sh.value("flipped", 0), patties),
+               fmt::format("{}/{}", sh.value("transferred", 0), patties), std::to_string(sh.value("collisions", 0)),
+               sh.value("message", "")});
   }
-  return text;
+  return table.text();
 }
 
-// A CSV field, quoted when it must be.
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+// service.md's patties: a row per patty per shift (one saying so for a shift
+// that did not run), its side times against the cook times.
+std::string PattiesTable(const nlohmann::json& r, double cook1_s, double cook2_s) {
+  MarkdownTable table({"shift", "patty", "down at (s)", fmt::format("side 1 (s) vs {:g}", cook1_s), "error (s)",
+                       fmt::format("side 2 (s) vs {:g}", cook2_s), "error (s)", "flipped", "on tray", "collisions"});
+  auto mark = [](bool on_time) { return on_time ? "" : " **!**"; };
+  for (const nlohmann::json& sh : r["shifts"]) {
+    const std::string shift = std::to_string(sh["shift"].get<int>());
+    if (sh["burgers"].empty()) {
+      table.Row({shift, "-", "did not run: " + sh.value("message", ""), "", "", "", "", "", "", ""});
+    }
+    for (const nlohmann::json& b : sh["burgers"]) {
+      table.Row({shift, std::to_string(b.value("burger", 0)), Fixed(Get(b, "at_s")), Fixed(Get(b, "side1_s")),
+                 Signed(Get(b, "side1_error_s")) + mark(b.value("side1_on_time", false)), Fixed(Get(b, "side2_s")),
+                 Signed(Get(b, "side2_error_s")) + mark(b.value("side2_on_time", false)),
+                 Verdict(b.value("flipped", false), b.value("flip_message", "")),
+                 Verdict(b.value("transferred", false), b.value("transfer_message", "")),
+                 std::to_string(b.value("collisions", 0))});
+    }
+  }
+  return table.text();
 }
-
-std::string CsvNum(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
 
 }  // namespace
 
@@ -148,73 +200,23 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
   const nlohmann::json& service = sc["service"];
   const double cook1_s = service["cook_s"][0].get<double>(), cook2_s = service["cook_s"][1].get<double>();
   std::ostringstream md;
-  md << "# Grill service: " << Cell(sc.value("name", "")) << "\n\n";
-  if (!sc.value("description", "").empty()) md << Cell(sc["description"].get<std::string>()) << "\n\n";
+  md << "# Grill service: " << MarkdownCell(sc.value("name", "")) << "\n\n";
+  if (!sc.value("description", "").empty()) md << MarkdownCell(sc["description"].get<std::string>()) << "\n\n";
   md << fmt::format("{} shift{} of {} patties, {:g} s on the first side and {:g} s on the second (on time: within "
                     "+-{:g} s); seed {}, realism {}.\n\n",
                     t["shifts"].get<int>(), t["shifts"].get<int>() == 1 ? "" : "s", service["burgers"].size(),
                     cook1_s, cook2_s, kCookToleranceS,
                     sc["seed"].get<uint64_t>(), sc["realism"].value("profile", "?"));
-
-  const int of = t["burgers"].get<int>();
-  auto ratio = [&](const char* key) {
-    return fmt::format("{}/{} ({:.0f} %)", t[key].get<int>(), of, Percent(t[key].get<int>(), of));
-  };
-  auto side = [&](const char* key, double cook_s) {
-    const nlohmann::json& e = t[key];
-    return fmt::format("{}/{} on time; error median {} s, largest {} s (target {:g} s)", e["within_tolerance"].get<int>(),
-                       of, Signed(Get(e, "median_s")), Fixed(Get(e, "max_abs_s")), cook_s);
-  };
-  auto median_max = [](const nlohmann::json& m) {
-    return fmt::format("median {} s, max {} s", Fixed(Get(m, "median"), "{:.2f}"), Fixed(Get(m, "max"), "{:.2f}"));
-  };
-  md << "## Totals\n\n| | |\n|---|---|\n";
-  md << "| shifts that ran | " << t["shifts_ok"].get<int>() << "/" << t["shifts_expected"].get<int>() << " |\n";
-  md << "| patties flipped | " << ratio("flipped") << " |\n";
-  md << "| patties on the tray | " << ratio("transferred") << " |\n";
-  md << "| side 1 | " << side("side1_error_s", cook1_s) << " |\n";
-  md << "| side 2 | " << side("side2_error_s", cook2_s) << " |\n";
-  md << "| collisions | " << t["collisions"].get<int>() << " |\n";
-  md << "| planning per shift | " << median_max(t["planning_s_per_shift"]) << " |\n";
-  md << "| arm busy per shift | " << median_max(t["busy_s_per_shift"]) << " |\n";
-  md << "| longest wait for a plan | " << Fixed(Get(t, "longest_plan_wait_s"), "{:.2f}") << " s |\n";
-  md << "| wall time per shift | " << median_max(t["wall_s_per_shift"]) << " |\n\n";
-
-  md << "## Shifts\n\n| shift | ran | length (s) | busy (s) | idle (s) | planning (s) | longest plan wait (s) | wall (s) "
-        "| flipped | on tray | collisions | message |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const nlohmann::json& sh : r["shifts"]) {
-    md << "| " << sh["shift"].get<int>() << " | " << (sh.value("ok", false) ? "yes" : "**no**") << " | "
-       << Fixed(Get(sh, "shift_s")) << " | " << Fixed(Get(sh, "busy_s")) << " | " << Fixed(Get(sh, "idle_s")) << " | "
-       << Fixed(Get(sh, "planning_s"), "{:.2f}") << " | " << Fixed(Get(sh, "longest_plan_wait_s"), "{:.2f}") << " | "
-       << Fixed(Get(sh, "wall_s")) << " | " << sh.value("flipped", 0) << "/" << service["burgers"].size() << " | "
-       << sh.value("transferred", 0) << "/" << service["burgers"].size() << " | " << sh.value("collisions", 0)
-       << " | " << Cell(sh.value("message", "")) << " |\n";
-  }
+  md << "## Totals\n\n" << TotalsTable(t, cook1_s, cook2_s) << "\n";
+  md << "## Shifts\n\n" << ShiftsTable(r);
   md << "\n## Patties\n\nSide times are on the grill, from the first touch down to the lift that ends the side; "
         "the error is the time minus the cook time.\n\n";
-  md << fmt::format("| shift | patty | down at (s) | side 1 (s) vs {:g} | error (s) | side 2 (s) vs {:g} | error (s) "
-                    "| flipped | on tray | collisions |\n|---|---|---|---|---|---|---|---|---|---|\n",
-                    cook1_s, cook2_s);
-  for (const nlohmann::json& sh : r["shifts"]) {
-    if (sh["burgers"].empty()) {
-      md << "| " << sh["shift"].get<int>() << " | - | did not run: " << Cell(sh.value("message", "")) << " | | | | | | | |\n";
-    }
-    for (const nlohmann::json& b : sh["burgers"]) {
-      auto mark = [](bool on_time) { return on_time ? "" : " **!**"; };
-      md << "| " << sh["shift"].get<int>() << " | " << b.value("burger", 0) << " | " << Fixed(Get(b, "at_s")) << " | "
-         << Fixed(Get(b, "side1_s")) << " | " << Signed(Get(b, "side1_error_s")) << mark(b.value("side1_on_time", false))
-         << " | " << Fixed(Get(b, "side2_s")) << " | " << Signed(Get(b, "side2_error_s"))
-         << mark(b.value("side2_on_time", false)) << " | "
-         << Cell(Verdict(b.value("flipped", false), b.value("flip_message", ""))) << " | "
-         << Cell(Verdict(b.value("transferred", false), b.value("transfer_message", ""))) << " | "
-         << b.value("collisions", 0) << " |\n";
-    }
-  }
+  md << PattiesTable(r, cook1_s, cook2_s);
   md << "\n**!**: more than " << kCookToleranceS << " s off the cook time, or never reached.\n\n## Conflicts\n\n";
   bool any = false;
   for (const nlohmann::json& sh : r["shifts"]) {
     for (const nlohmann::json& c : sh["conflicts"]) {
-      md << "- shift " << sh["shift"].get<int>() << ": " << Cell(c.get<std::string>()) << "\n";
+      md << "- shift " << sh["shift"].get<int>() << ": " << MarkdownCell(c.get<std::string>()) << "\n";
       any = true;
     }
   }
@@ -223,23 +225,25 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
 }
 
 std::string ServiceCsv(const nlohmann::json& r) {
-  std::ostringstream csv;
-  csv << "shift,burger,at_s,true_x_m,true_y_m,true_z_m,side1_s,side1_error_s,side1_on_time,side2_s,side2_error_s,"
-         "side2_on_time,flipped,transferred,collisions,flip_message,transfer_message\n";
+  CsvWriter csv({"shift", "burger", "at_s", "true_x_m", "true_y_m", "true_z_m", "side1_s", "side1_error_s",
+                 "side1_on_time", "side2_s", "side2_error_s", "side2_on_time", "flipped", "transferred", "collisions",
+                 "flip_message", "transfer_message"});
+  // The true location in printf's %g, as it always was; the times the shortest text that reads back.
+  auto g = [](const nlohmann::json& v) { return fmt::sprintf("%g", v.get<double>()); };
+  auto flag = [](bool b) { return std::string(b ? "1" : "0"); };
   for (const nlohmann::json& sh : r["shifts"]) {
     for (const nlohmann::json& b : sh["burgers"]) {
       const nlohmann::json& p = b["true_location"];
-      csv << sh["shift"].get<int>() << "," << b.value("burger", 0) << "," << CsvNum(Get(b, "at_s")) << ","
-          << p[0].get<double>() << "," << p[1].get<double>() << "," << p[2].get<double>() << ","
-          << CsvNum(Get(b, "side1_s")) << "," << CsvNum(Get(b, "side1_error_s")) << ","
-          << (b.value("side1_on_time", false) ? 1 : 0) << "," << CsvNum(Get(b, "side2_s")) << ","
-          << CsvNum(Get(b, "side2_error_s")) << "," << (b.value("side2_on_time", false) ? 1 : 0) << ","
-          << (b.value("flipped", false) ? 1 : 0) << "," << (b.value("transferred", false) ? 1 : 0) << ","
-          << b.value("collisions", 0) << "," << CsvField(b.value("flip_message", "")) << ","
-          << CsvField(b.value("transfer_message", "")) << "\n";
+      csv.Row({std::to_string(sh["shift"].get<int>()), std::to_string(b.value("burger", 0)), CsvNumber(Get(b, "at_s")),
+               g(p[0]), g(p[1]), g(p[2]), CsvNumber(Get(b, "side1_s")), CsvNumber(Get(b, "side1_error_s")),
+               flag(b.value("side1_on_time", false)), CsvNumber(Get(b, "side2_s")),
+               CsvNumber(Get(b, "side2_error_s")), flag(b.value("side2_on_time", false)),
+               flag(b.value("flipped", false)), flag(b.value("transferred", false)),
+               std::to_string(b.value("collisions", 0)), b.value("flip_message", ""),
+               b.value("transfer_message", "")});
     }
   }
-  return csv.str();
+  return csv.text();
 }
 
 }  // namespace spatula::scenarios

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/atomic_file.h"
+#include "common/csv.h"
 #include "sim/contacts.h"
 #include "sim/judges.h"
 #include "trials/plots.h"
@@ -217,7 +218,7 @@ std::string TrackRecordsCsv(const sim::TrackingResult& tracking, const std::vect
       csv << fmt::format(
           "{:.3f},{},{:.5f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},"
           "{:.3f},{:.4f},{:.4f},{:.4f}\n",
-          rec.t_s, segments[rec.segment].name, (rec.q_desired - rec.q).cwiseAbs().maxCoeff(), rec.p_WS.x(),
+          rec.t_s, CsvField(segments[rec.segment].name), (rec.q_desired - rec.q).cwiseAbs().maxCoeff(), rec.p_WS.x(),
           rec.p_WS.y(), rec.p_WS.z(), rec.p_WS_desired.x(), rec.p_WS_desired.y(), rec.p_WS_desired.z(),
           rec.R_WS(2, 2), rec.p_WB.x(), rec.p_WB.y(), rec.p_WB.z(), rec.R_WB(2, 2), rec.v_WB.x(), rec.v_WB.y(),
           rec.v_WB.z(), p_SB.x(), p_SB.y(), p_SB.z());
