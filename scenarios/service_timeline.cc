@@ -128,12 +128,96 @@ void Legend(cv::Mat* img, int y) {
   swatch("failed task", kFailed, false, true);
 }
 
+// Patty `i`'s row of a panel, rows [y0, y1): its label and put-down mark,
+// its sides as bars (one never ended hatched to `end_s`), the cook targets,
+// and the errors past the tolerance.
+void PattyRow(cv::Mat* img, const nlohmann::json& service, const nlohmann::json& sh, size_t i, const TimeAxis& ax,
+              int y0, int y1, double end_s) {
+  const double cook1_s = service["cook_s"][0].get<double>(), cook2_s = service["cook_s"][1].get<double>();
+  const double at_s = service["burgers"][i]["at_s"].get<double>();
+  Text(img, fmt::format("b{} @{:g}s", i + 1, at_s), {8, y1 - 2}, 0.42);
+  // The put-down moment: a small triangle on the row's baseline.
+  const std::vector<cv::Point> mark = {{ax.X(at_s) - 4, y1 + 2}, {ax.X(at_s) + 4, y1 + 2}, {ax.X(at_s), y1 - 5}};
+  cv::fillConvexPoly(*img, mark, kInk, cv::LINE_AA);
+  const nlohmann::json* b = nullptr;
+  for (const nlohmann::json& r : sh["burgers"]) {
+    if (r.value("burger", -1) == static_cast<int>(i) + 1) b = &r;
+  }
+  if (b == nullptr) return;
+  const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");
+  const double s2 = Get(*b, "side2_start_s"), e2 = Get(*b, "side2_end_s");
+  // A side that started and never ended runs, hatched, to the shift's end.
+  auto side = [&](double start_s, double stop_s, const cv::Scalar& colour) {
+    if (!std::isfinite(start_s)) return;
+    const bool ended = std::isfinite(stop_s);
+    Bar(img, ax, start_s, ended ? stop_s : end_s, y0, y1, ended ? colour : kNotReached, !ended);
+  };
+  side(s1, e1, kSide1);
+  side(s2, e2, kSide2);
+  // The cook targets: where each side should have ended.
+  for (const auto& [start_s, cook_s] : {std::pair{s1, cook1_s}, std::pair{s2, cook2_s}}) {
+    if (!std::isfinite(start_s)) continue;
+    const int x = ax.X(start_s + cook_s);
+    cv::line(*img, {x, y0 - 3}, {x, y1 + 2}, kTarget, 2);
+  }
+  // Errors past the tolerance, at the end of the row's last bar.
+  std::string off;
+  for (const char* key : {"side1_error_s", "side2_error_s"}) {
+    const double err = Get(*b, key);
+    if (std::isfinite(err) && std::abs(err) > kCookToleranceS) off += fmt::format(" {:+.1f}s", err);
+  }
+  const double last_s = std::isfinite(e2) ? e2 : std::isfinite(s2) ? end_s : std::isfinite(e1) ? e1 : end_s;
+  if (!off.empty()) Text(img, off, {std::min(ax.X(last_s) + 4, ax.x1_px - 70), y1 - 2}, 0.4, kFailed);
+}
+
+// One of the robot's tasks in its row from `robot_top`: the planning (a thin
+// grey bar above), then the motion, split into its planned segments.
+void RobotTask(cv::Mat* img, const nlohmann::json& task, const TimeAxis& ax, const TimelineLayout& L, int robot_top) {
+  const bool flip = task.value("kind", "") == "flip";
+  const double decided_s = Get(task, "decided_s"), ready_s = Get(task, "plan_ready_s");
+  const double start_s = Get(task, "start_s"), end = Get(task, "end_s");
+  if (std::isfinite(decided_s) && std::isfinite(ready_s)) {
+    Bar(img, ax, decided_s, ready_s, robot_top + 2, robot_top + 8, kPlanning);
+  }
+  if (!std::isfinite(start_s) || !std::isfinite(end)) return;
+  const int y0 = robot_top + 10, y1 = robot_top + L.robot_row_px - 4;
+  const cv::Scalar colour = flip ? kFlip : kTransfer;
+  Bar(img, ax, start_s, end, y0, y1, colour);
+  double t = start_s;
+  int k = 0;
+  for (const nlohmann::json& seg : task["segments"]) {
+    const double d = Get(seg, "duration_s");
+    if (!std::isfinite(d)) continue;
+    // Alternate segments lighter, a thin line between them.
+    if (k++ % 2 == 1) Bar(img, ax, t, std::min(t + d, end), y0 + 3, y1 - 3, colour * 0.5 + cv::Scalar(127, 127, 127));
+    t += d;
+    if (t < end) cv::line(*img, {ax.X(t), y0}, {ax.X(t), y1}, kBackground, 1);
+  }
+  if (!task.value("success", false)) {
+    const cv::Rect r(ax.X(start_s), y0, std::max(ax.X(end) - ax.X(start_s), 2), y1 - y0);
+    cv::rectangle(*img, r, kFailed, 2);
+  }
+  const std::string label = fmt::format("{}{}", flip ? "F" : "T", task.value("burger", -1));
+  if (ax.X(end) - ax.X(start_s) > 22) Text(img, label, {ax.X(start_s) + 3, y1 - 5}, 0.38, kBackground);
+}
+
+// The time axis along row `axis_top`: ticks every `step_s`, labelled.
+void TimeAxisRow(cv::Mat* img, const TimeAxis& ax, double step_s, int axis_top) {
+  cv::line(*img, {ax.x0_px, axis_top}, {ax.x1_px, axis_top}, kInk, 1);
+  for (double tick = 0; tick <= ax.span_s + 1e-9; tick += step_s) {
+    cv::line(*img, {ax.X(tick), axis_top}, {ax.X(tick), axis_top + 5}, kInk, 1);
+    const std::string label = fmt::format("{:g}", tick);
+    const int w = cv::getTextSize(label, kFont, 0.4, 1, nullptr).width;
+    Text(img, label, {ax.X(tick) - w / 2, axis_top + 18}, 0.4);
+  }
+  Text(img, "shift time (s)", {ax.x1_px - 100, axis_top + 31}, 0.4);
+}
+
 // One shift's panel from row `top`: heading, a row per patty, the robot's
 // row, the time axis.
 void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh, const TimeAxis& ax,
            const TimelineLayout& L, int top) {
   const nlohmann::json& service = report["scenario"]["service"];
-  const double cook1_s = service["cook_s"][0].get<double>(), cook2_s = service["cook_s"][1].get<double>();
   const size_t patties = service["burgers"].size();
   std::string head = fmt::format("shift {}  (seed {})", sh.value("shift", -1), sh.value("seed", uint64_t{0}));
   if (sh.value("ok", false)) {
@@ -155,81 +239,11 @@ void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh,
   const double end_s = std::isfinite(Get(sh, "shift_s")) && Get(sh, "shift_s") > 0 ? Get(sh, "shift_s") : ax.span_s;
   for (size_t i = 0; i < patties; ++i) {
     const int y0 = rows_top + static_cast<int>(i) * L.row_px + 3, y1 = y0 + L.row_px - 6;
-    const double at_s = service["burgers"][i]["at_s"].get<double>();
-    Text(img, fmt::format("b{} @{:g}s", i + 1, at_s), {8, y1 - 2}, 0.42);
-    // The put-down moment: a small triangle on the row's baseline.
-    const std::vector<cv::Point> mark = {{ax.X(at_s) - 4, y1 + 2}, {ax.X(at_s) + 4, y1 + 2}, {ax.X(at_s), y1 - 5}};
-    cv::fillConvexPoly(*img, mark, kInk, cv::LINE_AA);
-    const nlohmann::json* b = nullptr;
-    for (const nlohmann::json& r : sh["burgers"]) {
-      if (r.value("burger", -1) == static_cast<int>(i) + 1) b = &r;
-    }
-    if (b == nullptr) continue;
-    const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");
-    const double s2 = Get(*b, "side2_start_s"), e2 = Get(*b, "side2_end_s");
-    // A side that started and never ended runs, hatched, to the shift's end.
-    auto side = [&](double start_s, double stop_s, const cv::Scalar& colour) {
-      if (!std::isfinite(start_s)) return;
-      const bool ended = std::isfinite(stop_s);
-      Bar(img, ax, start_s, ended ? stop_s : end_s, y0, y1, ended ? colour : kNotReached, !ended);
-    };
-    side(s1, e1, kSide1);
-    side(s2, e2, kSide2);
-    // The cook targets: where each side should have ended.
-    for (const auto& [start_s, cook_s] : {std::pair{s1, cook1_s}, std::pair{s2, cook2_s}}) {
-      if (!std::isfinite(start_s)) continue;
-      const int x = ax.X(start_s + cook_s);
-      cv::line(*img, {x, y0 - 3}, {x, y1 + 2}, kTarget, 2);
-    }
-    // Errors past the tolerance, at the end of the row's last bar.
-    std::string off;
-    for (const char* key : {"side1_error_s", "side2_error_s"}) {
-      const double err = Get(*b, key);
-      if (std::isfinite(err) && std::abs(err) > kCookToleranceS) off += fmt::format(" {:+.1f}s", err);
-    }
-    const double last_s = std::isfinite(e2) ? e2 : std::isfinite(s2) ? end_s : std::isfinite(e1) ? e1 : end_s;
-    if (!off.empty()) Text(img, off, {std::min(ax.X(last_s) + 4, ax.x1_px - 70), y1 - 2}, 0.4, kFailed);
+    PattyRow(img, service, sh, i, ax, y0, y1, end_s);
   }
-  // The robot: planning (a thin grey bar above), then the motion, split into
-  // its planned segments.
   Text(img, "robot", {8, robot_top + L.robot_row_px / 2 + 5}, 0.5);
-  for (const nlohmann::json& task : sh["tasks"]) {
-    const bool flip = task.value("kind", "") == "flip";
-    const double decided_s = Get(task, "decided_s"), ready_s = Get(task, "plan_ready_s");
-    const double start_s = Get(task, "start_s"), end = Get(task, "end_s");
-    if (std::isfinite(decided_s) && std::isfinite(ready_s)) {
-      Bar(img, ax, decided_s, ready_s, robot_top + 2, robot_top + 8, kPlanning);
-    }
-    if (!std::isfinite(start_s) || !std::isfinite(end)) continue;
-    const int y0 = robot_top + 10, y1 = robot_top + L.robot_row_px - 4;
-    const cv::Scalar colour = flip ? kFlip : kTransfer;
-    Bar(img, ax, start_s, end, y0, y1, colour);
-    double t = start_s;
-    int k = 0;
-    for (const nlohmann::json& seg : task["segments"]) {
-      const double d = Get(seg, "duration_s");
-      if (!std::isfinite(d)) continue;
-      // Alternate segments lighter, a thin line between them.
-      if (k++ % 2 == 1) Bar(img, ax, t, std::min(t + d, end), y0 + 3, y1 - 3, colour * 0.5 + cv::Scalar(127, 127, 127));
-      t += d;
-      if (t < end) cv::line(*img, {ax.X(t), y0}, {ax.X(t), y1}, kBackground, 1);
-    }
-    if (!task.value("success", false)) {
-      const cv::Rect r(ax.X(start_s), y0, std::max(ax.X(end) - ax.X(start_s), 2), y1 - y0);
-      cv::rectangle(*img, r, kFailed, 2);
-    }
-    const std::string label = fmt::format("{}{}", flip ? "F" : "T", task.value("burger", -1));
-    if (ax.X(end) - ax.X(start_s) > 22) Text(img, label, {ax.X(start_s) + 3, y1 - 5}, 0.38, kBackground);
-  }
-  // The time axis.
-  cv::line(*img, {ax.x0_px, axis_top}, {ax.x1_px, axis_top}, kInk, 1);
-  for (double tick = 0; tick <= ax.span_s + 1e-9; tick += step_s) {
-    cv::line(*img, {ax.X(tick), axis_top}, {ax.X(tick), axis_top + 5}, kInk, 1);
-    const std::string label = fmt::format("{:g}", tick);
-    const int w = cv::getTextSize(label, kFont, 0.4, 1, nullptr).width;
-    Text(img, label, {ax.X(tick) - w / 2, axis_top + 18}, 0.4);
-  }
-  Text(img, "shift time (s)", {ax.x1_px - 100, axis_top + 31}, 0.4);
+  for (const nlohmann::json& task : sh["tasks"]) RobotTask(img, task, ax, L, robot_top);
+  TimeAxisRow(img, ax, step_s, axis_top);
 }
 
 int Panels(const nlohmann::json& report, const TimelineLayout& L) {
