@@ -3,7 +3,6 @@
 // Fig. 6. Prints a table and writes JSON; figures only, never pass/fail.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include "common/demand.h"
 #include "common/random.h"
 #include "common/stats.h"
+#include "common/stopwatch.h"
 #include "planner/blas_threads.h"
 #include "planner/motion_metrics.h"
 #include "planner/plan_library.h"
@@ -205,19 +205,18 @@ FlipFigures BenchFlips(const PlannerKitchen& w, const planner::PlannerOptions& o
   const planner::SegmentStart home{w.world.q_home, planner::JointVec<double>::Zero()};
   std::printf("pickup and flip at %zu locations:\n", locations.size());
   for (const auto& [set, p_b] : locations) {
-    const auto cold_start = std::chrono::steady_clock::now();
+    const Stopwatch cold;
     const planner::Plan plan = planner::PlanPickupAndFlip(w.world, options, w.burger, p_b, home);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - cold_start).count();
+    const double wall_s = cold.ElapsedS();
     if (plan.success) out.wall_s.push_back(wall_s);
     nlohmann::json warm_json;
     if (library != nullptr) {
       const planner::LibraryPlan* near = library->Nearest(p_b, planner::kDefaultLibraryReachM);
       int corners = 0;
-      const auto warm_start = std::chrono::steady_clock::now();
+      const Stopwatch warm_watch;
       const planner::Plan warm = planner::PlanPickupAndFlipFromLibrary(
           w.world, options, w.burger, p_b, home, library, planner::kDefaultLibraryReachM, &corners);
-      const double warm_wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count();
+      const double warm_wall_s = warm_watch.ElapsedS();
       if (warm.success) out.warm_wall_s.push_back(warm_wall_s);
       out.warm_blended += corners == 4 ? 1 : 0;
       int warm_iterations = 0;

@@ -1,7 +1,6 @@
 // spatula library build | check: the library of solved pickup-and-flip
 // plans over the grill that plan, trial and run warm-start from
 // (planner/plan_library.h).
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "common/stopwatch.h"
 #include "planner/plan_library.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
@@ -51,10 +51,10 @@ int RunBuild(const LibraryArgs& args) {
   if (grid.empty()) return Fail("build", "the grill region holds no grid point at step " + std::to_string(args.step_m));
   std::printf("planning %zu pickup-and-flips from home, %.3f m apart over the grill ...\n", grid.size(), args.step_m);
   std::fflush(stdout);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   std::vector<std::string> failed;
   const planner::PlanLibrary library = planner::BuildPlanLibrary(w.world, args.planner, w.burger, grid, &failed);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = watch.ElapsedS();
   for (const std::string& f : failed) std::printf("  not kept: %s\n", f.c_str());
   if (library.plans.empty()) return Fail("build", "no location could be planned", 1);
   if (!planner::WritePlanLibrary(args.out, library, &error)) return Fail("build", error, 1);

@@ -1,7 +1,6 @@
 // spatula render: the kitchen, rendered off-screen (EGL), to a PNG.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "common/stats.h"
+#include "common/stopwatch.h"
 #include "sim/renderer.h"
 
 namespace spatula::cli {
@@ -84,11 +84,9 @@ int RunRender(const std::string& model_path, const std::string& camera, int widt
   sim::RenderResult frame = made.renderer->Render(m, scene.data.get(), camera);
   std::vector<double> times_ms;
   for (int i = 0; i < repeat && frame.ok(); ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     frame = made.renderer->Render(m, scene.data.get(), camera);
-    times_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
+    times_ms.push_back(1e3 * watch.ElapsedS());
   }
   if (!frame.ok()) {
     std::fprintf(stderr, "spatula render: %s\n", frame.message.c_str());
