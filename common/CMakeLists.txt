@@ -1,6 +1,7 @@
 # Plain C++ helpers every library may use: invariants, the joint types, the
 # timed joint trajectory, atomic file writes, child processes, data files,
-# the table of validated quantities, percentiles, UTF-8 checks.
+# the table of validated quantities, percentiles, UTF-8 checks, the CSV and
+# Markdown table writers, the stopwatch.
 add_library(spatula_common STATIC
   atomic_file.cc
   resources.cc
@@ -9,6 +10,8 @@ add_library(spatula_common STATIC
   stats.cc
   proportion.cc
   utf8.cc
+  csv.cc
+  markdown_table.cc
 )
 spatula_library(spatula_common common EXPORT_NAME common)
 target_link_libraries(spatula_common PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

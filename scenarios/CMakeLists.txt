@@ -1,4 +1,5 @@
-# The scenario runner: YAML scenarios, trials in processes, reports.
+# The scenario runner: YAML scenarios, the run pipeline (a run folder, its
+# log, units in processes), trials and shifts through it, reports.
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
@@ -6,8 +7,12 @@ add_library(spatula_scenarios
   scenario_schema.cc
   scenario_fields.cc
   scenario_reference.cc
+  draws.cc
   runner.cc
   run_pool.cc
+  run_folder.cc
+  run_log.cc
+  run_pipeline.cc
   process_pool.cc
   report.cc
   service_runner.cc
