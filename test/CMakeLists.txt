@@ -153,6 +153,9 @@ spatula_test(trials_service_scheduler_test
 spatula_test(trials_service_test
   SOURCES trials/service_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_planner_factory_test
+  SOURCES trials/planner_factory_test.cc
+  LABELS integration LIBS spatula::trials)
 spatula_test(sim_service_kitchen_test
   SOURCES sim/service_kitchen_test.cc
   LABELS unit LIBS spatula::sim)

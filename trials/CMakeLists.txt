@@ -2,6 +2,9 @@
 # together (locate, plan, aim, track, judge, record).
 add_library(spatula_trials
   trial_planner.cc
+  planner_factory.cc
+  believed_world.cc
+  aimed_flip.cc
   collocation_planner.cc
   planner_world.cc
   reachability.cc

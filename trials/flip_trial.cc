@@ -6,8 +6,8 @@
 #include "common/quantities.h"
 #include "planner/sequence_planner.h"
 #include "sim/model_loader.h"
-#include "trials/collocation_planner.h"
-#include "trials/planner_world.h"
+#include "trials/aimed_flip.h"
+#include "trials/planner_factory.h"
 
 namespace spatula::trials {
 namespace {
@@ -38,101 +38,99 @@ bool FlipTrialOptions::IsValid(std::string* error) const {
   return msg.str().empty();
 }
 
+namespace {
+
+// The arm at home, the burger flat at its true location `p_W`, everything
+// at rest.
+sim::DataPtr StartAtHome(const mjModel* model, const sim::KitchenLayout& layout, const Eigen::Vector3d& p_W) {
+  sim::DataPtr data = sim::MakeData(model);
+  mj_resetDataKeyframe(model, data.get(), layout.home_key_id);
+  sim::PlaceBurgerFlat(model, data.get(), layout, p_W, sim::BurgerFromModel(model).thickness_m);
+  mj_forward(model, data.get());
+  return data;
+}
+
+// What the planner gets, into `*p_b`: the truth, or what locate_burger (the
+// camera) says, in x-y; the believed grill height in z. False with the
+// reason in `*error` when locating failed.
+bool LocateBurger(const FlipTrialOptions& options, const mjModel* model, mjData* data, const BelievedWorld& believed,
+                  const TrialPlanner& planner, FlipTrialResult* out, Eigen::Vector3d* p_b, std::string* error) {
+  *p_b = options.burger_p_W;
+  if (options.locate_burger) {
+    out->located_by_camera = true;
+    Eigen::Vector3d located;
+    const bool found =
+        options.locate_burger(model, data, believed.model.get(), believed.layout, &located, &out->locate_message);
+    mj_forward(model, data);
+    if (!found) {
+      *error = "locating the burger failed: " + out->locate_message;
+      return false;
+    }
+    if (!planner.ValidateBurgerLocation(located, error)) {
+      out->burger_planned_W = located;
+      *error = "locating the burger failed: " + *error;
+      return false;
+    }
+    *p_b = located;
+  }
+  p_b->z() = believed.belief.grill_height_m;
+  out->burger_planned_W = *p_b;
+  return true;
+}
+
+}  // namespace
+
 FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptions& options) {
   FlipTrialResult out;
   out.burger_true_W = options.burger_p_W;
   std::string error;
-  auto bad_input = [&](const std::string& why) {
-    out.status = FlipTrialResult::Status::kBadInput;
+  auto finish = [&](FlipTrialResult::Status status, const std::string& why) {
+    out.status = status;
     out.message = why;
     return out;
   };
-  auto failed = [&](const std::string& why) {
-    out.status = FlipTrialResult::Status::kPlanFailed;
-    out.message = why;
-    return out;
-  };
-  if (!options.IsValid(&error)) return bad_input(error);
-  sim::ModelPtr model = sim::LoadModelFromFile(model_path, &error);
-  if (!model) return bad_input(error);
+  constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
+  constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
+  if (!options.IsValid(&error)) return finish(kBadInput, error);
+  // The world as the robot believes it to be (the planner's world, its
+  // burger and cone, the landing aim's forward model, the detector's
+  // camera), and the truth the simulator runs.
+  sim::ModelPtr model;
   sim::KitchenLayout layout;
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
-
-  // The world as the robot believes it to be: the nominal model (its kitchen
-  // as designed) changed by the belief alone, copied before anything of the
-  // trial's truth is applied. The planner's world, its burger and cone, the
-  // landing aim's forward model and the detector's camera come from it.
-  sim::ModelPtr believed(mj_copyModel(nullptr, model.get()));
-  Belief belief = options.belief;
-  if (std::isnan(belief.grill_height_m)) belief.grill_height_m = options.burger_p_W.z();
-  sim::KitchenLayout believed_layout;
-  if (!MakeBelievedModel(believed.get(), model_path, belief, &believed_layout, &out.belief, &error)) {
-    return bad_input(error);
+  std::optional<BelievedWorld> believed;
+  if (!LoadTrialWorlds(model_path, options.perturbation, options.belief, options.burger_p_W.z(), options.tracker,
+                       &model, &layout, &believed, &error)) {
+    if (believed) out.belief = believed->belief;
+    return finish(kBadInput, error);
   }
-  planner::PlannerWorld world;
-  if (!MakePlannerWorld(believed.get(), believed_layout, &world, &error)) return bad_input(error);
-  const planner::BurgerParams burger = BurgerParamsFromModel(believed.get());
-
-  // The truth the simulator runs, before anything is planned or simulated.
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, options.perturbation, &error)) return bad_input(error);
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return bad_input(error);
-
-  if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return bad_input(error);
-  planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = out.belief.blade_friction;
-  if (!planner_options.IsValid(&error)) return bad_input(error);
-  CollocationPlanner planner(world, planner_options, burger);
-  planner.set_plan_library(options.plan_library);
-
-  // The arm at home, the burger flat at its true location, everything at rest.
-  sim::DataPtr data = sim::MakeData(model.get());
-  mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  sim::PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W,
-                       sim::BurgerFromModel(model.get()).thickness_m);
-  mj_forward(model.get(), data.get());
-
-  // What the planner gets: the truth, or what locate_burger (the camera) says,
-  // in x-y; the believed grill height in z.
-  Eigen::Vector3d p_b = options.burger_p_W;
-  if (options.locate_burger) {
-    out.located_by_camera = true;
-    Eigen::Vector3d located;
-    const bool found = options.locate_burger(model.get(), data.get(), believed.get(), believed_layout, &located,
-                                             &out.locate_message);
-    mj_forward(model.get(), data.get());
-    if (!found) return failed("locating the burger failed: " + out.locate_message);
-    if (!planner.ValidateBurgerLocation(located, &error)) {
-      out.burger_planned_W = located;
-      return failed("locating the burger failed: " + error);
-    }
-    p_b = located;
+  out.belief = believed->belief;
+  if (!planner::ValidateBurgerLocation(believed->planner_world, options.burger_p_W, &error)) {
+    return finish(kBadInput, error);
   }
-  p_b.z() = out.belief.grill_height_m;
-  out.burger_planned_W = p_b;
+  PlannerChoice choice{options.planner_kind, options.planner, options.plan_library};
+  choice.options.mu = out.belief.blade_friction;
+  if (!choice.options.IsValid(&error)) return finish(kBadInput, error);
+  const std::unique_ptr<TrialPlanner> planner = MakeTrialPlanner(choice, *believed, &error);
+  if (!planner) return finish(kBadInput, error);
 
+  sim::DataPtr data = StartAtHome(model.get(), layout, options.burger_p_W);
   FlipRequest request;
-  request.p_b_W = p_b;
+  if (!LocateBurger(options, model.get(), data.get(), *believed, *planner, &out, &request.p_b_W, &error)) {
+    return finish(kPlanFailed, error);
+  }
   for (int j = 0; j < sim::kNumArmJoints; ++j) request.q_start[j] = data->qpos[layout.qpos_adr[j]];
-  PlannedMotion plan = planner.PlanPickupAndFlip(request);
-  out.plan_solve_time_s = plan.solve_time_s();
-  // The forward model rehearses the plan in the believed world, with the
-  // controller as designed (exact sensing, no delay): the robot's model of
-  // itself, not the servo the trial then runs.
-  sim::TrackerOptions forward_tracker = options.tracker;
-  forward_tracker.sensing = sim::JointSensing{};
-  out.landing_aim = AimLandingWithForwardModel(believed.get(), believed_layout, &planner, request,
-                                               out.belief.burger_thickness_m, forward_tracker, options.landing_aim,
-                                               &plan);
+  AimedFlip aimed = PlanAimedFlip(planner.get(), *believed, request, request, options.landing_aim);
+  out.plan_solve_time_s = aimed.plan_solve_time_s;
+  out.landing_aim = aimed.landing_aim;
+  const PlannedMotion& plan = aimed.motion;
   out.planning = Reports(plan);
-  if (!plan.success) return failed("planning failed: " + plan.message);
+  if (!plan.success) return finish(kPlanFailed, "planning failed: " + plan.message);
 
   sim::JointTrajectory trajectory;
   for (const PlannedMotionSegment& s : plan.segments) trajectory.Append(s.name, s.trajectory);
   static_cast<sim::JudgedRun&>(out) = sim::TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker,
                                                           options.judge, options.on_segment_end);
-  out.status = FlipTrialResult::Status::kOk;
-  out.message = out.tracking.message;
-  return out;
+  return finish(FlipTrialResult::Status::kOk, out.tracking.message);
 }
 
 }  // namespace spatula::trials

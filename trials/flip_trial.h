@@ -17,6 +17,7 @@
 #include "sim/track_and_judge.h"
 #include "sim/tracker.h"
 #include "trials/belief.h"
+#include "trials/believed_world.h"
 #include "trials/landing_aim.h"
 #include "trials/trial_planner.h"
 
@@ -46,6 +47,9 @@ struct FlipTrialOptions {
   /// only this. Its grill height NaN: burger_p_W.z() (Table I's row).
   Belief belief;
   planner::PlannerOptions planner;  ///< its mu is overwritten by the believed blade friction
+  /// The planner's kind (trials/planner_factory.h), made with `planner`
+  /// and `plan_library`.
+  std::string planner_kind = "collocation";
   /// Solved plans the pickup-and-flip warm-starts from (planner/plan_library.h);
   /// null: cold, from inverse kinematics.
   std::shared_ptr<const planner::PlanLibrary> plan_library;
@@ -103,7 +107,7 @@ struct FlipTrialResult : sim::JudgedRun {
 };
 
 /// The whole trial on the world at `model_path`: frictions, burger placed,
-/// located, planned by the collocation planner from the home keyframe,
+/// located, planned by the options' planner kind from the home keyframe,
 /// aimed, tracked and judged. Bad input and failed plans are results, never
 /// crashes.
 FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptions& options);

@@ -7,8 +7,10 @@
 
 #include "planner/sequence_planner.h"
 #include "sim/model_loader.h"
-#include "trials/collocation_planner.h"
-#include "trials/planner_world.h"
+#include <memory>
+#include <optional>
+
+#include "trials/planner_factory.h"
 
 namespace spatula::trials {
 
@@ -90,6 +92,121 @@ bool SideWallInto(const mjModel* model, TransferRequest* request, std::string* e
   return SideWallOf(model, &request->wall_y_m, &request->wall_top_z_m, error);
 }
 
+namespace {
+
+// The spot on the believed tray (`tray_spot_xy_W`, NaN: its centre) where
+// all of a patty `diameter_m` across lies on its top face, into `*spot_W`
+// (bottom centre, m, world). False with the bound it breaks.
+bool SpotOnTray(const Eigen::Vector2d& tray_spot_xy_W, const sim::TrayTop& tray, double diameter_m,
+                Eigen::Vector3d* spot_W, std::string* error) {
+  const Eigen::Vector2d spot_xy = tray_spot_xy_W.allFinite() ? tray_spot_xy_W : tray.centre_xy_W;
+  const Eigen::Vector2d room = tray.half_size_m - Eigen::Vector2d::Constant(0.5 * diameter_m);
+  for (int i = 0; i < 2; ++i) {
+    const double lo = tray.centre_xy_W[i] - room[i], hi = tray.centre_xy_W[i] + room[i];
+    if (!(spot_xy[i] >= lo && spot_xy[i] <= hi)) {
+      std::ostringstream msg;
+      msg << "tray spot " << (i == 0 ? "x" : "y") << " = " << spot_xy[i] << " m is outside [" << lo << ", " << hi
+          << "] m, where all of the patty lies on the tray's top face";
+      *error = msg.str();
+      return false;
+    }
+  }
+  *spot_W = Eigen::Vector3d(spot_xy.x(), spot_xy.y(), tray.top_z_m);
+  return true;
+}
+
+// Every step of a tracked transfer: where the patty is as each segment
+// ends, and how the blade and the patty clear the side wall.
+class TransferWatch {
+ public:
+  TransferWatch(const mjModel* model, const sim::KitchenLayout& layout, const WallBox& wall,
+                const sim::BurgerSpec& burger, const sim::SegmentEndHook& on_segment_end, TransferTrialResult* out)
+      : model_(model), layout_(layout), wall_(wall), burger_(burger), on_segment_end_(on_segment_end), out_(out) {}
+
+  bool AfterStep(mjData* d, double t) {
+    RecordSegmentEnds(d, t);
+    // The clearance over the side wall: of the blade's corners (flat, they
+    // are its lowest points) over the wall's footprint, and of the patty's
+    // bottom with its rim reaching over it. Contacts with it are booked too.
+    Eigen::Vector3d p_WS, p_WB;
+    Eigen::Matrix3d R_WS, R_WB;
+    sim::ReadSitePose(d, layout_, &p_WS, &R_WS);
+    sim::ReadBurgerPose(d, layout_, &p_WB, &R_WB);
+    for (double sx : {-0.5, 0.5}) {
+      for (double sy : {-0.5, 0.5}) {
+        const Eigen::Vector3d corner_W =
+            p_WS + R_WS * Eigen::Vector3d(sx * layout_.blade_length_m, sy * layout_.blade_width_m, 0);
+        out_->blade_min_over_wall_m = std::min(out_->blade_min_over_wall_m, wall_.HeightOver(corner_W, 0));
+      }
+    }
+    const Eigen::Vector3d p_bottom_W = p_WB - 0.5 * burger_.thickness_m * R_WB.col(2);
+    out_->patty_min_over_wall_m =
+        std::min(out_->patty_min_over_wall_m, wall_.HeightOver(p_bottom_W, 0.5 * burger_.diameter_m));
+    for (int i = 0; i < d->ncon; ++i) {
+      const int g1 = d->contact[i].geom1, g2 = d->contact[i].geom2;
+      if (g1 != wall_.geom_id && g2 != wall_.geom_id) continue;
+      const int other = g1 == wall_.geom_id ? g2 : g1;
+      out_->blade_touched_wall |= other == layout_.blade_geom_id;
+      out_->patty_touched_wall |= model_->geom_bodyid[other] == layout_.burger_body_id;
+    }
+    return false;
+  }
+
+ private:
+  void RecordSegmentEnds(mjData* d, double t) {
+    while (next_end_ < out_->segments.size() && t >= out_->segments[next_end_].end_s() - kTimeEpsS) {
+      PattyAtSegmentEnd at;
+      at.segment = out_->segments[next_end_].name;
+      Eigen::Vector3d p_WS;
+      Eigen::Matrix3d R_WS;
+      sim::ReadBurgerPose(d, layout_, &at.p_WB, nullptr);
+      sim::ReadSitePose(d, layout_, &p_WS, &R_WS);
+      at.p_SB = sim::BurgerInBlade(at.p_WB, p_WS, R_WS);
+      out_->patty_at_segment_end.push_back(at);
+      if (on_segment_end_) on_segment_end_(at.segment, model_, d);
+      ++next_end_;
+    }
+  }
+
+  const mjModel* model_;
+  const sim::KitchenLayout& layout_;
+  const WallBox& wall_;
+  const sim::BurgerSpec& burger_;
+  const sim::SegmentEndHook& on_segment_end_;
+  TransferTrialResult* out_;
+  size_t next_end_ = 0;
+};
+
+// Tracks `trajectory` from `data`'s state and judges the patty on the
+// `tray` at `spot_xy` (sim::TrackAndJudgeTransfer) into `*out`.
+void TrackAndJudgeOnTray(const mjModel* model, mjData* data, const sim::KitchenLayout& layout,
+                           const sim::JointTrajectory& trajectory, const sim::TrayTop& tray, const WallBox& wall,
+                           const TransferTrialOptions& options, TransferTrialResult* out) {
+  const sim::BurgerSpec burger = sim::BurgerFromModel(model);
+  Eigen::Matrix3d R_WB_before;
+  {
+    Eigen::Vector3d p;
+    sim::ReadBurgerPose(data, layout, &p, &R_WB_before);
+  }
+  TransferWatch watch(model, layout, wall, burger, options.on_segment_end, out);
+  if (options.on_segment_end) options.on_segment_end("start", model, data);
+  const sim::JudgedTransfer judged = sim::TrackAndJudgeTransfer(
+      model, data, layout, trajectory, options.tracker, R_WB_before.col(2), tray, out->spot_W.head<2>(),
+      sim::JudgeGeometryOf(layout, burger), options.judge, options.settle_s, options.contact_window_s,
+      [&watch](mjData* d, double t) { return watch.AfterStep(d, t); });
+  out->verdict = judged.verdict;
+  out->bad_contacts = judged.bad_contacts;
+  out->judged = true;
+  out->p_WB_final = judged.at_end.p_WB;
+  out->R_WB_final = judged.at_end.R_WB;
+  out->set_down_error_W = judged.at_end.p_WB - 0.5 * burger.thickness_m * judged.at_end.R_WB.col(2) - out->spot_W;
+  out->tracking = judged.tracking;
+  out->status = FlipTrialResult::Status::kOk;
+  out->message = out->tracking.message;
+}
+
+}  // namespace
+
 TransferTrialResult RunTransferTrial(const std::string& model_path, const TransferTrialOptions& options) {
   TransferTrialResult out;
   std::string error;
@@ -101,83 +218,52 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
   constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
   if (!options.IsValid(&error)) return fail(kBadInput, error);
-  sim::ModelPtr model = sim::LoadModelFromFile(model_path, &error);
-  if (!model) return fail(kBadInput, error);
+  // The world as the robot believes it to be (the planner's world, its
+  // burger, the tray and the wall it plans for) and the truth.
+  sim::ModelPtr model;
   sim::KitchenLayout layout;
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
-
-  // The world as the robot believes it to be (the nominal model changed by
-  // the belief alone), copied before anything of the truth is applied: the
-  // planner's world, its burger, the tray and the wall it plans for.
-  sim::ModelPtr believed(mj_copyModel(nullptr, model.get()));
-  Belief belief = options.belief;
-  if (std::isnan(belief.grill_height_m)) belief.grill_height_m = options.burger_p_W.z();
-  sim::KitchenLayout believed_layout;
-  if (!MakeBelievedModel(believed.get(), model_path, belief, &believed_layout, &out.belief, &error)) {
+  std::optional<BelievedWorld> believed;
+  if (!LoadTrialWorlds(model_path, options.perturbation, options.belief, options.burger_p_W.z(), options.tracker,
+                       &model, &layout, &believed, &error)) {
+    if (believed) out.belief = believed->belief;
     return fail(kBadInput, error);
   }
-  planner::PlannerWorld world;
-  if (!MakePlannerWorld(believed.get(), believed_layout, &world, &error)) return fail(kBadInput, error);
-  const planner::BurgerParams burger = BurgerParamsFromModel(believed.get());
-  sim::TrayTop believed_tray;
-  if (!sim::TrayTopFromModel(believed.get(), &believed_tray, &error)) return fail(kBadInput, model_path + ": " + error);
+  out.belief = believed->belief;
+  sim::TrayTop believed_tray, tray;
   TransferRequest request;
-  if (!SideWallInto(believed.get(), &request, &error)) {
+  WallBox wall;
+  double wall_y_m, wall_top_m;
+  if (!sim::TrayTopFromModel(believed->model.get(), &believed_tray, &error) ||
+      !SideWallInto(believed->model.get(), &request, &error) || !sim::TrayTopFromModel(model.get(), &tray, &error) ||
+      !SideWallOf(model.get(), &wall_y_m, &wall_top_m, &error, &wall)) {
     return fail(kBadInput, model_path + ": " + error);
   }
-
-  // The truth the simulator runs, and the tray the judge looks at.
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, options.perturbation, &error)) return fail(kBadInput, error);
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &error)) return fail(kBadInput, error);
-  sim::TrayTop tray;
-  if (!sim::TrayTopFromModel(model.get(), &tray, &error)) return fail(kBadInput, model_path + ": " + error);
-  WallBox wall;
-  {
-    double y_m, top_m;
-    if (!SideWallOf(model.get(), &y_m, &top_m, &error, &wall)) return fail(kBadInput, model_path + ": " + error);
+  if (!planner::ValidateBurgerLocation(believed->planner_world, options.burger_p_W, &error)) {
+    return fail(kBadInput, error);
   }
-
-  if (!planner::ValidateBurgerLocation(world, options.burger_p_W, &error)) return fail(kBadInput, error);
-  // The spot: all of the patty on the tray's top face.
-  const Eigen::Vector2d spot_xy =
-      options.tray_spot_xy_W.allFinite() ? options.tray_spot_xy_W : believed_tray.centre_xy_W;
-  const Eigen::Vector2d room = believed_tray.half_size_m - Eigen::Vector2d::Constant(0.5 * burger.diameter_m);
-  for (int i = 0; i < 2; ++i) {
-    const double lo = believed_tray.centre_xy_W[i] - room[i], hi = believed_tray.centre_xy_W[i] + room[i];
-    if (!(spot_xy[i] >= lo && spot_xy[i] <= hi)) {
-      std::ostringstream msg;
-      msg << "tray spot " << (i == 0 ? "x" : "y") << " = " << spot_xy[i] << " m is outside [" << lo << ", " << hi
-          << "] m, where all of the patty lies on the tray's top face";
-      return fail(kBadInput, msg.str());
-    }
+  if (!SpotOnTray(options.tray_spot_xy_W, believed_tray, believed->burger.diameter_m, &out.spot_W, &error)) {
+    return fail(kBadInput, error);
   }
-  out.spot_W = Eigen::Vector3d(spot_xy.x(), spot_xy.y(), believed_tray.top_z_m);
-  planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = out.belief.blade_friction;
-  out.planner_mu = planner_options.mu;
-  if (!planner_options.IsValid(&error)) return fail(kBadInput, "planner: " + error);
-  CollocationPlanner planner(world, planner_options, burger);
+  PlannerChoice choice{options.planner_kind, options.planner, nullptr};
+  choice.options.mu = out.planner_mu = out.belief.blade_friction;
+  if (!choice.options.IsValid(&error)) return fail(kBadInput, "planner: " + error);
+  const std::unique_ptr<TrialPlanner> planner = MakeTrialPlanner(choice, *believed, &error);
+  if (!planner) return fail(kBadInput, "planner: " + error);
 
-  // The arm at home, the patty flat at its true location, at rest.
+  // The arm at home, the patty flat at its true location, at rest; the
+  // plan for the truth in x-y (no camera), the believed grill height in z.
   sim::DataPtr data = sim::MakeData(model.get());
   mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
-  const sim::BurgerSpec true_burger = sim::BurgerFromModel(model.get());
-  sim::PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W, true_burger.thickness_m);
+  sim::PlaceBurgerFlat(model.get(), data.get(), layout, options.burger_p_W,
+                       sim::BurgerFromModel(model.get()).thickness_m);
   mj_forward(model.get(), data.get());
-  Eigen::Matrix3d R_WB_before;
-  {
-    Eigen::Vector3d p;
-    sim::ReadBurgerPose(data.get(), layout, &p, &R_WB_before);
-  }
-
-  // Plan for the truth in x-y (no camera), the believed grill height in z.
   request.p_b_W = options.burger_p_W;
   request.p_b_W.z() = out.belief.grill_height_m;
   request.p_tray_W = out.spot_W;
   request.carry_friction_safety = options.carry_friction_safety;
   request.set_down_lead_m = options.set_down_lead_m;
   for (int j = 0; j < sim::kNumArmJoints; ++j) request.q_start[j] = data->qpos[layout.qpos_adr[j]];
-  const PlannedMotion plan = planner.PlanTransfer(request);
+  const PlannedMotion plan = planner->PlanTransfer(request);
   for (const PlannedMotionSegment& s : plan.segments) out.planning.push_back(ReportOf(s));
   out.plan_solve_time_s = plan.solve_time_s();
   if (!plan.success) return fail(kPlanFailed, "planning failed: " + plan.message);
@@ -189,64 +275,7 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   for (int k = 0; k <= last; ++k) trajectory.Append(plan.segments[k].name, plan.segments[k].trajectory);
   out.motion_time_s = trajectory.duration_s();
   out.segments = trajectory.segments();
-
-  // Track and judge (sim/track_and_judge.h); each step also records where
-  // the patty is as each segment ends and how it clears the side wall.
-  size_t next_end = 0;
-  auto after_step = [&](mjData* d, double t) {
-    while (next_end < out.segments.size() && t >= out.segments[next_end].end_s() - kTimeEpsS) {
-      PattyAtSegmentEnd at;
-      at.segment = out.segments[next_end].name;
-      Eigen::Vector3d p_WS;
-      Eigen::Matrix3d R_WS;
-      sim::ReadBurgerPose(d, layout, &at.p_WB, nullptr);
-      sim::ReadSitePose(d, layout, &p_WS, &R_WS);
-      at.p_SB = sim::BurgerInBlade(at.p_WB, p_WS, R_WS);
-      out.patty_at_segment_end.push_back(at);
-      if (options.on_segment_end) options.on_segment_end(at.segment, model.get(), d);
-      ++next_end;
-    }
-    // The clearance over the side wall: of the blade's corners (flat, they
-    // are its lowest points) over the wall's footprint, and of the patty's
-    // bottom with its rim reaching over it. Contacts with it are booked too.
-    Eigen::Vector3d p_WS, p_WB;
-    Eigen::Matrix3d R_WS, R_WB;
-    sim::ReadSitePose(d, layout, &p_WS, &R_WS);
-    sim::ReadBurgerPose(d, layout, &p_WB, &R_WB);
-    for (double sx : {-0.5, 0.5}) {
-      for (double sy : {-0.5, 0.5}) {
-        const Eigen::Vector3d corner_W =
-            p_WS + R_WS * Eigen::Vector3d(sx * layout.blade_length_m, sy * layout.blade_width_m, 0);
-        out.blade_min_over_wall_m = std::min(out.blade_min_over_wall_m, wall.HeightOver(corner_W, 0));
-      }
-    }
-    const Eigen::Vector3d p_bottom_W = p_WB - 0.5 * true_burger.thickness_m * R_WB.col(2);
-    out.patty_min_over_wall_m =
-        std::min(out.patty_min_over_wall_m, wall.HeightOver(p_bottom_W, 0.5 * true_burger.diameter_m));
-    for (int i = 0; i < d->ncon; ++i) {
-      const int g1 = d->contact[i].geom1, g2 = d->contact[i].geom2;
-      if (g1 != wall.geom_id && g2 != wall.geom_id) continue;
-      const int other = g1 == wall.geom_id ? g2 : g1;
-      out.blade_touched_wall |= other == layout.blade_geom_id;
-      out.patty_touched_wall |= model->geom_bodyid[other] == layout.burger_body_id;
-    }
-    return false;
-  };
-  if (options.on_segment_end) options.on_segment_end("start", model.get(), data.get());
-  const sim::JudgedTransfer judged = sim::TrackAndJudgeTransfer(
-      model.get(), data.get(), layout, trajectory, options.tracker, R_WB_before.col(2), tray, spot_xy,
-      sim::JudgeGeometryOf(layout, true_burger), options.judge, options.settle_s, options.contact_window_s,
-      after_step);
-  out.verdict = judged.verdict;
-  out.bad_contacts = judged.bad_contacts;
-  out.judged = true;
-  out.p_WB_final = judged.at_end.p_WB;
-  out.R_WB_final = judged.at_end.R_WB;
-  out.set_down_error_W =
-      judged.at_end.p_WB - 0.5 * true_burger.thickness_m * judged.at_end.R_WB.col(2) - out.spot_W;
-  out.tracking = judged.tracking;
-  out.status = FlipTrialResult::Status::kOk;
-  out.message = out.tracking.message;
+  TrackAndJudgeOnTray(model.get(), data.get(), layout, trajectory, tray, wall, options, &out);
   return out;
 }
 

@@ -33,6 +33,8 @@ struct TransferTrialOptions {
   /// burger_p_W.z().
   Belief belief;
   planner::PlannerOptions planner;  ///< its mu is set from the believed blade friction
+  /// The planner's kind (trials/planner_factory.h), made with `planner`.
+  std::string planner_kind = "collocation";
   /// The carry's share of mu and the set-down lead (TransferRequest's; NaN
   /// lead: the planner's measured default).
   double carry_friction_safety = 0.85;

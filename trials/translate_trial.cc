@@ -4,8 +4,11 @@
 #include <sstream>
 
 #include "sim/model_loader.h"
-#include "trials/collocation_planner.h"
-#include "trials/planner_world.h"
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include "trials/planner_factory.h"
 
 namespace spatula::trials {
 
@@ -44,34 +47,13 @@ namespace {
 
 constexpr auto kBadInput = FlipTrialResult::Status::kBadInput;
 constexpr auto kPlanFailed = FlipTrialResult::Status::kPlanFailed;
-
-// The two worlds of the trial: the planner's, the nominal model changed by
-// the belief alone (its burger too), and the simulator's, the model
-// perturbed (with its layout resolved again).
-bool LoadWorlds(const std::string& model_path, const sim::WorldPerturbation& perturbation, const Belief& belief,
-                sim::ModelPtr* model_out, sim::KitchenLayout* layout_out, planner::PlannerWorld* world_out,
-                planner::BurgerParams* burger_out, Belief* resolved, std::string* error) {
-  sim::ModelPtr model = sim::LoadModelFromFile(model_path, error);
-  sim::KitchenLayout layout;
-  if (!model || !sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
-  sim::ModelPtr believed(mj_copyModel(nullptr, model.get()));
-  sim::KitchenLayout believed_layout;
-  if (!MakeBelievedModel(believed.get(), model_path, belief, &believed_layout, resolved, error)) return false;
-  planner::PlannerWorld world;
-  if (!MakePlannerWorld(believed.get(), believed_layout, &world, error)) return false;
-  *burger_out = BurgerParamsFromModel(believed.get());
-  if (!sim::ApplyWorldPerturbation(model.get(), layout, perturbation, error)) return false;
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
-  *model_out = std::move(model);
-  *layout_out = layout;
-  *world_out = world;
-  return true;
-}
+// The believed grill height is unused (a translate starts on the blade): the model's.
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Plans the legs between the key points, each from the previous one's end,
 // into one trajectory; every leg tried is reported in `*planning`. False with
 // the failed leg named in `*error`.
-bool PlanLegs(CollocationPlanner* planner, const std::vector<Eigen::Vector3d>& points, const JointVec<double>& q0,
+bool PlanLegs(TrialPlanner* planner, const std::vector<Eigen::Vector3d>& points, const JointVec<double>& q0,
               sim::JointTrajectory* trajectory, std::vector<PlanningReport>* planning, std::string* error) {
   TranslateRequest request;
   request.q_start = q0;
@@ -189,18 +171,21 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
   if (!options.IsValid(&error)) return fail(kBadInput, error);
   sim::ModelPtr model;
   sim::KitchenLayout layout;
-  planner::PlannerWorld world;
-  planner::BurgerParams burger;
-  if (!LoadWorlds(model_path, options.perturbation, options.belief, &model, &layout, &world, &burger, &out.belief,
-                  &error)) {
+  std::optional<BelievedWorld> believed;
+  if (!LoadTrialWorlds(model_path, options.perturbation, options.belief, kNaN, options.tracker, &model, &layout,
+                       &believed, &error)) {
+    if (believed) out.belief = believed->belief;
     return fail(kBadInput, error);
   }
+  out.belief = believed->belief;
   // The cone takes a share of the blade's believed friction (friction_safety).
-  planner::PlannerOptions planner_options = options.planner;
-  planner_options.mu = options.friction_safety * out.belief.blade_friction;
-  out.planner_mu = planner_options.mu;
-  if (!planner_options.IsValid(&error)) return fail(kBadInput, error);
-  CollocationPlanner planner(world, planner_options, burger);
+  PlannerChoice choice{options.planner_kind, options.planner, nullptr};
+  choice.options.mu = options.friction_safety * out.belief.blade_friction;
+  out.planner_mu = choice.options.mu;
+  if (!choice.options.IsValid(&error)) return fail(kBadInput, error);
+  const std::unique_ptr<TrialPlanner> made = MakeTrialPlanner(choice, *believed, &error);
+  if (!made) return fail(kBadInput, error);
+  TrialPlanner& planner = *made;
 
   const std::vector<Eigen::Vector3d>& points = options.waypoints;
   JointVec<double> q0;

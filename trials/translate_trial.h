@@ -34,6 +34,8 @@ struct TranslateTrialOptions {
   /// stays within a few mm.
   double friction_safety = 0.85;
   planner::PlannerOptions planner;  ///< its mu is set from the believed blade friction
+  /// The planner's kind (trials/planner_factory.h), made with `planner`.
+  std::string planner_kind = "collocation";
   sim::TrackerOptions tracker;
   /// After the last leg the arm holds still this long before that leg is
   /// judged, s, so that a burger still sliding off counts.

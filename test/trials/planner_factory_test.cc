@@ -1,0 +1,134 @@
+#include "trials/planner_factory.h"
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test/test_models.h"
+#include "trials/flip_trial.h"
+#include "trials/transfer_trial.h"
+#include "trials/translate_trial.h"
+
+namespace spatula::trials {
+namespace {
+
+using ::testing::Contains;
+using ::testing::HasSubstr;
+
+// A planner that plans nothing: every plan fails with kRefusal, and each
+// call is counted, so that a trial run with it shows the factory's planner
+// is the one it called.
+constexpr const char* kRefusal = "the refusing planner plans nothing";
+
+struct Calls {
+  std::atomic<int> made{0}, flips{0}, translates{0}, transfers{0};
+};
+
+class RefusingPlanner : public TrialPlanner {
+ public:
+  RefusingPlanner(Calls* calls, const JointVec<double>& q_home) : calls_(calls), q_home_(q_home) {}
+  std::string name() const override { return "refusing"; }
+  bool ValidateBurgerLocation(const Eigen::Vector3d&, std::string*) const override { return true; }
+  PlannedMotion PlanPickupAndFlip(const FlipRequest&) override {
+    ++calls_->flips;
+    return Refused();
+  }
+  PlannedMotionSegment PlanTurnBack(const FlipRequest&, const NodeTrajectory&) override { return {}; }
+  PlannedMotionSegment PlanTranslate(const TranslateRequest& request) override {
+    ++calls_->translates;
+    PlannedMotionSegment s;
+    s.name = request.name;
+    s.message = kRefusal;
+    return s;
+  }
+  PlannedMotion PlanTransfer(const TransferRequest&) override {
+    ++calls_->transfers;
+    return Refused();
+  }
+  bool FlatBladeAt(const Eigen::Vector3d&, JointVec<double>* q, std::string*) const override {
+    *q = q_home_;
+    return true;
+  }
+
+ private:
+  static PlannedMotion Refused() {
+    PlannedMotion m;
+    m.message = kRefusal;
+    return m;
+  }
+  Calls* calls_;
+  JointVec<double> q_home_;
+};
+
+// Registers the refusing planner under `kind`, counting into `calls`.
+void RegisterRefusing(const std::string& kind, Calls* calls) {
+  RegisterTrialPlanner(kind, [calls](const PlannerChoice&, const BelievedWorld& world, std::string*) {
+    ++calls->made;
+    return std::make_unique<RefusingPlanner>(calls, world.planner_world.q_home);
+  });
+}
+
+TEST(PlannerFactoryTest, TheCollocationPlannerIsAlwaysRegistered) {
+  EXPECT_THAT(RegisteredTrialPlanners(), Contains("collocation"));
+}
+
+TEST(PlannerFactoryTest, AnUnknownKindIsAnErrorNamingTheRegisteredOnes) {
+  std::string error;
+  const sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_TRUE(model) << error;
+  const std::optional<BelievedWorld> world =
+      MakeBelievedWorld(model.get(), "kitchen.xml", Belief{}, 0.072, sim::TrackerOptions{}, &error);
+  ASSERT_TRUE(world) << error;
+  PlannerChoice choice;
+  choice.kind = "no_such_planner";
+  EXPECT_EQ(MakeTrialPlanner(choice, *world, &error), nullptr);
+  EXPECT_THAT(error, HasSubstr("planner kind \"no_such_planner\" is not registered"));
+  EXPECT_THAT(error, HasSubstr("collocation"));
+  choice.kind = "collocation";
+  const std::unique_ptr<TrialPlanner> made = MakeTrialPlanner(choice, *world, &error);
+  ASSERT_NE(made, nullptr) << error;
+  EXPECT_EQ(made->name(), "collocation");
+}
+
+TEST(PlannerFactoryTest, TheFlipTrialPlansWithTheFactorysPlanner) {
+  Calls calls;
+  RegisterRefusing("refusing_flip", &calls);
+  FlipTrialOptions options;
+  options.planner_kind = "refusing_flip";
+  const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kPlanFailed);
+  EXPECT_THAT(r.message, HasSubstr(kRefusal));
+  EXPECT_EQ(calls.made, 1);
+  EXPECT_EQ(calls.flips, 1);
+}
+
+TEST(PlannerFactoryTest, TheTranslateTrialPlansWithTheFactorysPlanner) {
+  Calls calls;
+  RegisterRefusing("refusing_translate", &calls);
+  TranslateTrialOptions options;
+  options.waypoints = {Eigen::Vector3d(0.65, -0.30, 0.122), Eigen::Vector3d(0.80, -0.10, 0.122)};
+  options.planner_kind = "refusing_translate";
+  const TranslateTrialResult r = RunTranslateTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kPlanFailed);
+  EXPECT_THAT(r.message, HasSubstr("planning leg 1 failed: " + std::string(kRefusal)));
+  EXPECT_EQ(calls.made, 1);
+  EXPECT_EQ(calls.translates, 1);
+}
+
+TEST(PlannerFactoryTest, TheTransferTrialPlansWithTheFactorysPlanner) {
+  Calls calls;
+  RegisterRefusing("refusing_transfer", &calls);
+  TransferTrialOptions options;
+  options.planner_kind = "refusing_transfer";
+  const TransferTrialResult r = RunTransferTrial(test::KitchenModelPath(), options);
+  EXPECT_EQ(r.status, FlipTrialResult::Status::kPlanFailed);
+  EXPECT_THAT(r.message, HasSubstr(kRefusal));
+  EXPECT_EQ(calls.made, 1);
+  EXPECT_EQ(calls.transfers, 1);
+}
+
+}  // namespace
+}  // namespace spatula::trials
