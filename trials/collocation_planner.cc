@@ -66,6 +66,45 @@ constexpr double kWithdrawMarginM = 0.02;
 // rested as far ahead as the creep (10-21 mm). Hence 0.
 constexpr double kDefaultSetDownLeadM = 0.0;
 
+// The blade's targets of a transfer's carry legs, set-down and withdraw,
+// and the tray surface the withdraw slides on (m, world).
+struct TransferTargets {
+  planner::SitePoseTarget over_wall, over_spot, set_down, withdrawn;
+  double surface_m = 0;
+};
+
+TransferTargets TransferTargetsFor(const planner::PlannerWorld& world, const planner::PlannerOptions& options,
+                                   const planner::BurgerParams& burger, const TransferRequest& request) {
+  // Where the blade sets the patty down: the patty rides
+  // flip_burger_on_blade_S ahead of the blade centre (where the scoop and
+  // pickup seat it), so the blade centre stops that far short of the spot
+  // (and the lead less), flat, its x axis pointing away from the base. The
+  // yaw depends on where the blade is; three fixed-point steps settle it.
+  const double lead_m = std::isnan(request.set_down_lead_m) ? kDefaultSetDownLeadM : request.set_down_lead_m;
+  const double seat_m = options.flip_burger_on_blade_S.x() + lead_m;
+  const double surface_m = request.p_tray_W.z() - options.scoop_press_m;  // pressed as the scoop presses
+  const double z_blade_m = surface_m + 0.5 * world.blade_thickness_m;
+  Eigen::Vector3d p_set_W(request.p_tray_W.x(), request.p_tray_W.y(), z_blade_m);
+  for (int k = 0; k < 3; ++k) {
+    p_set_W.head<2>() = request.p_tray_W.head<2>() - seat_m * FlatAt(p_set_W).R_WS.col(0).head<2>();
+  }
+  TransferTargets out;
+  out.surface_m = surface_m;
+  out.set_down = FlatAt(p_set_W);
+  const planner::SitePoseTarget& set_down = out.set_down;
+  // The carry crosses the wall midway between the pickup and the set-down
+  // in x, flat, the blade's bottom kWallClearanceM above the wall's top.
+  const double z_clear_m = request.wall_top_z_m + kWallClearanceM + 0.5 * world.blade_thickness_m;
+  out.over_wall = FlatAt(Eigen::Vector3d(0.5 * (request.p_b_W.x() + p_set_W.x()), request.wall_y_m, z_clear_m));
+  out.over_spot = FlatAt(Eigen::Vector3d(p_set_W.x(), p_set_W.y(), z_clear_m));
+  // The withdraw: straight back along the blade's -x until its tip is past
+  // the patty's centre by its radius and a margin.
+  out.withdrawn = set_down;
+  out.withdrawn.p_WS -= (0.5 * world.blade_length_m + 0.5 * burger.diameter_m + kWithdrawMarginM) *
+                        set_down.R_WS.col(0);
+  return out;
+}
+
 }  // namespace
 
 CollocationPlanner::CollocationPlanner(planner::PlannerWorld world, planner::PlannerOptions options,
@@ -176,31 +215,10 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
   planner::PlannerOptions carry = options_;
   carry.mu = request.carry_friction_safety * options_.mu;
 
-  // Where the blade sets the patty down: the patty rides
-  // flip_burger_on_blade_S ahead of the blade centre (where the scoop and
-  // pickup seat it), so the blade centre stops that far short of the spot
-  // (and the lead less), flat, its x axis pointing away from the base. The
-  // yaw depends on where the blade is; three fixed-point steps settle it.
-  const double lead_m = std::isnan(request.set_down_lead_m) ? kDefaultSetDownLeadM : request.set_down_lead_m;
-  const double seat_m = options_.flip_burger_on_blade_S.x() + lead_m;
-  const double surface_m = request.p_tray_W.z() - options_.scoop_press_m;  // pressed as the scoop presses
-  const double z_blade_m = surface_m + 0.5 * world_.blade_thickness_m;
-  Eigen::Vector3d p_set_W(request.p_tray_W.x(), request.p_tray_W.y(), z_blade_m);
-  for (int k = 0; k < 3; ++k) {
-    p_set_W.head<2>() = request.p_tray_W.head<2>() - seat_m * FlatAt(p_set_W).R_WS.col(0).head<2>();
-  }
-  const planner::SitePoseTarget set_down = FlatAt(p_set_W);
-  // The carry crosses the wall midway between the pickup and the set-down
-  // in x, flat, the blade's bottom kWallClearanceM above the wall's top.
-  const double z_clear_m = request.wall_top_z_m + kWallClearanceM + 0.5 * world_.blade_thickness_m;
-  const planner::SitePoseTarget over_wall =
-      FlatAt(Eigen::Vector3d(0.5 * (p_b.x() + p_set_W.x()), request.wall_y_m, z_clear_m));
-  const planner::SitePoseTarget over_spot = FlatAt(Eigen::Vector3d(p_set_W.x(), p_set_W.y(), z_clear_m));
-  // The withdraw: straight back along the blade's -x until its tip is past
-  // the patty's centre by its radius and a margin.
-  planner::SitePoseTarget withdrawn = set_down;
-  withdrawn.p_WS -= (0.5 * world_.blade_length_m + 0.5 * burger_.diameter_m + kWithdrawMarginM) *
-                    set_down.R_WS.col(0);
+  const TransferTargets targets = TransferTargetsFor(world_, options_, burger_, request);
+  const planner::SitePoseTarget &over_wall = targets.over_wall, &over_spot = targets.over_spot;
+  const planner::SitePoseTarget &set_down = targets.set_down, &withdrawn = targets.withdrawn;
+  const double surface_m = targets.surface_m;
 
   // go_to, scoop and pickup as the pickup-and-flip plans them; then the
   // carry legs, the set-down and the withdraw, each named as the transfer
