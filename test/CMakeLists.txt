@@ -153,6 +153,18 @@ spatula_test(trials_service_scheduler_test
 spatula_test(trials_service_test
   SOURCES trials/service_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_service_tickets_test
+  SOURCES trials/service_tickets_test.cc
+  LABELS unit LIBS spatula::trials)
+spatula_test(trials_ticket_matching_test
+  SOURCES trials/ticket_matching_test.cc
+  LABELS unit LIBS spatula::trials)
+spatula_test(trials_tray_spots_test
+  SOURCES trials/tray_spots_test.cc
+  LABELS unit LIBS spatula::trials)
+spatula_test(trials_shift_world_test
+  SOURCES trials/shift_world_test.cc
+  LABELS integration LIBS spatula::trials)
 spatula_test(trials_planner_factory_test
   SOURCES trials/planner_factory_test.cc
   LABELS integration LIBS spatula::trials)

@@ -20,6 +20,11 @@ add_library(spatula_trials
   realism.cc
   belief.cc
   service.cc
+  service_task_plan.cc
+  service_tickets.cc
+  shift_world.cc
+  ticket_matching.cc
+  tray_spots.cc
   service_scheduler.cc
 )
 add_library(spatula::trials ALIAS spatula_trials)

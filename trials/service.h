@@ -59,6 +59,9 @@ struct ServiceOptions {
   sim::WorldPerturbation world;
   Belief belief;
   planner::PlannerOptions planner;
+  /// The planner's kind (trials/planner_factory.h), made with `planner`
+  /// and `plan_library`.
+  std::string planner_kind = "collocation";
   /// Solved plans the pickup-and-flips planned from home warm-start from
   /// (planner/plan_library.h); none: every plan cold.
   std::shared_ptr<const planner::PlanLibrary> plan_library;

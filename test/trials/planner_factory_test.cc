@@ -9,6 +9,7 @@
 
 #include "test/test_models.h"
 #include "trials/flip_trial.h"
+#include "trials/service.h"
 #include "trials/transfer_trial.h"
 #include "trials/translate_trial.h"
 
@@ -128,6 +129,29 @@ TEST(PlannerFactoryTest, TheTransferTrialPlansWithTheFactorysPlanner) {
   EXPECT_THAT(r.message, HasSubstr(kRefusal));
   EXPECT_EQ(calls.made, 1);
   EXPECT_EQ(calls.transfers, 1);
+}
+
+// A shift of one patty: its flip is planned twice (the second try after the
+// first failed), then the patty is left to the cook.
+TEST(PlannerFactoryTest, AServiceShiftPlansWithTheFactorysPlanner) {
+  Calls calls;
+  RegisterRefusing("refusing_service", &calls);
+  ServiceOptions options;
+  options.cook_side1_s = 6;
+  options.cook_side2_s = 6;
+  options.overrun_s = 5;
+  ServiceBurger b;
+  b.location_W = Eigen::Vector3d(0.70, -0.15, 0.072);
+  options.burgers = {b};
+  options.planner_kind = "refusing_service";
+  const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), options);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(calls.made, 1);
+  EXPECT_EQ(calls.flips, 2);
+  ASSERT_EQ(r.tasks.size(), 2u);
+  EXPECT_FALSE(r.tasks[0].planned);
+  EXPECT_THAT(r.tasks[0].message, HasSubstr(kRefusal));
+  EXPECT_FALSE(r.burgers[0].flipped);
 }
 
 }  // namespace
