@@ -153,6 +153,9 @@ spatula_test(trials_service_scheduler_test
 spatula_test(trials_service_test
   SOURCES trials/service_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_service_verdicts_test
+  SOURCES trials/service_verdicts_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_service_tickets_test
   SOURCES trials/service_tickets_test.cc
   LABELS unit LIBS spatula::trials)

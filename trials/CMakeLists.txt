@@ -22,6 +22,7 @@ add_library(spatula_trials
   service.cc
   service_task_plan.cc
   service_tickets.cc
+  service_verdicts.cc
   shift_world.cc
   ticket_matching.cc
   tray_spots.cc

@@ -20,6 +20,7 @@
 #include "trials/service_scheduler.h"
 #include "trials/service_task_plan.h"
 #include "trials/service_tickets.h"
+#include "trials/service_verdicts.h"
 #include "trials/shift_world.h"
 #include "trials/transfer_trial.h"
 #include "trials/tray_spots.h"
@@ -490,8 +491,9 @@ void ServiceShift::BookBadContacts(const std::vector<sim::BadContact>& contacts,
   }
 }
 
-// A flip judged against where the robot meant it to land: where it lay
-// (the truth), moved by the landing offset it chose to clear a neighbour.
+// A flip judged as the flip trial's (trials/service_verdicts.h), against
+// where the robot meant it to land: where it lay (the truth), moved by the
+// landing offset it chose to clear a neighbour.
 void ServiceShift::RunFlip(const PlannedMotion& motion, const sim::JointTrajectory& trajectory, ServiceTask* task) {
   const ShiftPatty& patty = world_->patties()[task->burger];
   const double t0 = now();
@@ -506,12 +508,10 @@ void ServiceShift::RunFlip(const PlannedMotion& motion, const sim::JointTrajecto
   TakeCollisions(task);
   BookBadContacts(run.bad_contacts, task);
   ++(*tickets_)[task->burger].flip_attempts;
+  const ServiceVerdict verdict = JudgeServiceFlip(run, t0, world_->task_collisions());
   ServiceBurgerResult& result = out_.burgers[task->burger];
-  result.flipped = task->success = run.judged_flip && run.flip.success;
-  result.flip_message = task->message = run.judged_flip                             ? run.flip.message
-                                        : run.judged_pickup && !run.pickup.success ? "pickup: " + run.pickup.message
-                                        : run.judged_scoop && !run.scoop.success   ? "scoop: " + run.scoop.message
-                                                                                   : "the flip was not judged";
+  result.flipped = task->success = verdict.success;
+  result.flip_message = task->message = verdict.message;
   AfterFlip(motion, task);
 }
 
@@ -540,7 +540,8 @@ void ServiceShift::AfterFlip(const PlannedMotion& motion, ServiceTask* task) {
   }
 }
 
-// A transfer judged on the tray spot it was planned for.
+// A transfer judged on the tray spot it was planned for; any collision of
+// the task fails it.
 void ServiceShift::RunTransfer(const sim::JointTrajectory& trajectory, ServiceTask* task) {
   const ShiftPatty& patty = world_->patties()[task->burger];
   const double t0 = now();
@@ -555,9 +556,10 @@ void ServiceShift::RunTransfer(const sim::JointTrajectory& trajectory, ServiceTa
   TakeCollisions(task);
   BookBadContacts(judged.bad_contacts, task);
   ++(*tickets_)[task->burger].transfer_attempts;
+  const ServiceVerdict verdict = JudgeServiceTransfer(judged.verdict, world_->task_collisions());
   ServiceBurgerResult& result = out_.burgers[task->burger];
-  result.transferred = task->success = judged.verdict.success;
-  result.transfer_message = task->message = judged.verdict.message;
+  result.transferred = task->success = verdict.success;
+  result.transfer_message = task->message = verdict.message;
   // Whatever lies there is served a while later (a dropped patty too).
   spots_.TakeUntil(spot_, task->end_s + kServedAfterS);
   world_->ServeAt(task->burger, task->end_s + kServedAfterS);

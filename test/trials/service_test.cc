@@ -132,8 +132,10 @@ TEST(ServiceTest, FlipsFromHomeStartWarmFromAPlanLibrary) {
 }
 
 // Two patties that end up touching on the grill (as a flip landing on its
-// neighbour would leave them): the contact is a collision of both, named.
-// Put down 10.4 cm apart, the second's true placement 6 mm nearer the first.
+// neighbour would leave them): the contact is a collision of both, named,
+// and it fails the flip of the patty whose task saw it, as a collision in
+// that stage fails a flip trial. Put down 10.4 cm apart, the second's true
+// placement 6 mm nearer the first.
 TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
   ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.804, -0.15, 0.072));
   o.burgers[1].placement_offset_W = Eigen::Vector2d(-0.006, 0.0);
@@ -144,6 +146,8 @@ TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
   EXPECT_GE(r.burgers[0].collisions, 1);
   EXPECT_GE(r.burgers[1].collisions, 1);
   EXPECT_TRUE(ACollisionNames(r, "burger1 touches burger2"));
+  EXPECT_FALSE(r.burgers[0].flipped);
+  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("collision: burger1 touches burger2"));
 }
 
 }  // namespace
@@ -198,7 +202,9 @@ TEST(ServiceTest, ANeighbourBesideTheWayIsClearedByTurningTheApproach) {
 
 // A patty right in front of another along the blade's way in: the scoop and
 // the pickup's 2 cm forward run into it. The robot sees there is no clear
-// approach and says so, and the touch is booked as a collision of both.
+// approach and says so, the touch is booked as a collision of both, and it
+// fails the first patty's flip in its scoop: touching a neighbour is a
+// collision as a link touching the grill is one in a flip trial.
 TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
   const ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.81, -0.15, 0.072));
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
@@ -210,6 +216,9 @@ TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
   EXPECT_TRUE(no_clear_approach);
   EXPECT_GE(r.burgers[1].collisions, 1);
   EXPECT_TRUE(ACollisionNames(r, "burger2"));
+  EXPECT_FALSE(r.burgers[0].flipped);
+  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("scoop: "));
+  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("; collision: "));
 }
 
 }  // namespace
