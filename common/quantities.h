@@ -91,6 +91,13 @@ inline constexpr Quantity kShifts{"shifts", "", 1, 100};
 inline constexpr Quantity kCookTimeS{"cook_s", "s", 5.0, 600.0};
 /// When a patty is put down, shift time: within an hour's shift.
 inline constexpr Quantity kPutDownTimeS{"at_s", "s", 0.0, 3600.0};
+/// The planning time a task costs on a shift's clock (0: the measured wall time).
+inline constexpr Quantity kPlanningChargeS{"planning_charge_s", "s", 0.0, 60.0};
+/// How long a shift runs past the last patty's due transfer at the latest.
+inline constexpr Quantity kOverrunS{"overrun_s", "s", 0.0, 600.0};
+/// How far a service's scoop may turn its approach to clear a neighbour:
+/// up to the planner's approach yaw bound.
+inline constexpr Quantity kMaxApproachYawRad{"max_approach_yaw_rad", "rad", 0.0, kApproachYawRad.hi};
 /// Wall-time limit of one shift's process (a shift plans and simulates many tasks).
 inline constexpr Quantity kShiftTimeoutS{"shift_timeout_s", "s", 1.0, 86400.0};
 

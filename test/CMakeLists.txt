@@ -156,6 +156,9 @@ spatula_test(trials_service_test
 spatula_test(trials_service_verdicts_test
   SOURCES trials/service_verdicts_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_service_options_test
+  SOURCES trials/service_options_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_service_tickets_test
   SOURCES trials/service_tickets_test.cc
   LABELS unit LIBS spatula::trials)

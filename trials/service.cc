@@ -35,16 +35,15 @@ bool ServiceOptions::IsValid(std::string* error) const {
   std::string sub;
   if (burgers.empty() || burgers.size() > static_cast<size_t>(sim::kMaxServiceBurgers)) {
     msg << "a shift needs 1 to " << sim::kMaxServiceBurgers << " burgers, got " << burgers.size();
-  } else if (!(cook_side1_s >= 5 && cook_side1_s <= 600) || !(cook_side2_s >= 5 && cook_side2_s <= 600)) {
-    msg << "cook times " << cook_side1_s << ", " << cook_side2_s << " s must be in [5, 600]";
+  } else if (!CheckInRange(kCookTimeS, cook_side1_s, &sub)) {
+    msg << "cook_side1_s: " << sub;
+  } else if (!CheckInRange(kCookTimeS, cook_side2_s, &sub)) {
+    msg << "cook_side2_s: " << sub;
   } else if (!tray_W.allFinite()) {
     msg << "tray must be finite";
-  } else if (!(planning_charge_s >= 0 && planning_charge_s <= 60)) {
-    msg << "planning_charge_s = " << planning_charge_s << " s must be in [0, 60]";
-  } else if (!(overrun_s >= 0 && overrun_s <= 600)) {
-    msg << "overrun_s = " << overrun_s << " s must be in [0, 600]";
-  } else if (!(max_approach_yaw_rad >= 0 && max_approach_yaw_rad <= kApproachYawRad.hi)) {
-    msg << "max_approach_yaw_rad = " << max_approach_yaw_rad << " rad must be in [0, " << kApproachYawRad.hi << "]";
+  } else if (!CheckInRange(kPlanningChargeS, planning_charge_s, &sub) || !CheckInRange(kOverrunS, overrun_s, &sub) ||
+             !CheckInRange(kMaxApproachYawRad, max_approach_yaw_rad, &sub)) {
+    msg << sub;
   } else if (!world.IsValid(&sub)) {
     msg << "world: " << sub;
   } else if (!belief.IsValid(&sub) || !planner.IsValid(&sub) || !tracker.IsValid(&sub) || !judge.IsValid(&sub) ||
@@ -56,8 +55,8 @@ bool ServiceOptions::IsValid(std::string* error) const {
     sim::WorldPerturbation patty;
     patty.burger_mass_kg = b.mass_kg;
     patty.burger_diameter_m = b.diameter_m;
-    if (!(b.at_s >= 0 && b.at_s <= 3600)) {
-      msg << "burger " << k + 1 << ": at_s = " << b.at_s << " s must be in [0, 3600]";
+    if (!CheckInRange(kPutDownTimeS, b.at_s, &sub)) {
+      msg << "burger " << k + 1 << ": " << sub;
     } else if (!b.location_W.allFinite() || !b.placement_offset_W.allFinite()) {
       msg << "burger " << k + 1 << ": location and placement offset must be finite";
     } else if (!patty.IsValid(&sub)) {
