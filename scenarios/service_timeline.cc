@@ -128,70 +128,52 @@ void Legend(cv::Mat* img, int y) {
   swatch("failed task", kFailed, false, true);
 }
 
-// One shift's panel from row `top`: heading, a row per patty, the robot's
-// row, the time axis.
-void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh, const TimeAxis& ax,
-           const TimelineLayout& L, int top) {
-  const nlohmann::json& service = report["scenario"]["service"];
+// Patty `i`'s row of a shift's panel from row `rows_top`: its put-down,
+// its sides on the grill against their cook targets, and errors past the
+// tolerance. `end_s` is where an unended side stops, shift time, s.
+void PattyRow(cv::Mat* img, const nlohmann::json& service, const nlohmann::json& sh, size_t i, const TimeAxis& ax,
+              const TimelineLayout& L, int rows_top, double end_s) {
   const double cook1_s = service["cook_s"][0].get<double>(), cook2_s = service["cook_s"][1].get<double>();
-  const size_t patties = service["burgers"].size();
-  std::string head = fmt::format("shift {}  (seed {})", sh.value("shift", -1), sh.value("seed", uint64_t{0}));
-  if (sh.value("ok", false)) {
-    head += fmt::format(":  flipped {}/{}, on tray {}/{}, busy {:.0f} s of {:.0f} s, planning {:.1f} s, collisions {}",
-                        sh.value("flipped", 0), patties, sh.value("transferred", 0), patties, Get(sh, "busy_s"),
-                        Get(sh, "shift_s"), Get(sh, "planning_s"), sh.value("collisions", 0));
-  } else {
-    head += ":  did not run: " + sh.value("message", std::string("?"));
+  const int y0 = rows_top + static_cast<int>(i) * L.row_px + 3, y1 = y0 + L.row_px - 6;
+  const double at_s = service["burgers"][i]["at_s"].get<double>();
+  Text(img, fmt::format("b{} @{:g}s", i + 1, at_s), {8, y1 - 2}, 0.42);
+  // The put-down moment: a small triangle on the row's baseline.
+  const std::vector<cv::Point> mark = {{ax.X(at_s) - 4, y1 + 2}, {ax.X(at_s) + 4, y1 + 2}, {ax.X(at_s), y1 - 5}};
+  cv::fillConvexPoly(*img, mark, kInk, cv::LINE_AA);
+  const nlohmann::json* b = nullptr;
+  for (const nlohmann::json& r : sh["burgers"]) {
+    if (r.value("burger", -1) == static_cast<int>(i) + 1) b = &r;
   }
-  Text(img, head, {L.margin_left_px - 100, top + 19}, 0.5, sh.value("ok", false) ? kInk : kFailed, 1);
-  const int rows_top = top + L.panel_head_px;
-  const int robot_top = rows_top + static_cast<int>(patties) * L.row_px;
-  const int axis_top = robot_top + L.robot_row_px;
-  // Grid lines at the ticks, under the bars.
-  const double step_s = TickStepS(ax.span_s);
-  for (double t = 0; t <= ax.span_s + 1e-9; t += step_s) {
-    cv::line(*img, {ax.X(t), rows_top}, {ax.X(t), axis_top}, kGridLine, 1);
+  if (b == nullptr) return;
+  const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");
+  const double s2 = Get(*b, "side2_start_s"), e2 = Get(*b, "side2_end_s");
+  // A side that started and never ended runs, hatched, to the shift's end.
+  auto side = [&](double start_s, double stop_s, const cv::Scalar& colour) {
+    if (!std::isfinite(start_s)) return;
+    const bool ended = std::isfinite(stop_s);
+    Bar(img, ax, start_s, ended ? stop_s : end_s, y0, y1, ended ? colour : kNotReached, !ended);
+  };
+  side(s1, e1, kSide1);
+  side(s2, e2, kSide2);
+  // The cook targets: where each side should have ended.
+  for (const auto& [start_s, cook_s] : {std::pair{s1, cook1_s}, std::pair{s2, cook2_s}}) {
+    if (!std::isfinite(start_s)) continue;
+    const int x = ax.X(start_s + cook_s);
+    cv::line(*img, {x, y0 - 3}, {x, y1 + 2}, kTarget, 2);
   }
-  const double end_s = std::isfinite(Get(sh, "shift_s")) && Get(sh, "shift_s") > 0 ? Get(sh, "shift_s") : ax.span_s;
-  for (size_t i = 0; i < patties; ++i) {
-    const int y0 = rows_top + static_cast<int>(i) * L.row_px + 3, y1 = y0 + L.row_px - 6;
-    const double at_s = service["burgers"][i]["at_s"].get<double>();
-    Text(img, fmt::format("b{} @{:g}s", i + 1, at_s), {8, y1 - 2}, 0.42);
-    // The put-down moment: a small triangle on the row's baseline.
-    const std::vector<cv::Point> mark = {{ax.X(at_s) - 4, y1 + 2}, {ax.X(at_s) + 4, y1 + 2}, {ax.X(at_s), y1 - 5}};
-    cv::fillConvexPoly(*img, mark, kInk, cv::LINE_AA);
-    const nlohmann::json* b = nullptr;
-    for (const nlohmann::json& r : sh["burgers"]) {
-      if (r.value("burger", -1) == static_cast<int>(i) + 1) b = &r;
-    }
-    if (b == nullptr) continue;
-    const double s1 = Get(*b, "side1_start_s"), e1 = Get(*b, "side1_end_s");
-    const double s2 = Get(*b, "side2_start_s"), e2 = Get(*b, "side2_end_s");
-    // A side that started and never ended runs, hatched, to the shift's end.
-    auto side = [&](double start_s, double stop_s, const cv::Scalar& colour) {
-      if (!std::isfinite(start_s)) return;
-      const bool ended = std::isfinite(stop_s);
-      Bar(img, ax, start_s, ended ? stop_s : end_s, y0, y1, ended ? colour : kNotReached, !ended);
-    };
-    side(s1, e1, kSide1);
-    side(s2, e2, kSide2);
-    // The cook targets: where each side should have ended.
-    for (const auto& [start_s, cook_s] : {std::pair{s1, cook1_s}, std::pair{s2, cook2_s}}) {
-      if (!std::isfinite(start_s)) continue;
-      const int x = ax.X(start_s + cook_s);
-      cv::line(*img, {x, y0 - 3}, {x, y1 + 2}, kTarget, 2);
-    }
-    // Errors past the tolerance, at the end of the row's last bar.
-    std::string off;
-    for (const char* key : {"side1_error_s", "side2_error_s"}) {
-      const double err = Get(*b, key);
-      if (std::isfinite(err) && std::abs(err) > kCookToleranceS) off += fmt::format(" {:+.1f}s", err);
-    }
-    const double last_s = std::isfinite(e2) ? e2 : std::isfinite(s2) ? end_s : std::isfinite(e1) ? e1 : end_s;
-    if (!off.empty()) Text(img, off, {std::min(ax.X(last_s) + 4, ax.x1_px - 70), y1 - 2}, 0.4, kFailed);
+  // Errors past the tolerance, at the end of the row's last bar.
+  std::string off;
+  for (const char* key : {"side1_error_s", "side2_error_s"}) {
+    const double err = Get(*b, key);
+    if (std::isfinite(err) && std::abs(err) > kCookToleranceS) off += fmt::format(" {:+.1f}s", err);
   }
-  // The robot: planning (a thin grey bar above), then the motion, split into
-  // its planned segments.
+  const double last_s = std::isfinite(e2) ? e2 : std::isfinite(s2) ? end_s : std::isfinite(e1) ? e1 : end_s;
+  if (!off.empty()) Text(img, off, {std::min(ax.X(last_s) + 4, ax.x1_px - 70), y1 - 2}, 0.4, kFailed);
+}
+
+// The robot's row of a shift's panel from row `robot_top`: planning (a
+// thin grey bar above), then the motion, split into its planned segments.
+void RobotRow(cv::Mat* img, const nlohmann::json& sh, const TimeAxis& ax, const TimelineLayout& L, int robot_top) {
   Text(img, "robot", {8, robot_top + L.robot_row_px / 2 + 5}, 0.5);
   for (const nlohmann::json& task : sh["tasks"]) {
     const bool flip = task.value("kind", "") == "flip";
@@ -221,6 +203,34 @@ void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh,
     const std::string label = fmt::format("{}{}", flip ? "F" : "T", task.value("burger", -1));
     if (ax.X(end) - ax.X(start_s) > 22) Text(img, label, {ax.X(start_s) + 3, y1 - 5}, 0.38, kBackground);
   }
+}
+
+// One shift's panel from row `top`: heading, a row per patty, the robot's
+// row, the time axis.
+void Panel(cv::Mat* img, const nlohmann::json& report, const nlohmann::json& sh, const TimeAxis& ax,
+           const TimelineLayout& L, int top) {
+  const nlohmann::json& service = report["scenario"]["service"];
+  const size_t patties = service["burgers"].size();
+  std::string head = fmt::format("shift {}  (seed {})", sh.value("shift", -1), sh.value("seed", uint64_t{0}));
+  if (sh.value("ok", false)) {
+    head += fmt::format(":  flipped {}/{}, on tray {}/{}, busy {:.0f} s of {:.0f} s, planning {:.1f} s, collisions {}",
+                        sh.value("flipped", 0), patties, sh.value("transferred", 0), patties, Get(sh, "busy_s"),
+                        Get(sh, "shift_s"), Get(sh, "planning_s"), sh.value("collisions", 0));
+  } else {
+    head += ":  did not run: " + sh.value("message", std::string("?"));
+  }
+  Text(img, head, {L.margin_left_px - 100, top + 19}, 0.5, sh.value("ok", false) ? kInk : kFailed, 1);
+  const int rows_top = top + L.panel_head_px;
+  const int robot_top = rows_top + static_cast<int>(patties) * L.row_px;
+  const int axis_top = robot_top + L.robot_row_px;
+  // Grid lines at the ticks, under the bars.
+  const double step_s = TickStepS(ax.span_s);
+  for (double t = 0; t <= ax.span_s + 1e-9; t += step_s) {
+    cv::line(*img, {ax.X(t), rows_top}, {ax.X(t), axis_top}, kGridLine, 1);
+  }
+  const double end_s = std::isfinite(Get(sh, "shift_s")) && Get(sh, "shift_s") > 0 ? Get(sh, "shift_s") : ax.span_s;
+  for (size_t i = 0; i < patties; ++i) PattyRow(img, service, sh, i, ax, L, rows_top, end_s);
+  RobotRow(img, sh, ax, L, robot_top);
   // The time axis.
   cv::line(*img, {ax.x0_px, axis_top}, {ax.x1_px, axis_top}, kInk, 1);
   for (double tick = 0; tick <= ax.span_s + 1e-9; tick += step_s) {
