@@ -2,6 +2,9 @@
 # together (locate, plan, aim, track, judge, record).
 add_library(spatula_trials
   trial_planner.cc
+  planner_factory.cc
+  believed_world.cc
+  aimed_flip.cc
   collocation_planner.cc
   planner_world.cc
   reachability.cc
@@ -17,6 +20,12 @@ add_library(spatula_trials
   realism.cc
   belief.cc
   service.cc
+  service_task_plan.cc
+  service_tickets.cc
+  service_verdicts.cc
+  shift_world.cc
+  ticket_matching.cc
+  tray_spots.cc
   service_scheduler.cc
 )
 spatula_library(spatula_trials trials EXPORT_NAME trials)
