@@ -361,6 +361,9 @@ spatula_test(scenarios_scenario_fuzz_test
 spatula_test(scenarios_service_runner_test
   SOURCES scenarios/service_runner_test.cc
   LABELS unit LIBS spatula::scenarios opencv_core opencv_imgcodecs)
+spatula_test(scenarios_frames_invariance_test
+  SOURCES scenarios/frames_invariance_test.cc
+  LABELS integration LIBS spatula::scenarios)
 spatula_test(scenarios_figures_test
   SOURCES scenarios/figures_test.cc
   LABELS unit LIBS spatula::scenarios)
