@@ -176,7 +176,8 @@ nlohmann::json RealismProfileJson(const trials::RealismProfile& profile);
 /// the fingerprint name them; empty for other behaviours.
 nlohmann::json ServiceSpecJson(const Scenario& scenario);
 
-/// Stable fingerprint of everything that decides the results (for --resume).
+/// Stable fingerprint of everything that decides the results (for --resume):
+/// the text of ScenarioJson (scenarios/scenario_schema.h).
 std::string ScenarioFingerprint(const Scenario& scenario);
 
 }  // namespace spatula::scenarios

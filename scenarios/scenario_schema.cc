@@ -91,10 +91,11 @@ ScenarioField PointField(std::string path, Slot slot, std::string doc) {
   return f;
 }
 
-// A choice read by `parse` (false: not one of `choices`), written by `name`.
+// A planner choice read by `parse` (false: not one of `choices`), written by `name`.
 template <typename T>
-ScenarioField ChoiceField(std::string path, std::optional<T> PlannerSpec::*member, std::vector<std::string> choices,
-                          bool (*parse)(const std::string&, T*), const char* (*name)(T), std::string doc) {
+ScenarioField PlannerChoiceField(std::string path, std::optional<T> PlannerSpec::*member,
+                                 std::vector<std::string> choices, bool (*parse)(const std::string&, T*),
+                                 const char* (*name)(T), std::string doc) {
   ScenarioField f = Make(std::move(path), FieldKind::kChoice, nullptr, std::move(doc));
   f.choices = choices;
   f.read = [member, choices, parse](const YAML::Node& n, const std::string& field, Scenario* s) {
@@ -216,7 +217,8 @@ ScenarioField PerturbRange(const Quantity& q, std::optional<Range> PerturbSpec::
 // perturb: what each trial draws.
 void AddPerturb(std::vector<ScenarioField>* t) {
   t->push_back(Mapping("perturb", "what each trial (or shift) draws; absent: the model's values"));
-  t->push_back(NumberField("perturb.position_m", kPlacementRadiusM, [](auto& s) -> auto& { return s.perturb.position_m; },
+  t->push_back(NumberField("perturb.position_m", kPlacementRadiusM,
+                           [](auto& s) -> auto& { return s.perturb.position_m; },
                            "the burger lies uniformly in the disc of this radius around its location"));
   t->push_back(NumberField("perturb.grill_height_m", kGrillHeightSpreadM,
                            [](auto& s) -> auto& { return s.perturb.grill_height_m; },
@@ -365,19 +367,19 @@ void AddPlanner(std::vector<ScenarioField>* t) {
   }
   using planner::CostModel, planner::Transcription, planner::LinearSolver;
   using planner::CostModelName, planner::TranscriptionName, planner::LinearSolverName;
-  ScenarioField cost = ChoiceField<CostModel>(
+  ScenarioField cost = PlannerChoiceField<CostModel>(
       "planner.cost", &PlannerSpec::cost, {CostModelName(CostModel::kNatural), CostModelName(CostModel::kPaper)},
       planner::ParseCostModel, CostModelName, "the cost: natural, or the paper's eq. (6) alone");
   cost.default_text = std::string("the planner's, ") + CostModelName(defaults.cost);
   t->push_back(cost);
-  ScenarioField transcription = ChoiceField<Transcription>(
+  ScenarioField transcription = PlannerChoiceField<Transcription>(
       "planner.transcription", &PlannerSpec::transcription,
       {TranscriptionName(Transcription::kPaper), TranscriptionName(Transcription::kCondensed),
        TranscriptionName(Transcription::kAuto)},
       planner::ParseTranscription, TranscriptionName, "the NLP's transcription (planner::Transcription)");
   transcription.default_text = std::string("the planner's, ") + TranscriptionName(defaults.transcription);
   t->push_back(transcription);
-  ScenarioField solver = ChoiceField<LinearSolver>(
+  ScenarioField solver = PlannerChoiceField<LinearSolver>(
       "planner.linear_solver", &PlannerSpec::linear_solver,
       {LinearSolverName(LinearSolver::kMumps), LinearSolverName(LinearSolver::kDense),
        LinearSolverName(LinearSolver::kAuto)},
