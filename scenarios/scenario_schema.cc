@@ -158,7 +158,7 @@ void AddIdentity(std::vector<ScenarioField>* t) {
         return;
       }
     }
-    Throw(n, field, "'" + text + "' is not a behaviour; allowed: flip, translate, service");
+    Throw(n, field, Show(n) + " is not a behaviour; allowed: flip, translate, service");
   };
   behavior.json = [](const Scenario& s) -> Value { return Json(BehaviorName(s.behavior)); };
   t->push_back(behavior);
@@ -273,7 +273,7 @@ trials::RealismProfile ProfileNamed(const YAML::Node& n, const std::string& fiel
   const std::string name = Text(n, field);
   trials::RealismProfile profile;
   if (!trials::ProfileByName(name, &profile)) {
-    Throw(n, field, "'" + name + "' is not a realism profile; allowed: paper, ideal");
+    Throw(n, field, Show(n) + " is not a realism profile; allowed: paper, ideal");
   }
   return profile;
 }

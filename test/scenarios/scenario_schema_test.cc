@@ -163,6 +163,29 @@ TEST(ScenarioSchemaTest, ABadValueByPathIsRefusedWithTheParsersMessageAndChanges
   EXPECT_EQ(error, "planner: is for flip and service scenarios (it sets flip options)");
 }
 
+// What a command line may pass: any text either sets the field or is
+// refused with a message that names it; nothing throws.
+TEST(ScenarioSchemaTest, AnyValueByPathIsSetOrRefusedWithTheFieldNamed) {
+  const std::string deep = std::string(5000, '[') + std::string(5000, ']');
+  const std::vector<std::string> values = {"", "~", ".nan", "-.inf", "1e400", "[", "{a: 1}", "[1, 2, 3]", "[2, 1]",
+                                           "\"\\x1b\"", "\xff", std::string(100000, '7'), deep, "yes", "paper"};
+  std::string error;
+  const std::optional<Scenario> base = ParseScenario(kBase[0], "t.yaml", &error);
+  ASSERT_TRUE(base.has_value()) << error;
+  for (const std::string& path : SweepableFieldPaths()) {
+    for (const std::string& value : values) {
+      Scenario s = *base;
+      bool set = false;
+      EXPECT_NO_THROW(set = SetScenarioFieldFromText(&s, path, value, &error)) << path << " = " << value.substr(0, 40);
+      if (!set) {
+        EXPECT_THAT(error, StartsWith(path.substr(0, path.find('.')))) << value.substr(0, 40);
+        EXPECT_LT(error.size(), 600u) << path;
+        EXPECT_EQ(ScenarioFingerprint(s), ScenarioFingerprint(*base)) << path;
+      }
+    }
+  }
+}
+
 TEST(ScenarioSchemaTest, ARealismValueByPathOverridesTheProfileAndAProfileReplacesIt) {
   std::string error;
   std::optional<Scenario> s = ParseScenario(kBase[0], "t.yaml", &error);

@@ -538,6 +538,17 @@ TEST(ScenarioTest, LongValuesAreQuotedShortAndLongListsAreRefused) {
   EXPECT_THAT(ErrorOf(many), StartsWith("bad.yaml:4:3: locations: lists 1001 points; allowed: at most 1000"));
 }
 
+TEST(ScenarioTest, ALongBehaviourOrProfileNameIsQuotedShort) {
+  const std::string long_name(100000, 'j');
+  const std::string behavior = ErrorOf(Replace(kGood, "behavior: flip", "behavior: " + long_name));
+  EXPECT_THAT(behavior, AllOf(StartsWith("bad.yaml:2:11: behavior: 'jjj"),
+                              HasSubstr("...' (100000 bytes) is not a behaviour; allowed: flip, translate, service")));
+  EXPECT_LT(behavior.size(), 300u);
+  const std::string realism = ErrorOf(std::string(kGood) + "realism: " + long_name + "\n");
+  EXPECT_THAT(realism, HasSubstr("...' (100000 bytes) is not a realism profile; allowed: paper, ideal"));
+  EXPECT_LT(realism.size(), 300u);
+}
+
 TEST(ScenarioTest, AModelThatIsNotAFileIsRefusedWithoutThrowing) {
   EXPECT_THAT(ErrorOf(std::string(kGood) + "model: .\n"), HasSubstr("model: . is not a regular file"));
   // A path too long for the system is "no such file", not an exception.
