@@ -148,8 +148,11 @@ struct ServiceBurgerResult {
   /// timeline: side 1, side 2 (NaN ends: not reached).
   double side1_start_s = std::numeric_limits<double>::quiet_NaN(), side1_end_s = std::numeric_limits<double>::quiet_NaN();
   double side2_start_s = std::numeric_limits<double>::quiet_NaN(), side2_end_s = std::numeric_limits<double>::quiet_NaN();
-  bool flipped = false;      ///< the strict flip verdict (sim/judges.h)
-  bool transferred = false;  ///< on the tray, right side up, at rest, on its spot
+  /// The flip trial's verdict (trials/service_verdicts.h): scoop, pickup
+  /// and the strict flip (sim/judges.h) passed, no collision in any.
+  bool flipped = false;
+  /// On the tray, right side up, at rest, on its spot; no collision.
+  bool transferred = false;
   std::string flip_message, transfer_message;
   int collisions = 0;        ///< collisions during its own tasks and others' (it was hit)
 };
