@@ -197,8 +197,9 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
                   "the blade friction the robot is told, which its friction cone uses (default: the model's)")
       ->check(InRange(kBladeFriction));
   cmd->add_option("--realism", args->realism,
-                  "realism profile of the cell (sensor noise, delay, the arm and camera as built): paper or ideal")
-      ->check(CLI::IsMember({"paper", "ideal"}))
+                  "realism profile of the cell (sensor noise, delay, the arm and camera as built): " +
+                      trials::RealismProfileNameList())
+      ->check(CLI::IsMember(trials::RealismProfileNames()))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the realism draw")->capture_default_str();
   AddCostOptions(cmd, &args->planner);

@@ -273,7 +273,7 @@ trials::RealismProfile ProfileNamed(const YAML::Node& n, const std::string& fiel
   const std::string name = Text(n, field);
   trials::RealismProfile profile;
   if (!trials::ProfileByName(name, &profile)) {
-    Throw(n, field, Show(n) + " is not a realism profile; allowed: paper, ideal");
+    Throw(n, field, Show(n) + " is not a realism profile; allowed: " + trials::RealismProfileNameList());
   }
   return profile;
 }
@@ -305,7 +305,8 @@ void AddRealism(std::vector<ScenarioField>* t) {
   realism.default_text = "paper";
   realism.read = [](const YAML::Node& n, const std::string& field, Scenario* s) {
     if (!n.IsScalar()) {
-      Throw(n, field, "expected a profile name (paper, ideal) or a mapping {profile: paper, ...}, got " + Show(n));
+      Throw(n, field, "expected a profile name (" + trials::RealismProfileNameList() +
+                          ") or a mapping {profile: paper, ...}, got " + Show(n));
     }
     s->realism = ProfileNamed(n, field);
   };
@@ -317,7 +318,7 @@ void AddRealism(std::vector<ScenarioField>* t) {
 
   ScenarioField profile = Make("realism.profile", FieldKind::kChoice, nullptr,
                                "the profile the other values override (set alone, it replaces the whole profile)");
-  profile.choices = {"paper", "ideal"};
+  profile.choices = trials::RealismProfileNames();
   profile.read = [](const YAML::Node& n, const std::string& field, Scenario* s) {
     s->realism = ProfileNamed(n, field);
   };

@@ -101,11 +101,43 @@ RealismProfile PaperProfile() {
   return p;
 }
 
+RealismProfile IndustrialProfile() {
+  RealismProfile p = PaperProfile();
+  p.name = "industrial";
+  p.camera_position_sigma_m = 0.004;
+  p.camera_rotation_sigma_rad = 0.4 * M_PI / 180;
+  p.pixel_noise_grey = 8;
+  p.exposure_variation = 0.4;
+  p.encoder_noise_rad = 5e-5;
+  p.control_delay_min_steps = 2;
+  p.control_delay_max_steps = 8;
+  p.link_mass_variation = 0.20;
+  p.link_com_offset_m = 0.010;
+  p.joint_friction_scale_lo = 0.5;
+  p.joint_friction_scale_hi = 2.5;
+  p.burger_thickness_lo_m = 0.010;
+  p.burger_thickness_hi_m = 0.022;
+  return p;
+}
+
+const std::vector<std::string>& RealismProfileNames() {
+  static const std::vector<std::string> names = {"paper", "ideal", "industrial"};
+  return names;
+}
+
+std::string RealismProfileNameList() {
+  std::string out;
+  for (const std::string& name : RealismProfileNames()) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
 bool ProfileByName(const std::string& name, RealismProfile* profile) {
   if (name == "ideal") {
     *profile = IdealProfile();
   } else if (name == "paper") {
     *profile = PaperProfile();
+  } else if (name == "industrial") {
+    *profile = IndustrialProfile();
   } else {
     return false;
   }

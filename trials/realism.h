@@ -66,7 +66,17 @@ RealismProfile IdealProfile();
 /// A calibrated industrial cell (values and their reasons in
 /// scenarios/README.md, "Realism profiles").
 RealismProfile PaperProfile();
-/// The profile named `name` ("ideal", "paper"); false if there is none.
+/// An ordinary cell, about twice as imperfect as `paper`: a servo streaming
+/// at several milliseconds, a camera calibrated once and left, changing
+/// light, the arm's masses and friction less well known (values and their
+/// reasons in scenarios/README.md, "Realism profiles").
+RealismProfile IndustrialProfile();
+/// The profiles' names, in the order messages list them: "paper", "ideal",
+/// "industrial".
+const std::vector<std::string>& RealismProfileNames();
+/// RealismProfileNames() joined by ", " (for messages and the reference).
+std::string RealismProfileNameList();
+/// The profile named `name` (one of RealismProfileNames); false if there is none.
 bool ProfileByName(const std::string& name, RealismProfile* profile);
 
 /// One trial's draw from a profile.

@@ -199,7 +199,7 @@ TEST(ScenarioSchemaTest, ARealismValueByPathOverridesTheProfileAndAProfileReplac
   EXPECT_EQ(s->realism.name, "ideal");
   EXPECT_EQ(s->realism.pixel_noise_grey, 0);
   EXPECT_FALSE(SetScenarioFieldFromText(&*s, "realism.profile", "perfect", &error));
-  EXPECT_EQ(error, "realism.profile: 'perfect' is not a realism profile; allowed: paper, ideal");
+  EXPECT_EQ(error, "realism.profile: 'perfect' is not a realism profile; allowed: paper, ideal, industrial");
 }
 
 // Run folders are resumed by fingerprint: the shipped scenarios' must not

@@ -545,7 +545,7 @@ TEST(ScenarioTest, ALongBehaviourOrProfileNameIsQuotedShort) {
                               HasSubstr("...' (100000 bytes) is not a behaviour; allowed: flip, translate, service")));
   EXPECT_LT(behavior.size(), 300u);
   const std::string realism = ErrorOf(std::string(kGood) + "realism: " + long_name + "\n");
-  EXPECT_THAT(realism, HasSubstr("...' (100000 bytes) is not a realism profile; allowed: paper, ideal"));
+  EXPECT_THAT(realism, HasSubstr("...' (100000 bytes) is not a realism profile; allowed: paper, ideal, industrial"));
   EXPECT_LT(realism.size(), 300u);
 }
 
@@ -749,7 +749,7 @@ TEST(ScenarioRealismTest, ProfilesByNameAndOverrides) {
   EXPECT_EQ(paper->realism.camera_position_sigma_m, trials::PaperProfile().camera_position_sigma_m);
 
   EXPECT_THAT(ErrorOf(std::string(kGood) + "realism: perfect\n"),
-              HasSubstr("realism: 'perfect' is not a realism profile; allowed: paper, ideal"));
+              HasSubstr("realism: 'perfect' is not a realism profile; allowed: paper, ideal, industrial"));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  pixel_noise_grey: 50\n"),
               HasSubstr("realism.pixel_noise_grey: pixel_noise_grey = 50 grey levels is out of range [0, 20]"));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "realism:\n  control_delay_steps: [3, 1]\n"),

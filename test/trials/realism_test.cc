@@ -1,5 +1,6 @@
 #include "trials/realism.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gmock/gmock.h>
@@ -73,6 +74,51 @@ TEST(RealismTest, TheRecordNamesTheProfileAndEveryDraw) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["link_mass_scale"].size(), 6u);
+}
+
+TEST(RealismTest, IndustrialDrawsSpanTheOrdinaryCell) {
+  const RealismProfile p = IndustrialProfile();
+  std::string error;
+  ASSERT_TRUE(p.IsValid(&error)) << error;
+  int delays[kMaxControlDelaySteps + 1] = {};
+  double thinnest = 1, thickest = 0, lightest = 2, heaviest = 0, max_friction_scale = 0;
+  for (uint64_t seed = 1; seed <= 400; ++seed) {
+    const RealismDraw d = DrawRealism(p, seed);
+    ASSERT_TRUE(d.world.IsValid(&error)) << error;
+    ASSERT_GE(d.sensing.control_delay_steps, 2);
+    ASSERT_LE(d.sensing.control_delay_steps, 8);
+    ++delays[d.sensing.control_delay_steps];
+    EXPECT_GE(d.camera.exposure_gain, 0.6);
+    EXPECT_LE(d.camera.exposure_gain, 1.4);
+    thinnest = std::min(thinnest, d.world.burger_thickness_m);
+    thickest = std::max(thickest, d.world.burger_thickness_m);
+    for (int j = 0; j < kNumJoints; ++j) {
+      lightest = std::min(lightest, d.world.link_mass_scale[j]);
+      heaviest = std::max(heaviest, d.world.link_mass_scale[j]);
+      EXPECT_LE(d.world.link_com_offset_m[j].cwiseAbs().maxCoeff(), 0.010);
+      max_friction_scale = std::max(max_friction_scale, d.world.joint_coulomb_nm[j] / p.joint_coulomb_nm[j]);
+    }
+  }
+  // Every delay of 2-8 ms is drawn (400 draws of 7 equal chances: each
+  // about 57 times), and the draws reach near the ends of each range.
+  for (int steps = 2; steps <= 8; ++steps) EXPECT_GT(delays[steps], 25) << steps << " ms";
+  EXPECT_LT(thinnest, 0.0105);
+  EXPECT_GT(thickest, 0.0215);
+  EXPECT_LT(lightest, 0.82);
+  EXPECT_GT(heaviest, 1.18);
+  EXPECT_GT(max_friction_scale, 2.3);
+  EXPECT_LE(max_friction_scale, 2.5 + 1e-12);
+}
+
+TEST(RealismTest, EveryNamedProfileIsFoundAndValid) {
+  for (const std::string& name : RealismProfileNames()) {
+    RealismProfile p;
+    ASSERT_TRUE(ProfileByName(name, &p)) << name;
+    EXPECT_EQ(p.name, name);
+    std::string error;
+    EXPECT_TRUE(p.IsValid(&error)) << name << ": " << error;
+  }
+  EXPECT_EQ(RealismProfileNameList(), "paper, ideal, industrial");
 }
 
 TEST(RealismTest, ProfilesAreFoundByNameAndBadOnesRejected) {
