@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "common/demand.h"
 
 namespace spatula {
@@ -25,6 +27,12 @@ Proportion WilsonInterval(int successes, int trials, double z) {
   p.lo = std::max(0.0, centre - half);
   p.hi = std::min(1.0, centre + half);
   return p;
+}
+
+std::string RateWithInterval(int successes, int trials) {
+  if (trials <= 0 || successes < 0 || successes > trials) return "-";
+  const Proportion p = WilsonInterval(successes, trials);
+  return fmt::format("{}/{} ({:.1f}-{:.1f} %)", successes, trials, 100 * p.lo, 100 * p.hi);
 }
 
 }  // namespace spatula

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace spatula {
 
 /// The normal quantile of a two-sided 95 % interval, z = Phi^-1(0.975).
@@ -20,5 +22,10 @@ struct Proportion {
 /// k of n with its Wilson interval at normal quantile z (kZ95: 95 %).
 /// Demands 0 <= k <= n and z > 0.
 Proportion WilsonInterval(int successes, int trials, double z = kZ95);
+
+/// "99/100 (94.6-99.8 %)": k of n with its 95 % Wilson score interval in
+/// percent, one decimal; "-" when n <= 0 or k is outside [0, n]. Every
+/// report cell of a rate is written by it.
+std::string RateWithInterval(int successes, int trials);
 
 }  // namespace spatula

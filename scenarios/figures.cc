@@ -31,11 +31,7 @@ int Int(const nlohmann::json& j, const char* key) {
 }
 
 // "99/100 (94.6-99.8 %)": the count and its 95 % Wilson interval.
-std::string Rate(int k, int n) {
-  if (n <= 0 || k < 0 || k > n) return "-";
-  const Proportion p = WilsonInterval(k, n);
-  return fmt::format("{}/{} ({:.1f}-{:.1f} %)", k, n, 100 * p.lo, 100 * p.hi);
-}
+std::string Rate(int k, int n) { return RateWithInterval(k, n); }
 
 // A number under `path` (keys), or NaN.
 double Number(const nlohmann::json& j, std::initializer_list<const char*> path) {

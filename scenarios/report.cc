@@ -9,7 +9,9 @@
 
 #include "common/csv.h"
 #include "common/markdown_table.h"
+#include "common/proportion.h"
 #include "common/stats.h"
+#include "scenarios/interval_json.h"
 #include "scenarios/runner.h"
 #include "sim/judges.h"
 #include "sim/kitchen.h"
@@ -22,20 +24,35 @@ nlohmann::json ToJson(const Summary& s) {
   return {{"median", s.median}, {"p95", s.p95}, {"max", s.max}, {"count", s.count}};
 }
 
+const char* const kStages[] = {"scoop", "pickup", "flip", "flip_paper"};
+
 bool Passed(const nlohmann::json& rec, const char* judge) {
   return rec.contains(judge) && rec[judge].is_object() && rec[judge].value("success", false);
 }
 
+// "4/5 (37.6-96.4 %)": the count with its 95 % Wilson score interval.
 std::string Ratio(const nlohmann::json& j, const char* key, const char* of = "trials") {
-  return std::to_string(j.value(key, 0)) + "/" + std::to_string(j.value(of, 0));
+  return RateWithInterval(j.value(key, 0), j.value(of, 0));
+}
+
+// Each stage's chained count of `row`'s trials as IntervalJson.
+nlohmann::json StageIntervals(const nlohmann::json& row) {
+  nlohmann::json out;
+  for (const char* stage : kStages) out[stage] = IntervalJson(row[stage].get<int>(), row["trials"].get<int>());
+  return out;
+}
+
+// The interval of `stage` in `row` as two CSV cells, lo then hi.
+std::vector<std::string> CsvInterval(const nlohmann::json& row, const char* stage) {
+  if (!row.contains("intervals") || !row["intervals"].contains(stage)) return {"", ""};
+  const nlohmann::json& i = row["intervals"][stage];
+  return {i["lo"].dump(), i["hi"].dump()};
 }
 
 // `v` in the printf-style format `f`, by fmt.
 std::string Num(double v, const char* f = "%+.2f") { return fmt::sprintf(f, v); }
 
 void Increment(nlohmann::json* counts, const char* key) { (*counts)[key] = (*counts)[key].get<int>() + 1; }
-
-const char* const kStages[] = {"scoop", "pickup", "flip", "flip_paper"};
 
 // Table I's chain: each stage of a trial counts only if the one before it
 // did (the paper's flip, like ours, only after the pickup). Computed from
@@ -160,6 +177,7 @@ nlohmann::json FlipRow(const Eigen::Vector3d& p, int location, const std::vector
     }
   }
   row["alone"] = alone;
+  row["intervals"] = StageIntervals(row);
   row["failures"] = FailuresByStage(trials, location);
   if (!dx.empty()) row["landing_offset_median_m"] = {Summarise(dx).median, Summarise(dy).median};
   return row;
@@ -179,6 +197,7 @@ void AddFlipTable(const Scenario& s, const std::vector<nlohmann::json>& trials, 
     (*report)["locations"].push_back(row);
   }
   totals["alone"] = alone;
+  totals["intervals"] = StageIntervals(totals);
   (*report)["totals"] = totals;
 }
 
@@ -207,6 +226,7 @@ void AddTranslateTable(const Scenario& s, const std::vector<nlohmann::json>& tri
                                  {"trials", trials.size()},
                                  {"judged", judged},
                                  {"success", passed},
+                                 {"interval", IntervalJson(passed, static_cast<int>(trials.size()))},
                                  {"slip_m", ToJson(Summarise(slip))},
                                  {"target_error_m", ToJson(Summarise(target))},
                                  {"tracking_error_m", ToJson(Summarise(blade))}});
@@ -217,6 +237,8 @@ void AddTranslateTable(const Scenario& s, const std::vector<nlohmann::json>& tri
     if (t.value("status", "") != "ok") Increment(&totals, "plan_failed");
     if (t.value("status", "") == "ok" && t["failed_stage"].is_null()) Increment(&totals, "runs_passed");
   }
+  totals["intervals"] = {{"legs_passed", IntervalJson(totals["legs_passed"].get<int>(), totals["legs"].get<int>())},
+                         {"runs_passed", IntervalJson(totals["runs_passed"].get<int>(), totals["trials"].get<int>())}};
   (*report)["totals"] = totals;
 }
 
@@ -372,6 +394,10 @@ static std::string WorldAndBelief(const nlohmann::json& r) {
   return md.str();
 }
 
+// Says what the brackets after every count are.
+constexpr const char* kIntervalSentence =
+    "Each rate is a count of trials with its 95 % Wilson score interval in brackets (`intervals` in `report.json`).";
+
 std::string ReportMarkdown(const nlohmann::json& r) {
   std::ostringstream md;
   md << "# " << r.value("scenario", "?") << "\n\n";
@@ -393,7 +419,7 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     md << FlipTable(r) << "\n";
     md << "Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if its scoop "
           "succeeded, its flip (either rule) only if its pickup did. Each trial record in `trials.jsonl` keeps "
-          "every judge's own verdict; `report.json` counts those too, under `alone`.\n\n";
+          "every judge's own verdict; `report.json` counts those too, under `alone`. " << kIntervalSentence << "\n\n";
     md << SuccessRules(r) << "\n\n";
     md << WorldAndBelief(r) << "\n\n";
   } else {
@@ -405,7 +431,7 @@ std::string ReportMarkdown(const nlohmann::json& r) {
        << " mm on the blade and arrives within "
        << Num(1e3 * Criterion(r, "translate", "max_target_error_m", judge.max_target_error_m), "%.0f")
        << " mm of the key point. Runs with every leg passed: "
-       << Ratio(t, "runs_passed") << ".\n\n";
+       << Ratio(t, "runs_passed") << ". " << kIntervalSentence << "\n\n";
   }
   md << "Planning time per trial (s): median " << Num(r["planning_time_s"]["per_trial"]["median"].get<double>(), "%.2f")
      << ", p95 " << Num(r["planning_time_s"]["per_trial"]["p95"].get<double>(), "%.2f") << ", max "
@@ -425,23 +451,33 @@ std::string ReportCsv(const nlohmann::json& r) {
   auto g = [](const nlohmann::json& v) { return fmt::sprintf("%g", v.get<double>()); };
   if (r.value("behavior", "") == "flip") {
     CsvWriter csv({"location_index", "x_m", "y_m", "z_m", "trials", "scoop", "pickup", "flip", "flip_paper",
-                   "plan_failed"});
+                   "plan_failed", "scoop_lo", "scoop_hi", "pickup_lo", "pickup_hi", "flip_lo", "flip_hi",
+                   "flip_paper_lo", "flip_paper_hi"});
     int i = 0;
     for (const nlohmann::json& row : r["locations"]) {
       const auto& p = row["location"];
-      csv.Row({std::to_string(i++), g(p[0]), g(p[1]), g(p[2]), row["trials"].dump(), row["scoop"].dump(),
-               row["pickup"].dump(), row["flip"].dump(), row["flip_paper"].dump(), row["plan_failed"].dump()});
+      std::vector<std::string> cells = {std::to_string(i++),   g(p[0]),
+                                        g(p[1]),               g(p[2]),
+                                        row["trials"].dump(),  row["scoop"].dump(),
+                                        row["pickup"].dump(),  row["flip"].dump(),
+                                        row["flip_paper"].dump(), row["plan_failed"].dump()};
+      for (const char* stage : kStages) {
+        for (std::string& c : CsvInterval(row, stage)) cells.push_back(std::move(c));
+      }
+      csv.Row(cells);
     }
     return csv.text();
   }
   CsvWriter csv({"leg", "from_x_m", "from_y_m", "from_z_m", "to_x_m", "to_y_m", "to_z_m", "trials", "success",
-                 "slip_max_m", "target_error_max_m", "tracking_error_max_m"});
+                 "slip_max_m", "target_error_max_m", "tracking_error_max_m", "success_lo", "success_hi"});
   for (const nlohmann::json& leg : r["legs"]) {
     const auto& a = leg["from"];
     const auto& b = leg["to"];
+    const bool has = leg.contains("interval");
     csv.Row({leg["leg"].dump(), a[0].dump(), a[1].dump(), a[2].dump(), b[0].dump(), b[1].dump(), b[2].dump(),
              leg["trials"].dump(), leg["success"].dump(), leg["slip_m"]["max"].dump(),
-             leg["target_error_m"]["max"].dump(), leg["tracking_error_m"]["max"].dump()});
+             leg["target_error_m"]["max"].dump(), leg["tracking_error_m"]["max"].dump(),
+             has ? leg["interval"]["lo"].dump() : "", has ? leg["interval"]["hi"].dump() : ""});
   }
   return csv.text();
 }

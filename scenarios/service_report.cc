@@ -9,7 +9,9 @@
 
 #include "common/csv.h"
 #include "common/markdown_table.h"
+#include "common/proportion.h"
 #include "common/stats.h"
+#include "scenarios/interval_json.h"
 #include "scenarios/service_runner.h"
 
 namespace spatula::scenarios {
@@ -63,9 +65,7 @@ std::string Verdict(bool ok, const std::string& why) {
 // service.md's totals: a row per figure.
 std::string TotalsTable(const nlohmann::json& t, double cook1_s, double cook2_s) {
   const int of = t["burgers"].get<int>();
-  auto ratio = [&](const char* key) {
-    return fmt::format("{}/{} ({:.0f} %)", t[key].get<int>(), of, Percent(t[key].get<int>(), of));
-  };
+  auto ratio = [&](const char* key) { return RateWithInterval(t[key].get<int>(), of); };
   auto side = [&](const char* key, double cook_s) {
     const nlohmann::json& e = t[key];
     return fmt::format("{}/{} on time; error median {} s, largest {} s (target {:g} s)", e["within_tolerance"].get<int>(),
@@ -97,8 +97,8 @@ std::string ShiftsTable(const nlohmann::json& r) {
     table.Row({std::to_string(sh["shift"].get<int>()), sh.value("ok", false) ? "yes" : "**no**",
                Fixed(Get(sh, "shift_s")), Fixed(Get(sh, "busy_s")), Fixed(Get(sh, "idle_s")),
                Fixed(Get(sh, "planning_s"), "{:.2f}"), Fixed(Get(sh, "longest_plan_wait_s"), "{:.2f}"),
-               Fixed(Get(sh, "wall_s")), fmt::format("{}/{}", sh.value("flipped", 0), patties),
-               fmt::format("{}/{}", sh.value("transferred", 0), patties), std::to_string(sh.value("collisions", 0)),
+               Fixed(Get(sh, "wall_s")), RateWithInterval(sh.value("flipped", 0), static_cast<int>(patties)),
+               RateWithInterval(sh.value("transferred", 0), static_cast<int>(patties)), std::to_string(sh.value("collisions", 0)),
                sh.value("message", "")});
   }
   return table.text();
@@ -164,6 +164,8 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
     }
     shift["flipped"] = shift_flipped;
     shift["transferred"] = shift_transferred;
+    shift["intervals"] = {{"flipped", IntervalJson(shift_flipped, per_shift)},
+                          {"transferred", IntervalJson(shift_transferred, per_shift)}};
     flipped += shift_flipped;
     transferred += shift_transferred;
     collisions += shift.value("collisions", 0);
@@ -184,6 +186,9 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
                       {"flipped_pct", Percent(flipped, expected)},
                       {"transferred", transferred},
                       {"transferred_pct", Percent(transferred, expected)},
+                      {"intervals",
+                       {{"flipped", IntervalJson(flipped, expected)},
+                        {"transferred", IntervalJson(transferred, expected)}}},
                       {"side1_error_s", ErrorStats(side1_errors_s, expected)},
                       {"side2_error_s", ErrorStats(side2_errors_s, expected)},
                       {"collisions", collisions},
@@ -208,6 +213,8 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
                     cook1_s, cook2_s, kCookToleranceS,
                     sc["seed"].get<uint64_t>(), sc["realism"].value("profile", "?"));
   md << "## Totals\n\n" << TotalsTable(t, cook1_s, cook2_s) << "\n";
+  md << "Each rate is a count of patties with its 95 % Wilson score interval in brackets (`intervals` in "
+        "`service.json`).\n\n";
   md << "## Shifts\n\n" << ShiftsTable(r);
   md << "\n## Patties\n\nSide times are on the grill, from the first touch down to the lift that ends the side; "
         "the error is the time minus the cook time.\n\n";

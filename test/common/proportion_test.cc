@@ -44,5 +44,17 @@ TEST(WilsonIntervalTest, NarrowsAsTrialsGrowAtTheSameRate) {
   EXPECT_GT(large.hi, 0.9);
 }
 
+TEST(RateWithIntervalTest, CountAndIntervalInPercent) {
+  EXPECT_EQ(RateWithInterval(99, 100), "99/100 (94.6-99.8 %)");
+  EXPECT_EQ(RateWithInterval(10, 10), "10/10 (72.2-100.0 %)");
+  EXPECT_EQ(RateWithInterval(0, 5), "0/5 (0.0-43.4 %)");
+}
+
+TEST(RateWithIntervalTest, NoTrialsOrBadCountIsADash) {
+  EXPECT_EQ(RateWithInterval(0, 0), "-");
+  EXPECT_EQ(RateWithInterval(3, 2), "-");
+  EXPECT_EQ(RateWithInterval(-1, 2), "-");
+}
+
 }  // namespace
 }  // namespace spatula

@@ -83,11 +83,25 @@ TEST(ReportChainTest, PickupAndFlipCountOnlyAfterTheStageBeforeThemSucceeded) {
   EXPECT_EQ(r["failures_by_stage"]["collision"], 1);
   EXPECT_EQ(row["failures"]["scoop"], 1);
 
-  EXPECT_THAT(ReportCsv(r), HasSubstr("0,0.75,0,0.072,5,4,3,1,1,0\n"));
+  // Beside every count its 95 % Wilson interval: 4 of 5 is 37.6-96.4 %.
+  const nlohmann::json& scoop = row["intervals"]["scoop"];
+  EXPECT_DOUBLE_EQ(scoop["rate"].get<double>(), 0.8);
+  EXPECT_NEAR(scoop["lo"].get<double>(), 0.375535, 1e-6);
+  EXPECT_NEAR(scoop["hi"].get<double>(), 0.963776, 1e-6);
+  EXPECT_NEAR(row["intervals"]["flip"]["lo"].get<double>(), 0.036224, 1e-6);
+  EXPECT_NEAR(row["intervals"]["flip_paper"]["hi"].get<double>(), 0.624465, 1e-6);
+  EXPECT_EQ(r["totals"]["intervals"]["pickup"], row["intervals"]["pickup"]);
+
+  const std::string csv = ReportCsv(r);
+  EXPECT_THAT(csv, HasSubstr("plan_failed,scoop_lo,scoop_hi,pickup_lo,pickup_hi,flip_lo,flip_hi,flip_paper_lo,"
+                             "flip_paper_hi\n"));
+  EXPECT_THAT(csv, HasSubstr("0,0.75,0,0.072,5,4,3,1,1,0," + scoop["lo"].dump() + "," + scoop["hi"].dump() + ","));
   const std::string md = ReportMarkdown(r);
-  EXPECT_THAT(md, HasSubstr("| (+0.75, +0.00, 0.072) | 4/5 | 3/5 | 1/5 | 1/5 | collision 1, flip 1, pickup 1, "
-                            "scoop 1 |"));
-  EXPECT_THAT(md, HasSubstr("| **total** | **4/5** | **3/5** | **1/5** | **1/5** | |"));
+  EXPECT_THAT(md, HasSubstr("| (+0.75, +0.00, 0.072) | 4/5 (37.6-96.4 %) | 3/5 (23.1-88.2 %) | 1/5 (3.6-62.4 %) | "
+                            "1/5 (3.6-62.4 %) | collision 1, flip 1, pickup 1, scoop 1 |"));
+  EXPECT_THAT(md, HasSubstr("| **total** | **4/5 (37.6-96.4 %)** | **3/5 (23.1-88.2 %)** | **1/5 (3.6-62.4 %)** | "
+                            "**1/5 (3.6-62.4 %)** | |"));
+  EXPECT_THAT(md, HasSubstr("with its 95 % Wilson score interval in brackets"));
   EXPECT_THAT(md, HasSubstr("Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if "
                             "its scoop succeeded, its flip (either rule) only if its pickup did."));
 }
@@ -136,6 +150,13 @@ TEST(ReportChainTest, ATranslateRunWithACollisionIsNotARunPassed) {
   EXPECT_EQ(r["totals"]["runs_passed"], 1);
   EXPECT_EQ(r["totals"]["legs_passed"], 1);
   EXPECT_EQ(r["failures_by_stage"]["collision"], 1);
+  // 1 of 2 legs and runs: 9.5-90.5 % (Wilson, 95 %).
+  EXPECT_NEAR(r["totals"]["intervals"]["runs_passed"]["lo"].get<double>(), 0.094531, 1e-6);
+  EXPECT_NEAR(r["totals"]["intervals"]["legs_passed"]["hi"].get<double>(), 0.905469, 1e-6);
+  EXPECT_NEAR(r["legs"][0]["interval"]["lo"].get<double>(), 0.094531, 1e-6);
+  EXPECT_THAT(ReportMarkdown(r), HasSubstr("| **1/2 (9.5-90.5 %)** |"));
+  EXPECT_THAT(ReportMarkdown(r), HasSubstr("Runs with every leg passed: 1/2 (9.5-90.5 %)."));
+  EXPECT_THAT(ReportCsv(r), HasSubstr(",success_lo,success_hi\n"));
 }
 
 // The rules a report states are the judges' thresholds as the report

@@ -660,9 +660,11 @@ TEST(ReportTest, CountsEachJudgePerLocationLikeTableI) {
   EXPECT_DOUBLE_EQ(r["planning_time_s"]["per_trial"]["median"].get<double>(), 1.5);
   EXPECT_EQ(r["planning_time_s"]["segment_order"][0], "go_to");
   const std::string md = ReportMarkdown(r);
-  EXPECT_THAT(md, HasSubstr("| (+0.64, -0.33, 0.073) | 1/2 | 1/2 | 1/2 | 1/2 | scoop 1 |"));
-  EXPECT_THAT(md, HasSubstr("| **total** | **3/5** | **2/5** | **1/5** | **1/5** | |"));
-  EXPECT_THAT(ReportCsv(r), HasSubstr("1,0.75,0,0.072,3,2,1,0,0,1\n"));
+  EXPECT_THAT(md, HasSubstr("| (+0.64, -0.33, 0.073) | 1/2 (9.5-90.5 %) | 1/2 (9.5-90.5 %) | 1/2 (9.5-90.5 %) | "
+                            "1/2 (9.5-90.5 %) | scoop 1 |"));
+  EXPECT_THAT(md, HasSubstr("| **total** | **3/5 (23.1-88.2 %)** | **2/5 (11.8-76.9 %)** | **1/5 (3.6-62.4 %)** | "
+                            "**1/5 (3.6-62.4 %)** | |"));
+  EXPECT_THAT(ReportCsv(r), HasSubstr("1,0.75,0,0.072,3,2,1,0,0,1,0.2076"));
 }
 
 }  // namespace

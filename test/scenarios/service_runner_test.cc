@@ -183,6 +183,12 @@ TEST(ServiceReportTest, SideErrorsVerdictsAndFailedShiftsAreCounted) {
   EXPECT_DOUBLE_EQ(t["flipped_pct"].get<double>(), 50.0);
   EXPECT_EQ(t["transferred"], 1);  // the failed transfer is not one
   EXPECT_DOUBLE_EQ(t["transferred_pct"].get<double>(), 25.0);
+  // 2 of 4 and 1 of 4 with their Wilson 95 % intervals.
+  EXPECT_DOUBLE_EQ(t["intervals"]["flipped"]["rate"].get<double>(), 0.5);
+  EXPECT_NEAR(t["intervals"]["flipped"]["lo"].get<double>(), 0.150039, 1e-6);
+  EXPECT_NEAR(t["intervals"]["flipped"]["hi"].get<double>(), 0.849961, 1e-6);
+  EXPECT_NEAR(t["intervals"]["transferred"]["lo"].get<double>(), 0.045587, 1e-6);
+  EXPECT_NEAR(t["intervals"]["transferred"]["hi"].get<double>(), 0.699358, 1e-6);
   EXPECT_EQ(t["side1_error_s"]["within_tolerance"], 1);
   EXPECT_EQ(t["side1_error_s"]["measured"], 2);
   EXPECT_DOUBLE_EQ(t["side1_error_s"]["median_s"].get<double>(), 3.0);  // of +5 and +1
@@ -195,8 +201,9 @@ TEST(ServiceReportTest, SideErrorsVerdictsAndFailedShiftsAreCounted) {
   EXPECT_EQ(r["scenario"]["service"]["cook_s"], nlohmann::json({90.0, 60.0}));
 
   const std::string md = ServiceMarkdown(r);
-  EXPECT_THAT(md, HasSubstr("| patties flipped | 2/4 (50 %) |"));
-  EXPECT_THAT(md, HasSubstr("| patties on the tray | 1/4 (25 %) |"));
+  EXPECT_THAT(md, HasSubstr("| patties flipped | 2/4 (15.0-85.0 %) |"));
+  EXPECT_THAT(md, HasSubstr("| patties on the tray | 1/4 (4.6-69.9 %) |"));
+  EXPECT_THAT(md, HasSubstr("with its 95 % Wilson score interval in brackets"));
   EXPECT_THAT(md, HasSubstr("| side 1 | 1/4 on time; error median +3.0 s, largest 5.0 s (target 90 s) |"));
   EXPECT_THAT(md, HasSubstr("| 0 | 1 | 0.0 | 95.0 | +5.0 **!** | 60.0 | +0.0 |"));
   EXPECT_THAT(md, HasSubstr("| - | - **!** | yes | no (fell off the blade) | 1 |"));
