@@ -95,6 +95,10 @@ inline constexpr Quantity kTrialsPerLocation{"trials", "", 1, 1000};
 inline constexpr Quantity kSeed{"seed", "", 0, 9007199254740992.0};  // 2^53: exact in a double
 /// A location's or waypoint's coordinate, m, world: the kitchen's scale.
 inline constexpr Quantity kPointCoordinateM{"coordinate", "m", -2.0, 2.0};
+/// Points along one axis of a `locations: {grid: ...}`.
+inline constexpr Quantity kGridPointsPerAxis{"grid points", "", 1, 100};
+/// Points of a `locations: {random: ...}` (the total points limit applies besides).
+inline constexpr Quantity kRandomLocationCount{"count", "", 1, 10000};
 /// Flip judge: landing margin in x and y (the paper: 5 cm).
 inline constexpr Quantity kLandingMarginM{"landing_margin_m", "m", 0.005, 0.5};
 inline constexpr Quantity kTrialTimeoutS{"trial_timeout_s", "s", 1.0, 3600.0};

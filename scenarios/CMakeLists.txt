@@ -7,6 +7,7 @@ add_library(spatula_scenarios
   scenario_schema.cc
   scenario_fields.cc
   scenario_reference.cc
+  location_forms.cc
   draws.cc
   runner.cc
   run_pool.cc

@@ -14,6 +14,7 @@
 #include "common/demand.h"
 #include "common/quantities.h"
 #include "common/utf8.h"
+#include "scenarios/location_forms.h"
 #include "scenarios/scenario_schema.h"
 #include "scenarios/scenario_values.h"
 #include "sim/kitchen.h"
@@ -85,6 +86,7 @@ Scenario Parse(const YAML::Node& root, const std::string& file) {
               "a scenario is a mapping of keys (name, behavior, trials, ...)");
   }
   ReadScenarioFields(root, &s);
+  ResolveRandomLocations(&s);  // needs the model and perturb.position_m, read by now
   return s;
 }
 

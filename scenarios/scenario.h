@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -80,6 +81,18 @@ inline constexpr double kTrayHeightToleranceM = 0.005;
 /// edge can enter between them.
 inline constexpr double kServiceBurgerGapM = 0.01;
 
+/// Flip: `locations: {random: {count: N, seed: S, z: Z}}`, points drawn
+/// uniformly over where the planner can plan for a burger in the model's
+/// world (trials::FindBurgerRegion), shrunk by perturb.position_m. Resolved
+/// into Scenario::locations when the file is parsed.
+struct RandomLocationsSpec {
+  int count = 0;
+  uint64_t seed = 0;
+  double z_m = NAN;  ///< the grill height told; NaN: the model's
+  int line = 0;      ///< 1-based line of the `locations:` entry
+  int column = 0;
+};
+
 /// Service: one patty of the `burgers:` list.
 struct ServiceBurgerSpec {
   double at_s = 0;  ///< shift time it is put down, s
@@ -100,6 +113,8 @@ struct Scenario {
   /// Flip: burger locations p_b (bottom centre), m, world; z is the grill
   /// height the planner is told.
   std::vector<Eigen::Vector3d> locations;
+  /// Set when `locations` was the random form (its points are in `locations`).
+  std::optional<RandomLocationsSpec> random_locations;
   /// Translate: blade-centre key points visited in order, m, world; the
   /// burger starts on the blade at the first.
   std::vector<Eigen::Vector3d> waypoints;

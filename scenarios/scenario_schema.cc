@@ -13,6 +13,7 @@
 
 #include "planner/ipopt_solver.h"
 #include "planner/world.h"
+#include "scenarios/location_forms.h"
 #include "scenarios/scenario_values.h"
 #include "sim/model_loader.h"  // kDefaultModelPath
 
@@ -176,12 +177,15 @@ void AddTrials(std::vector<ScenarioField>* t) {
 
   ScenarioField locations = Make("locations", FieldKind::kPoints, &kPointCoordinateM,
                                  "burger locations p_b (bottom centre), world; z is the grill height the planner is "
-                                 "told; at most " + std::to_string(kMaxScenarioPoints));
-  locations.required = "is required for behavior flip: a list of [x, y, z], m";
+                                 "told; a list of [x, y, z], or {grid: {x: [X0, X1, NX], y: [Y0, Y1, NY], z: Z}} (NX, NY in " +
+                                     RangeText(kGridPointsPerAxis) + "), or {random: {count: N, seed: S, z: Z}} "
+                                     "over the reachable grill (z optional: the model's grill height); at most " +
+                                     std::to_string(kMaxScenarioPoints) + " points");
+  locations.required = "is required for behavior flip: a list of [x, y, z], m, a grid or random points";
   locations.refusal[kTranslate] = "is for flip; a translate scenario lists waypoints";
   locations.refusal[kService] = std::string("is for flip; ") + kListsBurgers;
   locations.read = [](const YAML::Node& n, const std::string& field, Scenario* s) {
-    s->locations = Points(n, field, &s->point_lines);
+    ReadLocations(n, field, s);
   };
   locations.json = [](const Scenario& s) -> Value { return PointsJson(s.locations); };
   t->push_back(locations);

@@ -352,6 +352,9 @@ spatula_test(scenarios_draws_test
 spatula_test(scenarios_report_test
   SOURCES scenarios/report_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_location_forms_test
+  SOURCES scenarios/location_forms_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_scenario_schema_test
   SOURCES scenarios/scenario_schema_test.cc
   LABELS unit LIBS spatula::scenarios)

@@ -64,17 +64,32 @@ std::optional<UnreachablePoint> CheckWaypoint(const planner::PlannerWorld& world
   return u;
 }
 
+// The planner's world, as a trial builds it from the nominal model; false with `*error`.
+bool NominalPlannerWorld(const std::string& model_path, planner::PlannerWorld* world, std::string* error) {
+  sim::ModelPtr model = sim::LoadModelFromFile(model_path, error);
+  if (!model) return false;
+  sim::KitchenLayout layout;
+  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, error)) return false;
+  return MakePlannerWorld(model.get(), layout, world, error);
+}
+
 }  // namespace
+
+BurgerRegion FindBurgerRegion(const std::string& model_path) {
+  BurgerRegion region;
+  planner::PlannerWorld world;
+  if (!NominalPlannerWorld(model_path, &world, &region.message)) return region;
+  region.model_loaded = true;
+  region.x_range_m = world.grill_x_range_m;
+  region.y_range_m = world.grill_y_range_m;
+  region.grill_height_m = world.grill_height_m;
+  return region;
+}
 
 ReachabilityReport FindUnreachable(const std::string& model_path, const ReachabilityQuery& query) {
   ReachabilityReport report;
-  // The planner's world, as a trial builds it from the nominal model.
-  sim::ModelPtr model = sim::LoadModelFromFile(model_path, &report.message);
-  if (!model) return report;
-  sim::KitchenLayout layout;
-  if (!sim::ResolveKitchenLayout(model.get(), model_path, &layout, &report.message)) return report;
   planner::PlannerWorld world;
-  if (!MakePlannerWorld(model.get(), layout, &world, &report.message)) return report;
+  if (!NominalPlannerWorld(model_path, &world, &report.message)) return report;
   report.model_loaded = true;
 
   for (size_t i = 0; i < query.burger_locations_W.size(); ++i) {

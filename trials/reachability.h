@@ -48,6 +48,19 @@ struct ReachabilityReport {
   bool all_reachable() const { return model_loaded && locations.empty() && waypoints.empty(); }
 };
 
+/// Where the planner can plan for a burger in a kitchen world: the planner
+/// world's grill box (x and y, m, world) and its grill height.
+struct BurgerRegion {
+  bool model_loaded = false;  ///< false: `message` says why
+  std::string message;
+  Eigen::Vector2d x_range_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d y_range_m = Eigen::Vector2d::Zero();
+  double grill_height_m = 0;
+};
+
+/// The BurgerRegion of the world at `model_path`, as FindUnreachable checks locations against.
+BurgerRegion FindBurgerRegion(const std::string& model_path);
+
 /// The told grill height of a burger location may differ from the model's
 /// by this much, m (Table I stands its locations on 0.072 and 0.073 m).
 inline constexpr double kGrillHeightToleranceM = kLocationHeightOffsetM.hi;
