@@ -16,6 +16,7 @@ add_library(spatula_scenarios
   run_pipeline.cc
   process_pool.cc
   report.cc
+  kitchen_map.cc
   service_runner.cc
   service_run.cc
   service_report.cc

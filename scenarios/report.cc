@@ -12,6 +12,7 @@
 #include "common/proportion.h"
 #include "common/stats.h"
 #include "scenarios/interval_json.h"
+#include "scenarios/kitchen_map.h"
 #include "scenarios/runner.h"
 #include "sim/judges.h"
 #include "sim/kitchen.h"
@@ -303,6 +304,8 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   }
   const nlohmann::json grill = GrillExtent(s.model);
   if (!grill.is_null()) report["grill"] = grill;
+  const nlohmann::json kitchen = KitchenMapJson(s.model);
+  if (!kitchen.is_null()) report["kitchen"] = kitchen;
   return report;
 }
 

@@ -466,6 +466,11 @@ add_test(NAME cli.plot_titles_are_plain_text
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_title_is_text.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_titles)
 set_tests_properties(cli.plot_titles_are_plain_text PROPERTIES LABELS unit)
+# The robustness map of a grid and of scattered locations, from synthetic reports.
+add_test(NAME cli.plot_map_draws_a_grid_and_scattered_locations
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_map_grid.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_plot_map_grid)
+set_tests_properties(cli.plot_map_draws_a_grid_and_scattered_locations PROPERTIES LABELS unit)
 
 # The installed tool finds its data under PREFIX/share/spatula, not in the
 # source tree: install, move the tree elsewhere, run it from an empty folder.

@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/resources.h"
 #include "scenarios/scenario.h"
 #include "sim/model_loader.h"
 #include "trials/reachability.h"
@@ -136,6 +137,16 @@ TEST(LocationFormsTest, EveryBadPieceOfARandomFormIsNamedWithItsPosition) {
   EXPECT_THAT(ErrorOf(WithLocations("{random: {count: 3, seed: -1}}")), HasSubstr("locations.random.seed:"));
   EXPECT_THAT(ErrorOf(WithLocations("{random: {count: 3, seed: 1, z: -0.5}}")), HasSubstr("locations.random.z:"));
   EXPECT_THAT(ErrorOf(WithLocations("{random: [3, 1]}")), HasSubstr("locations.random: expected {count: N, seed: S}"));
+}
+
+// The shipped robustness map covers the reachable grill with 80 locations,
+// every one of them reachable.
+TEST(LocationFormsTest, TheShippedGridMapIsEightyReachableLocations) {
+  std::string error;
+  const std::optional<Scenario> s = LoadScenario(FindResource("scenarios/sweeps/grid_map.yaml"), &error);
+  ASSERT_TRUE(s.has_value()) << error;
+  EXPECT_EQ(s->locations.size(), 80u);
+  EXPECT_TRUE(CheckReachable(*s, &error)) << error;
 }
 
 }  // namespace

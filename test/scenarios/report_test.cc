@@ -1,6 +1,7 @@
 // The reports of a run from hand-made trial records: stages count as a
 // chain, as in the paper's Table I, while each judge's own count is kept
 // beside; collisions are failed stages of their own.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -179,4 +180,25 @@ TEST(ReportChainTest, TheTranslateAndPaperFlipRulesStateTheJudgesThresholds) {
 }
 
 }  // namespace
+// report.json's kitchen, for the map: the model's grill, reach box, robot
+// base and the overhead camera's view on the grill's top plane.
+TEST(ReportChainTest, TheReportDescribesTheKitchenForTheMap) {
+  const nlohmann::json r = BuildReport(Parse(kFlipScenario), {FlipRecord(0, true, true, true, true, nullptr)});
+  ASSERT_TRUE(r.contains("kitchen"));
+  const nlohmann::json& k = r["kitchen"];
+  EXPECT_EQ(k["grill"]["x_m"], nlohmann::json({0.45, 1.05}));
+  EXPECT_EQ(k["reach"]["y_m"], nlohmann::json({-0.55, 0.25}));
+  EXPECT_EQ(k["robot_base_m"], nlohmann::json({0.0, 0.0, 0.0}));
+  EXPECT_EQ(k["camera"]["position_m"], nlohmann::json({0.75, -0.15, 1.3}));
+  // A 45 degree, 4:3 view from 1.228 m above the grill, centred under the
+  // camera: 1.017 m along the image's height (world x) by 1.356 m.
+  const nlohmann::json& f = k["camera"]["footprint_m"];
+  ASSERT_EQ(f.size(), 4u);
+  const double half_x = 1.228 * std::tan(22.5 * M_PI / 180), half_y = half_x * 640 / 480;
+  EXPECT_NEAR(f[0][0].get<double>(), 0.75 + half_x, 1e-9);
+  EXPECT_NEAR(f[0][1].get<double>(), -0.15 + half_y, 1e-9);
+  EXPECT_NEAR(f[2][0].get<double>(), 0.75 - half_x, 1e-9);
+  EXPECT_NEAR(f[2][1].get<double>(), -0.15 - half_y, 1e-9);
+}
+
 }  // namespace spatula::scenarios
