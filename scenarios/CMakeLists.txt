@@ -7,6 +7,7 @@ add_library(spatula_scenarios
   scenario_schema.cc
   scenario_fields.cc
   scenario_reference.cc
+  location_forms.cc
   draws.cc
   runner.cc
   run_pool.cc
@@ -15,6 +16,7 @@ add_library(spatula_scenarios
   run_pipeline.cc
   process_pool.cc
   report.cc
+  kitchen_map.cc
   service_runner.cc
   service_run.cc
   service_report.cc
