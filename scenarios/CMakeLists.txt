@@ -9,6 +9,7 @@ add_library(spatula_scenarios
   scenario_reference.cc
   draws.cc
   runner.cc
+  sweep.cc
   run_pool.cc
   run_folder.cc
   run_log.cc

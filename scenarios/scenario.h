@@ -90,6 +90,14 @@ struct ServiceBurgerSpec {
 };
 
 /// A scenario file (scenarios/*.yaml), validated.
+/// One field a sweep varies (`sweep: {vary: {PATH: [LEVEL, ...]}}`, or
+/// `spatula sweep --vary PATH=LEVEL,...`): its path and its levels.
+struct SweepAxis {
+  std::string path;  ///< one of SweepableFieldPaths (scenario_schema.h)
+  /// Each level as YAML text, a value of the field ("2", "[0.3, 0.5]", "ideal").
+  std::vector<std::string> levels;
+};
+
 struct Scenario {
   std::string file;  ///< as given
   std::string name;
@@ -133,7 +141,15 @@ struct Scenario {
   int tray_line = 0;  ///< 1-based line of `tray:` (0: absent, the default)
   /// Wall-time limit of one shift's process, s; it is recorded as failed.
   double shift_timeout_s = 3600;
+
+  /// The file's `sweep:` section (`spatula sweep`; `spatula run` ignores
+  /// it): at most kMaxSweepAxes fields, each level already checked. Not in
+  /// the fingerprint: a sweep's cells are the scenario with one level set.
+  std::vector<SweepAxis> sweep;
 };
+
+/// The most fields one sweep varies (a line per level, or a heat map).
+constexpr size_t kMaxSweepAxes = 2;
 
 /// The longest scenario file read, bytes; a longer one is refused.
 constexpr size_t kMaxScenarioBytes = 256 * 1024;

@@ -2,6 +2,7 @@
 // lives in Scenario, which behaviours take it, and its documentation line.
 #include "scenarios/scenario_schema.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -514,6 +515,57 @@ void AddService(std::vector<ScenarioField>* t) {
                                    "wall-time limit of one shift's process; past it the shift is recorded failed")));
 }
 
+// sweep: {vary: {FIELD: [level, ...]}}: each level checked by setting it
+// on the scenario read so far (every section the table lists before it), so
+// that a bad one is reported where it is written.
+void ReadSweepVary(const YAML::Node& n, const std::string& field, Scenario* s) {
+  if (!n.IsMap()) Throw(n, field, "expected a mapping {FIELD: [level, ...]}, got " + Show(n));
+  if (n.size() == 0 || n.size() > kMaxSweepAxes) {
+    Throw(n, field, "a sweep varies 1 or " + std::to_string(kMaxSweepAxes) + " fields, got " +
+                        std::to_string(n.size()));
+  }
+  s->sweep.clear();
+  for (const auto& entry : n) {
+    SweepAxis axis;
+    axis.path = entry.first.as<std::string>();
+    const std::string at = field + "." + axis.path;
+    const YAML::Node levels = entry.second;
+    const std::vector<std::string> paths = SweepableFieldPaths();
+    if (std::find(paths.begin(), paths.end(), axis.path) == paths.end()) {
+      Scenario probe = *s;
+      std::string error;
+      SetScenarioField(&probe, axis.path, levels, &error);
+      Throw(entry.first, field, error);
+    }
+    if (!levels.IsSequence() || levels.size() == 0) {
+      Throw(levels, at, "expected a list of levels [level, ...], got " + Show(levels));
+    }
+    for (size_t i = 0; i < levels.size(); ++i) {
+      Scenario probe = *s;
+      std::string error;
+      if (!SetScenarioField(&probe, axis.path, levels[i], &error)) {
+        Throw(levels[i], at + "[" + std::to_string(i) + "]", error);
+      }
+      YAML::Emitter out;
+      out << YAML::Flow << levels[i];
+      axis.levels.push_back(out.c_str());
+    }
+    s->sweep.push_back(std::move(axis));
+  }
+}
+
+void AddSweep(std::vector<ScenarioField>* t) {
+  ScenarioField sweep = Mapping("sweep", "what `spatula sweep` varies (`spatula run` ignores it)");
+  sweep.refusal[kService] = "is for flip and translate: a sweep runs trials, not shifts";
+  t->push_back(sweep);
+  ScenarioField vary = Make("sweep.vary", FieldKind::kSweepLevels, nullptr,
+                            "1 or 2 fields of perturb, belief, realism or planner by path, each with its levels "
+                            "(values of the field; a range field's level is a number or [lo, hi])");
+  vary.in_json = InJson::kNever;  // a cell's scenario is the base with its levels set
+  vary.read = ReadSweepVary;
+  t->push_back(vary);
+}
+
 std::vector<ScenarioField> BuildTable() {
   std::vector<ScenarioField> t;
   AddIdentity(&t);
@@ -524,6 +576,7 @@ std::vector<ScenarioField> BuildTable() {
   AddPlanner(&t);
   AddTrialSettings(&t);
   AddService(&t);
+  AddSweep(&t);
   // What a sweep varies: the sections a scenario's runs are compared over.
   for (ScenarioField& f : t) {
     const std::string section = f.parent();
@@ -573,6 +626,7 @@ const char* FieldKindName(FieldKind kind) {
     case FieldKind::kPath: return "file path";
     case FieldKind::kMapping: return "mapping";
     case FieldKind::kList: return "list of mappings";
+    case FieldKind::kSweepLevels: return "{FIELD: [level, ...]}";
   }
   return "?";
 }

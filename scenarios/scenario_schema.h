@@ -37,6 +37,7 @@ enum class FieldKind {
   kPath,          ///< a file, relative to the scenario file's folder
   kMapping,       ///< a mapping of the fields whose paths it prefixes
   kList,          ///< a list of mappings of the fields under PATH[]
+  kSweepLevels,   ///< a mapping of sweepable field paths to lists of levels
 };
 /// "number", "[lo, hi] or number", ... as the reference names a kind.
 const char* FieldKindName(FieldKind kind);
