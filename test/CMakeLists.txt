@@ -402,6 +402,31 @@ foreach(case
             ${CMAKE_CURRENT_BINARY_DIR}/cli_run_rejects_${name})
   set_tests_properties(cli.run_rejects_${name} PROPERTIES LABELS unit)
 endforeach()
+# spatula sweep: a bad --vary or level is refused with exit 2 and nothing
+# written; a sweep killed mid-way and resumed loses no trial.
+set(sweep_tiny ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_tiny.yaml)
+set(sweep_rejects ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_rejects.sh)
+foreach(case
+    "field|--vary perturb.blade_frict: not a field a sweep may vary: unknown key (did you mean 'perturb.blade_friction'?)|--vary|perturb.blade_frict=0.3"
+    "level|--vary realism.control_delay_steps: control_delay_steps = 20 is out of range [0, 10]|--vary|realism.control_delay_steps=0,20"
+    "three|--vary realism.control_delay_steps: a sweep varies at most 2 fields|--vary|planner.time_weight=1|--vary|realism.control_delay_steps=0")
+  string(REPLACE "|" ";" parts "${case}")
+  list(POP_FRONT parts name text)
+  add_test(NAME cli.sweep_rejects_${name}
+    COMMAND bash ${sweep_rejects} $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_rejects_${name}
+            "${text}" ${sweep_tiny} ${parts})
+  set_tests_properties(cli.sweep_rejects_${name} PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME cli.sweep_resume_after_kill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_resume.sh $<TARGET_FILE:spatula> ${sweep_tiny}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_resume)
+set_tests_properties(cli.sweep_resume_after_kill PROPERTIES LABELS "integration;scenarios")
+# The shipped sweep files parse, and every cell's scenario is reachable
+# (--jobs is the last thing checked before a sweep runs).
+add_test(NAME cli.sweep_servo_delay_file_is_valid
+  COMMAND bash ${expect} 2 "--jobs = 999 must be in [1, 256]" $<TARGET_FILE:spatula> sweep
+          ${PROJECT_SOURCE_DIR}/scenarios/sweeps/servo_delay.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_servo --jobs 999)
+set_tests_properties(cli.sweep_servo_delay_file_is_valid PROPERTIES LABELS unit)
 # spatula service: the same file:line messages, exit 2 and nothing written;
 # each behaviour's file refused by the other's command.
 set(service_rejects ${CMAKE_CURRENT_SOURCE_DIR}/cli/service_rejects.sh)
