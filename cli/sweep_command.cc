@@ -91,6 +91,7 @@ void AddSweepCommand(CLI::App* app, int* exit_code) {
                   "(spatula scenario-fields); adds to or replaces the file's sweep: fields, at most 2 in all. "
                   "A level is a value of the field: a number, a name, or for a range field a number (fixed) "
                   "or [lo, hi] (e.g. perturb.blade_friction=0.3,[0.4,0.6])")
+      ->allow_extra_args(false)
       ->take_all();
   cmd->add_option("--jobs", args->jobs, "trials at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--resume", args->resume, "finish a sweep that was stopped: the cells and trials DIR lacks");
