@@ -10,6 +10,7 @@ add_library(spatula_scenarios
   location_forms.cc
   draws.cc
   runner.cc
+  sweep.cc
   run_pool.cc
   run_folder.cc
   run_log.cc
