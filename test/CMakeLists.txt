@@ -426,10 +426,14 @@ add_test(NAME cli.sweep_resume_after_kill
 set_tests_properties(cli.sweep_resume_after_kill PROPERTIES LABELS "integration;scenarios")
 # The shipped sweep files parse, and every cell's scenario is reachable
 # (--jobs is the last thing checked before a sweep runs).
-add_test(NAME cli.sweep_servo_delay_file_is_valid
-  COMMAND bash ${expect} 2 "--jobs = 999 must be in [1, 256]" $<TARGET_FILE:spatula> sweep
-          ${PROJECT_SOURCE_DIR}/scenarios/sweeps/servo_delay.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_servo --jobs 999)
-set_tests_properties(cli.sweep_servo_delay_file_is_valid PROPERTIES LABELS unit)
+# Every shipped sweep parses, its levels are valid and every cell is
+# reachable: it stops only at --jobs 999, the last check before it runs.
+foreach(sweep servo_delay pixel_noise exposure camera_calibration blade_friction patty_mass patty_thickness)
+  add_test(NAME cli.sweep_${sweep}_file_is_valid
+    COMMAND bash ${expect} 2 "--jobs = 999 must be in [1, 256]" $<TARGET_FILE:spatula> sweep
+            ${PROJECT_SOURCE_DIR}/scenarios/sweeps/${sweep}.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_${sweep} --jobs 999)
+  set_tests_properties(cli.sweep_${sweep}_file_is_valid PROPERTIES LABELS unit)
+endforeach()
 # spatula service: the same file:line messages, exit 2 and nothing written;
 # each behaviour's file refused by the other's command.
 set(service_rejects ${CMAKE_CURRENT_SOURCE_DIR}/cli/service_rejects.sh)
