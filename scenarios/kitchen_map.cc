@@ -8,7 +8,8 @@
 
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
-#include "trials/reachability.h"
+#include "planner/world.h"
+#include "trials/planner_world.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -50,8 +51,11 @@ nlohmann::json KitchenMapJson(const std::string& model_path) {
   nlohmann::json k;
   k["grill"] = {{"x_m", Pair(layout.grill_x_m)}, {"y_m", Pair(layout.grill_y_m)},
                 {"top_z_m", layout.grill_height_m}};
-  const trials::BurgerRegion region = trials::FindBurgerRegion(model_path);
-  if (region.model_loaded) k["reach"] = {{"x_m", Pair(region.x_range_m)}, {"y_m", Pair(region.y_range_m)}};
+  // Where a burger can be planned for, from the model already loaded.
+  planner::PlannerWorld world;
+  if (trials::MakePlannerWorld(m.get(), layout, &world, &error)) {
+    k["reach"] = {{"x_m", Pair(world.grill_x_range_m)}, {"y_m", Pair(world.grill_y_range_m)}};
+  }
   const int base = m->jnt_bodyid[layout.joint_id[0]];
   k["robot_base_m"] = {d->xpos[3 * base], d->xpos[3 * base + 1], d->xpos[3 * base + 2]};
   const int cam = layout.overhead_camera_id;

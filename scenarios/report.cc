@@ -15,8 +15,6 @@
 #include "scenarios/kitchen_map.h"
 #include "scenarios/runner.h"
 #include "sim/judges.h"
-#include "sim/kitchen.h"
-#include "sim/model_loader.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -243,19 +241,6 @@ void AddTranslateTable(const Scenario& s, const std::vector<nlohmann::json>& tri
   (*report)["totals"] = totals;
 }
 
-// The grill's top face, for the map; null when the model does not load.
-nlohmann::json GrillExtent(const std::string& model_path) {
-  std::string error;
-  sim::ModelPtr m = sim::LoadModelFromFile(model_path, &error);
-  if (!m) return nlohmann::json();
-  const int g = mj_name2id(m.get(), mjOBJ_GEOM, sim::kGrillGeomName);
-  if (g < 0) return nlohmann::json();
-  const mjtNum* pos = m->geom_pos + 3 * g;
-  const mjtNum* size = m->geom_size + 3 * g;
-  return {{"x_m", {pos[0] - size[0], pos[0] + size[0]}}, {"y_m", {pos[1] - size[1], pos[1] + size[1]}},
-          {"top_z_m", pos[2] + size[2]}};
-}
-
 // A judge's threshold as the report records it (the run's), else the judge's own.
 double Criterion(const nlohmann::json& r, const char* judge, const char* key, double judge_default) {
   if (!r.contains("criteria") || !r["criteria"].contains(judge)) return judge_default;
@@ -302,10 +287,13 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
   } else {
     AddTranslateTable(s, trials, &report);
   }
-  const nlohmann::json grill = GrillExtent(s.model);
-  if (!grill.is_null()) report["grill"] = grill;
+  // `grill` (the grill's top face) is kept beside `kitchen` for the readers
+  // of earlier reports; both come from the one kitchen layout.
   const nlohmann::json kitchen = KitchenMapJson(s.model);
-  if (!kitchen.is_null()) report["kitchen"] = kitchen;
+  if (!kitchen.is_null()) {
+    report["grill"] = kitchen["grill"];
+    report["kitchen"] = kitchen;
+  }
   return report;
 }
 
