@@ -11,6 +11,7 @@ add_library(spatula_scenarios
   draws.cc
   runner.cc
   sweep.cc
+  sweep_crossings.cc
   run_pool.cc
   run_folder.cc
   run_log.cc

@@ -11,7 +11,8 @@ namespace spatula::scenarios {
 /// runs' reports, so that no figure is typed by hand.
 ///
 /// A run is a folder `spatula run` left (its report.json: flip or
-/// translate) or `spatula service` left (service.json); a bench is the JSON
+/// translate) or `spatula service` left (service.json); a sweep is a folder
+/// `spatula sweep` left (sweep.json); a bench is the JSON
 /// `spatula bench --out` wrote. Every rate is printed with its 95 % Wilson
 /// interval (common/proportion.h).
 struct FiguresInput {
@@ -20,20 +21,22 @@ struct FiguresInput {
 };
 
 /// The table's Markdown: a flip table (scoop, pickup, flip with intervals,
-/// planning time per trial), a service table and a bench table, each only
+/// planning time per trial), a service table, a bench table and a sweep
+/// table (where each sweep's flips cross 90 % and 50 %), each only
 /// when some input is of its kind. Inputs of an unknown kind are named in a
 /// line under the tables.
 std::string FiguresMarkdown(const std::vector<FiguresInput>& inputs);
 
-/// Reads `dir`/report.json or `dir`/service.json, or `path` itself when it is
+/// Reads `dir`/report.json, `dir`/service.json or `dir`/sweep.json, or `path` itself when it is
 /// a JSON file (a bench). False with a message naming the path.
 bool ReadFiguresInput(const std::string& path, FiguresInput* out, std::string* error);
 
-/// The README's block between the lines `<!-- figures:begin -->` and
-/// `<!-- figures:end -->`: `text` with what lies between them replaced by
-/// `table`. False with a message when the markers are missing or out of
-/// order; `text` is then unchanged.
-bool ReplaceFiguresBlock(const std::string& text, const std::string& table, std::string* out, std::string* error);
+/// The README's block between the lines `<!-- BLOCK:begin -->` and
+/// `<!-- BLOCK:end -->` (BLOCK = `block`, "figures" by default): `text` with
+/// what lies between them replaced by `table`. False with a message when the
+/// markers are missing or out of order; `text` is then unchanged.
+bool ReplaceFiguresBlock(const std::string& text, const std::string& table, std::string* out, std::string* error,
+                         const std::string& block = "figures");
 
 inline constexpr const char* kFiguresBegin = "<!-- figures:begin -->";
 inline constexpr const char* kFiguresEnd = "<!-- figures:end -->";

@@ -16,6 +16,7 @@
 #include "common/proportion.h"
 #include "scenarios/run_log.h"
 #include "scenarios/scenario_schema.h"
+#include "scenarios/sweep_crossings.h"
 #include "trials/plots.h"
 
 namespace spatula::scenarios {
@@ -110,6 +111,27 @@ std::string StageCell(const Json& p) {
   if (p["trials"].get<int>() == 0) return "-";
   return fmt::format("{}/{} {:.2f} [{:.2f}, {:.2f}]", p["successes"].get<int>(), p["trials"].get<int>(),
                      p["rate"].get<double>(), p["lo"].get<double>(), p["hi"].get<double>());
+}
+
+// sweep.md's "where success crosses" table: per stage (and level of the
+// first field, for two), where the rate falls below 90 % and 50 %.
+std::string CrossingsMarkdown(const Json& r) {
+  const std::vector<SweepCrossing> crossings = SweepCrossings(r);
+  if (crossings.empty()) return "";
+  const std::string along = "`" + r["fields"].back().get<std::string>() + "`";
+  std::vector<std::string> header;
+  if (r["fields"].size() == 2) header.push_back("`" + r["fields"][0].get<std::string>() + "`");
+  header.push_back("stage");
+  header.push_back("where it crosses, along " + along);
+  MarkdownTable table(header);
+  for (const SweepCrossing& c : crossings) {
+    std::vector<std::string> row = c.fixed_levels;
+    row.push_back(c.stage);
+    row.push_back(SweepCrossingText(c));
+    table.Row(row);
+  }
+  return "Where each stage's rate (the point estimate) first falls below 90 % and 50 %, between two levels "
+         "of " + along + "; \"about\" is the straight line between their rates:\n\n" + table.text();
 }
 
 // sweep.json, .csv, .md and .png into `dir`. The exit status.
@@ -271,6 +293,7 @@ Json BuildSweepReport(const Scenario& base, const std::vector<SweepCell>& cells,
     }
     r["cells"].push_back(c);
   }
+  r["crossings"] = SweepCrossingsToJson(SweepCrossings(r));
   return r;
 }
 
@@ -289,7 +312,7 @@ std::string SweepMarkdown(const Json& r) {
     for (const Json& st : r["stages"]) row.push_back(StageCell(c["stages"][st.get<std::string>()]));
     table.Row(row);
   }
-  md << table.text() << "\n"
+  md << table.text() << "\n" << CrossingsMarkdown(r) << "\n"
      << "Each stage is successes/trials, the rate and its Wilson score 95 % interval; a stage counts only after "
         "the one before it, as in report.md. The levels share their draws trial by trial (common random "
         "numbers): trial i sees the same placement, perturbations and realism draw at every level, so a "

@@ -370,6 +370,9 @@ spatula_test(scenarios_frames_invariance_test
 spatula_test(scenarios_figures_test
   SOURCES scenarios/figures_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_sweep_crossings_test
+  SOURCES scenarios/sweep_crossings_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_sweep_test
   SOURCES scenarios/sweep_test.cc
   LABELS "integration;scenarios" LIBS spatula::scenarios)

@@ -20,22 +20,37 @@ def rate(p):
     return p["rate"] if p["trials"] > 0 and p["rate"] is not None else float("nan")
 
 
+def numeric(levels):
+    """The levels as numbers, or None when one of them is not a number."""
+    try:
+        return [float(x) for x in levels]
+    except ValueError:
+        return None
+
+
 def one_field(sweep, fig):
     ax = fig.add_subplot(1, 1, 1)
     levels = sweep["levels"][0]
     stages = sweep["stages"]
-    width = 0.6 / max(1, len(stages))
+    # Numeric levels on a numeric axis (uneven steps stay uneven); others
+    # (true/false, ranges) as categories.
+    values = numeric(levels)
+    at = values if values is not None else list(range(len(levels)))
+    span = (max(at) - min(at)) if len(at) > 1 else 1.0
+    width = 0.03 * span
     for k, stage in enumerate(stages):
         xs, ys, lo, hi = [], [], [], []
         for i, cell in enumerate(sweep["cells"]):
             p = cell["stages"][stage]
-            xs.append(i + (k - (len(stages) - 1) / 2) * width)
+            xs.append(at[i] + (k - (len(stages) - 1) / 2) * width)
             ys.append(rate(p))
             lo.append(max(0.0, ys[-1] - p["lo"]) if p["trials"] else 0)
             hi.append(max(0.0, p["hi"] - ys[-1]) if p["trials"] else 0)
         ax.errorbar(xs, ys, yerr=[lo, hi], fmt="o-", capsize=4, label=stage)
-    ax.set_xticks(range(len(levels)))
+    ax.set_xticks(at)
     ax.set_xticklabels(levels)
+    for threshold in (0.9, 0.5):
+        ax.axhline(threshold, color="grey", linestyle=":", linewidth=1)
     ax.set_xlabel(sweep["fields"][0])
     ax.set_ylabel("success rate")
     ax.set_ylim(-0.05, 1.05)

@@ -53,5 +53,30 @@ TEST(FiguresTest, ReplacesOnlyTheMarkedBlock) {
   EXPECT_THAT(error, HasSubstr("<!-- figures:begin -->"));
 }
 
+TEST(FiguresTest, ASweepSaysWhereItsFlipsCross90And50Percent) {
+  nlohmann::json sweep;
+  sweep["fields"] = nlohmann::json::array({"realism.pixel_noise_grey"});
+  sweep["levels"] = nlohmann::json::array({nlohmann::json::array({"0", "4", "6", "8"})});
+  sweep["stages"] = nlohmann::json::array({"scoop", "flip"});
+  const int flips[4] = {30, 30, 18, 0};
+  for (int k : flips) {
+    const nlohmann::json p = {{"successes", k}, {"trials", 30}, {"rate", k / 30.0}};
+    sweep["cells"].push_back({{"stages", {{"scoop", p}, {"flip", p}}}});
+  }
+  const std::string md = FiguresMarkdown({{"pixel_noise", sweep}});
+  EXPECT_THAT(md, HasSubstr("| `pixel_noise` | `realism.pixel_noise_grey` 0-8 | flip | 30/30 (88.6-100.0 %) | "
+                            "0/30 (0.0-11.4 %) | at or above 90 % up to 4, below from 6 (about 4.5) | "
+                            "at or above 50 % up to 6, below from 8 (about 6.33) |"));
+  EXPECT_THAT(md, Not(HasSubstr("not a run report")));
+}
+
+TEST(FiguresTest, ReplacesANamedBlock) {
+  const std::string readme = "a\n<!-- sweeps:begin -->\nold\n<!-- sweeps:end -->\n<!-- figures:begin -->\nx\n";
+  std::string out, error;
+  ASSERT_TRUE(ReplaceFiguresBlock(readme, "new\n", &out, &error, "sweeps")) << error;
+  EXPECT_EQ(out, "a\n<!-- sweeps:begin -->\nnew\n<!-- sweeps:end -->\n<!-- figures:begin -->\nx\n");
+  EXPECT_FALSE(ReplaceFiguresBlock(readme, "new\n", &out, &error));  // figures has no end
+}
+
 }  // namespace
 }  // namespace spatula::scenarios
