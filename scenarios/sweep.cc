@@ -117,21 +117,24 @@ std::string StageCell(const Json& p) {
 // first field, for two), where the rate falls below 90 % and 50 %.
 std::string CrossingsMarkdown(const Json& r) {
   const std::vector<SweepCrossing> crossings = SweepCrossings(r);
-  if (crossings.empty()) return "";
+  const std::vector<double>& thresholds = SweepCrossingThresholds();
+  if (crossings.empty() || crossings.size() % thresholds.size() != 0) return "";
   const std::string along = "`" + r["fields"].back().get<std::string>() + "`";
   std::vector<std::string> header;
   if (r["fields"].size() == 2) header.push_back("`" + r["fields"][0].get<std::string>() + "`");
   header.push_back("stage");
-  header.push_back("where it crosses, along " + along);
+  for (const double t : thresholds) header.push_back(fmt::format("{:g} %", t * 100));
   MarkdownTable table(header);
-  for (const SweepCrossing& c : crossings) {
-    std::vector<std::string> row = c.fixed_levels;
-    row.push_back(c.stage);
-    row.push_back(SweepCrossingText(c));
+  // SweepCrossings gives each row's stage once per threshold, in order.
+  for (size_t k = 0; k < crossings.size(); k += thresholds.size()) {
+    std::vector<std::string> row = crossings[k].fixed_levels;
+    row.push_back(crossings[k].stage);
+    for (size_t t = 0; t < thresholds.size(); ++t) row.push_back(SweepCrossingText(crossings[k + t]));
     table.Row(row);
   }
-  return "Where each stage's rate (the point estimate) first falls below 90 % and 50 %, between two levels "
-         "of " + along + "; \"about\" is the straight line between their rates:\n\n" + table.text();
+  return "Where each stage's rate (the point estimate) first falls below 90 % and 50 % along " + along +
+         ", between two levels; \"about\" is where the straight line between their rates crosses:\n\n" +
+         table.text();
 }
 
 // sweep.json, .csv, .md and .png into `dir`. The exit status.

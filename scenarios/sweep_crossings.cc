@@ -41,6 +41,9 @@ SweepCrossing Walk(const std::vector<LevelRate>& row, double threshold) {
   SweepCrossing c;
   c.threshold = threshold;
   c.interpolated_level = kNaN;
+  for (const LevelRate& lr : row) {
+    if (lr.rate >= threshold) c.levels_at_or_above.push_back(lr.level);
+  }
   const LevelRate* before = nullptr;
   size_t k = 0;
   for (; k < row.size(); ++k) {
@@ -106,7 +109,8 @@ Json SweepCrossingsToJson(const std::vector<SweepCrossing>& crossings) {
                  {"last_at_or_above", level(c.last_at_or_above)},
                  {"first_below", level(c.first_below)},
                  {"interpolated_level", std::isfinite(c.interpolated_level) ? Json(c.interpolated_level) : Json()},
-                 {"recovers", c.recovers}});
+                 {"recovers", c.recovers},
+                 {"levels_at_or_above", c.levels_at_or_above}});
   }
   return a;
 }
@@ -114,11 +118,15 @@ Json SweepCrossingsToJson(const std::vector<SweepCrossing>& crossings) {
 std::string SweepCrossingText(const SweepCrossing& c) {
   const std::string t = Percent(c.threshold);
   if (c.first_below.empty()) return "at or above " + t + " at every level";
-  std::string s = c.last_at_or_above.empty()
-                      ? "below " + t + " from the first level (" + c.first_below + ")"
-                      : "at or above " + t + " up to " + c.last_at_or_above + ", below from " + c.first_below;
+  if (c.levels_at_or_above.empty()) return "below " + t + " at every level";
+  if (c.recovers) {
+    std::string s = "at or above " + t + " only at ";
+    for (size_t i = 0; i < c.levels_at_or_above.size(); ++i) s += (i ? ", " : "") + c.levels_at_or_above[i];
+    return s;
+  }
+  // Above from the first level, then below for good.
+  std::string s = "at or above " + t + " up to " + c.last_at_or_above + ", below from " + c.first_below;
   if (std::isfinite(c.interpolated_level)) s += fmt::format(" (about {:.3g})", c.interpolated_level);
-  if (c.recovers) s += ", above again at a later level";
   return s;
 }
 

@@ -24,6 +24,7 @@ struct SweepCrossing {
   /// the two is missing.
   double interpolated_level = 0;
   bool recovers = false;                   ///< a later level is at or above the threshold again
+  std::vector<std::string> levels_at_or_above;  ///< every level at or above, in order
 };
 
 /// The thresholds a sweep report states its crossings for: 90 % and 50 %.
@@ -42,8 +43,9 @@ std::vector<SweepCrossing> SweepCrossings(const nlohmann::json& sweep_report,
 nlohmann::json SweepCrossingsToJson(const std::vector<SweepCrossing>& crossings);
 
 /// One line for a reader: "at or above 90 % up to 2, below from 4 (about
-/// 2.4)", "at or above 90 % at every level", "below 90 % from the first
-/// level (0)".
+/// 2.4)", "at or above 90 % at every level", "below 90 % at every level";
+/// a rate that falls and rises again (a factor with a best level in the
+/// middle): "at or above 90 % only at 0.35, 0.45".
 std::string SweepCrossingText(const SweepCrossing& crossing);
 
 }  // namespace spatula::scenarios

@@ -37,7 +37,7 @@ def one_field(sweep, fig):
     values = numeric(levels)
     at = values if values is not None else list(range(len(levels)))
     span = (max(at) - min(at)) if len(at) > 1 else 1.0
-    width = 0.03 * span
+    width = 0.015 * span
     for k, stage in enumerate(stages):
         xs, ys, lo, hi = [], [], [], []
         for i, cell in enumerate(sweep["cells"]):

@@ -49,7 +49,7 @@ TEST(SweepCrossingsTest, SaysWhenNeverOrAlwaysBelow) {
   EXPECT_EQ(always[0].first_below, "0.1");
   EXPECT_TRUE(always[0].last_at_or_above.empty());
   EXPECT_TRUE(std::isnan(always[0].interpolated_level));
-  EXPECT_EQ(SweepCrossingText(always[0]), "below 90 % from the first level (0.1)");
+  EXPECT_EQ(SweepCrossingText(always[0]), "below 90 % at every level");
 }
 
 TEST(SweepCrossingsTest, NotesARecoveryAndLeavesWordsUninterpolated) {
@@ -57,6 +57,7 @@ TEST(SweepCrossingsTest, NotesARecoveryAndLeavesWordsUninterpolated) {
   EXPECT_EQ(c[0].first_below, "mid");
   EXPECT_TRUE(c[0].recovers);
   EXPECT_TRUE(std::isnan(c[0].interpolated_level));
+  EXPECT_EQ(SweepCrossingText(c[0]), "at or above 90 % only at low, high");
   const Json j = SweepCrossingsToJson(c);
   EXPECT_TRUE(j[0]["interpolated_level"].is_null());
   EXPECT_EQ(j[0]["first_below"], "mid");
@@ -69,6 +70,15 @@ TEST(SweepCrossingsTest, SkipsCellsWithoutTrials) {
   const auto c = SweepCrossings(r, {0.9});
   EXPECT_EQ(c[0].last_at_or_above, "0");
   EXPECT_EQ(c[0].first_below, "4");
+  EXPECT_EQ(c[0].levels_at_or_above, std::vector<std::string>{"0"});
+}
+
+TEST(SweepCrossingsTest, FallsFromTheFirstLevelWithoutAnEarlierOne) {
+  const auto c = SweepCrossings(OneField({"0.1", "0.2", "0.3"}, {25, 20, 10}, 30), {0.5});
+  EXPECT_EQ(c[0].last_at_or_above, "0.2");
+  EXPECT_EQ(c[0].first_below, "0.3");
+  const auto first = SweepCrossings(OneField({"0.1", "0.2"}, {20, 28}, 30), {0.9});
+  EXPECT_EQ(SweepCrossingText(first[0]), "at or above 90 % only at 0.2");
 }
 
 TEST(SweepCrossingsTest, TwoFieldsCrossAlongTheSecondPerLevelOfTheFirst) {
