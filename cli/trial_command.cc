@@ -66,6 +66,7 @@ trials::FlipTrialOptions MakeTrialOptions(const TrialArgs& args, const Eigen::Ve
   const trials::RealismDraw draw = trials::DrawRealism(profile, args.seed);
   trials::AddToTruth(draw, &options.perturbation);
   options.tracker.sensing = draw.sensing;
+  options.belief.control_delay_steps = trials::NominalControlDelaySteps(profile);  // the cell's nominal
   options.judge.seat_burger_before_flip = args.seat;
   options.planner = args.planner;
   // The camera in the loop (default): render the overhead camera with the arm

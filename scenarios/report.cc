@@ -94,7 +94,10 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
         {"burger_mass_kg", told(f.burger_mass_kg, NAN, "the model's")},
         {"burger_diameter_m", told(f.burger_diameter_m, NAN, "the model's")},
         {"burger_thickness_m", told(f.burger_thickness_m, NAN, "the model's")},
-        {"grill_height_m", told(f.grill_height_m, NAN, "each location's z")}};
+        {"grill_height_m", told(f.grill_height_m, NAN, "each location's z")},
+        {"control_delay_steps",
+         told(f.control_delay_steps < 0 ? NAN : f.control_delay_steps, b.control_delay_steps,
+              "the middle of realism.control_delay_steps, rounded down")}};
   }
   report["trials_expected"] = DrawTrials(s).size();
   report["trials_finished"] = finished;

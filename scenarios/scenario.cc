@@ -304,6 +304,8 @@ trials::Belief TrialBelief(const Scenario& s, int location_index) {
       location_index < static_cast<int>(s.locations.size())) {
     b.grill_height_m = s.locations[location_index].z();
   }
+  // The cell's nominal servo latency, unless the file tells another.
+  if (b.control_delay_steps < 0) b.control_delay_steps = trials::NominalControlDelaySteps(s.realism);
   // One grill for the shift: every patty's z is the same (the parser checks).
   if (std::isnan(b.grill_height_m) && s.behavior == Behavior::kService && !s.burgers.empty()) {
     b.grill_height_m = s.burgers.front().location_W.z();

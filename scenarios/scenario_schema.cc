@@ -264,6 +264,16 @@ void AddBelief(std::vector<ScenarioField>* t) {
     };
     t->push_back(f);
   }
+  // The servo latency the controller compensates: the cell's nominal.
+  ScenarioField latency = IntegerField("belief.control_delay_steps", kControlDelaySteps,
+                                       [](auto& s) -> auto& { return s.belief.control_delay_steps; },
+                                       "the servo latency the controller is told and compensates, 1 ms steps (the "
+                                       "landing aim's forward model runs behind it too)");
+  latency.default_text = "the middle of realism.control_delay_steps, rounded down";
+  latency.json = [](const Scenario& s) -> Value {
+    return s.belief.control_delay_steps < 0 ? std::nullopt : Value(Json(s.belief.control_delay_steps));
+  };
+  t->push_back(latency);
 }
 
 // A realism field other than `profile` overrides the profile's value.

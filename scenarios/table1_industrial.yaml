@@ -2,7 +2,8 @@
 # same ten locations and draws of the world as table1.yaml, but a servo
 # delayed 2-8 ms, a camera calibrated to 4 mm and 0.4 degrees, noisier and
 # more variably exposed images, and an arm whose masses and friction are
-# less well known. What the robot is told is unchanged.
+# less well known. What the robot is told is unchanged but for the cell's
+# nominal servo latency, 5 ms (the middle of 2-8 ms).
 name: table1_industrial
 description: "Table I of the paper in an ordinary cell (realism: industrial)."
 behavior: flip

@@ -5,6 +5,7 @@ add_library(spatula_sim
   renderer.cc
   trajectory.cc
   tracker.cc
+  servo_controller.cc
   contacts.cc
   judges.cc
   perturbation.cc

@@ -19,6 +19,14 @@ bool TrackerOptions::IsValid(std::string* error) const {
     }
     if (!msg.str().empty()) break;
   }
+  for (int j = 0; j < kNumArmJoints && msg.str().empty(); ++j) {
+    if (!(model_inertia_kg_m2[j] > 0) || !std::isfinite(model_inertia_kg_m2[j])) {
+      msg << "tracker model_inertia_kg_m2[" << j << "] = " << model_inertia_kg_m2[j] << " kg m^2 must be finite and > 0";
+    }
+  }
+  if (msg.str().empty() && (compensated_delay_steps < 0 || compensated_delay_steps > 50)) {
+    msg << "tracker compensated_delay_steps = " << compensated_delay_steps << " must be in [0, 50]";
+  }
   if (msg.str().empty() && !(record_period_s > 0 && std::isfinite(record_period_s))) {
     msg << "tracker record_period_s = " << record_period_s << " s must be > 0";
   }
@@ -62,9 +70,25 @@ double BurgerSpeed(const mjModel* model, const mjData* data, const KitchenLayout
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
+namespace {
+
+// The motors' ranges, N m (+-inf where unlimited): the robot as designed.
+JointVec<double> CtrlBound(const mjModel* model, const KitchenLayout& layout, int side) {
+  JointVec<double> out;
+  for (int j = 0; j < kNumArmJoints; ++j) {
+    const int a = layout.actuator_id[j];
+    out[j] = model->actuator_ctrllimited[a] ? model->actuator_ctrlrange[2 * a + side]
+                                            : (side == 0 ? -INFINITY : INFINITY);
+  }
+  return out;
+}
+
+}  // namespace
+
 Tracker::Tracker(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory* trajectory,
                  TrackerOptions options)
     : model_(model), data_(data), layout_(layout), trajectory_(trajectory), options_(options),
+      controller_(options, trajectory, CtrlBound(model, layout, 0), CtrlBound(model, layout, 1), model->opt.timestep),
       scratch_(MakeData(model)), t0_s_(data->time), noise_(MixSeed(options.sensing.seed)) {
   SPATULA_DEMAND(trajectory_ != nullptr && !trajectory_->empty());
   std::string error;
@@ -85,16 +109,12 @@ void Tracker::Step() {
   const TrajectorySample desired = trajectory_->Sample(t);
   const int segment = trajectory_->SegmentAt(t);
 
-  // PD plus feed-forward per joint on what the controller reads, applied
-  // after the control delay, clamped to the motor's ctrlrange.
+  // The control law on what the controller reads (it knows the latency it
+  // is told, not the servo's), applied after the servo's true delay,
+  // clamped to the motor's ctrlrange.
   JointVec<double> q_read, qd_read;
   Sense(&q_read, &qd_read);
-  JointVec<double> command;
-  for (int j = 0; j < kNumArmJoints; ++j) {
-    command[j] = options_.kp_nm_per_rad[j] * (desired.q[j] - q_read[j]) +
-                 options_.kd_nm_s_per_rad[j] * (desired.qd[j] - qd_read[j]);
-    if (options_.feed_forward) command[j] += desired.u[j];
-  }
+  const JointVec<double> command = controller_.Command(t, q_read, qd_read);
   pending_.push_back(command);
   while (static_cast<int>(pending_.size()) > options_.sensing.control_delay_steps + 1) pending_.pop_front();
   // Until the first delayed command is due, the motors hold the first one.

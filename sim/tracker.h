@@ -14,6 +14,7 @@
 #include "common/random.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "sim/servo_controller.h"
 #include "sim/trajectory.h"
 
 namespace spatula::sim {
@@ -34,7 +35,9 @@ struct JointSensing {
   bool velocity_from_encoder = false;
   double velocity_filter_hz = 250;
   /// The command computed from one reading is applied this many simulator
-  /// steps later (1 ms steps: a 1 kHz loop with 1-2 ms of delay).
+  /// steps later (1 ms steps: a 1 kHz loop with 1-2 ms of delay). The
+  /// servo's true delay: the control law never sees it
+  /// (TrackerOptions::compensated_delay_steps is what it is told).
   int control_delay_steps = 0;
   /// Seed of the encoder noise.
   uint64_t seed = 1;
@@ -42,7 +45,9 @@ struct JointSensing {
 };
 
 /// Per-joint PD tracking with optional torque feed-forward:
-/// ctrl = u_ff(t) + Kp (q_d - q) + Kd (qd_d - qd), clamped to the motor's ctrlrange.
+/// ctrl = u_ff(t) + Kp (q_d - q) + Kd (qd_d - qd), clamped to the motor's
+/// ctrlrange; with a compensated latency, the same law written for the
+/// instant the command acts (sim/servo_controller.h).
 struct TrackerOptions {
   /// Proportional gains, size 6, N m / rad. Stiff enough that with the
   /// planned torque as feed-forward the blade stays within about 1 mm; the
@@ -56,6 +61,14 @@ struct TrackerOptions {
   JointVec<double> kd_nm_s_per_rad =
       (JointVec<double>() << 72, 115, 50, 4.7, 4.8, 1.3).finished();
   bool feed_forward = true;       ///< add the planned torque u(t)
+  /// The servo latency the controller is told and compensates, 1 ms steps
+  /// (feed-forward ahead and a Smith predictor, sim/servo_controller.h);
+  /// 0: the plain law. The true delay is sensing.control_delay_steps.
+  int compensated_delay_steps = 0;
+  /// The predictor's inertia per joint, kg m^2, size 6: the diagonal of the
+  /// mass matrix at the home keyframe, armature included (as for Kd).
+  JointVec<double> model_inertia_kg_m2 =
+      (JointVec<double>() << 0.64, 1.64, 0.62, 0.018, 0.019, 0.0043).finished();
   double record_period_s = 0.01;  ///< one TrackRecord every this many seconds
   JointSensing sensing;           ///< what the PD law reads (exact by default)
   bool IsValid(std::string* error) const;
@@ -129,6 +142,7 @@ class Tracker {
   KitchenLayout layout_;
   const JointTrajectory* trajectory_;
   TrackerOptions options_;
+  ServoController controller_;  ///< the control law: readings in, commands out
   DataPtr scratch_;  ///< for the desired blade pose (forward kinematics of q_d)
   double t0_s_ = 0;
   double next_record_s_ = 0;

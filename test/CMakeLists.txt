@@ -130,6 +130,9 @@ spatula_test(sim_trajectory_test
 spatula_test(sim_tracker_test
   SOURCES sim/tracker_test.cc
   LABELS integration LIBS spatula::sim)
+spatula_test(sim_servo_controller_test
+  SOURCES sim/servo_controller_test.cc
+  LABELS integration LIBS spatula::sim)
 spatula_test(sim_judges_test
   SOURCES sim/judges_test.cc
   LABELS integration LIBS spatula::sim)
@@ -148,6 +151,9 @@ spatula_test(trials_landing_aim_test
 spatula_test(trials_belief_test
   SOURCES trials/belief_test.cc
   LABELS integration LIBS spatula::trials)
+spatula_test(trials_latency_test
+  SOURCES trials/latency_test.cc
+  LABELS "integration;slow" LIBS spatula::trials)
 spatula_test(trials_realism_test
   SOURCES trials/realism_test.cc
   LABELS unit LIBS spatula::trials)

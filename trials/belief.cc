@@ -1,5 +1,6 @@
 #include "trials/belief.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,7 +20,9 @@ bool Belief::IsValid(std::string* error) const {
                   NanOrInRange(kBurgerMassKg, burger_mass_kg, &why) &&
                   NanOrInRange(kBurgerDiameterM, burger_diameter_m, &why) &&
                   NanOrInRange(kBurgerThicknessM, burger_thickness_m, &why) &&
-                  NanOrInRange(kBeliefGrillHeightM, grill_height_m, &why);
+                  NanOrInRange(kBeliefGrillHeightM, grill_height_m, &why) &&
+                  (control_delay_steps < 0 ||
+                   NanOrInRange(kControlDelaySteps, static_cast<double>(control_delay_steps), &why));
   if (error) *error = ok ? std::string() : "belief: " + why;
   return ok;
 }
@@ -45,13 +48,15 @@ bool MakeBelievedModel(mjModel* nominal, const std::string& model_path, const Be
   resolved->burger_diameter_m = burger.diameter_m;
   resolved->burger_thickness_m = burger.thickness_m;
   resolved->grill_height_m = believed_layout->grill_height_m;
+  resolved->control_delay_steps = std::max(0, belief.control_delay_steps);
   return true;
 }
 
 nlohmann::json BeliefToJson(const Belief& b) {
   return {{"blade_friction", Number(b.blade_friction)},       {"grill_friction", Number(b.grill_friction)},
           {"burger_mass_kg", Number(b.burger_mass_kg)},       {"burger_diameter_m", Number(b.burger_diameter_m)},
-          {"burger_thickness_m", Number(b.burger_thickness_m)}, {"grill_height_m", Number(b.grill_height_m)}};
+          {"burger_thickness_m", Number(b.burger_thickness_m)}, {"grill_height_m", Number(b.grill_height_m)},
+          {"control_delay_steps", b.control_delay_steps < 0 ? nlohmann::json() : nlohmann::json(b.control_delay_steps)}};
 }
 
 }  // namespace spatula::trials

@@ -25,6 +25,11 @@ struct Belief {
   /// The grill's top face, m, world; NaN: the z of the location the trial
   /// is given (Table I gives it per row), else the model's.
   double grill_height_m = std::numeric_limits<double>::quiet_NaN();
+  /// The servo latency the controller is told and compensates, 1 ms steps
+  /// (the cell's nominal; the truth is drawn around it,
+  /// JointSensing::control_delay_steps); -1: unset, resolved to 0 (a
+  /// scenario fills it with its realism profile's nominal first).
+  int control_delay_steps = -1;
   /// False with a message naming the field, its value and the allowed range.
   bool IsValid(std::string* error) const;
 };
@@ -36,7 +41,8 @@ struct Belief {
 bool MakeBelievedModel(mjModel* nominal, const std::string& model_path, const Belief& belief,
                        sim::KitchenLayout* believed_layout, Belief* resolved, std::string* error);
 
-/// The belief as recorded under `belief` in a trial record (NaN as null).
+/// The belief as recorded under `belief` in a trial record (NaN and an
+/// unset latency as null).
 nlohmann::json BeliefToJson(const Belief& belief);
 
 }  // namespace spatula::trials

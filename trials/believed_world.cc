@@ -1,5 +1,6 @@
 #include "trials/believed_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -19,6 +20,14 @@ std::optional<BelievedWorld> MakeBelievedWorld(const mjModel* nominal, const std
   out.burger = BurgerParamsFromModel(out.model.get());
   out.forward_tracker = tracker;
   out.forward_tracker.sensing = sim::JointSensing{};
+  out.forward_tracker.sensing.control_delay_steps = out.belief.control_delay_steps;
+  out.forward_tracker.compensated_delay_steps = out.belief.control_delay_steps;
+  return out;
+}
+
+sim::TrackerOptions CellController(const sim::TrackerOptions& tracker, const Belief& belief) {
+  sim::TrackerOptions out = tracker;
+  out.compensated_delay_steps = std::max(0, belief.control_delay_steps);
   return out;
 }
 

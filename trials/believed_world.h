@@ -27,9 +27,16 @@ struct BelievedWorld {
   planner::PlannerWorld planner_world;  ///< the planner's view of `model` (trials/planner_world.h)
   planner::BurgerParams burger;         ///< the believed burger's size and mass
   /// The forward model's controller: the trial's, sensing exactly (no
-  /// noise, no delay): the robot's model of itself, not the servo it runs.
+  /// noise) behind the servo latency the robot is told, which it
+  /// compensates (belief.control_delay_steps): the robot's model of itself,
+  /// not the servo it runs, so that the aim predicts what its controller does.
   sim::TrackerOptions forward_tracker;
 };
+
+/// The controller a trial runs in the cell: `tracker` (its sensing the
+/// servo's truth: noise, resolution, true delay) compensating the latency
+/// the robot is told, belief.control_delay_steps (unset: 0), and no other.
+sim::TrackerOptions CellController(const sim::TrackerOptions& tracker, const Belief& belief);
 
 /// The believed world of a trial: a copy of `nominal` (not modified; a
 /// kitchen with one patty, before anything of the truth is applied) changed

@@ -128,8 +128,11 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
 
   sim::JointTrajectory trajectory;
   for (const PlannedMotionSegment& s : plan.segments) trajectory.Append(s.name, s.trajectory);
-  static_cast<sim::JudgedRun&>(out) = sim::TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker,
-                                                          options.judge, options.on_segment_end);
+  // The controller compensates the latency the robot is told; the servo's
+  // true delay is in the sensing it runs behind.
+  static_cast<sim::JudgedRun&>(out) =
+      sim::TrackAndJudge(model.get(), data.get(), layout, trajectory, CellController(options.tracker, out.belief),
+                         options.judge, options.on_segment_end);
   return finish(FlipTrialResult::Status::kOk, out.tracking.message);
 }
 

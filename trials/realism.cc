@@ -76,6 +76,10 @@ bool RealismProfile::IsValid(std::string* error) const {
   return msg.str().empty();
 }
 
+int NominalControlDelaySteps(const RealismProfile& p) {
+  return (p.control_delay_min_steps + p.control_delay_max_steps) / 2;
+}
+
 RealismProfile IdealProfile() { return RealismProfile{}; }
 
 RealismProfile PaperProfile() {

@@ -46,6 +46,16 @@ struct RealismProfile {
   bool IsValid(std::string* error) const;
 };
 
+// The servo latency the robot is told: a cell is sold with a nominal
+// latency and its servo's true one lies around it.
+/// The nominal servo latency of a cell of `profile`, 1 ms steps: the middle
+/// of control_delay_steps, rounded down (ideal 0, paper 1-2 ms: 1,
+/// industrial 2-8 ms: 5). The robot is told it unless a scenario's
+/// belief.control_delay_steps says otherwise. Down, because the predictor
+/// told less than the truth degrades more gently than told more
+/// (sim/servo_controller.h).
+int NominalControlDelaySteps(const RealismProfile& profile);
+
 /// One number (or [lo, hi] range) of a profile that a scenario's `realism:`
 /// mapping may set, with its allowed range; RealismProfile::IsValid checks
 /// the same table. The integer delay and the velocity switch are set apart

@@ -15,6 +15,7 @@
 #include "sim/model_loader.h"
 #include "sim/renderer.h"
 #include "sim/service_kitchen.h"
+#include "trials/believed_world.h"
 #include "trials/camera_locator.h"
 #include "trials/planner_factory.h"
 #include "trials/service_scheduler.h"
@@ -600,7 +601,10 @@ void ServiceShift::Finish() {
 }  // namespace
 
 ServiceShiftResult RunServiceShift(const std::string& model_path, const ServiceOptions& options) {
-  return ServiceShift(model_path, options).Run();
+  // The controller compensates the latency the robot is told.
+  ServiceOptions told = options;
+  told.tracker = CellController(options.tracker, options.belief);
+  return ServiceShift(model_path, told).Run();
 }
 
 }  // namespace spatula::trials

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "trials/believed_world.h"
 #include "trials/planner_factory.h"
 
 namespace spatula::trials {
@@ -275,7 +276,10 @@ TransferTrialResult RunTransferTrial(const std::string& model_path, const Transf
   for (int k = 0; k <= last; ++k) trajectory.Append(plan.segments[k].name, plan.segments[k].trajectory);
   out.motion_time_s = trajectory.duration_s();
   out.segments = trajectory.segments();
-  TrackAndJudgeOnTray(model.get(), data.get(), layout, trajectory, tray, wall, options, &out);
+  // The controller compensates the latency the robot is told.
+  TransferTrialOptions told = options;
+  told.tracker = CellController(options.tracker, out.belief);
+  TrackAndJudgeOnTray(model.get(), data.get(), layout, trajectory, tray, wall, told, &out);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "trials/believed_world.h"
 #include "trials/planner_factory.h"
 
 namespace spatula::trials {
@@ -201,8 +202,11 @@ TranslateTrialResult RunTranslateTrial(const std::string& model_path, const Tran
   sim::DataPtr data = StartOnBlade(model.get(), layout, q0, options.burger_offset_S);
   if (options.on_leg_end) options.on_leg_end("start", model.get(), data.get());
 
-  // Track the legs and judge each.
-  return TrackAndJudgeLegs(model, data, layout, trajectory, points, options, std::move(out));
+  // Track the legs and judge each, the controller compensating the latency
+  // the robot is told.
+  TranslateTrialOptions told = options;
+  told.tracker = CellController(options.tracker, out.belief);
+  return TrackAndJudgeLegs(model, data, layout, trajectory, points, told, std::move(out));
 }
 
 }  // namespace spatula::trials

@@ -1,5 +1,8 @@
 # How the flip's success falls with the servo's delay: Table I's locations
-# in the paper's realism, the delay fixed at 0 to 8 ms (1 ms steps).
+# in the paper's realism, the delay fixed at 0 to 8 ms (1 ms steps). Each
+# level is a cell whose nominal latency is the level: the robot is told it
+# (belief.control_delay_steps defaults to the middle of
+# realism.control_delay_steps) and compensates it.
 # spatula sweep scenarios/sweeps/servo_delay.yaml --out runs/servo_delay
 name: servo_delay
 description: "Flip success against the servo's control delay, 0-8 ms, common random numbers."

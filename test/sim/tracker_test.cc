@@ -8,48 +8,16 @@
 #include "sim/contacts.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "test/sim/tracking_fixtures.h"
 #include "test/test_models.h"
 
 namespace spatula::sim {
 namespace {
 
+using test::SixHingesLayout;
+using test::kSixHingesXml;
+
 using ::testing::HasSubstr;
-
-// Six independent hinges (one per body, no coupling, no gravity), each with
-// inertia 0.5 kg m^2 about its axis and 0.1 kg m^2 of armature, plus the
-// site and the free body the tracker reads.
-constexpr const char* kSixHingesXml = R"(
-<mujoco>
-  <option timestep="0.001" gravity="0 0 0" integrator="Euler"/>
-  <worldbody>
-    <body name="b1"><joint name="j1" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
-    <body name="b2"><joint name="j2" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
-    <body name="b3"><joint name="j3" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
-    <body name="b4"><joint name="j4" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
-    <body name="b5"><joint name="j5" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/></body>
-    <body name="b6"><joint name="j6" axis="0 0 1" armature="0.1"/><inertial pos="0 0 0" mass="1" diaginertia="0.5 0.5 0.5"/>
-      <site name="tip" pos="0.2 0 0"/></body>
-    <body name="puck" pos="0 0 1"><freejoint name="puck_free"/><geom type="sphere" size="0.05" contype="0" conaffinity="0"/></body>
-  </worldbody>
-  <actuator>
-    <motor joint="j1"/><motor joint="j2"/><motor joint="j3"/><motor joint="j4"/><motor joint="j5"/><motor joint="j6"/>
-  </actuator>
-</mujoco>
-)";
-
-KitchenLayout SixHingesLayout(const mjModel* m) {
-  KitchenLayout layout;
-  for (int j = 0; j < kNumArmJoints; ++j) {
-    layout.joint_id[j] = j;
-    layout.qpos_adr[j] = m->jnt_qposadr[j];
-    layout.dof_adr[j] = m->jnt_dofadr[j];
-    layout.actuator_id[j] = j;
-  }
-  layout.site_id = mj_name2id(m, mjOBJ_SITE, "tip");
-  layout.burger_body_id = mj_name2id(m, mjOBJ_BODY, "puck");
-  layout.burger_joint_id = mj_name2id(m, mjOBJ_JOINT, "puck_free");
-  return layout;
-}
 
 // A trajectory that holds q at rest for T seconds.
 NodeTrajectory Constant(const JointVec<double>& q, double T) { return test::Hold(q, T); }
@@ -242,36 +210,10 @@ TEST(TrackerTest, TracksASmoothMoveWithTheBladeWithinHalfAMillimetre) {
   mj_resetDataKeyframe(model.get(), data.get(), layout.home_key_id);
   mj_forward(model.get(), data.get());
 
-  JointVec<double> q0, delta;
-  for (int j = 0; j < 6; ++j) q0[j] = data->qpos[layout.qpos_adr[j]];
+  JointVec<double> delta;
   delta << 0.4, -0.1, 0.15, 0.3, 0.3, 0.5;
-  constexpr int kNodes = 21;
   constexpr double kT = 1.0;
-  NodeTrajectory n;
-  n.T = kT;
-  n.q.resize(kNodes, 6);
-  n.qd.resize(kNodes, 6);
-  n.qdd.resize(kNodes, 6);
-  n.u.resize(kNodes, 6);
-  DataPtr inv = MakeData(model.get());
-  for (int i = 0; i < kNodes; ++i) {
-    const double s = static_cast<double>(i) / (kNodes - 1);
-    const double p = 10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s;
-    const double dp = (30 * s * s - 60 * s * s * s + 30 * s * s * s * s) / kT;
-    const double ddp = (60 * s - 180 * s * s + 120 * s * s * s) / (kT * kT);
-    n.q.row(i) = (q0 + p * delta).transpose();
-    n.qd.row(i) = (dp * delta).transpose();
-    n.qdd.row(i) = (ddp * delta).transpose();
-    // Feed-forward from MuJoCo's own inverse dynamics at the node.
-    mj_copyData(inv.get(), model.get(), data.get());
-    for (int j = 0; j < 6; ++j) {
-      inv->qpos[layout.qpos_adr[j]] = n.q(i, j);
-      inv->qvel[layout.dof_adr[j]] = n.qd(i, j);
-      inv->qacc[layout.dof_adr[j]] = n.qdd(i, j);
-    }
-    mj_inverse(model.get(), inv.get());
-    for (int j = 0; j < 6; ++j) n.u(i, j) = inv->qfrc_inverse[layout.dof_adr[j]];
-  }
+  const NodeTrajectory n = test::MinimumJerkMove(model.get(), layout, data.get(), delta, kT);
   JointTrajectory traj;
   traj.Append("go_to", n);
   Tracker tracker(model.get(), data.get(), layout, &traj, TrackerOptions{});

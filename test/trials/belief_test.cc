@@ -4,6 +4,7 @@
 #include "trials/belief.h"
 
 #include <cmath>
+#include <optional>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "sim/model_loader.h"
 #include "sim/perturbation.h"
 #include "test/test_models.h"
+#include "trials/believed_world.h"
 #include "trials/camera_locator.h"
 #include "trials/flip_trial.h"
 #include "trials/realism.h"
@@ -55,15 +57,18 @@ TEST(BeliefTest, TheBelievedModelTakesTheBeliefAndResolvesTheRest) {
 // The planner, the landing aim and the controller get no true value: two
 // trials whose true worlds are wildly apart (a blade of ice against one of
 // rubber, a patty of 40 g against one of 400 g, a grill 4 mm off, the arm as
-// built 20 % heavier or lighter) but whose belief is the same plan the very
-// same motion; the simulated worlds, told apart by what the burger did,
-// are not the same.
+// built 20 % heavier or lighter, a servo of 2 ms against one of 8 ms, both
+// told 5 ms) but whose belief is the same plan the very same motion; the
+// simulated worlds, told apart by what the burger did, are not the same.
 TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
-  auto trial = [](double blade_friction, double grill_friction, double mass_kg, double grill_offset_m, double link_scale) {
+  auto trial = [](double blade_friction, double grill_friction, double mass_kg, double grill_offset_m, double link_scale,
+                  int delay_steps) {
     FlipTrialOptions options;
     options.burger_p_W = kBurger + Eigen::Vector3d(0, 0, grill_offset_m);
     options.belief.grill_height_m = kBurger.z();
     options.belief.blade_friction = 0.35;
+    options.belief.control_delay_steps = 5;
+    options.tracker.sensing.control_delay_steps = delay_steps;
     options.perturbation.grill_height_offset_m = grill_offset_m;
     options.perturbation.blade_friction = blade_friction;
     options.perturbation.grill_friction = grill_friction;
@@ -71,13 +76,14 @@ TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
     options.perturbation.link_mass_scale.fill(link_scale);
     return RunFlipTrial(test::KitchenModelPath(), options);
   };
-  const FlipTrialResult a = trial(0.05, 1.5, 0.04, -0.004, 0.8);
-  const FlipTrialResult b = trial(2.0, 0.1, 0.40, 0.004, 1.2);
+  const FlipTrialResult a = trial(0.05, 1.5, 0.04, -0.004, 0.8, 2);
+  const FlipTrialResult b = trial(2.0, 0.1, 0.40, 0.004, 1.2, 8);
   ASSERT_EQ(a.status, FlipTrialResult::Status::kOk) << a.message;
   ASSERT_EQ(b.status, FlipTrialResult::Status::kOk) << b.message;
   // The same belief, resolved.
   EXPECT_EQ(BeliefToJson(a.belief), BeliefToJson(b.belief));
   EXPECT_DOUBLE_EQ(a.belief.blade_friction, 0.35);
+  EXPECT_EQ(a.belief.control_delay_steps, 5);
   // The same plan: every segment's solve, duration and iterations, the same
   // landing aim (its forward model runs in the believed world), the same
   // trajectory the controller was given.
@@ -98,6 +104,62 @@ TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
   }
   // ...and two different worlds under it.
   EXPECT_NE(a.scoop.p_SB, b.scoop.p_SB);
+}
+
+// What the controllers are given of the servo: the forward model's runs
+// behind the latency the robot is told and compensates it, the cell's
+// compensates it behind the servo's true delay; the true delay changes
+// neither what the forward model runs nor what either law is told.
+TEST(BeliefTest, TheTrueServoDelayReachesNoController) {
+  std::string error;
+  sim::ModelPtr nominal = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(nominal, nullptr) << error;
+  Belief belief;
+  belief.control_delay_steps = 5;
+  std::optional<BelievedWorld> worlds[2];
+  for (int k = 0; k < 2; ++k) {
+    sim::TrackerOptions tracker;
+    tracker.sensing.control_delay_steps = k == 0 ? 2 : 8;
+    tracker.sensing.encoder_noise_rad = k == 0 ? 1e-5 : 5e-5;
+    tracker.sensing.velocity_from_encoder = true;
+    tracker.compensated_delay_steps = 7;  // overruled by the belief
+    worlds[k] = MakeBelievedWorld(nominal.get(), "kitchen.xml", belief, kBurger.z(), tracker, &error);
+    ASSERT_TRUE(worlds[k].has_value()) << error;
+    const sim::TrackerOptions cell = CellController(tracker, worlds[k]->belief);
+    EXPECT_EQ(cell.compensated_delay_steps, 5);
+    EXPECT_EQ(cell.sensing.control_delay_steps, tracker.sensing.control_delay_steps);  // the servo stays the truth
+  }
+  for (const std::optional<BelievedWorld>& w : worlds) {
+    const sim::TrackerOptions& f = w->forward_tracker;
+    EXPECT_EQ(f.sensing.control_delay_steps, 5);
+    EXPECT_EQ(f.compensated_delay_steps, 5);
+    EXPECT_EQ(f.sensing.encoder_noise_rad, 0.0);
+    EXPECT_FALSE(f.sensing.velocity_from_encoder);
+  }
+  // Unset, the robot is told no latency.
+  EXPECT_EQ(CellController(sim::TrackerOptions{}, Belief{}).compensated_delay_steps, 0);
+  belief.control_delay_steps = 11;
+  EXPECT_FALSE(belief.IsValid(&error));
+  EXPECT_EQ(error, "belief: control_delay_steps = 11 is out of range [0, 10]");
+}
+
+// The told latency does reach the landing aim: its forward model, run
+// behind 8 ms instead of 2, predicts another landing (so that the equal
+// aims of two trials told the same are no accident of a model blind to it).
+TEST(BeliefTest, TheToldServoLatencyReachesTheLandingAim) {
+  auto aim = [](int told) {
+    FlipTrialOptions options;
+    options.burger_p_W = kBurger;
+    options.belief.control_delay_steps = told;
+    options.tracker.sensing.control_delay_steps = 5;
+    return RunFlipTrial(test::KitchenModelPath(), options);
+  };
+  const FlipTrialResult a = aim(2), b = aim(8);
+  ASSERT_EQ(a.status, FlipTrialResult::Status::kOk) << a.message;
+  ASSERT_EQ(b.status, FlipTrialResult::Status::kOk) << b.message;
+  ASSERT_TRUE(a.landing_aim.ran && b.landing_aim.ran);
+  EXPECT_NE(a.landing_aim.predicted_miss_W.front(), b.landing_aim.predicted_miss_W.front());
+  EXPECT_EQ(TrialResultToJson(b)["belief"]["control_delay_steps"], 8);
 }
 
 // A flip planned for a burger 6 cm from where it lies (a detector gone
