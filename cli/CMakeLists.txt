@@ -10,6 +10,7 @@ add_executable(spatula
   detect_command.cc
   trial_command.cc
   run_command.cc
+  replay_command.cc
   sweep_command.cc
   service_command.cc
   figures_command.cc

@@ -37,6 +37,9 @@ void AddLibraryCommand(CLI::App* app, int* exit_code);
 void AddTrialCommand(CLI::App* app, int* exit_code);
 /// `spatula run`: a scenario file's trials and reports (cli/run_command.cc).
 void AddRunCommand(CLI::App* app, int* exit_code);
+/// `spatula replay RUN_DIR --trial N`: one trial of a finished run rerun and
+/// checked against its record (cli/replay_command.cc).
+void AddReplayCommand(CLI::App* app, int* exit_code);
 /// `spatula sweep`: a scenario over the levels of one or two fields (cli/sweep_command.cc).
 void AddSweepCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).

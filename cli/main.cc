@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddDetectCommand(&app, &exit_code);
   spatula::cli::AddTrialCommand(&app, &exit_code);
   spatula::cli::AddRunCommand(&app, &exit_code);
+  spatula::cli::AddReplayCommand(&app, &exit_code);
   spatula::cli::AddSweepCommand(&app, &exit_code);
   spatula::cli::AddServiceCommand(&app, &exit_code);
   spatula::cli::AddFiguresCommand(&app, &exit_code);

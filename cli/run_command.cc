@@ -19,12 +19,25 @@ struct RunArgs {
   std::string scenario;
   std::string out;
   int jobs = 0;
-  bool save_frames = false;
+  std::string save_frames = "none";
+  std::string video = "none";
   bool resume = false;
   bool quiet = false;
   bool print_report = true;
   PlanLibraryArgs library;
 };
+
+// --save-frames and --video: alone, every trial; with the value "failed",
+// only the trials that failed.
+void AddKeptTrialsOption(CLI::App* cmd, const std::string& name, std::string* value, const std::string& help) {
+  cmd->add_option(name, *value, help)->expected(0, 1)->default_str("all")->check(CLI::IsMember({"all", "failed"}));
+}
+
+scenarios::KeptTrials KeptTrialsOf(const std::string& value) {
+  if (value == "all") return scenarios::KeptTrials::kAll;
+  if (value == "failed") return scenarios::KeptTrials::kFailed;
+  return scenarios::KeptTrials::kNone;
+}
 
 int Fail(const std::string& message, int code) {
   std::fprintf(stderr, "spatula run: %s\n", message.c_str());
@@ -52,12 +65,14 @@ int RunRunCommand(const RunArgs& args) {
   scenarios::RunOptions options;
   options.out_dir = args.out;
   options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-  options.save_frames = args.save_frames;
+  options.save_frames = KeptTrialsOf(args.save_frames);
+  options.video = KeptTrialsOf(args.video);
   options.resume = args.resume;
   options.progress = !args.quiet;
   std::string note;
   if (scenario->behavior == scenarios::Behavior::kFlip) {
     options.plan_library = LoadPlanLibrary(args.library, scenario->model, scenarios::ScenarioPlannerOptions(scenario->planner), &note);
+    if (options.plan_library) options.plan_library_path = args.library.path;
     if (!args.quiet) std::fprintf(stderr, "spatula run: %s\n", note.c_str());
   }
   const size_t trials = scenarios::DrawTrials(*scenario).size();
@@ -72,7 +87,7 @@ int RunRunCommand(const RunArgs& args) {
     std::ifstream md(dir / "report.md");
     std::printf("%s", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
   }
-  std::printf("wrote %s/{trials.jsonl, report.json, report.csv, report.md%s}\n", args.out.c_str(),
+  std::printf("wrote %s/{trials.jsonl, report.json, report.csv, report.md, report.html, run.json%s}\n", args.out.c_str(),
               scenario->behavior == scenarios::Behavior::kFlip ? ", map.png" : "");
   return 0;
 }
@@ -87,8 +102,12 @@ void AddRunCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--out", args->out, "output folder: trials.jsonl, report.{json,csv,md}, map.png, frames/")
       ->required();
   cmd->add_option("--jobs", args->jobs, "trials at once, each in its own process (default: the number of cores)");
-  cmd->add_flag("--save-frames", args->save_frames,
-                "per trial, frames at sub-behaviour boundaries, records.csv and a Fig. 7 plot in DIR/frames/");
+  AddKeptTrialsOption(cmd, "--save-frames", &args->save_frames,
+                      "per trial, frames at sub-behaviour boundaries, records.csv and a Fig. 7 plot in DIR/frames/ "
+                      "(--save-frames: every trial; --save-frames failed: only the failed ones, replayed after the run)");
+  AddKeptTrialsOption(cmd, "--video", &args->video,
+                      "per flip trial, DIR/videos/trial_NNNN.mp4 (side and overhead cameras, the flip 4x slowed) and "
+                      "_flip.png, a strip of the flip (--video: every trial; --video failed: only the failed ones)");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   AddPlanLibraryOptions(cmd, &args->library);

@@ -23,6 +23,9 @@ add_library(spatula_scenarios
   service_report.cc
   service_timeline.cc
   figures.cc
+  record_compare.cc
+  replay.cc
+  html_report.cc
 )
 spatula_library(spatula_scenarios scenarios EXPORT_NAME scenarios)
 target_link_libraries(spatula_scenarios

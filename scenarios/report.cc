@@ -300,39 +300,54 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
 namespace {
 
 // Table I: a row per location, stages counted as a chain, and the totals.
-std::string FlipTable(const nlohmann::json& r) {
+ReportTable FlipTable(const nlohmann::json& r) {
   const double min_contact = Criterion(r, "flip", "min_contact_fraction", sim::FlipCriteria{}.min_contact_fraction);
-  MarkdownTable table({"Location p_b = (x, y, z) (m)", "scoop", "pickup", "flip",
-                       "flip, paper (>= " + Num(100 * min_contact, "%.0f") + " % contact)", "failed stage"});
+  ReportTable table;
+  table.header = {"Location p_b = (x, y, z) (m)", "scoop", "pickup", "flip",
+                  "flip, paper (>= " + Num(100 * min_contact, "%.0f") + " % contact)", "failed stage"};
   for (const nlohmann::json& row : r["locations"]) {
     const auto& p = row["location"];
     std::string failed;
     for (const auto& [stage, n] : row["failures"].items()) {
       failed += (failed.empty() ? "" : ", ") + stage + " " + std::to_string(n.get<int>());
     }
-    table.Row({"(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2], "%.3f") + ")", Ratio(row, "scoop"),
-               Ratio(row, "pickup"), Ratio(row, "flip"), Ratio(row, "flip_paper"), failed.empty() ? "-" : failed});
+    table.rows.push_back({"(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2], "%.3f") + ")", Ratio(row, "scoop"),
+                          Ratio(row, "pickup"), Ratio(row, "flip"), Ratio(row, "flip_paper"),
+                          failed.empty() ? "-" : failed});
   }
   const nlohmann::json& t = r["totals"];
-  auto bold = [](const std::string& text) { return "**" + text + "**"; };
-  table.Row({bold("total"), bold(Ratio(t, "scoop")), bold(Ratio(t, "pickup")), bold(Ratio(t, "flip")),
-             bold(Ratio(t, "flip_paper")), ""});
-  return table.text();
+  table.rows.push_back({"total", Ratio(t, "scoop"), Ratio(t, "pickup"), Ratio(t, "flip"), Ratio(t, "flip_paper"), ""});
+  return table;
 }
 
 // A translate run's legs: success, slip, target and tracking errors, and the totals.
-std::string LegsTable(const nlohmann::json& r) {
-  MarkdownTable table({"leg", "from (m)", "to (m)", "success", "slip median / max (mm)",
-                       "target error median / max (mm)", "tracking error max (mm)"});
+ReportTable LegsTable(const nlohmann::json& r) {
+  ReportTable table;
+  table.header = {"leg", "from (m)", "to (m)", "success", "slip median / max (mm)",
+                  "target error median / max (mm)", "tracking error max (mm)"};
   auto pt = [](const nlohmann::json& p) { return "(" + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2]) + ")"; };
   auto mm = [](const nlohmann::json& v, const char* f) { return Num(1e3 * v.get<double>(), f); };
   for (const nlohmann::json& leg : r["legs"]) {
-    table.Row({std::to_string(leg["leg"].get<int>()), pt(leg["from"]), pt(leg["to"]), Ratio(leg, "success"),
-               mm(leg["slip_m"]["median"], "%.1f") + " / " + mm(leg["slip_m"]["max"], "%.1f"),
-               mm(leg["target_error_m"]["median"], "%.1f") + " / " + mm(leg["target_error_m"]["max"], "%.1f"),
-               mm(leg["tracking_error_m"]["max"], "%.2f")});
+    table.rows.push_back({std::to_string(leg["leg"].get<int>()), pt(leg["from"]), pt(leg["to"]),
+                          Ratio(leg, "success"),
+                          mm(leg["slip_m"]["median"], "%.1f") + " / " + mm(leg["slip_m"]["max"], "%.1f"),
+                          mm(leg["target_error_m"]["median"], "%.1f") + " / " + mm(leg["target_error_m"]["max"], "%.1f"),
+                          mm(leg["tracking_error_m"]["max"], "%.2f")});
   }
-  table.Row({"**total**", "", "", "**" + Ratio(r["totals"], "legs_passed", "legs") + "**", "", "", ""});
+  table.rows.push_back({"total", "", "", Ratio(r["totals"], "legs_passed", "legs"), "", "", ""});
+  return table;
+}
+
+// A ReportTable in Markdown, its totals row in bold.
+std::string MarkdownOf(const ReportTable& t) {
+  MarkdownTable table(t.header);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    std::vector<std::string> cells = t.rows[i];
+    if (i + 1 == t.rows.size()) {
+      for (std::string& c : cells) c = c.empty() ? c : "**" + c + "**";
+    }
+    table.Row(cells);
+  }
   return table.text();
 }
 
@@ -389,6 +404,10 @@ static std::string WorldAndBelief(const nlohmann::json& r) {
 constexpr const char* kIntervalSentence =
     "Each rate is a count of trials with its 95 % Wilson score interval in brackets (`intervals` in `report.json`).";
 
+ReportTable ReportTableOf(const nlohmann::json& r) {
+  return r.value("behavior", "") == "flip" ? FlipTable(r) : LegsTable(r);
+}
+
 std::string ReportMarkdown(const nlohmann::json& r) {
   std::ostringstream md;
   md << "# " << r.value("scenario", "?") << "\n\n";
@@ -407,14 +426,14 @@ std::string ReportMarkdown(const nlohmann::json& r) {
     md << ".\n\n";
   }
   if (r.value("behavior", "") == "flip") {
-    md << FlipTable(r) << "\n";
+    md << MarkdownOf(FlipTable(r)) << "\n";
     md << "Stages count as a chain, as in the paper's Table I: a trial's pickup counts only if its scoop "
           "succeeded, its flip (either rule) only if its pickup did. Each trial record in `trials.jsonl` keeps "
           "every judge's own verdict; `report.json` counts those too, under `alone`. " << kIntervalSentence << "\n\n";
     md << SuccessRules(r) << "\n\n";
     md << WorldAndBelief(r) << "\n\n";
   } else {
-    md << LegsTable(r) << "\n";
+    md << MarkdownOf(LegsTable(r)) << "\n";
     const nlohmann::json& t = r["totals"];
     const sim::TranslateVerdict judge;
     md << "A leg succeeds when the burger slips at most "

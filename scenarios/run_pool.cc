@@ -5,12 +5,16 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "common/atomic_file.h"
+#include "scenarios/html_report.h"
+#include "scenarios/record_compare.h"
+#include "scenarios/replay.h"
 #include "scenarios/run_folder.h"
 #include "scenarios/run_log.h"
 #include "scenarios/run_pipeline.h"
@@ -26,23 +30,14 @@ std::string Clock(double s) {
   return fmt::format("{}:{:02d}", t / 60, t % 60);
 }
 
-// DIR/frames/trial_NNNN with --save-frames, else empty.
-std::string TrialFramesDir(const RunOptions& options, int trial) {
-  if (!options.save_frames) return "";
-  return (fs::path(options.out_dir) / "frames" / fmt::format("trial_{:04d}", trial)).string();
+// DIR/frames/trial_NNNN with --save-frames (all), else empty.
+std::string FramesDirAsRun(const RunOptions& options, int trial) {
+  return options.save_frames == KeptTrials::kAll ? TrialFramesDir(options.out_dir, trial) : "";
 }
 
-// The record of a trial whose process wrote none (killed past
-// trial_timeout_s, crashed, or exited without one): "crashed", and how.
-nlohmann::json CrashedTrialRecord(const TrialSpec& spec, const JobResult& job, double trial_timeout_s) {
-  const std::string why =
-      job.status == JobStatus::kTimedOut ? "timed out after " + std::to_string(trial_timeout_s) + " s"
-      : job.status == JobStatus::kKilledBySignal
-          ? std::string("trial process died: ") + ::strsignal(job.signal)
-          : "trial process exited with status " + std::to_string(job.exit_status) + " and no record";
-  return {{"trial", spec.index}, {"location_index", spec.location_index}, {"repeat", spec.repeat},
-          {"seed", spec.seed},   {"status", "crashed"},                   {"failed_stage", "process"},
-          {"failure", why}};
+// DIR/videos/trial_NNNN with --video (all), else empty.
+std::string VideoStemAsRun(const RunOptions& options, int trial) {
+  return options.video == KeptTrials::kAll ? TrialVideoStem(options.out_dir, trial) : "";
 }
 
 // A scenario's trials as a run's units.
@@ -53,7 +48,7 @@ RunUnits TrialUnits(const Scenario& scenario, const std::vector<TrialSpec>& all,
   for (const TrialSpec& t : all) units.indices.push_back(t.index);
   units.timeout_s = scenario.trial_timeout_s;
   units.run = [&scenario, &all, &options](int i) {
-    return RunOneTrial(scenario, all[i], TrialFramesDir(options, i), options.plan_library);
+    return RunOneTrial(scenario, all[i], FramesDirAsRun(options, i), options.plan_library, VideoStemAsRun(options, i));
   };
   units.threw = [](int i, const std::string& what) -> nlohmann::json {
     return {{"trial", i}, {"status", "error"}, {"failure", what}};
@@ -130,7 +125,54 @@ int WriteReports(const Scenario& scenario, const fs::path& dir, const RunOutcome
   return 0;
 }
 
+// With --save-frames failed or --video failed: each failed trial replayed
+// with what it lacks, its record checked against the logged one (a
+// difference is told and kept in run.json's "replays"). The replays'
+// entries for run.json.
+nlohmann::json KeepFailedTrials(const Scenario& scenario, const std::vector<nlohmann::json>& records,
+                                const RunOptions& options) {
+  std::vector<int> failed;
+  for (const nlohmann::json& r : records) {
+    if (TrialFailed(r) && r["trial"].is_number_integer()) failed.push_back(r["trial"].get<int>());
+  }
+  std::sort(failed.begin(), failed.end());
+  const auto outputs = [&options](int i) {
+    ReplayOutputs out;
+    if (options.save_frames == KeptTrials::kFailed) out.frames_dir = TrialFramesDir(options.out_dir, i);
+    if (options.video == KeptTrials::kFailed) out.video_stem = TrialVideoStem(options.out_dir, i);
+    return out;
+  };
+  if (options.progress && !failed.empty()) {
+    std::fprintf(stderr, "spatula run: replaying %zu failed trials for their frames or videos\n", failed.size());
+  }
+  const std::vector<nlohmann::json> replayed =
+      ReplayTrials(scenario, failed, outputs, options.plan_library, options.jobs);
+  nlohmann::json entries = nlohmann::json::array();
+  for (size_t k = 0; k < failed.size(); ++k) {
+    const std::vector<FieldDifference> diff = CompareRecords(*FindTrialRecord(records, failed[k]), replayed[k]);
+    nlohmann::json e = {{"trial", failed[k]}, {"matches", diff.empty()}};
+    for (const FieldDifference& d : diff) e["differences"].push_back({d.pointer, d.stored, d.replayed});
+    if (!diff.empty()) {
+      std::fprintf(stderr, "spatula run: trial %d replayed for its frames differs from its record in %zu fields (first %s: %s, replayed %s)\n",
+                   failed[k], diff.size(), diff[0].pointer.c_str(), diff[0].stored.c_str(), diff[0].replayed.c_str());
+    }
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
 }  // namespace
+
+nlohmann::json CrashedTrialRecord(const TrialSpec& spec, const JobResult& job, double trial_timeout_s) {
+  const std::string why =
+      job.status == JobStatus::kTimedOut ? "timed out after " + std::to_string(trial_timeout_s) + " s"
+      : job.status == JobStatus::kKilledBySignal
+          ? std::string("trial process died: ") + ::strsignal(job.signal)
+          : "trial process exited with status " + std::to_string(job.exit_status) + " and no record";
+  return {{"trial", spec.index}, {"location_index", spec.location_index}, {"repeat", spec.repeat},
+          {"seed", spec.seed},   {"status", "crashed"},                   {"failed_stage", "process"},
+          {"failure", why}};
+}
 
 int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
                 std::string* error) {
@@ -144,10 +186,30 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
   RunPipelineOptions pipeline = options;
   pipeline.jobs = std::max(1, options.jobs);
   TrialProgress progress;
-  auto reports = [&scenario](const std::string& dir, const RunOutcome& outcome, std::string* report_error) {
+  std::vector<nlohmann::json> records;
+  auto reports = [&scenario, &records](const std::string& dir, const RunOutcome& outcome, std::string* report_error) {
+    records = outcome.records;
     return WriteReports(scenario, dir, outcome, report_error);
   };
-  return RunPipeline(scenario, scenario_text, pipeline, units, &progress, reports, error);
+  if (const int status = RunPipeline(scenario, scenario_text, pipeline, units, &progress, reports, error);
+      status != 0) {
+    return status;
+  }
+  // How it ran (for replay), the failed trials' frames and videos, then
+  // the page that shows them all.
+  const fs::path dir(options.out_dir);
+  nlohmann::json info = RunInfoJson(options.plan_library_path);
+  if (options.save_frames == KeptTrials::kFailed || options.video == KeptTrials::kFailed) {
+    info["replays"] = KeepFailedTrials(scenario, records, options);
+  }
+  if (!WriteFileAtomically((dir / kRunInfoName).string(), info.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n",
+                           error)) {
+    return 1;
+  }
+  nlohmann::json report;
+  std::ifstream in(dir / "report.json");
+  report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return WriteRunHtmlReport(dir.string(), report, records, error) ? 0 : 1;
 }
 
 }  // namespace spatula::scenarios

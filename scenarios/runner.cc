@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "trials/frame_saver.h"
 #include "trials/trial_record.h"
 #include "trials/translate_trial.h"
+#include "trials/video_recorder.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;
@@ -30,8 +32,20 @@ nlohmann::json PerturbationJson(const TrialSpec& t) {
           {"burger_diameter_m", NumberOrNull(t.world.burger_diameter_m)}};
 }
 
+// The "video" entry of a record: the files' names (in the trial's video
+// folder) and the frame count; or "video_error".
+void AddVideoEntry(const trials::VideoResult& v, nlohmann::json* rec) {
+  if (!v.mp4_path.empty()) {
+    (*rec)["video"] = {{"mp4", fs::path(v.mp4_path).filename().string()},
+                       {"flip_strip", v.strip_path.empty() ? "" : fs::path(v.strip_path).filename().string()},
+                       {"frames", v.frames},
+                       {"fourcc", v.fourcc}};
+  }
+  if (!v.error.empty()) (*rec)["video_error"] = v.error;
+}
+
 nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
-                            std::shared_ptr<const planner::PlanLibrary> plan_library) {
+                            std::shared_ptr<const planner::PlanLibrary> plan_library, const std::string& video_stem) {
   std::string error;
   const Eigen::Vector3d& loc = s.locations[t.location_index];
   trials::FlipTrialOptions options;
@@ -52,8 +66,18 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   if (!frames_dir.empty()) {
     options.on_segment_end = [&frames](const std::string& seg, const mjModel* m, mjData* d) { frames.Save(seg, m, d); };
   }
+  std::optional<trials::VideoRecorder> video;
+  if (!video_stem.empty()) {
+    std::error_code ec;
+    fs::create_directories(fs::path(video_stem).parent_path(), ec);
+    video.emplace(video_stem);
+    options.on_step_observed = [&video](const mjModel* m, const mjData* d, double t_s, const std::string& seg) {
+      video->Observe(m, d, t_s, seg);
+    };
+  }
   const trials::FlipTrialResult r = trials::RunFlipTrial(s.model, options);
   nlohmann::json rec = trials::TrialResultToJson(r);
+  if (video) AddVideoEntry(video->Finish(), &rec);
   if (!frames_dir.empty() && r.status == trials::FlipTrialResult::Status::kOk) {
     trials::WriteTrialPlots(
         frames_dir, r.tracking, r.segments,
@@ -108,6 +132,19 @@ TrialSpec DrawTrial(const Scenario& s, int index) {
   return t;
 }
 
+bool TrialFailed(const nlohmann::json& record) {
+  return record.value("status", "") != "ok" ||
+         (record.contains("failed_stage") && !record["failed_stage"].is_null());
+}
+
+std::string TrialFramesDir(const std::string& out_dir, int trial) {
+  return (fs::path(out_dir) / "frames" / fmt::format("trial_{:04d}", trial)).string();
+}
+
+std::string TrialVideoStem(const std::string& out_dir, int trial) {
+  return (fs::path(out_dir) / "videos" / fmt::format("trial_{:04d}", trial)).string();
+}
+
 int NumTrials(const Scenario& s) {
   // A service runs shifts, not trials (scenarios/service_runner.h DrawShifts).
   if (s.behavior == Behavior::kService) return 0;
@@ -122,13 +159,13 @@ std::vector<TrialSpec> DrawTrials(const Scenario& s) {
 }
 
 nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
-                           std::shared_ptr<const planner::PlanLibrary> plan_library) {
+                           std::shared_ptr<const planner::PlanLibrary> plan_library, const std::string& video_stem) {
   const Stopwatch watch;
   if (!frames_dir.empty()) {
     std::error_code ec;
     fs::create_directories(frames_dir, ec);
   }
-  nlohmann::json rec = s.behavior == Behavior::kFlip ? RunFlipTrial(s, t, frames_dir, std::move(plan_library))
+  nlohmann::json rec = s.behavior == Behavior::kFlip ? RunFlipTrial(s, t, frames_dir, std::move(plan_library), video_stem)
                                                      : RunTranslateTrial(s, t, frames_dir);
   nlohmann::json head;
   head["trial"] = t.index;

@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "common/demand.h"
+#include "scenarios/html_report.h"
 #include "scenarios/run_folder.h"
 #include "scenarios/run_log.h"
 #include "scenarios/run_pipeline.h"
@@ -103,7 +104,12 @@ int WriteServiceReports(const Scenario& scenario, const fs::path& dir, const Run
       !WriteTimeline(report, (dir / "timeline.png").string(), error)) {
     return 1;
   }
-  return 0;
+  SummaryPage page;
+  page.title = "Service " + scenario.name;
+  page.markdown = ServiceMarkdown(report);
+  page.images = {"timeline.png"};
+  page.report = report;
+  return WriteSummaryHtmlReport(dir.string(), page, error) ? 0 : 1;
 }
 
 }  // namespace

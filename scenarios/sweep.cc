@@ -14,6 +14,7 @@
 #include "common/csv.h"
 #include "common/markdown_table.h"
 #include "common/proportion.h"
+#include "scenarios/html_report.h"
 #include "scenarios/run_log.h"
 #include "scenarios/scenario_schema.h"
 #include "trials/plots.h"
@@ -126,7 +127,17 @@ int WriteSweepReports(const fs::path& dir, const Json& report, std::string* erro
                              &plot_error)) {
     std::fprintf(stderr, "spatula sweep: no sweep.png: %s\n", plot_error.c_str());
   }
-  return 0;
+  // The page: the sweep's table and plot, a link to each cell's own page.
+  SummaryPage page;
+  page.title = "Sweep " + report.value("scenario", std::string());
+  page.markdown = SweepMarkdown(report);
+  page.images = {"sweep.png"};
+  for (const Json& c : report.value("cells", Json::array())) {
+    page.links.push_back({c.value("dir", std::string()) + ": " + c.value("levels", Json::array()).dump(),
+                          c.value("dir", std::string()) + "/" + kHtmlReportName});
+  }
+  page.report = report;
+  return WriteSummaryHtmlReport(dir.string(), page, error) ? 0 : 1;
 }
 
 }  // namespace

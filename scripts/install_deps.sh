@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib
+  chromium                            # the test that opens report.html in a headless browser
 )
 
 missing=()

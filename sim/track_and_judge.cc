@@ -121,9 +121,9 @@ class RunJudge {
  public:
   RunJudge(const mjModel* model, mjData* data, const KitchenLayout& layout, const JointTrajectory& trajectory,
            const TrackerOptions& tracker, const JudgeOptions& judge, const SegmentEndHook& on_segment_end,
-           const StepHook& on_step)
+           const StepHook& on_step, const StepObserver& observe)
       : model_(model), data_(data), layout_(layout), trajectory_(trajectory), judge_(judge),
-        on_segment_end_(on_segment_end), on_step_(on_step), geometry_(JudgeGeometryOf(layout, BurgerFromModel(model))),
+        on_segment_end_(on_segment_end), on_step_(on_step), observe_(observe), geometry_(JudgeGeometryOf(layout, BurgerFromModel(model))),
         tracker_(model, data, layout, &trajectory, tracker), classifier_(model, layout),
         k_scoop_(trajectory.FindSegment("scoop")), k_pickup_(trajectory.FindSegment("pickup")),
         k_flip_(trajectory.FindSegment("flip")) {
@@ -168,6 +168,7 @@ class RunJudge {
   void Observe(const mjData* d) {
     if (on_step_ && on_step_(data_)) mj_forward(model_, data_);
     const double t = tracker_.time_s();
+    if (observe_) observe_(model_, data_, t, SegmentNameAt(t));
     while (on_segment_end_ && next_end_ < out_.segments.size() &&
            t >= out_.segments[next_end_].end_s() - kTimeEpsS) {
       on_segment_end_(out_.segments[next_end_].name, model_, data_);
@@ -293,6 +294,7 @@ class RunJudge {
   const JudgeOptions& judge_;
   const SegmentEndHook& on_segment_end_;
   const StepHook& on_step_;
+  const StepObserver& observe_;
   const JudgeGeometry geometry_;
   Tracker tracker_;
   const ContactClassifier classifier_;
@@ -314,8 +316,8 @@ class RunJudge {
 JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                         const JointTrajectory& trajectory, const TrackerOptions& tracker_options,
                         const JudgeOptions& judge, const SegmentEndHook& on_segment_end,
-                        const StepHook& on_step) {
-  return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end, on_step).Run();
+                        const StepHook& on_step, const StepObserver& observe) {
+  return RunJudge(model, data, layout, trajectory, tracker_options, judge, on_segment_end, on_step, observe).Run();
 }
 
 JudgedTransfer TrackAndJudgeTransfer(const mjModel* model, mjData* data, const KitchenLayout& layout,

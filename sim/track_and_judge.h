@@ -116,14 +116,21 @@ using SegmentEndHook = std::function<void(const std::string& segment, const mjMo
 /// then calls mj_forward.
 using StepHook = std::function<bool(mjData*)>;
 
+/// Called after every simulator step with the state, read only, the
+/// trajectory time `t_s` (s, from the trajectory's start) and the segment
+/// then running ("hold" after the end): to watch the run (e.g. to film
+/// it), never to change it.
+using StepObserver = std::function<void(const mjModel*, const mjData*, double t_s, const std::string& segment)>;
+
 /// Tracks `trajectory` in `data` from its current state and runs the judges
 /// at the ends of the segments named scoop, pickup and flip (those present;
 /// the flip after settling, and again flip.still_there_after_s later),
 /// holding the end state if the trajectory ends before, and tracks the rest.
 /// Every step's bad contacts are booked and fail their stage's verdict.
+/// `observe`, if set, sees every step after `on_step`.
 JudgedRun TrackAndJudge(const mjModel* model, mjData* data, const KitchenLayout& layout,
                         const JointTrajectory& trajectory, const TrackerOptions& tracker,
                         const JudgeOptions& judge, const SegmentEndHook& on_segment_end = {},
-                        const StepHook& on_step = {});
+                        const StepHook& on_step = {}, const StepObserver& observe = {});
 
 }  // namespace spatula::sim

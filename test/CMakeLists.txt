@@ -366,7 +366,15 @@ spatula_test(scenarios_service_runner_test
   LABELS unit LIBS spatula::scenarios opencv_core opencv_imgcodecs)
 spatula_test(scenarios_frames_invariance_test
   SOURCES scenarios/frames_invariance_test.cc
-  LABELS integration LIBS spatula::scenarios)
+  LABELS integration LIBS spatula::scenarios opencv_core opencv_videoio)
+spatula_test(scenarios_record_compare_test
+  SOURCES scenarios/record_compare_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_html_report_test
+  SOURCES scenarios/html_report_test.cc
+  LABELS unit LIBS spatula::scenarios)
+target_compile_definitions(scenarios_html_report_test PRIVATE
+  SPATULA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 spatula_test(scenarios_figures_test
   SOURCES scenarios/figures_test.cc
   LABELS unit LIBS spatula::scenarios)
@@ -535,3 +543,17 @@ add_test(NAME package.find_package_plans_a_go_to
   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package ${CMAKE_CURRENT_SOURCE_DIR}/package)
 set_tests_properties(package.find_package_plans_a_go_to PROPERTIES
   LABELS integration TIMEOUT 900)
+# spatula replay, --save-frames failed and --video failed on a run with a
+# failed trial; then its report.html in headless Chromium (every image and
+# video shown, no script error, a screenshot that is not blank).
+add_test(NAME cli.replay_matches_and_finds_tampering
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay.sh $<TARGET_FILE:spatula>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_tiny.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_replay)
+set_tests_properties(cli.replay_matches_and_finds_tampering PROPERTIES
+  LABELS "integration;scenarios" FIXTURES_SETUP replay_run)
+add_test(NAME cli.html_report_in_headless_chromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/html_report_browser.py
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_replay ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_screenshot.png
+          --expect-video --expect-failed)
+set_tests_properties(cli.html_report_in_headless_chromium PROPERTIES
+  LABELS integration FIXTURES_REQUIRED replay_run)

@@ -27,10 +27,11 @@ add_library(spatula_trials
   ticket_matching.cc
   tray_spots.cc
   service_scheduler.cc
+  video_recorder.cc
 )
 spatula_library(spatula_trials trials EXPORT_NAME trials)
 target_link_libraries(spatula_trials
   PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt)
+  PRIVATE fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 # camera_locator.h hands the detector's options and results through.
 target_link_libraries(spatula_trials PUBLIC spatula::vision spatula::vision_types)

@@ -129,7 +129,8 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   sim::JointTrajectory trajectory;
   for (const PlannedMotionSegment& s : plan.segments) trajectory.Append(s.name, s.trajectory);
   static_cast<sim::JudgedRun&>(out) = sim::TrackAndJudge(model.get(), data.get(), layout, trajectory, options.tracker,
-                                                          options.judge, options.on_segment_end);
+                                                          options.judge, options.on_segment_end, {},
+                                                          options.on_step_observed);
   return finish(FlipTrialResult::Status::kOk, out.tracking.message);
 }
 

@@ -61,6 +61,8 @@ struct FlipTrialOptions {
   sim::JudgeOptions judge;
   /// Called as each planned segment ends, e.g. to save a frame.
   sim::SegmentEndHook on_segment_end;
+  /// Sees every simulator step of the tracked plan, read only, e.g. to film it.
+  sim::StepObserver on_step_observed;
   /// After planning, aim the flip's landing with a forward model of the
   /// nominal world (trials/landing_aim.h).
   LandingAimOptions landing_aim;

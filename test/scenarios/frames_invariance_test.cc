@@ -1,12 +1,16 @@
-// Saving frames never changes a trial: the same trial of a scenario, run
-// with and without a frames folder, gives the same record bit for bit,
-// wall-clock fields and the frames' own entries aside.
+// Saving frames or a video never changes a trial: the same trial of a
+// scenario, run with and without them, gives the same record bit for bit,
+// the fields scenarios/record_compare.h leaves out (clocks, the artifacts'
+// own entries) aside.
 #include <filesystem>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include <opencv2/videoio.hpp>
+
+#include "scenarios/record_compare.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 
@@ -31,27 +35,6 @@ perturb:
 vision: true
 )";
 
-// Fields a clock measures, and what only a run with frames writes.
-const std::set<std::string> kNotCompared = {"solve_time_s", "wall_time_s", "forward_model_s", "planning_time_s",
-                                            "plan_s", "landing_aim_replans_s", "total_s", "frames_error",
-                                            "plots", "fig7", "records_csv"};
-
-nlohmann::json Comparable(const nlohmann::json& j) {
-  if (j.is_object()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (const auto& [key, value] : j.items()) {
-      if (!kNotCompared.count(key)) out[key] = Comparable(value);
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const nlohmann::json& v : j) out.push_back(Comparable(v));
-    return out;
-  }
-  return j;
-}
-
 TEST(FramesInvarianceTest, SavingFramesLeavesTheTrialBitIdentical) {
   std::string error;
   const std::optional<Scenario> s = ParseScenario(kOneTrial, "frames.yaml", &error);
@@ -62,13 +45,30 @@ TEST(FramesInvarianceTest, SavingFramesLeavesTheTrialBitIdentical) {
   fs::remove_all(frames);
   fs::create_directories(frames);
   const nlohmann::json without = RunOneTrial(*s, trials[0], "");
-  const nlohmann::json with = RunOneTrial(*s, trials[0], frames.string());
+  const std::string video = (frames / "video" / "trial").string();
+  const nlohmann::json with = RunOneTrial(*s, trials[0], frames.string(), nullptr, video);
   ASSERT_EQ(without.value("status", ""), "ok") << without.dump();
   // The frames were written (so the saving path really ran).
   int pngs = 0;
   for (const auto& e : fs::directory_iterator(frames)) pngs += e.path().extension() == ".png" ? 1 : 0;
   EXPECT_GE(pngs, 10) << "frames in " << frames;
-  EXPECT_EQ(Comparable(without).dump(1), Comparable(with).dump(1));
+  EXPECT_EQ(ComparableRecord(without).dump(1), ComparableRecord(with).dump(1));
+  EXPECT_TRUE(CompareRecords(without, with).empty());
+  // The video was written, and holds the frames its record counts: the
+  // whole trial at 25 frames a second at least (it lasts several seconds).
+  ASSERT_TRUE(with.contains("video")) << with.value("video_error", "");
+  const int frames_counted = with["video"]["frames"].get<int>();
+  EXPECT_GE(frames_counted, 100);
+  cv::VideoCapture capture(video + ".mp4");
+  ASSERT_TRUE(capture.isOpened()) << video << ".mp4";
+  int frames_read = 0;
+  for (cv::Mat m; capture.read(m);) {
+    ++frames_read;
+    EXPECT_EQ(m.cols, 640);
+    EXPECT_EQ(m.rows, 240);
+  }
+  EXPECT_EQ(frames_read, frames_counted);
+  EXPECT_TRUE(fs::is_regular_file(video + "_flip.png"));
   fs::remove_all(frames);
 }
 
