@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "common/atomic_file.h"
+#include "planner/plan_library.h"
 #include "scenarios/record_compare.h"
 #include "scenarios/replay.h"
 #include "scenarios/run_log.h"
@@ -34,21 +35,24 @@ int Fail(const std::string& message, int code) {
   return code;
 }
 
-// The plan library the run warm-started from (run.json), or --library; null
-// when the run planned cold. `*path` is the file, empty when cold.
+// The plan library the run warm-started from (run.json; --library names
+// another file), read as the run had it: the run already judged it current,
+// so it is not judged again. Null when the run planned cold or the file
+// cannot be read (then `*path` is empty, and ReplayWarnings says so).
 std::shared_ptr<const planner::PlanLibrary> RunLibrary(const ReplayArgs& args, const scenarios::FinishedRun& run,
                                                       std::string* path) {
   const nlohmann::json lib = run.run_info.value("plan_library", nlohmann::json());
   path->clear();
   if (!lib.is_object() && args.library.empty()) return nullptr;
-  PlanLibraryArgs library;
-  library.path = args.library.empty() ? lib.value("path", "") : args.library;
-  std::string note;
-  auto loaded = LoadPlanLibrary(library, run.scenario.model, scenarios::ScenarioPlannerOptions(run.scenario.planner),
-                                &note);
-  std::fprintf(stderr, "spatula replay: %s\n", note.c_str());
-  if (loaded) *path = library.path;
-  return loaded;
+  const std::string file = args.library.empty() ? lib.value("path", "") : args.library;
+  auto library = std::make_shared<planner::PlanLibrary>();
+  std::string error;
+  if (!planner::ReadPlanLibrary(file, library.get(), &error)) {
+    std::fprintf(stderr, "spatula replay: plan library: %s; replaying cold\n", error.c_str());
+    return nullptr;
+  }
+  *path = file;
+  return library;
 }
 
 int RunReplayCommand(const ReplayArgs& args) {

@@ -61,6 +61,7 @@ int RunSweepCommand(const SweepArgs& args) {
     std::string note;
     options.plan_library =
         LoadPlanLibrary(args.library, scenario->model, scenarios::ScenarioPlannerOptions(scenario->planner), &note);
+    if (options.plan_library) options.plan_library_path = args.library.path;
     if (!args.quiet) std::fprintf(stderr, "spatula sweep: %s\n", note.c_str());
   }
   if (!args.quiet) {

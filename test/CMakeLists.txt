@@ -370,6 +370,9 @@ spatula_test(scenarios_frames_invariance_test
 spatula_test(scenarios_record_compare_test
   SOURCES scenarios/record_compare_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_replay_test
+  SOURCES scenarios/replay_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_html_report_test
   SOURCES scenarios/html_report_test.cc
   LABELS unit LIBS spatula::scenarios)
