@@ -81,6 +81,8 @@ int RunReplayCommand(const ReplayArgs& args) {
   const nlohmann::json replayed =
       scenarios::ReplayTrials(run.scenario, {args.trial}, [&outputs](int) { return outputs; }, library, 1)[0];
   if (!args.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
     const std::string path = (fs::path(out) / ("replay_" + std::to_string(args.trial) + ".json")).string();
     if (!WriteFileAtomically(path, replayed.dump(2, ' ', false, scenarios::kReplaceInvalidUtf8) + "\n", &error)) {
       return Fail(error, 1);
