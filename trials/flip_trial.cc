@@ -132,7 +132,7 @@ FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptio
   // true delay is in the sensing it runs behind.
   static_cast<sim::JudgedRun&>(out) =
       sim::TrackAndJudge(model.get(), data.get(), layout, trajectory, CellController(options.tracker, out.belief),
-                         options.judge, options.on_segment_end);
+                         options.judge, options.on_segment_end, {}, options.on_step_observed);
   return finish(FlipTrialResult::Status::kOk, out.tracking.message);
 }
 
