@@ -12,6 +12,8 @@ add_executable(spatula
   run_command.cc
   sweep_command.cc
   service_command.cc
+  compare_command.cc
+  run_gates.cc
   figures_command.cc
   scenario_fields_command.cc
 )

@@ -17,7 +17,8 @@
 namespace spatula::cli {
 
 /// Each subcommand registers its options on `app` and sets its callback. The
-/// callback's exit code goes to `*exit_code` (0 ok, 1 failure, 2 bad input).
+/// callback's exit code goes to `*exit_code` (0 ok, 1 failure, 2 bad input,
+/// 3 an expectation failed or a significant regression).
 void AddModelCommand(CLI::App* app, int* exit_code);
 /// `spatula render`: the world, rendered off-screen, to a PNG (cli/render_command.cc).
 void AddRenderCommand(CLI::App* app, int* exit_code);
@@ -41,10 +42,28 @@ void AddRunCommand(CLI::App* app, int* exit_code);
 void AddSweepCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
 void AddServiceCommand(CLI::App* app, int* exit_code);
+/// `spatula compare`: two runs, stage by stage, with exact tests (cli/compare_command.cc).
+void AddCompareCommand(CLI::App* app, int* exit_code);
 /// `spatula figures`: the README's current figures from runs (cli/figures_command.cc).
 void AddFiguresCommand(CLI::App* app, int* exit_code);
 /// `spatula scenario-fields`: the scenario fields' reference (cli/scenario_fields_command.cc).
 void AddScenarioFieldsCommand(CLI::App* app, int* exit_code);
+
+/// After a run: prints "spatula COMMAND: expectation failed: ..." to stderr
+/// for each failed entry of the report's "expectations" (report.json,
+/// service.json at `report_path`); returns 3 when one failed, 0 when none
+/// did, 1 when the report cannot be read (cli/run_gates.cc).
+int ExpectationsStatus(const std::string& command, const std::string& report_path);
+/// --junit FILE checked before a run starts: 2, with a message on stderr,
+/// when FILE's folder does not exist or FILE is a folder; 0 otherwise (and
+/// for an empty path).
+int CheckJunitPath(const std::string& command, const std::string& path);
+/// --junit FILE: the finished runs (folder, suite name; an empty name is the
+/// scenario's) as one JUnit XML document named `name` at `path`, written
+/// atomically (scenarios/junit.h). 0 written; 1, with a message on stderr,
+/// when a run cannot be read or the file written.
+int WriteJunit(const std::string& command, const std::vector<std::pair<std::string, std::string>>& runs,
+               const std::string& name, const std::string& path);
 
 /// The kitchen at `path` as the planner sees it: the model, the planner's
 /// world and the patty. False with `*error` on a bad model.

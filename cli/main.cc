@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddRunCommand(&app, &exit_code);
   spatula::cli::AddSweepCommand(&app, &exit_code);
   spatula::cli::AddServiceCommand(&app, &exit_code);
+  spatula::cli::AddCompareCommand(&app, &exit_code);
   spatula::cli::AddFiguresCommand(&app, &exit_code);
   spatula::cli::AddScenarioFieldsCommand(&app, &exit_code);
   // The subcommands run inside parse(). Whatever they did not expect is a

@@ -21,6 +21,7 @@ struct RunArgs {
   int jobs = 0;
   bool save_frames = false;
   bool resume = false;
+  std::string junit;
   bool quiet = false;
   bool print_report = true;
   PlanLibraryArgs library;
@@ -46,6 +47,7 @@ int RunRunCommand(const RunArgs& args) {
                 2);
   }
   if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
+  if (const int status = CheckJunitPath("run", args.junit); status != 0) return status;
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
   }
@@ -74,7 +76,11 @@ int RunRunCommand(const RunArgs& args) {
   }
   std::printf("wrote %s/{trials.jsonl, report.json, report.csv, report.md%s}\n", args.out.c_str(),
               scenario->behavior == scenarios::Behavior::kFlip ? ", map.png" : "");
-  return 0;
+  if (!args.junit.empty()) {
+    if (WriteJunit("run", {{args.out, ""}}, scenario->name, args.junit) != 0) return 1;
+    std::printf("wrote %s\n", args.junit.c_str());
+  }
+  return ExpectationsStatus("run", (dir / "report.json").string());
 }
 
 }  // namespace
@@ -91,6 +97,8 @@ void AddRunCommand(CLI::App* app, int* exit_code) {
                 "per trial, frames at sub-behaviour boundaries, records.csv and a Fig. 7 plot in DIR/frames/");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->add_option("--junit", args->junit,
+                  "also write FILE, JUnit XML: a test case per trial and per expectation (for CI dashboards)");
   AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunRunCommand(*args); });
 }

@@ -22,6 +22,7 @@ struct ServiceArgs {
   int jobs = 0;
   bool save_frames = false;
   bool resume = false;
+  std::string junit;
   bool quiet = false;
   PlanLibraryArgs library;
 };
@@ -45,6 +46,7 @@ int RunServiceCommand(const ServiceArgs& args) {
                 2);
   }
   if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
+  if (const int status = CheckJunitPath("service", args.junit); status != 0) return status;
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
   }
@@ -72,7 +74,11 @@ int RunServiceCommand(const ServiceArgs& args) {
     std::printf("%s", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
   }
   std::printf("wrote %s/{shifts.jsonl, service.json, service.csv, service.md, timeline.png}\n", args.out.c_str());
-  return 0;
+  if (!args.junit.empty()) {
+    if (WriteJunit("service", {{args.out, ""}}, scenario->name, args.junit) != 0) return 1;
+    std::printf("wrote %s\n", args.junit.c_str());
+  }
+  return ExpectationsStatus("service", (dir / "service.json").string());
 }
 
 }  // namespace
@@ -88,6 +94,8 @@ void AddServiceCommand(CLI::App* app, int* exit_code) {
   cmd->add_flag("--save-frames", args->save_frames, "per shift, a frame of each camera after each task in DIR/frames/");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the shifts DIR/shifts.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary");
+  cmd->add_option("--junit", args->junit,
+                  "also write FILE, JUnit XML: a test case per patty of each shift and per expectation");
   AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunServiceCommand(*args); });
 }

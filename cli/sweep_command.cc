@@ -21,6 +21,8 @@ struct SweepArgs {
   std::vector<std::string> vary;
   int jobs = 0;
   bool resume = false;
+  bool gate = false;
+  std::string junit;
   bool quiet = false;
   PlanLibraryArgs library;
 };
@@ -49,6 +51,7 @@ int RunSweepCommand(const SweepArgs& args) {
   for (const scenarios::SweepCell& cell : cells) {
     if (!scenarios::CheckReachable(cell.scenario, &error)) return Fail(cell.dir_name + ": " + error, 2);
   }
+  if (const int status = CheckJunitPath("sweep", args.junit); status != 0) return status;
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
   }
@@ -72,7 +75,26 @@ int RunSweepCommand(const SweepArgs& args) {
   std::ifstream md(args.out + "/sweep.md");
   std::printf("%s", std::string(std::istreambuf_iterator<char>(md), {}).c_str());
   std::printf("wrote %s/{sweep_spec.json, sweep.json, sweep.csv, sweep.md, sweep.png, cell_NN/}\n", args.out.c_str());
-  return 0;
+  // Each cell's expectations are in its report; a sweep gates on them only when asked.
+  std::vector<std::pair<std::string, std::string>> runs;
+  int failed_cells = 0;
+  for (const scenarios::SweepCell& cell : cells) {
+    std::string what = cell.dir_name + ":";
+    for (size_t a = 0; a < cell.levels.size(); ++a) {
+      what += (a ? ", " : " ") + scenario->sweep[a].path + " = " + cell.levels[a];
+    }
+    runs.emplace_back(args.out + "/" + cell.dir_name, scenario->name + " " + what);
+    const std::string report = args.out + "/" + cell.dir_name + "/report.json";
+    if (!args.gate) continue;
+    const int status = ExpectationsStatus("sweep", report);
+    if (status == 1) return 1;
+    failed_cells += status == 3 ? 1 : 0;
+  }
+  if (!args.junit.empty()) {
+    if (WriteJunit("sweep", runs, scenario->name, args.junit) != 0) return 1;
+    std::printf("wrote %s\n", args.junit.c_str());
+  }
+  return failed_cells > 0 ? 3 : 0;
 }
 
 }  // namespace
@@ -96,6 +118,11 @@ void AddSweepCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--jobs", args->jobs, "trials at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--resume", args->resume, "finish a sweep that was stopped: the cells and trials DIR lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
+  cmd->add_flag("--gate", args->gate,
+                "exit 3 when an expectation (the scenario's expect:) fails in any cell; without it a sweep reports "
+                "each cell's verdicts and exits 0");
+  cmd->add_option("--junit", args->junit,
+                  "also write FILE, JUnit XML: a test suite per cell, a test case per trial and per expectation");
   AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunSweepCommand(*args); });
 }

@@ -12,6 +12,8 @@ add_library(spatula_common STATIC
   utf8.cc
   csv.cc
   markdown_table.cc
+  xml_text.cc
+  exact_tests.cc
 )
 spatula_library(spatula_common common EXPORT_NAME common)
 target_link_libraries(spatula_common PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

@@ -16,6 +16,9 @@ struct Quantity {
   bool odd_integer = false;  ///< the value must moreover be an odd integer
 };
 
+// A success rate a scenario's `expect:` asks for (a fraction of trials).
+inline constexpr Quantity kMinSuccessRate{"min_rate", "", 0.0, 1.0};
+
 // Friction coefficients, friction[0] of the geoms the patty touches. The
 // planner's friction cone uses the blade's (PlannerOptions::mu). Below 0.05
 // nothing holds the patty; above 2 no kitchen surface grips.

@@ -6,6 +6,11 @@ add_library(spatula_scenarios
   scenario_values.cc
   scenario_schema.cc
   scenario_fields.cc
+  expect_fields.cc
+  expectations.cc
+  junit.cc
+  run_compare.cc
+  run_compare_report.cc
   scenario_reference.cc
   location_forms.cc
   draws.cc

@@ -39,3 +39,11 @@ perturb:
   burger_diameter_m: [0.095, 0.105]
 vision: true
 realism: paper
+# What this scenario achieves today (60 of 60 scoops and pickups, 59 flips),
+# on the lower end of the 95 % Wilson interval: 56 scoops or pickups, or 54
+# flips of 60, fail. Three trials per location say nothing per location.
+expect:
+  total:
+    scoop: {min_rate: 0.85, on: lower}
+    pickup: {min_rate: 0.85, on: lower}
+    flip: {min_rate: 0.8, on: lower}

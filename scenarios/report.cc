@@ -11,6 +11,7 @@
 #include "common/markdown_table.h"
 #include "common/proportion.h"
 #include "common/stats.h"
+#include "scenarios/expectations.h"
 #include "scenarios/interval_json.h"
 #include "scenarios/kitchen_map.h"
 #include "scenarios/runner.h"
@@ -28,6 +29,21 @@ const char* const kStages[] = {"scoop", "pickup", "flip", "flip_paper"};
 bool Passed(const nlohmann::json& rec, const char* judge) {
   return rec.contains(judge) && rec[judge].is_object() && rec[judge].value("success", false);
 }
+
+}  // namespace
+
+std::map<std::string, bool> FlipChain(const nlohmann::json& rec) {
+  // Computed from each judge's own verdict, so that any record counts the
+  // same way.
+  std::map<std::string, bool> c;
+  c["scoop"] = Passed(rec, "scoop");
+  c["pickup"] = c["scoop"] && Passed(rec, "pickup");
+  c["flip"] = c["pickup"] && Passed(rec, "flip");
+  c["flip_paper"] = c["pickup"] && Passed(rec, "flip_paper");
+  return c;
+}
+
+namespace {
 
 // "4/5 (37.6-96.4 %)": the count with its 95 % Wilson score interval.
 std::string Ratio(const nlohmann::json& j, const char* key, const char* of = "trials") {
@@ -52,18 +68,6 @@ std::vector<std::string> CsvInterval(const nlohmann::json& row, const char* stag
 std::string Num(double v, const char* f = "%+.2f") { return fmt::sprintf(f, v); }
 
 void Increment(nlohmann::json* counts, const char* key) { (*counts)[key] = (*counts)[key].get<int>() + 1; }
-
-// Table I's chain: each stage of a trial counts only if the one before it
-// did (the paper's flip, like ours, only after the pickup). Computed from
-// each judge's own verdict, so that any record counts the same way.
-std::map<std::string, bool> Chain(const nlohmann::json& rec) {
-  std::map<std::string, bool> c;
-  c["scoop"] = Passed(rec, "scoop");
-  c["pickup"] = c["scoop"] && Passed(rec, "pickup");
-  c["flip"] = c["pickup"] && Passed(rec, "flip");
-  c["flip_paper"] = c["pickup"] && Passed(rec, "flip_paper");
-  return c;
-}
 
 // What the run was and how its trials were judged.
 nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
@@ -164,7 +168,7 @@ nlohmann::json FlipRow(const Eigen::Vector3d& p, int location, const std::vector
   for (const nlohmann::json& t : trials) {
     if (t.value("location_index", -1) != location) continue;
     Increment(&row, "trials");
-    const std::map<std::string, bool> chain = Chain(t);
+    const std::map<std::string, bool> chain = FlipChain(t);
     for (const char* stage : kStages) {
       if (chain.at(stage)) Increment(&row, stage);
       if (Passed(t, stage)) Increment(&alone, stage);
@@ -294,6 +298,7 @@ nlohmann::json BuildReport(const Scenario& s, const std::vector<nlohmann::json>&
     report["grill"] = kitchen["grill"];
     report["kitchen"] = kitchen;
   }
+  report["expectations"] = ExpectationsJson(JudgeExpectations(s, report));
   return report;
 }
 
@@ -424,6 +429,7 @@ std::string ReportMarkdown(const nlohmann::json& r) {
        << " mm of the key point. Runs with every leg passed: "
        << Ratio(t, "runs_passed") << ". " << kIntervalSentence << "\n\n";
   }
+  if (const std::string e = ExpectationsMarkdown(r); !e.empty()) md << e << "\n";
   md << "Planning time per trial (s): median " << Num(r["planning_time_s"]["per_trial"]["median"].get<double>(), "%.2f")
      << ", p95 " << Num(r["planning_time_s"]["per_trial"]["p95"].get<double>(), "%.2f") << ", max "
      << Num(r["planning_time_s"]["per_trial"]["max"].get<double>(), "%.2f") << ".\n\n";

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,6 +75,12 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
 
 /// The reports of a run from its trial records (any order): report.json's content.
 nlohmann::json BuildReport(const Scenario& scenario, const std::vector<nlohmann::json>& trials);
+/// Table I's chained verdicts of a flip trial's record: "scoop", "pickup",
+/// "flip", "flip_paper", each true only if the stage before it was (the
+/// flip, either rule, after the pickup), from each judge's own verdict in
+/// the record. What report.json counts and `spatula compare` pairs.
+std::map<std::string, bool> FlipChain(const nlohmann::json& record);
+
 /// report.md (Table I layout) and report.csv from BuildReport's result.
 std::string ReportMarkdown(const nlohmann::json& report);
 std::string ReportCsv(const nlohmann::json& report);

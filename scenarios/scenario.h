@@ -111,6 +111,20 @@ struct SweepAxis {
   std::vector<std::string> levels;
 };
 
+/// One `expect:` entry: what a run of the scenario is expected to achieve
+/// (scenarios/expectations.h evaluates it). Not in the fingerprint: it
+/// decides the exit status, not what runs.
+struct StageExpectation {
+  /// Each location of a flip run (its Table I row), else the run's total.
+  bool per_location = false;
+  /// A stage as the report names it (ExpectationStages: scoop, pickup, flip,
+  /// flip_paper; legs_passed, runs_passed; flipped, transferred).
+  std::string stage;
+  double min_rate = 0;    ///< the least success rate allowed, in [0, 1]
+  bool on_lower = false;  ///< on the lower end of the 95 % Wilson interval, not on k/n
+  int line = 0;           ///< 1-based line of the entry in the file
+};
+
 struct Scenario {
   std::string file;  ///< as given
   std::string name;
@@ -161,7 +175,16 @@ struct Scenario {
   /// it): at most kMaxSweepAxes fields, each level already checked. Not in
   /// the fingerprint: a sweep's cells are the scenario with one level set.
   std::vector<SweepAxis> sweep;
+
+  /// The file's `expect:` entries, in the order it lists them (total ones
+  /// first). Not in the fingerprint.
+  std::vector<StageExpectation> expect;
 };
+
+/// The stages an `expect:` entry of `behavior` may name, as its report
+/// counts them: flip scoop, pickup, flip, flip_paper (Table I's chain);
+/// translate legs_passed, runs_passed; service flipped, transferred.
+std::vector<std::string> ExpectationStages(Behavior behavior);
 
 /// The most fields one sweep varies (a line per level, or a heat map).
 constexpr size_t kMaxSweepAxes = 2;

@@ -582,6 +582,7 @@ std::vector<ScenarioField> BuildTable() {
   AddTrialSettings(&t);
   AddService(&t);
   AddSweep(&t);
+  AddExpectFields(&t);
   // What a sweep varies: the sections a scenario's runs are compared over.
   for (ScenarioField& f : t) {
     const std::string section = f.parent();
@@ -632,6 +633,7 @@ const char* FieldKindName(FieldKind kind) {
     case FieldKind::kMapping: return "mapping";
     case FieldKind::kList: return "list of mappings";
     case FieldKind::kSweepLevels: return "{FIELD: [level, ...]}";
+    case FieldKind::kExpectations: return "{STAGE: {min_rate: R, on: point or lower}}";
   }
   return "?";
 }

@@ -38,6 +38,7 @@ enum class FieldKind {
   kMapping,       ///< a mapping of the fields whose paths it prefixes
   kList,          ///< a list of mappings of the fields under PATH[]
   kSweepLevels,   ///< a mapping of sweepable field paths to lists of levels
+  kExpectations,  ///< a mapping of stage names to {min_rate: R, on: point | lower}
 };
 /// "number", "[lo, hi] or number", ... as the reference names a kind.
 const char* FieldKindName(FieldKind kind);
@@ -96,6 +97,8 @@ struct ScenarioField {
 /// Every field, in the order the parser reads them and the reference lists
 /// them: a mapping's or list's fields follow it.
 const std::vector<ScenarioField>& ScenarioFields();
+/// Appends the `expect:` section's fields to the table (expect_fields.cc).
+void AddExpectFields(std::vector<ScenarioField>* table);
 /// The field at `path`, or null.
 const ScenarioField* FindScenarioField(const std::string& path);
 

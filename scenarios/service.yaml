@@ -25,3 +25,9 @@ perturb:
   burger_mass_kg: [0.09, 0.13]
   burger_diameter_m: [0.095, 0.105]
 realism: paper
+# What this scenario achieves today (50 of 50 patties flipped and on the
+# tray), on the lower end of the 95 % Wilson interval: 47 of 50 fail.
+expect:
+  total:
+    flipped: {min_rate: 0.85, on: lower}
+    transferred: {min_rate: 0.85, on: lower}

@@ -11,6 +11,7 @@
 #include "common/markdown_table.h"
 #include "common/proportion.h"
 #include "common/stats.h"
+#include "scenarios/expectations.h"
 #include "scenarios/interval_json.h"
 #include "scenarios/service_runner.h"
 
@@ -196,6 +197,7 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
                       {"busy_s_per_shift", MedianMax(busy_s)},
                       {"longest_plan_wait_s", longest_wait_s},
                       {"wall_s_per_shift", MedianMax(wall_s)}};
+  report["expectations"] = ExpectationsJson(JudgeExpectations(s, report));
   return report;
 }
 
@@ -215,6 +217,7 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
   md << "## Totals\n\n" << TotalsTable(t, cook1_s, cook2_s) << "\n";
   md << "Each rate is a count of patties with its 95 % Wilson score interval in brackets (`intervals` in "
         "`service.json`).\n\n";
+  if (const std::string e = ExpectationsMarkdown(r); !e.empty()) md << e << "\n";
   md << "## Shifts\n\n" << ShiftsTable(r);
   md << "\n## Patties\n\nSide times are on the grill, from the first touch down to the lift that ends the side; "
         "the error is the time minus the cook time.\n\n";

@@ -1,5 +1,6 @@
 // RunSweep: a scenario's sweep cells, each an ordinary run folder through
 // RunScenario, and the sweep's reports from the cells' report.json.
+#include "scenarios/expectations.h"
 #include "scenarios/sweep.h"
 
 #include <algorithm>
@@ -269,6 +270,10 @@ Json BuildSweepReport(const Scenario& base, const std::vector<SweepCell>& cells,
       c["stages"][st.name] = {
           {"successes", p.successes}, {"trials", p.trials}, {"rate", p.rate}, {"lo", p.lo}, {"hi", p.hi}};
     }
+    // The cell's expectations (its report's verdicts), by name of those that fail.
+    c["expectations"] = reports[k].value("expectations", Json::array()).size();
+    c["expectations_failed"] = Json::array();
+    for (const Json& v : FailedExpectations(reports[k])) c["expectations_failed"].push_back(v.value("name", ""));
     r["cells"].push_back(c);
   }
   return r;
@@ -281,12 +286,18 @@ std::string SweepMarkdown(const Json& r) {
   for (const Json& f : r["fields"]) header.push_back("`" + f.get<std::string>() + "`");
   header.push_back("trials");
   for (const Json& st : r["stages"]) header.push_back(st.get<std::string>());
+  const bool expects = !r["cells"].empty() && r["cells"][0].value("expectations", 0) > 0;
+  if (expects) header.push_back("expectations");
   MarkdownTable table(header);
   for (const Json& c : r["cells"]) {
     std::vector<std::string> row;
     for (const Json& level : c["levels"]) row.push_back(level.get<std::string>());
     row.push_back(std::to_string(c["trials"].get<int>()));
     for (const Json& st : r["stages"]) row.push_back(StageCell(c["stages"][st.get<std::string>()]));
+    if (expects) {
+      const size_t failed = c["expectations_failed"].size();
+      row.push_back(failed == 0 ? "hold" : fmt::format("**{} of {} fail**", failed, c.value("expectations", 0)));
+    }
     table.Row(row);
   }
   md << table.text() << "\n"
@@ -295,6 +306,10 @@ std::string SweepMarkdown(const Json& r) {
         "numbers): trial i sees the same placement, perturbations and realism draw at every level, so a "
         "difference between levels is the varied field's, not the draws'. Each cell's trials and reports are in "
         "its run folder (sweep.csv: `dir`).\n";
+  if (expects) {
+    md << "\nThe scenario's `expect:` is judged in every cell (each cell's report.json: `expectations`); a sweep "
+          "exits 0 whatever they say unless run with `--gate`.\n";
+  }
   return md.str();
 }
 

@@ -32,3 +32,15 @@ perturb:
   burger_diameter_m: [0.095, 0.105]
 vision: true
 realism: paper
+# What this scenario achieves today, as CI gates on it (`spatula run` exits 3
+# when one fails; not in the fingerprint). On the lower end of the 95 %
+# Wilson interval: 100 of 100 scoops and pickups and 99 flips pass with
+# room; about 95 scoops or pickups, 91 flips, or a location down to 7 of 10
+# flips fail.
+expect:
+  total:
+    scoop: {min_rate: 0.9, on: lower}
+    pickup: {min_rate: 0.9, on: lower}
+    flip: {min_rate: 0.85, on: lower}
+  per_location:
+    flip: {min_rate: 0.45, on: lower}

@@ -28,3 +28,6 @@ perturb:
   burger_diameter_m: [0.095, 0.105]
 vision: true
 realism: industrial
+# No expect: yet. In this cell the detector does not yet find the patty
+# reliably, and what the scenario should achieve is still being settled;
+# an expectation is added once it is.

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib
+  libxml2-utils                      # xmllint: the tests check --junit output against the JUnit schema
 )
 
 missing=()

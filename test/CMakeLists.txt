@@ -61,6 +61,12 @@ spatula_test(common_csv_test
 spatula_test(common_markdown_table_test
   SOURCES common/markdown_table_test.cc
   LABELS unit LIBS spatula::common)
+spatula_test(common_exact_tests_test
+  SOURCES common/exact_tests_test.cc
+  LABELS unit LIBS spatula::common)
+spatula_test(common_xml_text_test
+  SOURCES common/xml_text_test.cc
+  LABELS unit LIBS spatula::common)
 spatula_test(common_utf8_test
   SOURCES common/utf8_test.cc
   LABELS unit LIBS spatula::common nlohmann_json::nlohmann_json)
@@ -355,6 +361,15 @@ spatula_test(scenarios_report_test
 spatula_test(scenarios_location_forms_test
   SOURCES scenarios/location_forms_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_expectations_test
+  SOURCES scenarios/expectations_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_run_compare_test
+  SOURCES scenarios/run_compare_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_junit_test
+  SOURCES scenarios/junit_test.cc
+  LABELS unit LIBS spatula::scenarios)
 spatula_test(scenarios_scenario_schema_test
   SOURCES scenarios/scenario_schema_test.cc
   LABELS unit LIBS spatula::scenarios)
@@ -395,7 +410,9 @@ foreach(case
     "truncated|truncated.yaml:6:1: (YAML): not valid YAML: end of sequence flow not found"
     "huge_number|huge_number.yaml:7:15: perturb.position_m: placement_radius_m = inf is not a finite number"
     "empty|empty.yaml:1:1: (file): holds no scenario"
-    "deep|deep.yaml:3:1212: (YAML): lists or mappings are nested")
+    "deep|deep.yaml:3:1212: (YAML): lists or mappings are nested"
+    "expect_stage|expect_stage.yaml:7:5: expect.total.flipped: unknown key (did you mean 'flip'?)"
+    "expect_rate|expect_rate.yaml:7:22: expect.total.flip.min_rate: min_rate = 90 is out of range [0, 1]")
   string(FIND "${case}" "|" bar)
   string(SUBSTRING "${case}" 0 ${bar} name)
   math(EXPR from "${bar} + 1")
@@ -472,6 +489,30 @@ add_test(NAME cli.service_resume_of_a_finished_run_runs_no_shift
           $<TARGET_FILE:spatula> ${CMAKE_CURRENT_BINARY_DIR}/cli_service_small ${PROJECT_SOURCE_DIR}/scenarios/service_small.yaml)
 set_tests_properties(cli.service_resume_of_a_finished_run_runs_no_shift
   PROPERTIES LABELS integration FIXTURES_REQUIRED service_small)
+# CI gates: an expectation that fails exits 3 (named on stderr, in
+# report.json, in a JUnit file the JUnit schema validates); --resume of the
+# finished run with one that holds exits 0 without running a trial.
+add_test(NAME cli.run_expectation_exit_codes_and_junit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/gates.sh $<TARGET_FILE:spatula>
+          ${CMAKE_CURRENT_SOURCE_DIR}/junit/junit-10.xsd ${CMAKE_CURRENT_BINARY_DIR}/cli_gates)
+set_tests_properties(cli.run_expectation_exit_codes_and_junit PROPERTIES LABELS integration)
+# compare on real runs: three Table I locations, ten trials each, the robot
+# told a blade friction of 0.5 against the default; a flip regression, and
+# no change between a run and itself.
+add_test(NAME cli.compare_flags_a_believed_friction_regression
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_real.sh $<TARGET_FILE:spatula>
+          ${PROJECT_SOURCE_DIR}/build/plan_library.cbor ${CMAKE_CURRENT_BINARY_DIR}/cli_compare_real)
+set_tests_properties(cli.compare_flags_a_believed_friction_regression PROPERTIES LABELS "integration;slow"
+  TIMEOUT 1200)
+add_test(NAME cli.run_junit_into_a_missing_folder
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "--junit no/such/folder/run.xml: the folder no/such/folder does not exist"
+          $<TARGET_FILE:spatula> run ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_junit_missing
+          --junit no/such/folder/run.xml)
+set_tests_properties(cli.run_junit_into_a_missing_folder PROPERTIES LABELS unit)
+add_test(NAME cli.compare_missing_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 2 "no such run folder"
+          $<TARGET_FILE:spatula> compare no/such/run_a no/such/run_b)
+set_tests_properties(cli.compare_missing_run PROPERTIES LABELS unit)
 add_test(NAME cli.run_missing_scenario
   COMMAND bash ${rejects} $<TARGET_FILE:spatula> no/such/scenario.yaml "cannot read the scenario file"
           ${CMAKE_CURRENT_BINARY_DIR}/cli_run_missing)
