@@ -22,6 +22,7 @@ struct RunArgs {
   std::string save_frames = "none";
   std::string video = "none";
   bool resume = false;
+  std::string junit;
   bool quiet = false;
   bool print_report = true;
   PlanLibraryArgs library;
@@ -59,6 +60,7 @@ int RunRunCommand(const RunArgs& args) {
                 2);
   }
   if (!scenarios::CheckReachable(*scenario, &error)) return Fail(error, 2);
+  if (const int status = CheckJunitPath("run", args.junit); status != 0) return status;
   if (args.jobs < 0 || args.jobs > 256) {
     return Fail("--jobs = " + std::to_string(args.jobs) + " must be in [1, 256] (0: the number of cores)", 2);
   }
@@ -89,7 +91,11 @@ int RunRunCommand(const RunArgs& args) {
   }
   std::printf("wrote %s/{trials.jsonl, report.json, report.csv, report.md, report.html, run.json%s}\n", args.out.c_str(),
               scenario->behavior == scenarios::Behavior::kFlip ? ", map.png" : "");
-  return 0;
+  if (!args.junit.empty()) {
+    if (WriteJunit("run", {{args.out, ""}}, scenario->name, args.junit) != 0) return 1;
+    std::printf("wrote %s\n", args.junit.c_str());
+  }
+  return ExpectationsStatus("run", (dir / "report.json").string());
 }
 
 }  // namespace
@@ -110,6 +116,8 @@ void AddRunCommand(CLI::App* app, int* exit_code) {
                       "_flip.png, a strip of the flip (--video: every trial; --video failed: only the failed ones)");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
+  cmd->add_option("--junit", args->junit,
+                  "also write FILE, JUnit XML: a test case per trial and per expectation (for CI dashboards)");
   AddPlanLibraryOptions(cmd, &args->library);
   cmd->callback([args, exit_code] { *exit_code = RunRunCommand(*args); });
 }

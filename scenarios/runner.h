@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -116,6 +117,12 @@ struct ReportTable {
   std::vector<std::vector<std::string>> rows;  ///< each as many cells as `header`
 };
 ReportTable ReportTableOf(const nlohmann::json& report);
+/// Table I's chained verdicts of a flip trial's record: "scoop", "pickup",
+/// "flip", "flip_paper", each true only if the stage before it was (the
+/// flip, either rule, after the pickup), from each judge's own verdict in
+/// the record. What report.json counts and `spatula compare` pairs.
+std::map<std::string, bool> FlipChain(const nlohmann::json& record);
+
 /// report.md (Table I layout) and report.csv from BuildReport's result.
 std::string ReportMarkdown(const nlohmann::json& report);
 std::string ReportCsv(const nlohmann::json& report);

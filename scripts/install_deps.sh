@@ -16,6 +16,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3-matplotlib
   chromium                            # the test that opens report.html in a headless browser
+  libxml2-utils                      # xmllint: the tests check --junit output against the JUnit schema
 )
 
 missing=()
