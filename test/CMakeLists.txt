@@ -172,6 +172,9 @@ spatula_test(trials_reachability_test
 spatula_test(trials_service_scheduler_test
   SOURCES trials/service_scheduler_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_exact_schedule_test
+  SOURCES trials/exact_schedule_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_service_test
   SOURCES trials/service_test.cc
   LABELS integration LIBS spatula::trials)

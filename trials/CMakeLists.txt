@@ -28,6 +28,7 @@ add_library(spatula_trials
   tray_spots.cc
   service_scheduler.cc
   video_recorder.cc
+  exact_schedule.cc
 )
 spatula_library(spatula_trials trials EXPORT_NAME trials)
 target_link_libraries(spatula_trials
