@@ -4,6 +4,7 @@ add_executable(spatula
   model_command.cc
   plan_command.cc
   bench_command.cc
+  bench_vision_command.cc
   export_go_to_command.cc
   library_command.cc
   render_command.cc

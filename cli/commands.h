@@ -13,6 +13,7 @@
 #include "planner/world.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "vision/sensor_noise.h"
 
 namespace spatula::cli {
 
@@ -24,6 +25,9 @@ void AddRenderCommand(CLI::App* app, int* exit_code);
 /// `spatula detect`: render the overhead camera, detect burgers, compare with
 /// the truth (cli/detect_command.cc).
 void AddDetectCommand(CLI::App* app, int* exit_code);
+/// `spatula bench-vision`: the detector on rendered images across the
+/// envelope (cli/bench_vision_command.cc).
+void AddBenchVisionCommand(CLI::App* app, int* exit_code);
 /// `spatula plan`: translate or pickup-and-flip to plan.json (cli/plan_command.cc).
 void AddPlanCommand(CLI::App* app, int* exit_code);
 /// `spatula bench`: planning-time figures (cli/bench_command.cc).
@@ -88,6 +92,8 @@ struct KitchenScene {
   double burger_top_offset_m = 0;
   /// Thickness of the burger, m (same source).
   double burger_thickness_m = 0;
+  /// The camera's exposure and read noise of a realism draw (none by default).
+  vision::SensorNoise noise;
 };
 
 /// Loads the world at `model_path`, resets it to the home keyframe, if `park`
@@ -98,6 +104,14 @@ struct KitchenScene {
 /// input prints "spatula <command>: ..." and returns 2; otherwise 0.
 int LoadKitchenScene(const std::string& command, const std::string& model_path,
                      const std::array<double, 2>* burger_xy, bool park, KitchenScene* scene);
+
+/// Gives `scene` the look (lights, patty colours) and the camera's exposure
+/// and noise of realism profile `profile`'s draw `seed` (trials/realism.h;
+/// "ideal": the model's), then mj_forward. The camera's calibration error
+/// and the rest of the draw are left out: the picture is the point.
+void ApplyRealismLook(const std::string& profile, uint64_t seed, KitchenScene* scene);
+/// Adds `--realism PROFILE` and `--seed N` (of ApplyRealismLook) to `cmd`.
+void AddRealismLookOptions(CLI::App* cmd, std::string* profile, uint64_t* seed);
 
 /// p_W of the centre of the burger's top face now, m, world.
 Eigen::Vector3d BurgerTopCentre(const KitchenScene& scene);

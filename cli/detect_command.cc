@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "sim/renderer.h"
+#include "trials/camera_locator.h"
 #include "vision/burger_detector.h"
 #include "vision/overlay.h"
 
@@ -13,12 +14,14 @@ namespace spatula::cli {
 namespace {
 
 int RunDetect(const std::string& model_path, const std::string& camera,
-              const std::array<double, 2>* burger_xy, bool park, const std::string& overlay) {
+              const std::array<double, 2>* burger_xy, bool park, const std::string& overlay,
+              const std::string& realism, uint64_t seed) {
   KitchenScene scene;
   if (const int code = LoadKitchenScene("detect", model_path, burger_xy, park, &scene);
       code != 0) {
     return code;
   }
+  ApplyRealismLook(realism, seed, &scene);
   const mjModel* m = scene.model.get();
   if (mj_name2id(m, mjOBJ_CAMERA, camera.c_str()) < 0) {
     std::fprintf(stderr, "spatula detect: --camera %s: the world has no such camera\n",
@@ -31,15 +34,15 @@ int RunDetect(const std::string& model_path, const std::string& camera,
     return made.status == sim::RendererStatus::kInvalidOptions ? 2 : 1;
   }
   std::printf("%s\n", made.message.c_str());
-  const sim::RenderResult frame = made.renderer->Render(m, scene.data.get(), camera);
+  sim::RenderResult frame = made.renderer->Render(m, scene.data.get(), camera);
   if (!frame.ok()) {
     std::fprintf(stderr, "spatula detect: %s\n", frame.message.c_str());
     return 1;
   }
+  vision::ApplySensorNoise(scene.noise, &frame.image);
 
   // The patty lies on the grill: its top face is one thickness above it.
-  vision::DetectorOptions options;
-  options.top_face_height_m = scene.layout.grill_height_m + scene.burger_thickness_m;
+  const vision::DetectorOptions options = trials::GrillDetectorOptions(scene.layout, scene.burger_thickness_m);
   const vision::DetectionResult result = vision::DetectBurgers(frame.image, frame.camera, options);
   const Eigen::Vector3d truth_W = BurgerTopCentre(scene);
 
@@ -85,6 +88,8 @@ void AddDetectCommand(CLI::App* app, int* exit_code) {
     std::array<double, 2> burger{};
     bool park = false;
     std::string overlay;
+    std::string realism = "ideal";
+    uint64_t seed = 1;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--model", args->model, "MJCF world file")->capture_default_str();
@@ -94,9 +99,10 @@ void AddDetectCommand(CLI::App* app, int* exit_code) {
   cmd->add_flag("--park", args->park,
                 "turn the arm (joint1) behind its base, out of the overhead camera's view");
   cmd->add_option("--overlay", args->overlay, "also write the image with the detections (PNG)");
+  AddRealismLookOptions(cmd, &args->realism, &args->seed);
   cmd->callback([args, burger, exit_code] {
     *exit_code = RunDetect(args->model, args->camera, burger->count() > 0 ? &args->burger : nullptr, args->park,
-                           args->overlay);
+                           args->overlay, args->realism, args->seed);
   });
 }
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   spatula::cli::AddModelCommand(&app, &exit_code);
   spatula::cli::AddPlanCommand(&app, &exit_code);
   spatula::cli::AddBenchCommand(&app, &exit_code);
+  spatula::cli::AddBenchVisionCommand(&app, &exit_code);
   spatula::cli::AddExportGoToCommand(&app, &exit_code);
   spatula::cli::AddLibraryCommand(&app, &exit_code);
   spatula::cli::AddRenderCommand(&app, &exit_code);

@@ -8,9 +8,12 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "common/demand.h"
 #include "common/stats.h"
 #include "common/stopwatch.h"
+#include "sim/perturbation.h"
 #include "sim/renderer.h"
+#include "trials/realism.h"
 
 namespace spatula::cli {
 namespace {
@@ -47,13 +50,28 @@ void BurgerExtent(const mjModel* m, int body, double* top, double* bottom) {
   }
 }
 
-int RunRender(const std::string& model_path, const std::string& camera, int width, int height,
-              const std::array<double, 2>* burger_xy, bool park, int repeat, const std::string& out) {
+struct RenderArgs {
+  std::string model = sim::kDefaultModelPath;
+  std::string camera = sim::kOverheadCameraName;
+  int width = 640;
+  int height = 480;
+  std::array<double, 2> burger{};
+  bool park = false;
+  int repeat = 0;
+  std::string out;
+  std::string realism = "ideal";
+  uint64_t seed = 1;
+};
+
+int RunRender(const RenderArgs& args, const std::array<double, 2>* burger_xy) {
+  const std::string& camera = args.camera;
+  const int width = args.width, height = args.height, repeat = args.repeat;
+  const std::string& out = args.out;
   KitchenScene scene;
-  if (const int code = LoadKitchenScene("render", model_path, burger_xy, park, &scene);
-      code != 0) {
+  if (const int code = LoadKitchenScene("render", args.model, burger_xy, args.park, &scene); code != 0) {
     return code;
   }
+  ApplyRealismLook(args.realism, args.seed, &scene);
   const mjModel* m = scene.model.get();
   if (mj_name2id(m, mjOBJ_CAMERA, camera.c_str()) < 0) {
     std::string names;
@@ -92,6 +110,7 @@ int RunRender(const std::string& model_path, const std::string& camera, int widt
     std::fprintf(stderr, "spatula render: %s\n", frame.message.c_str());
     return 1;
   }
+  vision::ApplySensorNoise(scene.noise, &frame.image);
   if (!times_ms.empty()) {
     const Summary t = Summarise(times_ms);
     std::printf("render %d x %d px, camera %s: median %.1f ms over %zu frames (min %.1f, max %.1f)\n",
@@ -165,20 +184,29 @@ Eigen::Vector3d BurgerTopCentre(const KitchenScene& scene) {
                          p[2] + scene.burger_top_offset_m * R[8]);
 }
 
+void ApplyRealismLook(const std::string& profile_name, uint64_t seed, KitchenScene* scene) {
+  trials::RealismProfile profile;
+  trials::ProfileByName(profile_name, &profile);  // the option's check admits only known names
+  const trials::RealismDraw draw = trials::DrawRealism(profile, seed);
+  std::string error;
+  SPATULA_DEMAND(sim::ApplySceneLook(scene->model.get(), scene->layout, draw.world.look, &error));
+  scene->noise = draw.camera;
+  mj_forward(scene->model.get(), scene->data.get());
+}
+
+void AddRealismLookOptions(CLI::App* cmd, std::string* profile, uint64_t* seed) {
+  cmd->add_option("--realism", *profile,
+                  "draw the lights, the patty's colours and the camera's exposure and noise from this realism "
+                  "profile: " + trials::RealismProfileNameList())
+      ->check(CLI::IsMember(trials::RealismProfileNames()))
+      ->capture_default_str();
+  cmd->add_option("--seed", *seed, "seed of the realism draw")->capture_default_str();
+}
+
 void AddRenderCommand(CLI::App* app, int* exit_code) {
   CLI::App* cmd = app->add_subcommand(
       "render", "Render the world off-screen (EGL, home keyframe) to a PNG");
-  struct Args {
-    std::string model = sim::kDefaultModelPath;
-    std::string camera = sim::kOverheadCameraName;
-    int width = 640;
-    int height = 480;
-    std::array<double, 2> burger{};
-    bool park = false;
-    int repeat = 0;
-    std::string out;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<RenderArgs>();
   cmd->add_option("--model", args->model, "MJCF world file")->capture_default_str();
   cmd->add_option("--camera", args->camera, "model camera to render")->capture_default_str();
   cmd->add_option("--width", args->width, "image width, px")->capture_default_str();
@@ -191,9 +219,9 @@ void AddRenderCommand(CLI::App* app, int* exit_code) {
                   "render this many more frames and print the median time per frame")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "PNG file to write")->required();
+  AddRealismLookOptions(cmd, &args->realism, &args->seed);
   cmd->callback([args, burger, exit_code] {
-    *exit_code = RunRender(args->model, args->camera, args->width, args->height,
-                           burger->count() > 0 ? &args->burger : nullptr, args->park, args->repeat, args->out);
+    *exit_code = RunRender(*args, burger->count() > 0 ? &args->burger : nullptr);
   });
 }
 

@@ -8,6 +8,7 @@ add_library(spatula_sim
   contacts.cc
   judges.cc
   perturbation.cc
+  scene_look.cc
   track_and_judge.cc
   service_kitchen.cc
 )

@@ -29,8 +29,11 @@ std::string ResolveRepoPath(const std::string& path);
 /// error with MuJoCo's line information, compile error).
 ModelPtr LoadModelFromFile(const std::string& path, std::string* error);
 
-/// Loads MJCF from a string (tests use tiny inline models).
-ModelPtr LoadModelFromString(const std::string& xml, std::string* error);
+/// Loads MJCF from a string (tests use tiny inline models). Files the model
+/// names (textures: the kitchen's grill_top.png) are read from `asset_dir`
+/// (every regular file in it, by its name) when it is not empty: a model
+/// made from a file's text (a service kitchen) finds its file's assets.
+ModelPtr LoadModelFromString(const std::string& xml, std::string* error, const std::string& asset_dir = "");
 
 /// Allocates mjData for `model`; never null.
 DataPtr MakeData(const mjModel* model);

@@ -128,6 +128,7 @@ bool WorldPerturbation::IsValid(std::string* error) const {
     CheckInRange(kCameraOffsetM, camera_offset_m.norm(), &msg) &&
         CheckInRange(kCameraRotationRad, camera_rotation_rad.norm(), &msg);
   }
+  if (msg.empty()) look.IsValid(&msg);
   if (error) *error = msg;
   return msg.empty();
 }
@@ -142,6 +143,7 @@ bool ApplyWorldPerturbation(mjModel* m, const KitchenLayout& layout, const World
   if (!RescaleBurger(m, layout, p, error)) return false;
   PerturbArm(m, layout, p);
   if (!MoveOverheadCamera(m, layout, p, error)) return false;
+  if (!ApplySceneLook(m, layout, p.look, error)) return false;
   DataPtr data = MakeData(m);
   mj_setConst(m, data.get());
   return true;

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "sim/kitchen.h"
+#include "sim/scene_look.h"
 
 namespace spatula::sim {
 
@@ -41,6 +42,8 @@ struct WorldPerturbation {
   /// own frame. The detector keeps the calibrated pose.
   Eigen::Vector3d camera_offset_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d camera_rotation_rad = Eigen::Vector3d::Zero();
+  /// The lights and the patty's colours (the model's by default).
+  SceneLook look;
   /// False with a message naming the field, its value and the allowed range
   /// (common/quantities.h: kGrillHeightOffsetM, kBladeFriction, ...).
   bool IsValid(std::string* error) const;
@@ -50,8 +53,8 @@ struct WorldPerturbation {
 /// geom, sets the frictions, rescales the burger's geoms (core radius and
 /// height, rim capsules, marks) and its mass and inertia as a uniform disc,
 /// changes the arm's link masses, centres of mass and joint friction, moves
-/// the overhead camera, and
-/// updates the burger_* numerics so that the judges see the true burger; then
+/// the overhead camera, sets the lights and the patty's colours
+/// (ApplySceneLook), and updates the burger_* numerics so that the judges see the true burger; then
 /// mj_setConst. Re-resolve the layout afterwards (the grill height moved).
 /// False with a message on bad input or an unexpected burger.
 bool ApplyWorldPerturbation(mjModel* model, const KitchenLayout& layout, const WorldPerturbation& p,

@@ -151,6 +151,9 @@ spatula_test(trials_belief_test
 spatula_test(trials_realism_test
   SOURCES trials/realism_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_vision_bench_test
+  SOURCES trials/vision_bench_test.cc
+  LABELS integration LIBS spatula::trials)
 spatula_test(trials_flip_placement_test
   SOURCES trials/flip_placement_test.cc
   LABELS unit LIBS spatula::trials)
@@ -322,6 +325,15 @@ add_test(NAME cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_odd_model_path.sh $<TARGET_FILE:spatula>
           ${PROJECT_SOURCE_DIR}/sim/models ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_odd_model_path)
 set_tests_properties(cli.plan_with_a_model_path_that_is_not_utf8_does_not_abort PROPERTIES LABELS integration)
+# The vision benchmark: its table and JSON on a few images.
+add_test(NAME cli.bench_vision_writes_its_figures
+  COMMAND bash -c "$<TARGET_FILE:spatula> bench-vision --images 12 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_vision.json \
+                   | grep -q 'patties found within 5 mm' && grep -q '\"detection_rate\"' ${CMAKE_CURRENT_BINARY_DIR}/bench_vision.json \
+                   && grep -q '\"position_error_mm\"' ${CMAKE_CURRENT_BINARY_DIR}/bench_vision.json")
+set_tests_properties(cli.bench_vision_writes_its_figures PROPERTIES LABELS integration)
+add_test(NAME cli.bench_vision_refuses_tuning_seeds
+  COMMAND bash ${expect} 2 "tuned the detector" $<TARGET_FILE:spatula> bench-vision --images 3 --seed 7)
+set_tests_properties(cli.bench_vision_refuses_tuning_seeds PROPERTIES LABELS unit)
 # The closed loop with the camera: render, detect, plan from the detection, track, judge.
 add_test(NAME cli.trial_plans_from_the_camera
   COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.75" $<TARGET_FILE:spatula> trial

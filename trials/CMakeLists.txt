@@ -18,6 +18,7 @@ add_library(spatula_trials
   trial_record.cc
   plots.cc
   realism.cc
+  vision_bench.cc
   belief.cc
   service.cc
   service_task_plan.cc

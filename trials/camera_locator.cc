@@ -9,8 +9,30 @@
 
 namespace spatula::trials {
 
+vision::DetectorOptions GrillDetectorOptions(const sim::KitchenLayout& layout, double burger_thickness_m) {
+  vision::DetectorOptions detector;
+  detector.top_face_height_m = layout.grill_height_m + burger_thickness_m;
+  detector.outline_drop_m = 0.5 * burger_thickness_m;
+  // The grill's top face and a little beyond: the grey to balance against,
+  // and no orange arm or white tray in it.
+  constexpr double kBeyondM = 0.02;
+  const double z = layout.grill_height_m;
+  const Eigen::Vector2d x(layout.grill_x_m[0] - kBeyondM, layout.grill_x_m[1] + kBeyondM);
+  const Eigen::Vector2d y(layout.grill_y_m[0] - kBeyondM, layout.grill_y_m[1] + kBeyondM);
+  detector.region_W = {Eigen::Vector3d(x[0], y[0], z), Eigen::Vector3d(x[1], y[0], z), Eigen::Vector3d(x[1], y[1], z),
+                       Eigen::Vector3d(x[0], y[1], z)};
+  // The believed top face is off the true one by the patty's thickness
+  // (10-22 mm against 15 believed), the grill's height (a few mm) and the
+  // camera's calibration (a few mm over the grill): at the detector's 5 mm
+  // a thick patty's own rim read as an occluder and hid it. The blade and
+  // arm, the occluders, are centimetres above a patty when in view.
+  detector.occlusion_margin_m = 0.012;
+  return detector;
+}
+
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
-                           double top_face_height_m, const vision::SensorNoise& noise, int smoothing_kernel_px) {
+                           const sim::KitchenLayout& believed_layout, double burger_thickness_m,
+                           const vision::SensorNoise& noise) {
   OverheadLook look;
   mj_forward(truth, truth_data);
   sim::RenderResult frame = renderer->Render(truth, truth_data, sim::kOverheadCameraName);
@@ -31,15 +53,7 @@ OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData
   mj_kinematics(believed, calibration.get());
   mj_camlight(believed, calibration.get());
   look.camera = sim::MakeCameraModel(believed, calibration.get(), camera_id, frame.image.width, frame.image.height);
-  vision::DetectorOptions detector;
-  detector.top_face_height_m = top_face_height_m;
-  // The believed top face is off the true one by the patty's thickness
-  // (12-18 mm against 15 believed), the grill's height (a few mm) and the
-  // camera's calibration (a few mm over the grill): at the detector's 5 mm
-  // a thick patty's own rim read as an occluder and hid it. The blade and
-  // arm, the occluders, are centimetres above a patty when in view.
-  detector.occlusion_margin_m = 0.012;
-  detector.smoothing_kernel_px = smoothing_kernel_px;
+  const vision::DetectorOptions detector = GrillDetectorOptions(believed_layout, burger_thickness_m);
   look.found = vision::DetectBurgers(frame.image, look.camera, detector);
   look.message = look.found.message;
   look.image = std::move(frame.image);
@@ -57,8 +71,8 @@ BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::Sen
       return false;
     }
     const double thickness = sim::BurgerFromModel(believed).thickness_m;
-    const OverheadLook look = LookFromAbove(made.renderer.get(), truth, truth_data, believed,
-                                            believed_layout.grill_height_m + thickness, noise);
+    const OverheadLook look =
+        LookFromAbove(made.renderer.get(), truth, truth_data, believed, believed_layout, thickness, noise);
     *message = look.message;
     if (!look.ok) return false;
     if (!frames.empty()) {

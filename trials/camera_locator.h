@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "sim/kitchen.h"
 #include "trials/flip_trial.h"
 #include "vision/burger_detector.h"
 #include "vision/camera_model.h"
@@ -24,12 +25,17 @@ struct OverheadLook {
 };
 
 /// Renders the overhead camera of the true world (`truth`, `truth_data`:
-/// where it truly is) with `renderer` (made for `truth`), adds the sensor's
-/// `noise`, and finds the patties with the calibrated camera (the believed
-/// world's) on the plane of a patty's top face at `top_face_height_m`
-/// (world z); `smoothing_kernel_px` as vision::DetectorOptions.
+/// where it truly is, lit and coloured as drawn) with `renderer` (made for
+/// `truth`), adds the sensor's `noise`, and finds the patties with what the
+/// robot believes alone: the calibrated camera (the `believed` world's), its
+/// grill's top face (`believed_layout`; the region to look in) and a patty
+/// of `burger_thickness_m` lying on it.
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
-                           double top_face_height_m, const vision::SensorNoise& noise, int smoothing_kernel_px = 1);
+                           const sim::KitchenLayout& believed_layout, double burger_thickness_m,
+                           const vision::SensorNoise& noise);
+/// The detector's options for a patty of `burger_thickness_m` on the grill
+/// of `layout` (its top face, 2 cm beyond each edge, the region to look in).
+vision::DetectorOptions GrillDetectorOptions(const sim::KitchenLayout& layout, double burger_thickness_m);
 
 /// The camera in the loop: renders the overhead camera of the true world
 /// (where it truly is), adds the sensor's `noise`, and detects the burger

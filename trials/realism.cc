@@ -1,6 +1,7 @@
 #include "trials/realism.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "common/random.h"
@@ -20,6 +21,27 @@ nlohmann::json Array(const Array6& v) {
   for (const auto& x : v) out.push_back(x);
   return out;
 }
+
+// The scene's look, drawn after everything else (so that the draws before
+// it are those of a profile without it); a range (0, 0) keeps the model's.
+void DrawSceneLook(const RealismProfile& p, RandomStream* r, sim::SceneLook* look) {
+  auto draw = [r](double lo, double hi) {
+    const double u = r->Uniform01();
+    return lo == 0 && hi == 0 ? std::numeric_limits<double>::quiet_NaN() : lo + u * (hi - lo);
+  };
+  look->light_scale = draw(p.light_scale_lo, p.light_scale_hi);
+  look->light_temperature_k = draw(p.light_temperature_lo_k, p.light_temperature_hi_k);
+  const double tilt = draw(p.light_tilt_lo_rad, p.light_tilt_hi_rad);
+  const double azimuth = 2 * M_PI * r->Uniform01();
+  if (!std::isnan(tilt)) {
+    look->light_dir_W = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                                        -std::cos(tilt));
+  }
+  look->raw_shade = draw(p.raw_shade_lo, p.raw_shade_hi);
+  look->seared_shade = draw(p.seared_shade_lo, p.seared_shade_hi);
+}
+
+nlohmann::json NanOrNumber(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
 
 }  // namespace
 
@@ -45,6 +67,16 @@ const std::vector<RealismSetting>& RealismSettings() {
        "each joint's friction, uniform in [lo, hi] times the profile's nominal values"},
       {"burger_thickness_m", &P::burger_thickness_lo_m, &P::burger_thickness_hi_m, &kBurgerThicknessM,
        "the patty's thickness, uniform in [lo, hi] (ideal: the model's)"},
+      {"light_scale", &P::light_scale_lo, &P::light_scale_hi, &kLightScale,
+       "the lights' intensity times the model's, uniform in [lo, hi] ([0, 0]: the model's)"},
+      {"light_temperature_k", &P::light_temperature_lo_k, &P::light_temperature_hi_k, &kLightTemperatureK,
+       "the lights' colour temperature, uniform in [lo, hi] ([0, 0]: the model's white)"},
+      {"light_tilt_rad", &P::light_tilt_lo_rad, &P::light_tilt_hi_rad, &kLightTiltRad,
+       "the ceiling light's tilt off straight down, uniform in [lo, hi], any azimuth ([0, 0]: the model's)"},
+      {"raw_shade", &P::raw_shade_lo, &P::raw_shade_hi, &kPattyShade,
+       "the raw face's shade, 0 pink to 1 grey-brown, uniform in [lo, hi] ([0, 0] with seared_shade: the model's)"},
+      {"seared_shade", &P::seared_shade_lo, &P::seared_shade_hi, &kPattyShade,
+       "the seared face's shade, 0 golden to 1 dark brown, uniform in [lo, hi]"},
   };
   return kSettings;
 }
@@ -61,8 +93,8 @@ bool RealismProfile::IsValid(std::string* error) const {
       in(this->*k.lo, k.quantity->lo, k.quantity->hi, k.key);
       continue;
     }
-    // burger_thickness_m (0, 0): the model's.
-    if (std::string(k.key) == "burger_thickness_m" && this->*k.lo == 0 && this->*k.hi == 0) continue;
+    // A range (0, 0) is the model's value.
+    if (this->*k.lo == 0 && this->*k.hi == 0) continue;
     in(this->*k.lo, k.quantity->lo, k.quantity->hi, std::string(k.key) + "[0]");
     in(this->*k.hi, this->*k.lo, k.quantity->hi, std::string(k.key) + "[1]");
   }
@@ -98,6 +130,17 @@ RealismProfile PaperProfile() {
   p.joint_friction_scale_hi = 1.5;
   p.burger_thickness_lo_m = 0.012;
   p.burger_thickness_hi_m = 0.018;
+  // A lab's steady lights, and patties from one batch.
+  p.light_scale_lo = 0.9;
+  p.light_scale_hi = 1.1;
+  p.light_temperature_lo_k = 5000;
+  p.light_temperature_hi_k = 6500;
+  p.light_tilt_lo_rad = 0;
+  p.light_tilt_hi_rad = 0.15;
+  p.raw_shade_lo = 0;
+  p.raw_shade_hi = 0.3;
+  p.seared_shade_lo = 0.2;
+  p.seared_shade_hi = 0.5;
   return p;
 }
 
@@ -117,6 +160,18 @@ RealismProfile IndustrialProfile() {
   p.joint_friction_scale_hi = 2.5;
   p.burger_thickness_lo_m = 0.010;
   p.burger_thickness_hi_m = 0.022;
+  // A kitchen's lights (a dim hood lamp to a bright pass; warm lamps to
+  // daylight LEDs; a lamp off to one side) and every patty a kitchen grills.
+  p.light_scale_lo = 0.7;
+  p.light_scale_hi = 1.3;
+  p.light_temperature_lo_k = 2700;
+  p.light_temperature_hi_k = 6500;
+  p.light_tilt_lo_rad = 0;
+  p.light_tilt_hi_rad = 0.6;
+  p.raw_shade_lo = 0;
+  p.raw_shade_hi = 1;
+  p.seared_shade_lo = 0;
+  p.seared_shade_hi = 1;
   return p;
 }
 
@@ -169,6 +224,7 @@ RealismDraw DrawRealism(const RealismProfile& p, uint64_t seed) {
   }
   const double u = r.Uniform01();
   if (p.burger_thickness_hi_m > 0) d.world.burger_thickness_m = p.burger_thickness_lo_m + u * (p.burger_thickness_hi_m - p.burger_thickness_lo_m);
+  DrawSceneLook(p, &r, &d.world.look);
   return d;
 }
 
@@ -181,6 +237,7 @@ void AddToTruth(const RealismDraw& draw, sim::WorldPerturbation* truth) {
   truth->camera_offset_m = w.camera_offset_m;
   truth->camera_rotation_rad = w.camera_rotation_rad;
   if (!std::isnan(w.burger_thickness_m)) truth->burger_thickness_m = w.burger_thickness_m;
+  truth->look = w.look;
 }
 
 nlohmann::json RealismToJson(const RealismProfile& p, const RealismDraw& d) {
@@ -200,7 +257,14 @@ nlohmann::json RealismToJson(const RealismProfile& p, const RealismDraw& d) {
           {"link_com_offset_m", com},
           {"joint_viscous_nm_s_per_rad", Array(w.joint_viscous_nm_s_per_rad)},
           {"joint_coulomb_nm", Array(w.joint_coulomb_nm)},
-          {"burger_thickness_m", std::isnan(w.burger_thickness_m) ? nlohmann::json() : nlohmann::json(w.burger_thickness_m)}};
+          {"burger_thickness_m", std::isnan(w.burger_thickness_m) ? nlohmann::json() : nlohmann::json(w.burger_thickness_m)},
+          {"light_scale", NanOrNumber(w.look.light_scale)},
+          {"light_temperature_k", NanOrNumber(w.look.light_temperature_k)},
+          {"light_dir_W", w.look.light_dir_W.isZero() ? nlohmann::json()
+                                                     : nlohmann::json({w.look.light_dir_W.x(), w.look.light_dir_W.y(),
+                                                                       w.look.light_dir_W.z()})},
+          {"raw_shade", NanOrNumber(w.look.raw_shade)},
+          {"seared_shade", NanOrNumber(w.look.seared_shade)}};
 }
 
 }  // namespace spatula::trials

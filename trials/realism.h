@@ -42,6 +42,16 @@ struct RealismProfile {
   double joint_friction_scale_lo = 1, joint_friction_scale_hi = 1;
   // The patty's thickness, uniform in [lo, hi], m (0, 0: the model's).
   double burger_thickness_lo_m = 0, burger_thickness_hi_m = 0;
+  // The scene the overhead camera sees (sim/scene_look.h), each uniform in
+  // [lo, hi]; (0, 0): the model's. The lights' intensity times the model's,
+  // their colour temperature, K, and the ceiling light's tilt off straight
+  // down, rad (its azimuth uniform all round); the patty's raw face shade
+  // (0 pink, 1 grey-brown) and seared face shade (0 golden, 1 dark brown).
+  double light_scale_lo = 0, light_scale_hi = 0;
+  double light_temperature_lo_k = 0, light_temperature_hi_k = 0;
+  double light_tilt_lo_rad = 0, light_tilt_hi_rad = 0;
+  double raw_shade_lo = 0, raw_shade_hi = 0;
+  double seared_shade_lo = 0, seared_shade_hi = 0;
 
   bool IsValid(std::string* error) const;
 };

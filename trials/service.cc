@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -164,7 +165,9 @@ bool ServiceShift::Setup(std::string* error) {
   }
   std::stringstream text;
   text << in.rdbuf();
-  const sim::ModelPtr nominal = sim::LoadModelFromString(text.str(), error);
+  // Its textures lie beside it.
+  const std::string assets = std::filesystem::path(path_).parent_path().string();
+  const sim::ModelPtr nominal = sim::LoadModelFromString(text.str(), error, assets.empty() ? "." : assets);
   if (!nominal || !SetupRobot(nominal.get(), error)) return false;
   world_ = ShiftWorld::Make(text.str(), path_, o_, q_home_, u_home_, error);
   if (!world_) return false;
@@ -230,12 +233,9 @@ double ServiceShift::ShiftEnd() const {
 void ServiceShift::Look() {
   vision::SensorNoise noise = o_.camera_noise;
   noise.seed = o_.seed * 1000003 + ++looks_;
-  // The robot must find flipped patties too, whose seared face is told
-  // from the side band by a narrow margin of saturation (vision/): 3 px of
-  // smoothing.
   const BelievedWorld& b = *believed_;
-  const OverheadLook look = LookFromAbove(renderer_.get(), world_->model(), world_->data(), b.model.get(),
-                                          b.belief.grill_height_m + b.belief.burger_thickness_m, noise, 3);
+  const OverheadLook look = LookFromAbove(renderer_.get(), world_->model(), world_->data(), b.model.get(), b.layout,
+                                          b.belief.burger_thickness_m, noise);
   last_look_message_ = look.message;
   if (!look.ok) return;  // the robot goes by what it saw last
   // Patties over the grill only (the tray's are not the robot's business).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <utility>
 
 #include <fmt/format.h>
@@ -47,7 +48,8 @@ bool ShiftWorld::Setup(const std::string& kitchen_xml, const std::string& model_
   const int n = static_cast<int>(o_.burgers.size());
   const std::string xml = sim::KitchenXmlWithBurgers(kitchen_xml, n, error);
   if (xml.empty()) return false;
-  model_ = sim::LoadModelFromString(xml, error);
+  const std::string assets = std::filesystem::path(model_path).parent_path().string();
+  model_ = sim::LoadModelFromString(xml, error, assets.empty() ? "." : assets);
   if (!model_) return false;
   if (!sim::ResolveKitchenLayout(model_.get(), model_path, &layout_, error)) return false;
   // The shift's world (its patty fields apply per patty below), then each
@@ -70,6 +72,9 @@ bool ShiftWorld::Setup(const std::string& kitchen_xml, const std::string& model_
     draw.burger_mass_kg = o_.burgers[k].mass_kg;
     draw.burger_diameter_m = o_.burgers[k].diameter_m;
     draw.burger_thickness_m = o_.world.burger_thickness_m;
+    // Every patty of the shift in the shift's shades (its lights are set once, above).
+    draw.look.raw_shade = o_.world.look.raw_shade;
+    draw.look.seared_shade = o_.world.look.seared_shade;
     sim::SetBurgerNumerics(model_.get(), nominal);  // each patty rescaled from the nominal one
     if (!sim::ApplyWorldPerturbation(model_.get(), p.layout, draw, error)) return false;
     p.spec = sim::BurgerFromModel(model_.get());

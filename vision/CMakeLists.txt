@@ -11,8 +11,9 @@ target_link_libraries(spatula_vision_types PUBLIC Eigen3::Eigen spatula::common)
 add_library(spatula_vision
   burger_detector.cc
   overlay.cc
+  warmth.cc
 )
-spatula_library(spatula_vision vision EXPORT_NAME vision HEADERS burger_detector.h overlay.h)
+spatula_library(spatula_vision vision EXPORT_NAME vision HEADERS burger_detector.h overlay.h warmth.h)
 target_link_libraries(spatula_vision
-  PUBLIC spatula::vision_types Eigen3::Eigen
-  PRIVATE opencv_core opencv_imgproc)
+  PUBLIC spatula::vision_types Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc)

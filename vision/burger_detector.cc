@@ -79,28 +79,11 @@ void AreaAndPerimeter(const std::vector<Eigen::Vector2d>& poly, double* area, do
   *perimeter = p;
 }
 
-// Pixels of `hsv` inside `range` (hue wrapping through 0 if h_min > h_max).
-cv::Mat Segment(const cv::Mat& hsv, const HsvRange& range) {
-  cv::Mat mask;
-  if (range.h_min <= range.h_max) {
-    cv::inRange(hsv, cv::Scalar(range.h_min, range.s_min, range.v_min),
-                cv::Scalar(range.h_max, range.s_max, range.v_max), mask);
-  } else {
-    cv::Mat low, high;
-    cv::inRange(hsv, cv::Scalar(0, range.s_min, range.v_min),
-                cv::Scalar(range.h_max, range.s_max, range.v_max), low);
-    cv::inRange(hsv, cv::Scalar(range.h_min, range.s_min, range.v_min),
-                cv::Scalar(179, range.s_max, range.v_max), high);
-    cv::bitwise_or(low, high, mask);
-  }
-  return mask;
-}
-
-// One outer contour of one colour's mask.
+// One outer contour of the warm mask.
 struct Blob {
   const std::vector<cv::Point>& contour;
   const cv::Mat& mask;
-  const std::string& colour;
+  const WarmthMap& warmth;
 };
 
 // Depth along the optical axis of the point where pixel `uv`'s ray meets the
@@ -220,7 +203,7 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   const cv::Point2d centroid = mu.m00 > 0 ? cv::Point2d(mu.m10 / mu.m00, mu.m01 / mu.m00)
                                           : cv::Point2d(contour[0]);
   auto reject = [&](const std::string& reason) {
-    *why = blob.colour + " blob at px (" + Printf("%.0f, %.0f", centroid.x, centroid.y) +
+    *why = "blob at px (" + Printf("%.0f, %.0f", centroid.x, centroid.y) +
            "): " + reason;
     return std::nullopt;
   };
@@ -230,10 +213,11 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
     return reject(*problem);
   }
 
-  // The outline on the top-face plane, in world metres: a circle there
-  // whatever the camera's tilt. Where the depth shows an occluder in front,
-  // the outline is the occluder's edge: leave those points out of the fit.
-  const double z = options.top_face_height_m;
+  // The outline on the plane of the patty's widest point, in world metres:
+  // a circle there whatever the camera's tilt. Where the depth shows an
+  // occluder in front, the outline is the occluder's edge: leave those
+  // points out of the fit.
+  const double z = options.top_face_height_m - options.outline_drop_m;
   std::vector<Eigen::Vector2d> outline_W, visible_W;
   if (!OutlineOnPlane(blob, image, camera, options, z, &outline_W, &visible_W)) {
     return reject(Printf("outline does not meet the plane z = %.3f m", z));
@@ -260,7 +244,7 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   }
 
   BurgerDetection det;
-  det.p_W = c_W;
+  det.p_W = Eigen::Vector3d(c_W.x(), c_W.y(), options.top_face_height_m);
   det.radius_m = radius;
   det.centroid_px = Eigen::Vector2d(centroid.x, centroid.y);
   if (contour.size() >= 5) {
@@ -273,56 +257,42 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   det.circularity = circularity;
   det.fit_rms_m = circle->rms;
   det.occluded_fraction = occluded;
-  det.colour = blob.colour;
+  // Which face is up, from the middle of the blob (away from its side and
+  // rim): a raw face is pale, a seared one saturated.
+  cv::Mat inside = cv::Mat::zeros(blob.mask.size(), CV_8U);
+  cv::drawContours(inside, std::vector<std::vector<cv::Point>>{contour}, 0, 255, cv::FILLED);
+  cv::bitwise_and(inside, blob.mask, inside);
+  const int shrink = std::max(1, static_cast<int>(0.3 * std::sqrt(mu.m00 / M_PI)));
+  cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * shrink + 1, 2 * shrink + 1)));
+  det.saturation = MedianSaturation(blob.warmth.balanced, inside);
+  det.colour = det.saturation >= options.seared_min_saturation ? "seared" : "raw";
   return det;
 }
 
-bool InRange(int value, int lo, int hi) { return value >= lo && value <= hi; }
-
 }  // namespace
-
-bool HsvRange::IsValid(std::string* error) const {
-  std::string message;
-  const std::string what = "colour '" + name + "': ";
-  if (!InRange(h_min, 0, 179) || !InRange(h_max, 0, 179)) {
-    message = what + Printf("hue [%.0f, %.0f] must lie in [0, 179] (OpenCV's 8-bit hue, deg / 2)",
-                            h_min, h_max);
-  } else if (!InRange(s_min, 0, 255) || !InRange(s_max, 0, 255) || s_min > s_max) {
-    message = what + Printf("saturation [%.0f, %.0f] must be an interval in [0, 255]", s_min,
-                            s_max);
-  } else if (!InRange(v_min, 0, 255) || !InRange(v_max, 0, 255) || v_min > v_max) {
-    message = what + Printf("value [%.0f, %.0f] must be an interval in [0, 255]", v_min, v_max);
-  }
-  if (message.empty()) return true;
-  if (error != nullptr) *error = message;
-  return false;
-}
-
-std::vector<HsvRange> KitchenTopFaceColours() {
-  // Hue 0-6 (wrapping from 172): the raw face's 1-3 with margin, clear of the
-  // side band's 11. S from 50: the clipped raw face is ~95.
-  HsvRange raw{"raw", 172, 6, 50, 200, 100, 255};
-  // The seared face shares the side band's hue (11) and value; only its
-  // saturation (172-174 on llvmpipe, burger_bottom_mark rgba 0.42 0.22 0.10)
-  // sets it apart from the side band's (147-164). The cut sits midway, at
-  // 168: at 169 the camera's read noise (paper profile) pushed enough of a
-  // flipped patty's face below it that its blob frayed (circularity 0.56)
-  // and a grill service lost the patty. Saturation does not change with
-  // exposure. Hue <= 14 excludes the arm (>= 16).
-  HsvRange seared{"seared", 8, 14, 168, 240, 60, 220};
-  return {raw, seared};
-}
 
 bool DetectorOptions::IsValid(std::string* error) const {
   std::string message;
   if (!std::isfinite(top_face_height_m)) {
     message = "detector top_face_height_m is not set: give the world z of the patty's top "
               "face, m (grill height + burger thickness)";
-  } else if (top_face_colours.empty()) {
-    message = "detector top_face_colours is empty: give at least one HSV range";
-  } else if (smoothing_kernel_px < 1 || smoothing_kernel_px % 2 == 0 || smoothing_kernel_px > 15) {
+  } else if (!(outline_drop_m >= 0 && outline_drop_m < 0.05)) {
+    message = Printf("detector outline_drop_m = %g m must be in [0, 0.05) (half the patty's thickness)",
+                     outline_drop_m);
+  } else if (!region_W.empty() && region_W.size() < 3) {
+    message = Printf("detector region_W has %.0f points: give at least 3 (a polygon) or none (the whole image)",
+                     static_cast<double>(region_W.size()));
+  } else if (warmth.smoothing_kernel_px < 1 || warmth.smoothing_kernel_px % 2 == 0 ||
+             warmth.smoothing_kernel_px > 15) {
     message = Printf("detector smoothing_kernel_px = %.0f must be odd and in [1, 15] (1: none)",
-                     static_cast<double>(smoothing_kernel_px));
+                     static_cast<double>(warmth.smoothing_kernel_px));
+  } else if (!(warmth.dark_level >= 0 && warmth.dark_level <= 255)) {
+    message = Printf("detector dark_level = %g must be in [0, 255] grey levels", warmth.dark_level);
+  } else if (!(warmth.min_warmth > 0 && warmth.min_warmth < 1) || !(warmth.warmth_sigmas >= 0)) {
+    message = Printf("detector min_warmth = %g must be in (0, 1) and warmth_sigmas = %g >= 0", warmth.min_warmth,
+                     warmth.warmth_sigmas);
+  } else if (!(seared_min_saturation > 0 && seared_min_saturation < 1)) {
+    message = Printf("detector seared_min_saturation = %g must be in (0, 1)", seared_min_saturation);
   } else if (morphology_kernel_px < 1 || morphology_kernel_px % 2 == 0) {
     message = Printf("detector morphology_kernel_px = %.0f must be odd and >= 1 (1: none)",
                      morphology_kernel_px);
@@ -342,13 +312,9 @@ bool DetectorOptions::IsValid(std::string* error) const {
   } else if (!(max_occluded_fraction >= 0 && max_occluded_fraction < 1)) {
     message = Printf("detector max_occluded_fraction = %g must be in [0, 1)",
                      max_occluded_fraction);
-  } else {
-    for (const HsvRange& range : top_face_colours) {
-      if (!range.IsValid(&message)) {
-        message = "detector " + message;
-        break;
-      }
-    }
+  }
+  for (const Eigen::Vector3d& p : region_W) {
+    if (message.empty() && !p.allFinite()) message = "detector region_W holds a point that is not finite";
   }
   if (message.empty()) return true;
   if (error != nullptr) *error = message;
@@ -378,39 +344,42 @@ DetectionResult DetectBurgers(const Image& image, const CameraModel& camera,
 
   const cv::Mat rgb(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat hsv;
-  if (options.smoothing_kernel_px > 1) {
-    cv::Mat smooth;
-    cv::GaussianBlur(rgb, smooth, cv::Size(options.smoothing_kernel_px, options.smoothing_kernel_px), 0);
-    cv::cvtColor(smooth, hsv, cv::COLOR_RGB2HSV);
-  } else {
-    cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  // The region to look in, and to balance the colours against.
+  cv::Mat region;
+  if (!options.region_W.empty()) {
+    std::vector<cv::Point> polygon;
+    for (const Eigen::Vector3d& p_W : options.region_W) {
+      const std::optional<Eigen::Vector2d> uv = camera.Project(p_W);
+      if (!uv) {
+        result.message = "invalid input: a point of region_W is behind the camera";
+        return result;
+      }
+      polygon.emplace_back(static_cast<int>(std::lround(uv->x())), static_cast<int>(std::lround(uv->y())));
+    }
+    region = cv::Mat::zeros(rgb.size(), CV_8U);
+    cv::fillConvexPoly(region, polygon, 255);
   }
-  const cv::Mat kernel = cv::getStructuringElement(
-      cv::MORPH_RECT, cv::Size(options.morphology_kernel_px, options.morphology_kernel_px));
+  const WarmthMap warmth = ComputeWarmth(rgb, region, options.warmth);
+  cv::Mat mask = warmth.mask.clone();
+  if (options.morphology_kernel_px > 1) {
+    const cv::Mat kernel = cv::getStructuringElement(
+        cv::MORPH_RECT, cv::Size(options.morphology_kernel_px, options.morphology_kernel_px));
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
+  }
   std::vector<std::string> reasons;
   int rejected = 0;
-
-  for (const HsvRange& range : options.top_face_colours) {
-    // Segment the top-face colour only: the side band would pull the centre
-    // of an oblique view toward the camera.
-    cv::Mat mask = Segment(hsv, range);
-    if (options.morphology_kernel_px > 1) {
-      cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
-      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, kernel);
-    }
-    std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    for (const std::vector<cv::Point>& contour : contours) {
-      const Blob blob{contour, mask, range.name};
-      std::string why;
-      std::optional<BurgerDetection> det = Measure(blob, image, camera, options, &why);
-      if (det) {
-        result.burgers.push_back(*det);
-      } else if (!why.empty()) {
-        ++rejected;
-        if (static_cast<int>(reasons.size()) < kMaxReasons) reasons.push_back(why);
-      }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  for (const std::vector<cv::Point>& contour : contours) {
+    const Blob blob{contour, mask, warmth};
+    std::string why;
+    std::optional<BurgerDetection> det = Measure(blob, image, camera, options, &why);
+    if (det) {
+      result.burgers.push_back(*det);
+    } else if (!why.empty()) {
+      ++rejected;
+      if (static_cast<int>(reasons.size()) < kMaxReasons) reasons.push_back(why);
     }
   }
 

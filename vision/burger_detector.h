@@ -8,39 +8,9 @@
 
 #include "vision/camera_model.h"
 #include "vision/image.h"
+#include "vision/warmth.h"
 
 namespace spatula::vision {
-
-/// A box of colours in OpenCV's 8-bit HSV: hue h in [0, 180) (degrees / 2),
-/// saturation s and value v in [0, 255]. Bounds are inclusive.
-struct HsvRange {
-  std::string name;  ///< what the colour is, e.g. "raw"; copied into detections
-  int h_min = 0;     ///< if h_min > h_max the hue range wraps through 0 (reds)
-  int h_max = 179;
-  int s_min = 0;
-  int s_max = 255;
-  int v_min = 0;
-  int v_max = 255;
-
-  /// False, with the bad bound in `*error` (if not null), if a bound is out
-  /// of range or a minimum exceeds its maximum (s, v).
-  bool IsValid(std::string* error) const;
-};
-
-/// The colours of a patty's top face in the kitchen (sim/models/kitchen.xml),
-/// as rendered by the overhead camera under the kitchen's lights (measured
-/// on llvmpipe renders, where the raw face clips at V = 255):
-///  - "raw": burger_top_mark rgba 0.78 0.42 0.40, rendered H 1-3, S 94-124,
-///    V 255;
-///  - "seared": burger_bottom_mark rgba 0.25 0.13 0.06 (a flipped patty),
-///    rendered H 11-12, S 173-193, V ~168.
-/// They exclude the patty's own side and rim (rgba 0.55 0.33 0.2: H 11,
-/// S 148-164, V 28-214), the grill (rgba 0.12 0.12 0.13: S < 25, V < 70), the
-/// arm (rgba 0.93 0.55 0.1: H 16-23, S > 205) and the grey blade (S < 20).
-/// The seared face is told from the side band by saturation alone, with a
-/// margin of ~9 of 255: a change of the kitchen's colours or lights needs new
-/// ranges (spatula detect --overlay shows what is found).
-std::vector<HsvRange> KitchenTopFaceColours();
 
 /// Options of DetectBurgers.
 struct DetectorOptions {
@@ -49,16 +19,23 @@ struct DetectorOptions {
   /// back-projected onto this plane; projecting onto the grill plane instead
   /// would shift every point away from the optical axis by up to ~9 mm.
   double top_face_height_m = std::numeric_limits<double>::quiet_NaN();
-  /// Colours of a top face; each is segmented on its own and a detection
-  /// carries the name of the one that matched (which side is up).
-  std::vector<HsvRange> top_face_colours = KitchenTopFaceColours();
-  /// Side of a Gaussian smoothing of the image before the colours are
-  /// segmented, px; odd; 1 (the default) turns it off. Read noise of 2 grey
-  /// levels moves the seared face's saturation by about 3, against a margin
-  /// of 4 to the side band's: the face's outline frays (circularity
-  /// 0.64-0.70) unless smoothed; 3 px cuts the noise about 2.5 times. A
-  /// symmetric kernel does not move a blob's centre.
-  int smoothing_kernel_px = 1;
+  /// How far below the top face the patty's outline seen from above lies,
+  /// m: its rounded rim is widest at mid-height, half the thickness (the
+  /// kitchen's nominal 15 mm). The outline is back-projected onto that plane.
+  double outline_drop_m = 0.0075;
+  /// Where to look, world (e.g. the grill's top face corners, m), a convex
+  /// polygon of at least 3 points projected through the camera; empty: the
+  /// whole image. Its pixels are the grey the colours are balanced against.
+  std::vector<Eigen::Vector3d> region_W;
+  /// Telling a patty from the grill: smoothing, white balance and the warmth
+  /// threshold (vision/warmth.h).
+  WarmthOptions warmth;
+  /// A face whose balanced colour has a median HSV saturation at or above
+  /// this is "seared", below it "raw": as drawn (sim/scene_look.h) a raw face
+  /// (pink to grey-brown) has 0.31-0.48 and a seared one (golden to dark
+  /// brown) 0.69-0.74, but rendered, clipped and smoothed they came out at
+  /// up to 0.46 and from 0.49 on the tuning seeds: a narrow margin.
+  double seared_min_saturation = 0.475;
   /// Side of the square structuring element of the opening (removes specks)
   /// and closing (fills pinholes) of each mask, px; odd; 1 turns them off.
   int morphology_kernel_px = 3;
@@ -75,8 +52,11 @@ struct DetectorOptions {
   /// fraction of its radius: two touching patties or a patty cut by the
   /// spatula fit badly.
   double max_fit_rms_ratio = 0.08;
-  /// Fraction of the outline's inside that has the colour (rejects rings).
-  double min_fill = 0.80;
+  /// Fraction of the outline's inside that is warm (rejects rings): a
+  /// grey-brown raw face is barely warmer than the grill, its rim (the
+  /// cooked side) much warmer, and it fills no more than ~45 % at the
+  /// envelope's dim corner.
+  double min_fill = 0.30;
   /// Reject blobs touching the image border: a cut-off patty would bias the
   /// centre.
   bool reject_at_border = true;
@@ -115,8 +95,10 @@ struct BurgerDetection {
   /// Fraction of the outline left out of the fit as an occluder's edge (0
   /// without a depth map or when nothing is in front).
   double occluded_fraction = 0;
-  /// Name of the HsvRange that matched, e.g. "raw" or "seared".
+  /// Which face is up: "raw" or "seared" (DetectorOptions::seared_min_saturation).
   std::string colour;
+  /// The face's median balanced HSV saturation, in [0, 1], that decided it.
+  double saturation = 0;
 };
 
 /// The outcome of DetectBurgers.
@@ -129,13 +111,14 @@ struct DetectionResult {
 };
 
 /// Finds patties lying flat in `image` (RGB, rows top-down) seen by `camera`:
-/// segments each top-face colour in HSV, opens and closes the mask, takes the
-/// outer contours, drops small, cut-off, non-circular or hollow blobs, and
-/// back-projects each outline onto the top-face plane to fit a circle.
-/// Segmenting the top face only (not the patty's brown side band) keeps an
-/// oblique view unbiased. If the image has depth, the parts of an outline
-/// that are an occluder's edge (a patty partly under the spatula, seen from
-/// above) are left out of the fit.
+/// smooths the image, balances its colours against the region's greys and
+/// segments what is warm (ComputeWarmth: no fixed colour, so any shade under
+/// any light), opens and closes the mask, takes the outer contours, drops
+/// small, cut-off, non-circular or hollow blobs, and back-projects each
+/// outline onto the plane of the patty's widest point to fit a circle. If
+/// the image has depth, the parts of an outline that are an occluder's edge
+/// (a patty partly under the spatula, seen from above) are left out of the
+/// fit. Each patty's face is told raw or seared by its saturation.
 DetectionResult DetectBurgers(const Image& image, const CameraModel& camera,
                               const DetectorOptions& options);
 

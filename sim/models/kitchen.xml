@@ -21,12 +21,24 @@
 
   <statistic center="0.55 -0.1 0.3" extent="1.0"/>
 
-  <!-- Llvmpipe-friendly rendering: no shadow map, no multisampling. -->
+  <!-- Llvmpipe-friendly rendering: no shadow map, no multisampling. The
+       lights sum to about 0.6 on a face turned up: a raw patty's red stays
+       below 255 under a warm lamp 30 % brighter and an exposure 40 % longer
+       (the industrial profile's corner), and the grill's darkest bars stay
+       above the read noise in its dimmest. -->
   <visual>
     <quality shadowsize="0" offsamples="0"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05"/>
+    <headlight ambient="0.15 0.15 0.15" diffuse="0.2 0.2 0.2" specular="0.03 0.03 0.03"/>
     <global offwidth="640" offheight="480"/>
   </visual>
+
+  <!-- The grill's top: cast-iron grate bars, grease and wear
+       (scripts/make_grill_texture.py writes grill_top.png). Stretched over
+       each face of the grill's box; its sides are seen edge-on only. -->
+  <asset>
+    <texture name="grill_top" type="2d" file="grill_top.png"/>
+    <material name="grill_top" texture="grill_top" texrepeat="1 1" specular="0.3" shininess="0.2"/>
+  </asset>
 
   <custom>
     <!-- MJCF has no joint speed limit: rad/s, joint1..joint6 (paper's robot). -->
@@ -83,7 +95,7 @@
 
   <worldbody>
     <light name="ceiling" pos="0.6 -0.2 2.5" dir="0 0 -1" directional="true"
-           castshadow="false" diffuse="0.6 0.6 0.6" specular="0.1 0.1 0.1"/>
+           castshadow="false" diffuse="0.25 0.25 0.25" specular="0.05 0.05 0.05"/>
 
     <!-- Counter top at z = 0 under the robot and the station, to catch a
          dropped patty. -->
@@ -97,7 +109,7 @@
          the landing penetration of a flipped patty near 1 mm. -->
     <geom name="grill" type="box" pos="0.75 -0.15 0.036" size="0.30 0.50 0.036"
           priority="1" friction="0.8 0.005 0.0001" solref="0.005 1"
-          rgba="0.12 0.12 0.13 1"/>
+          material="grill_top"/>
     <!-- Splash guards of a commercial griddle, outside the grill top: a tall
          one behind, a side one at -y, and a low one at +y so that a burger
          can be carried over it to the tray. -->

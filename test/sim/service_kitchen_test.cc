@@ -1,5 +1,6 @@
 #include "sim/service_kitchen.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -23,7 +24,7 @@ TEST(ServiceKitchenTest, FivePattiesParkedOutOfTheWay) {
   std::string error;
   const std::string xml = KitchenXmlWithBurgers(KitchenXml(), 5, &error);
   ASSERT_FALSE(xml.empty()) << error;
-  ModelPtr model = LoadModelFromString(xml, &error);
+  ModelPtr model = LoadModelFromString(xml, &error, std::filesystem::path(test::KitchenModelPath()).parent_path().string());
   ASSERT_TRUE(model) << error;
   KitchenLayout layout;
   ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen", &layout, &error)) << error;

@@ -4,6 +4,7 @@
 #include "trials/belief.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "sim/perturbation.h"
+#include "sim/track_and_judge.h"
 #include "test/test_models.h"
 #include "trials/camera_locator.h"
 #include "trials/flip_trial.h"
@@ -55,11 +57,13 @@ TEST(BeliefTest, TheBelievedModelTakesTheBeliefAndResolvesTheRest) {
 // The planner, the landing aim and the controller get no true value: two
 // trials whose true worlds are wildly apart (a blade of ice against one of
 // rubber, a patty of 40 g against one of 400 g, a grill 4 mm off, the arm as
-// built 20 % heavier or lighter) but whose belief is the same plan the very
-// same motion; the simulated worlds, told apart by what the burger did,
-// are not the same.
+// built 20 % heavier or lighter, a dim warm lamp against a bright cool one
+// and a pale patty against a dark one) but whose belief is the same plan
+// the very same motion; the simulated worlds, told apart by what the burger
+// did, are not the same.
 TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
   auto trial = [](double blade_friction, double grill_friction, double mass_kg, double grill_offset_m, double link_scale) {
+    const bool first = link_scale < 1;
     FlipTrialOptions options;
     options.burger_p_W = kBurger + Eigen::Vector3d(0, 0, grill_offset_m);
     options.belief.grill_height_m = kBurger.z();
@@ -69,6 +73,11 @@ TEST(BeliefTest, AWildlyWrongTruthDoesNotChangeThePlan) {
     options.perturbation.grill_friction = grill_friction;
     options.perturbation.burger_mass_kg = mass_kg;
     options.perturbation.link_mass_scale.fill(link_scale);
+    sim::SceneLook& look = options.perturbation.look;
+    look.light_scale = first ? 0.7 : 1.3;
+    look.light_temperature_k = first ? 2700 : 6500;
+    look.light_dir_W = first ? Eigen::Vector3d(0.5, 0, -std::sqrt(0.75)) : Eigen::Vector3d(0, 0, -1);
+    look.raw_shade = look.seared_shade = first ? 0.0 : 1.0;
     return RunFlipTrial(test::KitchenModelPath(), options);
   };
   const FlipTrialResult a = trial(0.05, 1.5, 0.04, -0.004, 0.8);
@@ -174,6 +183,46 @@ TEST(BeliefTest, TheDetectorDoesNotKnowWhereTheCameraTrulyIs) {
   // Seen by a camera moved +1 cm in x, the patty appears 1 cm further in -x.
   EXPECT_NEAR(found.x() - p_b.x(), -0.01, 0.002) << message;
   EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
+}
+
+// The detector is told nothing drawn: the same patty seen under a dim warm
+// lamp and under a bright cool one, pale and dark, raw and seared side up,
+// is found where it lies, with the believed (nominal) world's camera,
+// grill and patty only; that world is left as it was.
+TEST(BeliefTest, TheDetectorFindsThePattyWhateverTheLightAndColour) {
+  std::string error;
+  sim::ModelPtr believed = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(believed, nullptr) << error;
+  sim::KitchenLayout layout;
+  ASSERT_TRUE(sim::ResolveKitchenLayout(believed.get(), "kitchen.xml", &layout, &error)) << error;
+  const std::vector<float> believed_rgba(believed->geom_rgba, believed->geom_rgba + 4 * believed->ngeom);
+  const std::vector<float> believed_light(believed->light_diffuse, believed->light_diffuse + 3 * believed->nlight);
+  int k = 0;
+  for (const uint64_t seed : {11u, 12u, 13u, 14u}) {
+    const RealismDraw draw = DrawRealism(IndustrialProfile(), seed);
+    sim::ModelPtr truth(mj_copyModel(nullptr, believed.get()));
+    sim::WorldPerturbation p;
+    p.look = draw.world.look;
+    ASSERT_TRUE(sim::ApplyWorldPerturbation(truth.get(), layout, p, &error)) << error;
+    const Eigen::Vector3d p_b(0.62 + 0.08 * k, -0.35 + 0.15 * k, layout.grill_height_m);
+    sim::DataPtr data = sim::MakeData(truth.get());
+    mj_resetDataKeyframe(truth.get(), data.get(), layout.home_key_id);
+    sim::PlaceBurgerFlat(truth.get(), data.get(), layout, p_b, sim::BurgerFromModel(truth.get()).thickness_m);
+    if (k++ % 2 == 1) {
+      mjtNum* q = data->qpos + truth->jnt_qposadr[layout.burger_joint_id] + 3;  // seared side up
+      q[0] = 0;
+      q[1] = 1;
+      q[2] = q[3] = 0;
+    }
+    vision::SensorNoise noise = draw.camera;
+    Eigen::Vector3d found;
+    std::string message;
+    ASSERT_TRUE(MakeCameraLocator("", noise)(truth.get(), data.get(), believed.get(), layout, &found, &message))
+        << "seed " << seed << ": " << message << "\n" << RealismToJson(IndustrialProfile(), draw).dump();
+    EXPECT_LT((found - p_b).head<2>().norm(), 0.003) << "seed " << seed << ": " << message;
+  }
+  EXPECT_EQ(believed_rgba, std::vector<float>(believed->geom_rgba, believed->geom_rgba + 4 * believed->ngeom));
+  EXPECT_EQ(believed_light, std::vector<float>(believed->light_diffuse, believed->light_diffuse + 3 * believed->nlight));
 }
 
 // Under the paper profile too, a fast carry planned without the cone makes

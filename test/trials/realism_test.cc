@@ -26,6 +26,14 @@ TEST(RealismTest, TheIdealProfileDrawsThePerfectWorld) {
     EXPECT_EQ(d.world.joint_coulomb_nm[j], 0.0);
   }
   EXPECT_TRUE(std::isnan(d.world.burger_thickness_m));
+  // The scene as the model draws it.
+  std::string error;
+  EXPECT_TRUE(d.world.look.IsValid(&error)) << error;
+  EXPECT_TRUE(std::isnan(d.world.look.light_scale));
+  EXPECT_TRUE(std::isnan(d.world.look.light_temperature_k));
+  EXPECT_TRUE(d.world.look.light_dir_W.isZero());
+  EXPECT_TRUE(std::isnan(d.world.look.raw_shade));
+  EXPECT_TRUE(std::isnan(d.world.look.seared_shade));
 }
 
 TEST(RealismTest, PaperDrawsStayInTheirRangesAndAreFixedByTheSeed) {
@@ -108,6 +116,60 @@ TEST(RealismTest, IndustrialDrawsSpanTheOrdinaryCell) {
   EXPECT_GT(heaviest, 1.18);
   EXPECT_GT(max_friction_scale, 2.3);
   EXPECT_LE(max_friction_scale, 2.5 + 1e-12);
+}
+
+// The light and colour draws span their ranges, each independent of the
+// others, and a tilt keeps the light pointing down.
+TEST(RealismTest, IndustrialLightAndColourDrawsSpanTheirRanges) {
+  const RealismProfile p = IndustrialProfile();
+  double lo_scale = 9, hi_scale = 0, lo_k = 1e9, hi_k = 0, max_tilt = 0, lo_raw = 1, hi_raw = 0, lo_sear = 1, hi_sear = 0;
+  for (uint64_t seed = 1; seed <= 400; ++seed) {
+    const sim::SceneLook l = DrawRealism(p, seed).world.look;
+    std::string error;
+    ASSERT_TRUE(l.IsValid(&error)) << error;
+    lo_scale = std::min(lo_scale, l.light_scale);
+    hi_scale = std::max(hi_scale, l.light_scale);
+    lo_k = std::min(lo_k, l.light_temperature_k);
+    hi_k = std::max(hi_k, l.light_temperature_k);
+    ASSERT_LT(l.light_dir_W.z(), 0);
+    max_tilt = std::max(max_tilt, std::acos(-l.light_dir_W.z()));
+    lo_raw = std::min(lo_raw, l.raw_shade);
+    hi_raw = std::max(hi_raw, l.raw_shade);
+    lo_sear = std::min(lo_sear, l.seared_shade);
+    hi_sear = std::max(hi_sear, l.seared_shade);
+  }
+  // 400 uniform draws come within about 1 % of each end.
+  EXPECT_GE(lo_scale, 0.7);
+  EXPECT_LT(lo_scale, 0.72);
+  EXPECT_LE(hi_scale, 1.3);
+  EXPECT_GT(hi_scale, 1.28);
+  EXPECT_GE(lo_k, 2700);
+  EXPECT_LT(lo_k, 2800);
+  EXPECT_LE(hi_k, 6500);
+  EXPECT_GT(hi_k, 6400);
+  EXPECT_LE(max_tilt, 0.6 + 1e-9);
+  EXPECT_GT(max_tilt, 0.58);
+  EXPECT_LT(lo_raw, 0.02);
+  EXPECT_GT(hi_raw, 0.98);
+  EXPECT_LT(lo_sear, 0.02);
+  EXPECT_GT(hi_sear, 0.98);
+  // Recorded with the trial.
+  const nlohmann::json j = RealismToJson(p, DrawRealism(p, 3));
+  for (const char* key : {"light_scale", "light_temperature_k", "light_dir_W", "raw_shade", "seared_shade"}) {
+    EXPECT_TRUE(j.contains(key) && j[key].is_number() != j[key].is_array()) << key;
+  }
+}
+
+TEST(RealismTest, ALightRangeOutsideItsQuantityIsRejected) {
+  RealismProfile p = IndustrialProfile();
+  p.light_temperature_lo_k = 900;
+  std::string error;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("realism.light_temperature_k[0] = 900 must be in [1500, 10000]"));
+  p = IndustrialProfile();
+  p.raw_shade_hi = 1.5;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("realism.raw_shade[1] = 1.5 must be in [0, 1]"));
 }
 
 TEST(RealismTest, EveryNamedProfileIsFoundAndValid) {

@@ -19,6 +19,8 @@
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "sim/renderer.h"
+#include "sim/scene_look.h"
+#include "vision/sensor_noise.h"
 #include "test/test_models.h"
 #include "vision/overlay.h"
 
@@ -31,10 +33,14 @@ using ::testing::HasSubstr;
 // grill): sub-millimetre typically, and never more than 1.5 px.
 constexpr double kMedianErrorM = 1e-3;
 constexpr double kMaxErrorM = 3e-3;
-// The fitted top-face disc is the raw mark, 0.040 m; the outline staircase
-// and the half-pixel correction leave ~1 mm.
-constexpr double kRadiusToleranceM = 2e-3;
+// The fitted outline is the patty's widest, its rim at mid-height, 0.050 m;
+// the smoothing's threshold and the staircase leave ~2 mm.
+constexpr double kOutlineRadiusM = 0.050;
+constexpr double kRadiusToleranceM = 3e-3;
 constexpr int kNumPlacements = 24;
+// At the envelope's edges (read noise 8-10 grey levels, the patty drawn
+// dark on a dark grill): the benchmark's 5 mm.
+constexpr double kEdgeErrorM = 5e-3;
 constexpr unsigned kSeed = 20240611;
 // Where the random burgers go (m, world): the Table I part of the grill.
 constexpr double kXMin = 0.55, kXMax = 0.95, kYMin = -0.55, kYMax = 0.25;
@@ -109,8 +115,8 @@ class Scene {
     return Eigen::Vector3d(p[0], p[1], p[2]) + up * BurgerHalfThickness(body) * z_W;
   }
 
-  // mj_forward, render the overhead camera, detect.
-  DetectionResult RenderAndDetect(sim::RenderResult* frame_out = nullptr) {
+  // mj_forward, render the overhead camera, add `noise`, detect.
+  DetectionResult RenderAndDetect(sim::RenderResult* frame_out = nullptr, const SensorNoise& noise = {}) {
     mj_forward(model_.get(), data_.get());
     if (!renderer_) {
       sim::RendererResult made = sim::Renderer::Create(model_.get());
@@ -120,6 +126,7 @@ class Scene {
     sim::RenderResult frame =
         renderer_->Render(model_.get(), data_.get(), layout_.overhead_camera_id);
     SPATULA_DEMAND(frame.ok());
+    ApplySensorNoise(noise, &frame.image);
     DetectorOptions options;
     options.top_face_height_m = TopFaceHeight();
     DetectionResult result = DetectBurgers(frame.image, frame.camera, options);
@@ -164,7 +171,7 @@ TEST(BurgerDetectorRenderTest, RandomPlacementsOnTheGrillAreLocatedToAMillimetre
         << "placement " << i << " at (" << px << ", " << py << "): " << r.message;
     const BurgerDetection& b = r.burgers[0];
     EXPECT_EQ(b.colour, "raw");
-    EXPECT_NEAR(b.radius_m, 0.040, kRadiusToleranceM) << "placement " << i;
+    EXPECT_NEAR(b.radius_m, kOutlineRadiusM, kRadiusToleranceM) << "placement " << i;
     errors.push_back((b.p_W - truth_W).norm());
   }
   const double median = Percentile(errors, 0.5);
@@ -301,6 +308,74 @@ TEST(BurgerDetectorRenderTest, ObliqueOverheadCameraStillLocatesTheBurger) {
               1e3 * Percentile(errors, 0.5), 1e3 * Percentile(errors, 1.0));
   EXPECT_LE(Percentile(errors, 0.5), kMedianErrorM);
   EXPECT_LE(Percentile(errors, 1.0), kMaxErrorM);
+}
+
+// The envelope's edges (trials/realism.h, industrial, and beyond): the
+// dimmest and brightest light, the warmest and coolest, a lamp far to one
+// side, the palest and darkest shades of both faces, read noise past the
+// profile's 8 grey levels, exposure +-40 %. Each is found where it lies and
+// its face told.
+struct Edge {
+  const char* what;
+  sim::SceneLook look;
+  double exposure, noise;
+  bool flipped;
+};
+
+sim::SceneLook Look(double scale, double kelvin, double tilt, double raw, double seared) {
+  sim::SceneLook l;
+  l.light_scale = scale;
+  l.light_temperature_k = kelvin;
+  l.light_dir_W = Eigen::Vector3d(std::sin(tilt), 0, -std::cos(tilt));
+  l.raw_shade = raw;
+  l.seared_shade = seared;
+  return l;
+}
+
+TEST(BurgerDetectorRenderTest, PattiesAreFoundAtTheEnvelopesEdges) {
+  const std::vector<Edge> edges = {
+      {"dim warm light, darkest seared face, short exposure", Look(0.7, 2700, 0.6, 1, 1), 0.6, 10, true},
+      {"dim warm light, grey-brown raw face", Look(0.7, 2700, 0.6, 1, 1), 0.6, 10, false},
+      {"bright warm light, pink raw face, long exposure", Look(1.3, 2700, 0.0, 0, 0), 1.4, 10, false},
+      {"bright cool light, golden seared face, long exposure", Look(1.3, 6500, 0.3, 0, 0), 1.4, 10, true},
+      {"cool light, grey-brown raw face, lamp to one side", Look(1.0, 6500, 0.6, 1, 0.5), 1.0, 8, false},
+      {"cool dim light, darkest seared face", Look(0.7, 6500, 0.0, 0.5, 1), 0.6, 8, true},
+  };
+  int k = 0;
+  for (const Edge& e : edges) {
+    SCOPED_TRACE(e.what);
+    Scene s;
+    std::string error;
+    ASSERT_TRUE(sim::ApplySceneLook(s.model(), s.layout(), e.look, &error)) << error;
+    s.ParkArm();
+    const double x = kXMin + (kXMax - kXMin) * ((k * 37) % 10) / 9.0;
+    const double y = kYMin + (kYMax - kYMin) * ((k * 53) % 10) / 9.0;
+    s.PlaceBurger(s.layout().burger_joint_id, x, y, 0.3 * k, e.flipped);
+    SensorNoise noise;
+    noise.exposure_gain = e.exposure;
+    noise.noise_grey = e.noise;
+    noise.seed = 100 + k++;
+    const DetectionResult r = s.RenderAndDetect(nullptr, noise);
+    ASSERT_EQ(r.burgers.size(), 1u) << "at (" << x << ", " << y << "): " << r.message;
+    EXPECT_LT((r.burgers[0].p_W - s.TrueTopFaceCentre(s.layout().burger_body_id)).head<2>().norm(), kEdgeErrorM);
+    EXPECT_EQ(r.burgers[0].colour, e.flipped ? "seared" : "raw") << "saturation " << r.burgers[0].saturation;
+  }
+}
+
+TEST(BurgerDetectorRenderTest, AnEmptyGrillUnderAnyLightHasNoBurger) {
+  for (const sim::SceneLook& look : {Look(0.7, 2700, 0.6, 0, 0), Look(1.3, 6500, 0.0, 0, 0), Look(1.0, 4000, 0.3, 0, 0)}) {
+    Scene s;
+    std::string error;
+    ASSERT_TRUE(sim::ApplySceneLook(s.model(), s.layout(), look, &error)) << error;
+    s.ParkArm();
+    s.PlaceBurger(s.layout().burger_joint_id, 0.75, -0.15, 0);
+    s.qpos(s.layout().burger_joint_id)[2] = -5;  // far under the counter
+    SensorNoise noise;
+    noise.noise_grey = 10;
+    noise.exposure_gain = 1.4;
+    const DetectionResult r = s.RenderAndDetect(nullptr, noise);
+    EXPECT_TRUE(r.burgers.empty()) << r.message;
+  }
 }
 
 TEST(BurgerDetectorRenderTest, OverlayMarksTheDetection) {

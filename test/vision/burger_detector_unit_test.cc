@@ -81,6 +81,7 @@ struct Canvas {
 DetectorOptions Options() {
   DetectorOptions o;
   o.top_face_height_m = kTopFaceZ;
+  o.outline_drop_m = 0;  // a flat disc: its outline is the top face's
   return o;
 }
 
@@ -104,9 +105,17 @@ TEST(DetectorOptionsTest, BadValuesAreNamedWithTheirLimits) {
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_THAT(error, HasSubstr("radius range [0.08, 0.07] m"));
   o = Options();
-  o.top_face_colours[0].h_max = 200;
+  o.seared_min_saturation = 1.5;
   EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_THAT(error, HasSubstr("colour 'raw': hue [172, 200] must lie in [0, 179]"));
+  EXPECT_THAT(error, HasSubstr("seared_min_saturation = 1.5 must be in (0, 1)"));
+  o = Options();
+  o.warmth.smoothing_kernel_px = 4;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("smoothing_kernel_px = 4 must be odd"));
+  o = Options();
+  o.region_W = {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("region_W has 2 points"));
 }
 
 TEST(BurgerDetectorTest, InvalidInputIsAMessageNotACrash) {
@@ -210,7 +219,7 @@ TEST(BurgerDetectorTest, RingsSpecksAndCutOffDiscsAreRejectedWithReasons) {
   Canvas canvas(c);
   // A ring: raw colour with a grill-coloured hole.
   canvas.Disc(c, Eigen::Vector3d(0.1, 0.1, kTopFaceZ), kDiscRadiusM, kRawRgb);
-  canvas.Disc(c, Eigen::Vector3d(0.1, 0.1, kTopFaceZ), 0.7 * kDiscRadiusM, kGrillRgb);
+  canvas.Disc(c, Eigen::Vector3d(0.1, 0.1, kTopFaceZ), 0.9 * kDiscRadiusM, kGrillRgb);
   // A disc half out of the image (its left edge).
   const Eigen::Vector3d left_edge_W = *c.BackProjectToPlaneZ(Eigen::Vector2d(0, 240), kTopFaceZ);
   canvas.Disc(c, left_edge_W, kDiscRadiusM, kRawRgb);
