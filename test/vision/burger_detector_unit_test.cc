@@ -25,9 +25,11 @@ const cv::Scalar kGrillRgb(55, 55, 58);
 // exact to ~1/256 px, and the circle fit is exact for a full outline: the
 // remaining error is the pixel staircase, a few tenths of a millimetre.
 constexpr double kSyntheticToleranceM = 0.5e-3;
-// cv::fillPoly also fills the pixels an edge only grazes, so its discs come
-// out ~0.5-1 px (1-2 mm) larger than OpenGL's, which fills pixel centres.
-constexpr double kSyntheticRadiusToleranceM = 2e-3;
+// cv::fillPoly also fills the pixels an edge only grazes (~0.5-1 px), and
+// the warmth threshold sits low on the smoothed edge (9 px kernel, sigma
+// 1.7 px), about 1.5 px outside it: a disc comes out ~2.5 px (~5 mm) wider,
+// evenly all round, so its centre does not move.
+constexpr double kSyntheticRadiusToleranceM = 6e-3;
 constexpr int kSubPixelBits = 8;
 // A two-thirds arc places its centre with about twice the staircase noise of
 // a full outline.
@@ -214,12 +216,12 @@ TEST(BurgerDetectorTest, DepthTellsAnOccludersEdgeFromThePattys) {
   }
 }
 
-TEST(BurgerDetectorTest, RingsSpecksAndCutOffDiscsAreRejectedWithReasons) {
+TEST(BurgerDetectorTest, SpecksAndCutOffDiscsAreRejectedWithReasons) {
   const CameraModel c = Camera(0);
   Canvas canvas(c);
-  // A ring: raw colour with a grill-coloured hole.
-  canvas.Disc(c, Eigen::Vector3d(0.1, 0.1, kTopFaceZ), kDiscRadiusM, kRawRgb);
-  canvas.Disc(c, Eigen::Vector3d(0.1, 0.1, kTopFaceZ), 0.9 * kDiscRadiusM, kGrillRgb);
+  // (Rings are no longer told from discs: smoothed and thresholded low, a
+  // ring fills more than min_fill; a patty's warm rim round a pale face is
+  // one.)
   // A disc half out of the image (its left edge).
   const Eigen::Vector3d left_edge_W = *c.BackProjectToPlaneZ(Eigen::Vector2d(0, 240), kTopFaceZ);
   canvas.Disc(c, left_edge_W, kDiscRadiusM, kRawRgb);
@@ -227,8 +229,7 @@ TEST(BurgerDetectorTest, RingsSpecksAndCutOffDiscsAreRejectedWithReasons) {
   canvas.Disc(c, Eigen::Vector3d(-0.2, 0.0, kTopFaceZ), 0.012, kRawRgb);
   const DetectionResult r = DetectBurgers(canvas.ToImage(), c, Options());
   EXPECT_TRUE(r.burgers.empty());
-  EXPECT_THAT(r.message, HasSubstr("no burger found; rejected 3 blob(s)"));
-  EXPECT_THAT(r.message, HasSubstr("hollow"));
+  EXPECT_THAT(r.message, HasSubstr("no burger found; rejected 2 blob(s)"));
   EXPECT_THAT(r.message, HasSubstr("touches the image border"));
   EXPECT_THAT(r.message, HasSubstr("radius"));
 }
