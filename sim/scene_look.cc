@@ -62,7 +62,7 @@ Eigen::Vector3d LightColourRgb(double kelvin) {
 }
 
 Eigen::Vector3d RawFaceRgb(double shade) {
-  return (1 - shade) * Eigen::Vector3d(0.80, 0.42, 0.42) + shade * Eigen::Vector3d(0.55, 0.43, 0.38);
+  return (1 - shade) * Eigen::Vector3d(0.80, 0.50, 0.48) + shade * Eigen::Vector3d(0.55, 0.43, 0.38);
 }
 
 Eigen::Vector3d SearedFaceRgb(double shade) {

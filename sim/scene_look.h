@@ -55,7 +55,7 @@ struct SceneLook {
 /// unit luminance (0.2126 R + 0.7152 G + 0.0722 B = 1): 6500 K is about
 /// white, 2700 K (a warm lamp) about (1.39, 0.91, 0.47).
 Eigen::Vector3d LightColourRgb(double kelvin);
-/// A patty's raw face at `shade` in [0, 1]: pink (0.80, 0.42, 0.42) to
+/// A patty's raw face at `shade` in [0, 1]: pink (0.80, 0.50, 0.48) to
 /// grey-brown (0.55, 0.43, 0.38), linear in RGB.
 Eigen::Vector3d RawFaceRgb(double shade);
 /// Its seared face: golden (0.70, 0.47, 0.18) to dark brown (0.26, 0.15,

@@ -269,6 +269,42 @@ std::optional<BurgerDetection> Measure(const Blob& blob, const Image& image,
   return det;
 }
 
+// The mask split into one mask per patty: touching patties make one warm
+// blob with a narrow neck between two discs. Each blob's cores (pixels at
+// least 0.6 of the blob's largest distance from its edge) are the seeds, and
+// every pixel of the blob goes to its nearest seed; a single disc, whole or
+// partly covered, keeps one core and comes back whole.
+std::vector<cv::Mat> SplitTouching(const cv::Mat& mask) {
+  cv::Mat dist, blobs;
+  cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const int n = cv::connectedComponents(mask, blobs, 8, CV_32S);
+  std::vector<float> peak(n, 0.f);
+  for (int r = 0; r < mask.rows; ++r) {
+    for (int c = 0; c < mask.cols; ++c) {
+      float& p = peak[blobs.at<int>(r, c)];
+      p = std::max(p, dist.at<float>(r, c));
+    }
+  }
+  cv::Mat not_seed(mask.size(), CV_8U, cv::Scalar(255));
+  for (int r = 0; r < mask.rows; ++r) {
+    for (int c = 0; c < mask.cols; ++c) {
+      const int b = blobs.at<int>(r, c);
+      if (b > 0 && dist.at<float>(r, c) >= 0.6f * peak[b]) not_seed.at<std::uint8_t>(r, c) = 0;
+    }
+  }
+  // The label of every pixel's nearest seed (each connected seed one label).
+  cv::Mat nearest_dist, nearest;
+  cv::distanceTransform(not_seed, nearest_dist, nearest, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_CCOMP);
+  double max_label = 0;
+  cv::minMaxLoc(nearest, nullptr, &max_label);
+  std::vector<cv::Mat> parts;
+  for (int label = 1; label <= static_cast<int>(max_label); ++label) {
+    cv::Mat part = (nearest == label) & mask;
+    if (cv::countNonZero(part) > 0) parts.push_back(part);
+  }
+  return parts;
+}
+
 }  // namespace
 
 bool DetectorOptions::IsValid(std::string* error) const {
@@ -369,17 +405,19 @@ DetectionResult DetectBurgers(const Image& image, const CameraModel& camera,
   }
   std::vector<std::string> reasons;
   int rejected = 0;
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  for (const std::vector<cv::Point>& contour : contours) {
-    const Blob blob{contour, mask, warmth};
-    std::string why;
-    std::optional<BurgerDetection> det = Measure(blob, image, camera, options, &why);
-    if (det) {
-      result.burgers.push_back(*det);
-    } else if (!why.empty()) {
-      ++rejected;
-      if (static_cast<int>(reasons.size()) < kMaxReasons) reasons.push_back(why);
+  for (const cv::Mat& part : SplitTouching(mask)) {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(part, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    for (const std::vector<cv::Point>& contour : contours) {
+      const Blob blob{contour, part, warmth};
+      std::string why;
+      std::optional<BurgerDetection> det = Measure(blob, image, camera, options, &why);
+      if (det) {
+        result.burgers.push_back(*det);
+      } else if (!why.empty()) {
+        ++rejected;
+        if (static_cast<int>(reasons.size()) < kMaxReasons) reasons.push_back(why);
+      }
     }
   }
 

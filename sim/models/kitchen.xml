@@ -231,7 +231,7 @@
       <!-- Visual only: the top starts raw (pink), the bottom is seared
            (dark brown), so a camera can tell which side is up. -->
       <geom name="burger_top_mark" class="mark" type="cylinder" size="0.040 0.0004"
-            pos="0 0 0.0073" rgba="0.78 0.42 0.40 1"/>
+            pos="0 0 0.0073" rgba="0.80 0.50 0.48 1"/>
       <geom name="burger_bottom_mark" class="mark" type="cylinder" size="0.040 0.0004"
             pos="0 0 -0.0073" rgba="0.42 0.22 0.10 1"/>
     </body>

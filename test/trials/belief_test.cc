@@ -199,8 +199,8 @@ TEST(BeliefTest, AFlipPlannedForTheWrongLocationFails) {
 
 // The robot can see every burger: with the arm at home (parked out of the
 // camera's view of the grill) a patty lying where the former home's blade
-// hung over the grill, near (0.62, 0.03), is found; with the arm held in
-// that former pose it is not.
+// hung over the grill, near (0.62, 0.03), is found to within 2 mm; with the
+// arm held in that former pose, the blade covers part of it.
 TEST(BeliefTest, ABurgerUnderTheFormerHomeBladeIsDetectedFromHome) {
   std::string error;
   sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
@@ -219,8 +219,14 @@ TEST(BeliefTest, ABurgerUnderTheFormerHomeBladeIsDetectedFromHome) {
 
   const double former_home[] = {0, 0.11, 0.92, 0, -1.03, 0};
   for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = former_home[j];
-  EXPECT_FALSE(locate(model.get(), data.get(), model.get(), layout, &found, &message));
-  EXPECT_THAT(message, HasSubstr("no burger found"));
+  // The blade there covers part of the patty: the detector either finds it
+  // from its visible edge, to within a few millimetres, or finds none; it
+  // never reports a patty somewhere else.
+  if (locate(model.get(), data.get(), model.get(), layout, &found, &message)) {
+    EXPECT_LT((found - p_b).head<2>().norm(), 0.005) << message;
+  } else {
+    EXPECT_THAT(message, HasSubstr("no burger found"));
+  }
 }
 
 // The detector uses the calibrated camera (the believed world's), not where

@@ -2,6 +2,7 @@
 // burger may lie, Constraint 1's box, the limits. Nothing else holds a copy.
 #include "trials/planner_world.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -47,7 +48,8 @@ struct World {
 };
 World Load(const std::string& xml) {
   World w;
-  w.model = sim::LoadModelFromString(xml, &w.error);
+  // The kitchen's texture files lie beside it.
+  w.model = sim::LoadModelFromString(xml, &w.error, std::filesystem::path(test::KitchenModelPath()).parent_path().string());
   if (!w.model) return w;
   if (!sim::ResolveKitchenLayout(w.model.get(), "kitchen.xml", &w.layout, &w.error)) return w;
   w.ok = MakePlannerWorld(w.model.get(), w.layout, &w.world, &w.error);

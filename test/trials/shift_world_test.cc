@@ -1,5 +1,6 @@
 #include "trials/shift_world.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -25,7 +26,8 @@ class ShiftWorldTest : public ::testing::Test {
     std::stringstream text;
     text << in.rdbuf();
     std::string error;
-    const sim::ModelPtr nominal = sim::LoadModelFromString(text.str(), &error);
+    const sim::ModelPtr nominal = sim::LoadModelFromString(
+        text.str(), &error, std::filesystem::path(test::KitchenModelPath()).parent_path().string());
     ASSERT_TRUE(nominal) << error;
     const std::optional<BelievedWorld> believed =
         MakeBelievedWorld(nominal.get(), "kitchen.xml", Belief{}, 0.072, sim::TrackerOptions{}, &error);
