@@ -29,6 +29,7 @@ add_library(spatula_scenarios
   service_report.cc
   service_timeline.cc
   figures.cc
+  json_file.cc
   record_compare.cc
   replay.cc
   html_report.cc

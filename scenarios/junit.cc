@@ -12,6 +12,7 @@
 #include "common/xml_text.h"
 #include "scenarios/expectations.h"
 #include "scenarios/run_folder.h"
+#include "scenarios/json_file.h"
 #include "scenarios/run_log.h"
 
 namespace spatula::scenarios {
@@ -99,17 +100,6 @@ void AddShiftCases(const Json& shift, const std::string& classname, JunitSuite* 
   }
 }
 
-bool ReadJson(const fs::path& path, Json* out, std::string* error) {
-  std::ifstream in(path);
-  try {
-    in >> *out;
-  } catch (const Json::exception& e) {
-    *error = "cannot read " + path.string() + ": " + e.what();
-    return false;
-  }
-  return true;
-}
-
 std::string Properties(const Json& report, bool service) {
   const Json& head = service ? report["scenario"] : report;
   const std::string name = service ? head.value("name", "") : head.value("scenario", "");
@@ -132,7 +122,7 @@ bool RunJunitSuite(const std::string& run_dir, const std::string& suite_name, Ju
   const fs::path dir(run_dir);
   const bool service = fs::exists(dir / kShiftLogName);
   Json report;
-  if (!ReadJson(dir / (service ? "service.json" : "report.json"), &report, error)) return false;
+  if (!ReadJsonFile(dir / (service ? "service.json" : "report.json"), &report, error)) return false;
   const std::vector<Json> records =
       ReadRunLog((dir / (service ? kShiftLogName : kTrialLogName)).string(), service ? "shift" : "trial", error);
   if (!error->empty()) return false;

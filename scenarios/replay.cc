@@ -10,26 +10,12 @@
 #include "scenarios/process_pool.h"
 #include "scenarios/run_folder.h"
 #include "scenarios/run_log.h"
+#include "scenarios/json_file.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;
 namespace {
-
-bool ReadJson(const fs::path& path, nlohmann::json* out, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot read " + path.string();
-    return false;
-  }
-  try {
-    in >> *out;
-  } catch (const nlohmann::json::exception& e) {
-    *error = path.string() + ": not JSON: " + e.what();
-    return false;
-  }
-  return true;
-}
 
 // Every line of the log that parses and holds "trial" (read only: a torn
 // last line is skipped, not cut away as a resume would).
@@ -73,7 +59,7 @@ bool ReadFinishedRun(const std::string& dir, FinishedRun* run, std::string* erro
     return false;
   }
   nlohmann::json meta;
-  if (!ReadJson(folder.meta, &meta, error)) return false;
+  if (!ReadJsonFile(folder.meta, &meta, error)) return false;
   if (!meta.is_object() || !meta.contains("text") || !meta["text"].is_string()) {
     *error = folder.meta.string() + ": no scenario text (field \"text\")";
     return false;
@@ -93,7 +79,7 @@ bool ReadFinishedRun(const std::string& dir, FinishedRun* run, std::string* erro
   run->records = ReadRecords(folder.log);
   run->run_info = nlohmann::json::object();
   const fs::path info = fs::path(dir) / kRunInfoName;
-  if (fs::exists(info, ec) && !ReadJson(info, &run->run_info, error)) return false;
+  if (fs::exists(info, ec) && !ReadJsonFile(info, &run->run_info, error)) return false;
   return true;
 }
 

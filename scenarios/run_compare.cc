@@ -14,6 +14,7 @@
 #include "scenarios/expectations.h"
 #include "scenarios/run_folder.h"
 #include "scenarios/run_log.h"
+#include "scenarios/json_file.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -28,21 +29,6 @@ struct LoadedRun {
   std::map<int, Json> records;
   Json locations = Json::array();  ///< report.json's locations' p_b (flip)
 };
-
-bool ReadJsonFile(const fs::path& path, Json* out, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot read " + path.string() + ": no such file (is it a run folder of spatula run?)";
-    return false;
-  }
-  try {
-    in >> *out;
-  } catch (const Json::exception& e) {
-    *error = "cannot read " + path.string() + ": " + e.what();
-    return false;
-  }
-  return true;
-}
 
 bool LoadRun(const std::string& dir_text, LoadedRun* run, std::string* error) {
   const fs::path dir(dir_text);
@@ -61,7 +47,10 @@ bool LoadRun(const std::string& dir_text, LoadedRun* run, std::string* error) {
     return false;
   }
   Json report, meta;
-  if (!ReadJsonFile(dir / "report.json", &report, error)) return false;
+  if (!ReadJsonFile(dir / "report.json", &report, error)) {
+    *error += " (is it a run folder of spatula run?)";
+    return false;
+  }
   if (!ReadJsonFile(dir / "scenario.json", &meta, error)) return false;
   std::string log_error;
   const std::vector<Json> records = ReadRunLog((dir / kTrialLogName).string(), "trial", &log_error);

@@ -16,6 +16,7 @@
 #include "common/markdown_table.h"
 #include "common/proportion.h"
 #include "scenarios/html_report.h"
+#include "scenarios/json_file.h"
 #include "scenarios/run_log.h"
 #include "scenarios/scenario_schema.h"
 #include "scenarios/sweep_crossings.h"
@@ -96,16 +97,6 @@ std::string DirRefusal(const fs::path& dir, const Json& spec, bool resume) {
            " is from another sweep (other fields, levels or scenario); choose another --out";
   }
   return "";
-}
-
-bool ReadJsonFile(const fs::path& path, Json* out, std::string* error) {
-  std::ifstream in(path);
-  *out = Json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (out->is_discarded() || !out->is_object()) {
-    *error = path.string() + ": cannot read the cell's report";
-    return false;
-  }
-  return true;
 }
 
 // "3/10 0.30 [0.11, 0.60]": a stage of a cell as sweep.md shows it.
@@ -272,6 +263,10 @@ int RunSweep(const Scenario& base, const std::string& scenario_text, const RunOp
     }
     Json report;
     if (!ReadJsonFile(dir / cell.dir_name / "report.json", &report, error)) return 1;
+    if (!report.is_object()) {
+      *error = (dir / cell.dir_name / "report.json").string() + ": cannot read the cell's report";
+      return 1;
+    }
     reports.push_back(std::move(report));
   }
   return WriteSweepReports(dir, BuildSweepReport(base, cells, reports), error);
