@@ -15,6 +15,8 @@ add_executable(spatula
   sweep_command.cc
   service_command.cc
   compare_command.cc
+  merge_command.cc
+  slurm_command.cc
   run_gates.cc
   figures_command.cc
   scenario_fields_command.cc

@@ -49,6 +49,12 @@ void AddReplayCommand(CLI::App* app, int* exit_code);
 void AddSweepCommand(CLI::App* app, int* exit_code);
 /// `spatula service`: a service scenario's shifts and reports (cli/service_command.cc).
 void AddServiceCommand(CLI::App* app, int* exit_code);
+/// `spatula merge OUT SHARD_DIR...`: a run's shard folders as one run
+/// folder (cli/merge_command.cc).
+void AddMergeCommand(CLI::App* app, int* exit_code);
+/// `spatula slurm SCENARIO --out DIR --tasks N`: a Slurm job array of the
+/// run's shards and the merge after them (cli/slurm_command.cc).
+void AddSlurmCommand(CLI::App* app, int* exit_code);
 /// `spatula compare`: two runs, stage by stage, with exact tests (cli/compare_command.cc).
 void AddCompareCommand(CLI::App* app, int* exit_code);
 /// `spatula figures`: the README's current figures from runs (cli/figures_command.cc).

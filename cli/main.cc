@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   spatula::cli::AddReplayCommand(&app, &exit_code);
   spatula::cli::AddSweepCommand(&app, &exit_code);
   spatula::cli::AddServiceCommand(&app, &exit_code);
+  spatula::cli::AddMergeCommand(&app, &exit_code);
+  spatula::cli::AddSlurmCommand(&app, &exit_code);
   spatula::cli::AddCompareCommand(&app, &exit_code);
   spatula::cli::AddFiguresCommand(&app, &exit_code);
   spatula::cli::AddScenarioFieldsCommand(&app, &exit_code);

@@ -128,4 +128,18 @@ void AddFlipMaxHeightOption(CLI::App* command, planner::PlannerOptions* options)
       ->capture_default_str();
 }
 
+CLI::Option* AddShardOption(CLI::App* command, scenarios::Shard* shard, const std::string& units) {
+  return command
+      ->add_option_function<std::string>(
+          "--shard",
+          [shard](const std::string& text) {
+            std::string error;
+            if (!scenarios::ParseShard(text, shard, &error)) throw CLI::ValidationError(error);
+          },
+          "run only shard I of N: the " + units +
+              " whose index is I mod N, with the unsharded run's draws, into a folder of its own (spatula merge "
+              "joins the shards)")
+      ->type_name("I/N");
+}
+
 }  // namespace spatula::cli

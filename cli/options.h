@@ -9,6 +9,7 @@
 
 #include "common/quantities.h"
 #include "planner/world.h"
+#include "scenarios/shard.h"
 
 namespace spatula::cli {
 
@@ -47,5 +48,9 @@ void AddCostOptions(CLI::App* command, planner::PlannerOptions* options);
 /// Adds `--flip-max-height M` (PlannerOptions::flip_max_height_m; inf: no
 /// cap) into `*options`.
 void AddFlipMaxHeightOption(CLI::App* command, planner::PlannerOptions* options);
+
+/// Adds `--shard I/N` (scenarios/shard.h ParseShard: 0 <= I < N) into
+/// `*shard`; a bad value fails the parse (exit 2) with ParseShard's message.
+CLI::Option* AddShardOption(CLI::App* command, scenarios::Shard* shard, const std::string& units);
 
 }  // namespace spatula::cli

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 
@@ -26,6 +27,7 @@ struct RunArgs {
   bool quiet = false;
   bool print_report = true;
   PlanLibraryArgs library;
+  scenarios::Shard shard;
 };
 
 // --save-frames and --video: alone, every trial; with the value "failed",
@@ -70,6 +72,7 @@ int RunRunCommand(const RunArgs& args) {
   options.save_frames = KeptTrialsOf(args.save_frames);
   options.video = KeptTrialsOf(args.video);
   options.resume = args.resume;
+  options.shard = args.shard;
   options.progress = !args.quiet;
   std::string note;
   if (scenario->behavior == scenarios::Behavior::kFlip) {
@@ -95,6 +98,8 @@ int RunRunCommand(const RunArgs& args) {
     if (WriteJunit("run", {{args.out, ""}}, scenario->name, args.junit) != 0) return 1;
     std::printf("wrote %s\n", args.junit.c_str());
   }
+  // A shard's report is of its share alone; the merged run's is judged.
+  if (!args.shard.whole()) return 0;
   return ExpectationsStatus("run", (dir / "report.json").string());
 }
 
@@ -115,6 +120,7 @@ void AddRunCommand(CLI::App* app, int* exit_code) {
                       "per flip trial, DIR/videos/trial_NNNN.mp4 (side and overhead cameras, the flip 4x slowed) and "
                       "_flip.png, a strip of the flip (--video: every trial; --video failed: only the failed ones)");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the trials DIR/trials.jsonl lacks");
+  AddShardOption(cmd, &args->shard, "trials");
   cmd->add_flag("--quiet", args->quiet, "no progress line");
   cmd->add_option("--junit", args->junit,
                   "also write FILE, JUnit XML: a test case per trial and per expectation (for CI dashboards)");

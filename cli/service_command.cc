@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "scenarios/scenario.h"
 #include "scenarios/service_runner.h"
 
@@ -25,6 +26,7 @@ struct ServiceArgs {
   std::string junit;
   bool quiet = false;
   PlanLibraryArgs library;
+  scenarios::Shard shard;
 };
 
 int Fail(const std::string& message, int code) {
@@ -57,6 +59,7 @@ int RunServiceCommand(const ServiceArgs& args) {
   options.jobs = std::min(args.jobs > 0 ? args.jobs : cores, scenario->shifts);
   options.save_frames = args.save_frames;
   options.resume = args.resume;
+  options.shard = args.shard;
   options.progress = !args.quiet;
   std::string note;
   options.plan_library =
@@ -78,6 +81,8 @@ int RunServiceCommand(const ServiceArgs& args) {
     if (WriteJunit("service", {{args.out, ""}}, scenario->name, args.junit) != 0) return 1;
     std::printf("wrote %s\n", args.junit.c_str());
   }
+  // A shard's report is of its share alone; the merged run's is judged.
+  if (!args.shard.whole()) return 0;
   return ExpectationsStatus("service", (dir / "service.json").string());
 }
 
@@ -93,6 +98,7 @@ void AddServiceCommand(CLI::App* app, int* exit_code) {
   cmd->add_option("--jobs", args->jobs, "shifts at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--save-frames", args->save_frames, "per shift, a frame of each camera after each task in DIR/frames/");
   cmd->add_flag("--resume", args->resume, "finish a run that was stopped: only the shifts DIR/shifts.jsonl lacks");
+  AddShardOption(cmd, &args->shard, "shifts");
   cmd->add_flag("--quiet", args->quiet, "no progress lines and no summary");
   cmd->add_option("--junit", args->junit,
                   "also write FILE, JUnit XML: a test case per patty of each shift and per expectation");

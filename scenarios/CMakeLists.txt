@@ -21,6 +21,10 @@ add_library(spatula_scenarios
   run_folder.cc
   run_log.cc
   run_pipeline.cc
+  shard.cc
+  log_merge.cc
+  run_merge.cc
+  slurm_jobs.cc
   process_pool.cc
   report.cc
   kitchen_map.cc

@@ -2,14 +2,18 @@
 // process pool, the records of units that crashed, the progress, the reports.
 #include "scenarios/run_pipeline.h"
 
+#include <filesystem>
 #include <set>
 
 #include "common/demand.h"
 #include "common/stopwatch.h"
 #include "scenarios/run_folder.h"
+#include "scenarios/json_file.h"
 #include "scenarios/run_log.h"
+#include "common/atomic_file.h"
 
 namespace spatula::scenarios {
+namespace fs = std::filesystem;
 namespace {
 
 // The units of `indices` that no record of `log_records` names, in order.
@@ -76,6 +80,18 @@ int RunPendingUnits(const RunUnits& units, const std::vector<int>& pending, int 
   return 1;
 }
 
+// Why DIR, holding a log, cannot resume as options' shard, or empty.
+std::string ShardFolderRefusal(const RunFolder& folder, const RunPipelineOptions& options) {
+  std::error_code ec;
+  if (!fs::exists(folder.log, ec)) return "";
+  nlohmann::json recorded;
+  const fs::path file = folder.dir / kShardFileName;
+  std::string read_error;
+  if (fs::exists(file, ec) && !ReadJsonFile(file, &recorded, &read_error)) return read_error;
+  const std::string why = ShardRefusal(recorded, options.shard, options.shard_first_global_index);
+  return why.empty() ? "" : folder.dir.string() + " " + why;
+}
+
 }  // namespace
 
 bool RunPipelineOptions::IsValid(std::string* error) const {
@@ -84,6 +100,8 @@ bool RunPipelineOptions::IsValid(std::string* error) const {
     why = "the output folder is empty; pass --out DIR";
   } else if (jobs < 1) {
     why = "jobs = " + std::to_string(jobs) + " must be at least 1";
+  } else {
+    shard.IsValid(&why);
   }
   if (error) *error = why;
   return why.empty();
@@ -96,21 +114,29 @@ int RunPipeline(const Scenario& scenario, const std::string& scenario_text, cons
   error->clear();
   if (!options.IsValid(error)) return 2;
   const RunFolder folder(options.out_dir, units.log_name);
+  *error = ShardFolderRefusal(folder, options);
+  if (!error->empty()) return 2;
   if (const int status = PrepareRunFolder(folder, scenario, scenario_text, options.resume, error); status != 0) {
     return status;
+  }
+  if (!options.shard.whole() &&
+      !WriteFileAtomically((folder.dir / kShardFileName).string(),
+                           ShardJson(options.shard, options.shard_first_global_index).dump(2) + "\n", error)) {
+    return 1;
   }
   // What an earlier, stopped run finished (a line cut short is dropped), and
   // the units still to run.
   const std::vector<nlohmann::json> finished = ReadRunLog(folder.log.string(), units.index_key, error);
   if (!error->empty()) return 1;
-  const std::vector<int> pending = PendingUnits(units.indices, finished, units.index_key);
+  const std::vector<int> share = ShardShare(options.shard, units.indices, options.shard_first_global_index);
+  const std::vector<int> pending = PendingUnits(share, finished, units.index_key);
   RunLog log;
   if (!log.Open(folder.log.string(), error)) return 1;
 
   const Stopwatch watch;
   RunProgress* told = options.progress ? progress : nullptr;
-  const size_t resumed = units.indices.size() - pending.size();
-  if (told) told->Started(finished, resumed, units.indices.size(), folder.log.string());
+  const size_t resumed = share.size() - pending.size();
+  if (told) told->Started(finished, resumed, share.size(), folder.log.string());
   if (const int status = RunPendingUnits(units, pending, options.jobs, watch, &log, told, error); status != 0) {
     return status;
   }

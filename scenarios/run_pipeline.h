@@ -10,6 +10,7 @@
 
 #include "scenarios/process_pool.h"
 #include "scenarios/scenario.h"
+#include "scenarios/shard.h"
 
 namespace spatula::scenarios {
 
@@ -20,6 +21,11 @@ struct RunPipelineOptions {
   int jobs = 1;          ///< unit processes at once, >= 1
   bool resume = false;   ///< finish the units DIR's log lacks
   bool progress = true;  ///< tell the RunProgress (a line on stderr)
+  /// Only this shard's units (scenarios/shard.h); DIR then gets shard.json.
+  Shard shard;
+  /// The run-wide index of unit 0, which the shard's share is taken by (a
+  /// sweep cell's first trial; 0 for a run).
+  long long shard_first_global_index = 0;
   bool IsValid(std::string* error) const;
 };
 
@@ -78,7 +84,9 @@ using WriteReportsFn = std::function<int(const std::string& dir, const RunOutcom
 /// log read, a torn last line cut away (run_log.h); every unit of
 /// units.indices the log lacks run in a process of its own, options.jobs at
 /// a time, each record appended to the log as its process ends (one that
-/// ended without a record gets units.crashed's, and the run goes on);
+/// ended without a record gets units.crashed's, and the run goes on); with
+/// options.shard, only its share of units.indices runs, DIR/shard.json says
+/// which shard DIR holds, and a resume as another shard is refused;
 /// `progress` told; then `write_reports` with every record of the log.
 /// Returns the exit status (0 done, 1 could not write, 2 bad use of DIR or
 /// bad options) and sets `*error` when not 0.

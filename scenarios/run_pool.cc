@@ -103,28 +103,6 @@ class TrialProgress : public RunProgress {
   size_t finished_now_ = 0, flips_ok_ = 0, judged_ = 0;
 };
 
-// report.json, report.csv and report.md from everything trials.jsonl holds,
-// and the grill map. The exit status.
-int WriteReports(const Scenario& scenario, const fs::path& dir, const RunOutcome& outcome, std::string* error) {
-  nlohmann::json report = BuildReport(scenario, outcome.records);
-  report["wall_time_s"] = outcome.wall_time_s;
-  report["jobs"] = outcome.jobs;
-  report["resumed_trials"] = outcome.resumed;
-  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n", error) ||
-      !WriteFileAtomically((dir / "report.csv").string(), ReportCsv(report), error) ||
-      !WriteFileAtomically((dir / "report.md").string(), ReportMarkdown(report), error)) {
-    return 1;
-  }
-  // The map of the grill (matplotlib); a missing plotter costs the picture only.
-  if (scenario.behavior == Behavior::kFlip) {
-    std::string plot_error;
-    if (!trials::RunPlotScript("plot_map.py", {(dir / "report.json").string(), (dir / "map.png").string()}, &plot_error)) {
-      std::fprintf(stderr, "spatula run: no map.png: %s\n", plot_error.c_str());
-    }
-  }
-  return 0;
-}
-
 // With --save-frames failed or --video failed: each failed trial replayed
 // with what it lacks, its record checked against the logged one (a
 // difference is told and kept in run.json's "replays"). The replays'
@@ -174,6 +152,29 @@ nlohmann::json CrashedTrialRecord(const TrialSpec& spec, const JobResult& job, d
           {"failure", why}};
 }
 
+int WriteRunReports(const Scenario& scenario, const std::string& dir_name, const RunOutcome& outcome,
+                    const std::string& note, std::string* error) {
+  const fs::path dir(dir_name);
+  nlohmann::json report = BuildReport(scenario, outcome.records);
+  report["wall_time_s"] = outcome.wall_time_s;
+  report["jobs"] = outcome.jobs;
+  report["resumed_trials"] = outcome.resumed;
+  if (!note.empty()) report["note"] = note;
+  if (!WriteFileAtomically((dir / "report.json").string(), report.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n", error) ||
+      !WriteFileAtomically((dir / "report.csv").string(), ReportCsv(report), error) ||
+      !WriteFileAtomically((dir / "report.md").string(), (note.empty() ? "" : "**" + note + "**\n\n") + ReportMarkdown(report), error)) {
+    return 1;
+  }
+  // The map of the grill (matplotlib); a missing plotter costs the picture only.
+  if (scenario.behavior == Behavior::kFlip) {
+    std::string plot_error;
+    if (!trials::RunPlotScript("plot_map.py", {(dir / "report.json").string(), (dir / "map.png").string()}, &plot_error)) {
+      std::fprintf(stderr, "spatula run: no map.png: %s\n", plot_error.c_str());
+    }
+  }
+  return 0;
+}
+
 int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
                 std::string* error) {
   error->clear();
@@ -189,7 +190,7 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
   std::vector<nlohmann::json> records;
   auto reports = [&scenario, &records](const std::string& dir, const RunOutcome& outcome, std::string* report_error) {
     records = outcome.records;
-    return WriteReports(scenario, dir, outcome, report_error);
+    return WriteRunReports(scenario, dir, outcome, "", report_error);
   };
   if (const int status = RunPipeline(scenario, scenario_text, pipeline, units, &progress, reports, error);
       status != 0) {

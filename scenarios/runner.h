@@ -106,6 +106,14 @@ struct RunOptions : RunPipelineOptions {
 int RunScenario(const Scenario& scenario, const std::string& scenario_text, const RunOptions& options,
                 std::string* error);
 
+/// Writes report.json, report.csv, report.md and map.png into run folder
+/// `dir` from `outcome` (every trial record of the run): what RunScenario
+/// writes after its trials, and `spatula merge` after merging shards. A
+/// `note` not empty ("partial: ...") is report.json's "note" and the first
+/// paragraph of report.md. Returns the exit status (0 written, 1 not).
+int WriteRunReports(const Scenario& scenario, const std::string& dir, const RunOutcome& outcome,
+                    const std::string& note, std::string* error);
+
 /// The reports of a run from its trial records (any order): report.json's content.
 nlohmann::json BuildReport(const Scenario& scenario, const std::vector<nlohmann::json>& trials);
 /// The report's main table as text cells: Table I's rows per location (a

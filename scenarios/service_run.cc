@@ -89,30 +89,31 @@ class ShiftProgress : public RunProgress {
   size_t done_ = 0, total_ = 0;
 };
 
-// service.json, service.csv, service.md and timeline.png from every shift's
-// record. The exit status.
-int WriteServiceReports(const Scenario& scenario, const fs::path& dir, const RunOutcome& outcome,
-                        std::string* error) {
+}  // namespace
+
+int WriteServiceReports(const Scenario& scenario, const std::string& dir_name, const RunOutcome& outcome,
+                        const std::string& note, std::string* error) {
+  const fs::path dir(dir_name);
   nlohmann::json report = BuildServiceReport(scenario, outcome.records);
+  if (!note.empty()) report["note"] = note;
+  const std::string markdown = (note.empty() ? "" : "**" + note + "**\n\n") + ServiceMarkdown(report);
   report["run_wall_s"] = outcome.wall_time_s;
   report["jobs"] = outcome.jobs;
   if (outcome.resumed > 0) report["resumed_shifts"] = outcome.resumed;
   if (!WriteFileAtomically((dir / "service.json").string(), report.dump(2, ' ', false, kReplaceInvalidUtf8) + "\n",
                            error) ||
       !WriteFileAtomically((dir / "service.csv").string(), ServiceCsv(report), error) ||
-      !WriteFileAtomically((dir / "service.md").string(), ServiceMarkdown(report), error) ||
+      !WriteFileAtomically((dir / "service.md").string(), markdown, error) ||
       !WriteTimeline(report, (dir / "timeline.png").string(), error)) {
     return 1;
   }
   SummaryPage page;
   page.title = "Service " + scenario.name;
-  page.markdown = ServiceMarkdown(report);
+  page.markdown = markdown;
   page.images = {"timeline.png"};
   page.report = report;
   return WriteSummaryHtmlReport(dir.string(), page, error) ? 0 : 1;
 }
-
-}  // namespace
 
 int RunService(const Scenario& scenario, const std::string& scenario_text, const ServiceRunOptions& options,
                std::string* error) {
@@ -130,7 +131,7 @@ int RunService(const Scenario& scenario, const std::string& scenario_text, const
   pipeline.jobs = std::max(1, options.jobs);
   ShiftProgress progress;
   auto reports = [&scenario](const std::string& dir, const RunOutcome& outcome, std::string* report_error) {
-    return WriteServiceReports(scenario, dir, outcome, report_error);
+    return WriteServiceReports(scenario, dir, outcome, "", report_error);
   };
   return RunPipeline(scenario, scenario_text, pipeline, units, &progress, reports, error);
 }

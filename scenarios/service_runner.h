@@ -70,6 +70,14 @@ struct ServiceRunOptions : RunPipelineOptions {
 int RunService(const Scenario& scenario, const std::string& scenario_text, const ServiceRunOptions& options,
                std::string* error);
 
+/// Writes service.json, service.csv, service.md, timeline.png and
+/// report.html into run folder `dir` from `outcome` (every shift record):
+/// what RunService writes after its shifts, and `spatula merge` after
+/// merging shards. A `note` not empty is service.json's "note" and the
+/// first paragraph of service.md. Returns the exit status (0 written, 1 not).
+int WriteServiceReports(const Scenario& scenario, const std::string& dir, const RunOutcome& outcome,
+                        const std::string& note, std::string* error);
+
 /// service.json's content from the shift records (any order): the scenario,
 /// each shift in index order, and the totals.
 nlohmann::json BuildServiceReport(const Scenario& scenario, const std::vector<nlohmann::json>& shifts);
