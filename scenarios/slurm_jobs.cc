@@ -51,8 +51,9 @@ bool SlurmJobOptions::IsValid(std::string* error) const {
     why = "--partition '" + partition + "' may hold only letters, digits and _ . - ,";
   } else if (!OnlyOf(account, "_.-")) {
     why = "--account '" + account + "' may hold only letters, digits and _ . -";
-  } else if (!OnlyOf(time, ":-")) {
-    why = "--time '" + time + "' is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH[:MM[:SS]])";
+  } else if (time.find_first_not_of("0123456789:-") != std::string::npos &&
+             time != "UNLIMITED" && time != "INFINITE") {
+    why = "--time '" + time + "' is not a Slurm time (minutes, MM:SS, HH:MM:SS, D-HH[:MM[:SS]], UNLIMITED)";
   } else {
     for (const auto& [flag, path] : {std::pair<std::string, std::string>{"the spatula program", spatula_path},
                                      {"SCENARIO", scenario_path}, {"--out", out_dir}}) {

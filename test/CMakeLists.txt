@@ -373,6 +373,18 @@ spatula_test(scenarios_process_pool_test
 spatula_test(scenarios_run_pipeline_test
   SOURCES scenarios/run_pipeline_test.cc
   LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_shard_test
+  SOURCES scenarios/shard_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_log_merge_test
+  SOURCES scenarios/log_merge_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_slurm_jobs_test
+  SOURCES scenarios/slurm_jobs_test.cc
+  LABELS unit LIBS spatula::scenarios)
+spatula_test(scenarios_run_merge_test
+  SOURCES scenarios/run_merge_test.cc
+  LABELS integration LIBS spatula::scenarios)
 spatula_test(scenarios_draws_test
   SOURCES scenarios/draws_test.cc
   LABELS unit LIBS spatula::scenarios)
