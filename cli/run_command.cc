@@ -82,8 +82,12 @@ int RunRunCommand(const RunArgs& args) {
   }
   const size_t trials = scenarios::DrawTrials(*scenario).size();
   if (!args.quiet) {
-    std::fprintf(stderr, "spatula run: %s (%s): %zu trials, %d jobs -> %s\n", scenario->name.c_str(),
-                 scenarios::BehaviorName(scenario->behavior), trials, options.jobs, args.out.c_str());
+    const std::string share = args.shard.whole() ? ""
+                              : " (shard " + scenarios::ShardText(args.shard) + ": " +
+                                    std::to_string((trials + args.shard.count - 1 - args.shard.index) / args.shard.count) +
+                                    ")";
+    std::fprintf(stderr, "spatula run: %s (%s): %zu trials%s, %d jobs -> %s\n", scenario->name.c_str(),
+                 scenarios::BehaviorName(scenario->behavior), trials, share.c_str(), options.jobs, args.out.c_str());
   }
   const int code = scenarios::RunScenario(*scenario, *text, options, &error);
   if (code != 0) return Fail(error, code);

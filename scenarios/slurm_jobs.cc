@@ -87,7 +87,7 @@ std::string SlurmArrayScript(const SlurmJobOptions& o) {
     << " its folder lacks.\n"
     << ScriptHead(o)
     << "exec \"$SPATULA\" " << o.command << " \"$SCENARIO\" --out \"$OUT/shard-$SLURM_ARRAY_TASK_ID\" --shard \"$SLURM_ARRAY_TASK_ID/"
-    << o.tasks << "\" --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet\n";
+    << o.tasks << "\" --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --resume\n";
   return s.str();
 }
 

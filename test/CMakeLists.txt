@@ -637,3 +637,15 @@ add_test(NAME cli.html_report_in_headless_chromium
           --expect-video --expect-failed)
 set_tests_properties(cli.html_report_in_headless_chromium PROPERTIES
   LABELS integration FIXTURES_REQUIRED replay_run)
+
+# spatula slurm on a real one-node Slurm cluster (test/slurm/): the
+# daemons started in a temporary folder, an array of 4 shards and the
+# merge, the merged log against a local run. SKIP only when Slurm cannot
+# start here.
+add_executable(same_records slurm/same_records.cc)
+target_link_libraries(same_records PRIVATE spatula::scenarios)
+add_test(NAME slurm.array_of_shards_merges_into_the_local_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:same_records>
+          ${CMAKE_CURRENT_SOURCE_DIR}/slurm/eight_trials.yaml ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+set_tests_properties(slurm.array_of_shards_merges_into_the_local_run PROPERTIES
+  LABELS slurm TIMEOUT 420 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
