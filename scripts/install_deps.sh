@@ -17,6 +17,7 @@ packages=(
   python3-matplotlib
   chromium                            # the test that opens report.html in a headless browser
   libxml2-utils                      # xmllint: the tests check --junit output against the JUnit schema
+  slurm-wlm munge                    # the test that runs spatula slurm on a one-node cluster
 )
 
 missing=()
