@@ -59,10 +59,10 @@ int JobOptions(const SlurmArgs& args, scenarios::SlurmJobOptions* o) {
   if (!text) return Fail(error, 2);
   const std::optional<scenarios::Scenario> scenario = scenarios::ParseScenario(*text, args.scenario, &error);
   if (!scenario) return Fail(error, 2);
-  if (!scenario->sweep.empty()) {
-    return Fail(args.scenario + " is a sweep (sweep: in the file); spatula slurm runs a run or service scenario", 2);
-  }
-  o->command = scenario->behavior == scenarios::Behavior::kService ? "service" : "run";
+  // A scenario's sweep: section makes it a sweep; a service scenario runs shifts.
+  o->command = !scenario->sweep.empty()                              ? "sweep"
+               : scenario->behavior == scenarios::Behavior::kService ? "service"
+                                                                     : "run";
   o->spatula_path = fs::read_symlink("/proc/self/exe").string();
   o->scenario_path = fs::absolute(args.scenario).lexically_normal().string();
   o->out_dir = fs::absolute(args.out).lexically_normal().string();
@@ -99,7 +99,7 @@ int RunSlurmCommand(const SlurmArgs& args) {
   if (array_id.empty()) return Fail(error, 1);
   const std::string merge_id = Submit(scenarios::SbatchMergeArgv(o, merge_path, array_id), &error);
   if (merge_id.empty()) return Fail(error + "\n  (the array job " + array_id + " was submitted)", 1);
-  const std::string report = o.command == "run" ? "report.md" : "service.md";
+  const std::string report = o.command == "run" ? "report.md" : o.command == "sweep" ? "sweep.md" : "service.md";
   std::printf("array job %s: %d tasks, shard I into %s/shard-I (output: %s/shard-I.out)\n", array_id.c_str(),
               o.tasks, o.out_dir.c_str(), scripts.string().c_str());
   std::printf("merge job %s: after every task succeeds; merged report: %s/merged/%s\n", merge_id.c_str(),
@@ -114,7 +114,8 @@ void AddSlurmCommand(CLI::App* app, int* exit_code) {
   auto args = std::make_shared<SlurmArgs>();
   CLI::App* cmd = app->add_subcommand(
       "slurm", "Run a scenario on a Slurm cluster: a job array of --tasks shards, then a job that merges them");
-  cmd->add_option("scenario", args->scenario, "scenario file (YAML): a run or service scenario")->required();
+  cmd->add_option("scenario", args->scenario, "scenario file (YAML): run, service, or sweep (its sweep: section)")
+      ->required();
   cmd->add_option("--out", args->out, "run folder on the shared filesystem: shard-I/, merged/, slurm/")->required();
   cmd->add_option("--tasks", args->tasks, "shards, one array task each")
       ->required()

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "scenarios/scenario.h"
 #include "scenarios/sweep.h"
 
@@ -21,6 +22,7 @@ struct SweepArgs {
   std::vector<std::string> vary;
   int jobs = 0;
   bool resume = false;
+  scenarios::Shard shard;
   bool gate = false;
   std::string junit;
   bool quiet = false;
@@ -59,6 +61,7 @@ int RunSweepCommand(const SweepArgs& args) {
   options.out_dir = args.out;
   options.jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   options.resume = args.resume;
+  options.shard = args.shard;
   options.progress = !args.quiet;
   if (scenario->behavior == scenarios::Behavior::kFlip) {
     std::string note;
@@ -118,6 +121,7 @@ void AddSweepCommand(CLI::App* app, int* exit_code) {
       ->take_all();
   cmd->add_option("--jobs", args->jobs, "trials at once, each in its own process (default: the number of cores)");
   cmd->add_flag("--resume", args->resume, "finish a sweep that was stopped: the cells and trials DIR lacks");
+  AddShardOption(cmd, &args->shard, "cells x trials (index cell * trials + trial)");
   cmd->add_flag("--quiet", args->quiet, "no progress lines");
   cmd->add_flag("--gate", args->gate,
                 "exit 3 when an expectation (the scenario's expect:) fails in any cell; without it a sweep reports "

@@ -24,6 +24,7 @@ add_library(spatula_scenarios
   shard.cc
   log_merge.cc
   run_merge.cc
+  sweep_merge.cc
   slurm_jobs.cc
   process_pool.cc
   report.cc

@@ -18,6 +18,7 @@
 #include "scenarios/scenario.h"
 #include "scenarios/service_runner.h"
 #include "scenarios/shard.h"
+#include "scenarios/sweep.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;
@@ -201,6 +202,10 @@ bool WriteFolderFiles(const std::vector<ShardFolder>& shards, const fs::path& ou
 int MergeShards(const MergeOptions& options, MergeOutcome* m, std::string* error) {
   *m = MergeOutcome();
   error->clear();
+  std::error_code sweep_ec;
+  if (!options.shard_dirs.empty() && fs::exists(fs::path(options.shard_dirs[0]) / kSweepSpecName, sweep_ec)) {
+    return MergeSweepShards(options, m, error);
+  }
   std::vector<ShardFolder> shards;
   if (const int status = ReadShards(options, &shards, error); status != 0) return status;
   const fs::path out(options.out_dir);

@@ -20,8 +20,9 @@ struct MergeOptions {
 
 /// What a merge did.
 struct MergeOutcome {
-  std::string log_name;     ///< trials.jsonl or shifts.jsonl
-  std::string report_path;  ///< OUT/report.json or OUT/service.json
+  std::string log_name;     ///< trials.jsonl or shifts.jsonl (a sweep: its cells')
+  std::string report_path;  ///< OUT/report.json, OUT/service.json or OUT/sweep.json
+  bool sweep = false;       ///< the shards were a sweep's
   int shard_count = 0;      ///< N of the shards' I/N
   LogMergeResult log;       ///< the units written, missing, duplicated
   std::string note;         ///< the reports' "partial: ..." note; empty when whole
@@ -38,6 +39,16 @@ struct MergeOutcome {
 /// duplicated units, or missing units (named; unless allow_missing, which
 /// writes partial reports that say which). Returns 0 merged, 1 could not
 /// read or write, 2 refused; `*error` says why when not 0.
+/// A sweep's shards (sweep --shard I/N: folders with sweep_spec.json) go to
+/// MergeSweepShards.
 int MergeShards(const MergeOptions& options, MergeOutcome* outcome, std::string* error);
+
+/// Merges the folders of a sweep's shards into `options.out_dir`: every
+/// shard's sweep_spec.json the same and its shard.json of the same count
+/// and binary, each shard once; each cell merged as a run folder
+/// (MergeShards of the shards' cell_NN, which checks them as above), then
+/// sweep_spec.json and the sweep's reports. `outcome` sums the cells' logs;
+/// its report is OUT/sweep.json. Returns as MergeShards.
+int MergeSweepShards(const MergeOptions& options, MergeOutcome* outcome, std::string* error);
 
 }  // namespace spatula::scenarios

@@ -41,8 +41,8 @@ std::string ScriptHead(const SlurmJobOptions& o) {
 
 bool SlurmJobOptions::IsValid(std::string* error) const {
   std::string why;
-  if (command != "run" && command != "service") {
-    why = "the command '" + command + "' is not run or service";
+  if (command != "run" && command != "service" && command != "sweep") {
+    why = "the command '" + command + "' is not run, service or sweep";
   } else if (tasks < 1 || tasks > kMaxSlurmTasks) {
     why = fmt::format("--tasks = {} must be in [1, {}]", tasks, kMaxSlurmTasks);
   } else if (cpus_per_task < 1 || cpus_per_task > 256) {
@@ -83,7 +83,7 @@ std::string SlurmArrayScript(const SlurmJobOptions& o) {
   if (!o.time.empty()) s << "#SBATCH --time=" << o.time << "\n";
   if (!o.account.empty()) s << "#SBATCH --account=" << o.account << "\n";
   s << "# Shard $SLURM_ARRAY_TASK_ID of " << o.tasks << " of the run. --resume: a requeued or resubmitted task\n"
-    << "# (sbatch --array=I this script) finishes the " << (o.command == "run" ? "trials" : "shifts")
+    << "# (sbatch --array=I this script) finishes the " << (o.command == "service" ? "shifts" : "trials")
     << " its folder lacks.\n"
     << ScriptHead(o)
     << "exec \"$SPATULA\" " << o.command << " \"$SCENARIO\" --out \"$OUT/shard-$SLURM_ARRAY_TASK_ID\" --shard \"$SLURM_ARRAY_TASK_ID/"

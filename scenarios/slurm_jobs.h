@@ -1,4 +1,4 @@
-// The Slurm jobs of a sharded run: a job array of `spatula run|service
+// The Slurm jobs of a sharded run: a job array of `spatula run|service|sweep
 // --shard I/N --resume`, one task per shard, and a job that merges the
 // shards once every task has succeeded. Text and argument lists only: the
 // caller writes the scripts and runs sbatch.
@@ -12,7 +12,7 @@ namespace spatula::scenarios {
 /// What the jobs run, and what they ask Slurm for.
 struct SlurmJobOptions {
   std::string spatula_path;   ///< the installed spatula every task runs, absolute
-  std::string command = "run";  ///< "run" (trials) or "service" (shifts)
+  std::string command = "run";  ///< "run" (trials), "service" (shifts) or "sweep" (its sweep: section)
   std::string scenario_path;  ///< absolute
   std::string out_dir;        ///< DIR, absolute: DIR/shard-I, DIR/merged, DIR/slurm
   int tasks = 1;              ///< shards, one array task each, in [1, kMaxSlurmTasks]

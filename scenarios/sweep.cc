@@ -19,6 +19,7 @@
 #include "scenarios/json_file.h"
 #include "scenarios/run_log.h"
 #include "scenarios/scenario_schema.h"
+#include "scenarios/shard.h"
 #include "scenarios/sweep_crossings.h"
 #include "trials/plots.h"
 
@@ -243,9 +244,13 @@ int RunSweep(const Scenario& base, const std::string& scenario_text, const RunOp
     return 1;
   }
   if (!WriteFileAtomically((dir / kSweepSpecName).string(), spec.dump(2) + "\n", error)) return 1;
+  if (!options.shard.whole() &&
+      !WriteFileAtomically((dir / kShardFileName).string(), ShardJson(options.shard, 0).dump(2) + "\n", error)) {
+    return 1;
+  }
 
-  // Each cell an ordinary run; --resume finishes the cells' logs.
-  std::vector<Json> reports;
+  // Each cell an ordinary run; --resume finishes the cells' logs. A shard
+  // takes its share by the run-wide index cell * trials + trial.
   for (const SweepCell& cell : cells) {
     if (options.progress) {
       std::string what;
@@ -257,10 +262,24 @@ int RunSweep(const Scenario& base, const std::string& scenario_text, const RunOp
     }
     RunOptions run = options;
     run.out_dir = (dir / cell.dir_name).string();
+    run.shard_first_global_index = SweepCellFirstIndex(cell);
     if (const int status = RunScenario(cell.scenario, scenario_text, run, error); status != 0) {
       *error = cell.dir_name + ": " + *error;
       return status == 2 ? 2 : 1;
     }
+  }
+  return WriteSweepFolderReports(base, cells, dir.string(), error);
+}
+
+long long SweepCellFirstIndex(const SweepCell& cell) {
+  return static_cast<long long>(cell.index) * NumTrials(cell.scenario);
+}
+
+int WriteSweepFolderReports(const Scenario& base, const std::vector<SweepCell>& cells, const std::string& dir_name,
+                            std::string* error) {
+  const fs::path dir(dir_name);
+  std::vector<Json> reports;
+  for (const SweepCell& cell : cells) {
     Json report;
     if (!ReadJsonFile(dir / cell.dir_name / "report.json", &report, error)) return 1;
     if (!report.is_object()) {
@@ -270,6 +289,35 @@ int RunSweep(const Scenario& base, const std::string& scenario_text, const RunOp
     reports.push_back(std::move(report));
   }
   return WriteSweepReports(dir, BuildSweepReport(base, cells, reports), error);
+}
+
+bool ReadSweepBase(const std::string& dir_name, Scenario* base, std::string* error) {
+  const fs::path dir(dir_name);
+  Json spec, meta;
+  if (!ReadJsonFile(dir / kSweepSpecName, &spec, error)) return false;
+  const std::string first = spec.value("cells", Json::array()).empty()
+                                ? std::string()
+                                : spec["cells"][0].value("dir", std::string());
+  if (first.empty() || !ReadJsonFile(dir / first / "scenario.json", &meta, error)) {
+    if (error->empty()) *error = (dir / kSweepSpecName).string() + " names no cell";
+    return false;
+  }
+  std::optional<Scenario> parsed =
+      ParseScenario(meta.value("text", std::string()), meta.value("file", std::string()), error);
+  if (!parsed) return false;
+  parsed->sweep.clear();
+  const Json fields = spec.value("fields", Json::array()), levels = spec.value("levels", Json::array());
+  for (size_t a = 0; a < fields.size() && a < levels.size(); ++a) {
+    parsed->sweep.push_back({fields[a].get<std::string>(), levels[a].get<std::vector<std::string>>()});
+  }
+  std::vector<SweepCell> cells;
+  if (!SweepCells(*parsed, &cells, error)) return false;
+  if (SweepSpec(*parsed, cells) != spec) {
+    *error = (dir / kSweepSpecName).string() + " is not the sweep of its cells' scenario (another version of it?)";
+    return false;
+  }
+  *base = std::move(*parsed);
+  return true;
 }
 
 Json BuildSweepReport(const Scenario& base, const std::vector<SweepCell>& cells, const std::vector<Json>& reports) {

@@ -36,7 +36,9 @@ struct SweepCell {
 bool SweepCells(const Scenario& base, std::vector<SweepCell>* cells, std::string* error);
 
 /// Runs every cell of `base`'s sweep into options.out_dir/cell_NN (RunScenario,
-/// with options' jobs, resume and plan library), after writing
+/// with options' jobs, resume, plan library and shard: a shard runs, in
+/// every cell, the trials whose run-wide index SweepCellFirstIndex + trial
+/// is its, and DIR gets shard.json), after writing
 /// DIR/sweep_spec.json (the fields, levels and base fingerprint; with
 /// `resume` it must match, and without it DIR must be new or empty); then
 /// sweep.json, sweep.csv, sweep.md and sweep.png. Every trial index draws
@@ -44,6 +46,22 @@ bool SweepCells(const Scenario& base, std::vector<SweepCell>* cells, std::string
 /// the exit status (0 done, 1 could not write or run, 2 bad use of DIR).
 int RunSweep(const Scenario& base, const std::string& scenario_text, const RunOptions& options,
              std::string* error);
+
+/// The run-wide index of `cell`'s first trial, cell * trials per cell: a
+/// shard's share of a sweep is taken by it (scenarios/shard.h).
+long long SweepCellFirstIndex(const SweepCell& cell);
+
+/// sweep.json, sweep.csv, sweep.md, sweep.png and report.html in sweep
+/// folder `dir` from its cells' report.json: what RunSweep writes after
+/// the cells, and `spatula merge` after merging a sweep's shards. The exit
+/// status (0 written, 1 not).
+int WriteSweepFolderReports(const Scenario& base, const std::vector<SweepCell>& cells, const std::string& dir,
+                            std::string* error);
+
+/// The base scenario (with its sweep) of the sweep folder `dir` as it ran:
+/// its first cell's scenario text with sweep_spec.json's fields and
+/// levels. False with why when they do not make the sweep the spec names.
+bool ReadSweepBase(const std::string& dir, Scenario* base, std::string* error);
 
 /// sweep.json's content from the cells' report.json files under `dir`.
 nlohmann::json BuildSweepReport(const Scenario& base, const std::vector<SweepCell>& cells,

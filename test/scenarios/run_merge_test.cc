@@ -23,6 +23,7 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/shard.h"
+#include "scenarios/sweep.h"
 #include "run_fixture.h"
 
 namespace spatula::scenarios {
@@ -94,6 +95,59 @@ TEST(RunMergeTest, ShardedSmokeRunMergesIntoTheUnshardedRun) {
   options.shard = Shard();
   ASSERT_EQ(RunScenario(*scenario, *text, options, &error), 0) << error;
   EXPECT_EQ(Records(d / "merged").size(), whole.size());
+}
+
+const char* kTinySweep = R"(name: tiny-sweep
+behavior: flip
+trials: 2
+seed: 7
+locations:
+  - [0.73, -0.18, 0.072]
+perturb:
+  position_m: 0.005
+vision: false
+sweep:
+  vary:
+    perturb.blade_friction: [0.35, 0.5]
+)";
+
+TEST(RunMergeTest, ShardedSweepMergesIntoTheUnshardedSweep) {
+  std::string error;
+  const std::optional<Scenario> base = ParseScenario(kTinySweep, "tiny_sweep.yaml", &error);
+  ASSERT_TRUE(base) << error;
+  const fs::path d = TempDir("sweep");
+  RunOptions options;
+  options.progress = false;
+  options.out_dir = (d / "whole").string();
+  ASSERT_EQ(RunSweep(*base, kTinySweep, options, &error), 0) << error;
+  // 2 shards of 2 cells x 2 trials (run-wide 0..3): each cell's trials lie in both shards.
+  constexpr int kShards = 2;
+  MergeOptions merge;
+  merge.out_dir = (d / "merged").string();
+  for (int k = 0; k < kShards; ++k) {
+    options.out_dir = (d / ("shard-" + std::to_string(k))).string();
+    options.shard = {k, kShards};
+    ASSERT_EQ(RunSweep(*base, kTinySweep, options, &error), 0) << error;
+    merge.shard_dirs.push_back(options.out_dir);
+  }
+  ASSERT_EQ(Records(d / "shard-1" / "cell_01").size(), 1u);
+  EXPECT_EQ(Records(d / "shard-1" / "cell_01")[0]["trial"], 1);  // run-wide 3
+  MergeOutcome outcome;
+  ASSERT_EQ(MergeShards(merge, &outcome, &error), 0) << error;
+  EXPECT_TRUE(outcome.sweep);
+  EXPECT_EQ(outcome.log.written, 4);
+  for (const char* cell : {"cell_00", "cell_01"}) {
+    const std::vector<nlohmann::json> whole = Records(d / "whole" / cell), merged = Records(d / "merged" / cell);
+    ASSERT_EQ(merged.size(), whole.size()) << cell;
+    for (size_t i = 0; i < whole.size(); ++i) EXPECT_TRUE(CompareRecords(whole[i], merged[i]).empty()) << cell;
+  }
+  EXPECT_EQ(FileText(d / "merged" / "sweep.md"), FileText(d / "whole" / "sweep.md"));
+  EXPECT_EQ(FileText(d / "merged" / kSweepSpecName), FileText(d / "whole" / kSweepSpecName));
+  // A shard missing: its trials are named, per cell.
+  merge.shard_dirs.pop_back();
+  merge.out_dir = (d / "merged_short").string();
+  EXPECT_EQ(MergeShards(merge, &outcome, &error), 2);
+  EXPECT_THAT(error, HasSubstr("cell_00: missing trials: 1 (1)"));
 }
 
 // A hand-written shard folder of a 4-trial scenario.
