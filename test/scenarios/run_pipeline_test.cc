@@ -274,5 +274,48 @@ TEST(ReadRunLogTest, KeepsWholeLinesNamingAUnitAndCutsWhatFollowsABadOne) {
   EXPECT_FALSE(fs::exists(dir / "none.jsonl"));
 }
 
+TEST(RunPipelineShardTest, AShardRunsItsShareRecordsItselfAndResumesOnlyAsItself) {
+  const Scenario s = Tiny();
+  const fs::path dir = TempDir("shard");
+  RunPipelineOptions options = Options(dir);
+  options.shard = {1, 3};
+  const Ran ran = RunFake(s, options, FakeUnits(8, 1));
+  ASSERT_EQ(ran.status, 0) << ran.error;
+  std::vector<int> logged;
+  for (const auto& [i, rec] : LogByIndex(dir)) logged.push_back(i);
+  EXPECT_EQ(logged, (std::vector<int>{1, 4, 7}));
+  std::ifstream in(dir / kShardFileName);
+  const nlohmann::json recorded = nlohmann::json::parse(in);
+  EXPECT_EQ(recorded["shard"], 1);
+  EXPECT_EQ(recorded["shards"], 3);
+  // Resumed as another shard, or as the whole run: refused, the log as it was.
+  options.resume = true;
+  options.shard = {2, 3};
+  Ran other = RunFake(s, options, FakeUnits(8, 2));
+  EXPECT_EQ(other.status, 2);
+  EXPECT_THAT(other.error, HasSubstr("holds shard 1/3, not 2/3"));
+  options.shard = Shard();
+  other = RunFake(s, options, FakeUnits(8, 2));
+  EXPECT_EQ(other.status, 2);
+  EXPECT_THAT(other.error, HasSubstr("spatula merge"));
+  EXPECT_EQ(LogByIndex(dir).size(), 3u);
+  // Resumed as itself: nothing left to run.
+  options.shard = {1, 3};
+  const Ran again = RunFake(s, options, FakeUnits(8, 2));
+  ASSERT_EQ(again.status, 0) << again.error;
+  EXPECT_EQ(again.outcome.resumed, 3u);
+}
+
+TEST(RunPipelineShardTest, AWholeRunsFolderIsNoShardsToResume) {
+  const Scenario s = Tiny();
+  const fs::path dir = TempDir("whole_then_shard");
+  ASSERT_EQ(RunFake(s, Options(dir), FakeUnits(4, 1)).status, 0);
+  RunPipelineOptions options = Options(dir, /*resume=*/true);
+  options.shard = {0, 2};
+  const Ran ran = RunFake(s, options, FakeUnits(4, 2));
+  EXPECT_EQ(ran.status, 2);
+  EXPECT_THAT(ran.error, HasSubstr("holds a whole run, not shard 0/2"));
+}
+
 }  // namespace
 }  // namespace spatula::scenarios
