@@ -232,6 +232,23 @@ add_test(NAME cli.model_not_a_kitchen
   COMMAND bash ${expect} 2 "missing or wrong" $<TARGET_FILE:spatula> model
           --model ${CMAKE_CURRENT_SOURCE_DIR}/cli/empty_world.xml)
 set_tests_properties(cli.model_missing_file cli.model_not_a_kitchen PROPERTIES LABELS unit)
+# Shards and the cluster, as a user meets them: a bad --shard, a merge of
+# no shards, and spatula slurm --dry-run quoting a path a shell would split.
+add_test(NAME cli.shard_out_of_range
+  COMMAND bash ${expect} 2 "--shard '4/4': expected I/N with N in [1, 1000000] and I in [0, N-1]"
+          $<TARGET_FILE:spatula> run ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_shard --shard 4/4)
+add_test(NAME cli.merge_refuses_a_folder_that_is_no_shard
+  COMMAND bash ${expect} 2 "not a run's shard folder"
+          $<TARGET_FILE:spatula> merge ${CMAKE_CURRENT_BINARY_DIR}/cli_merge_out ${CMAKE_CURRENT_BINARY_DIR}/no_such_shard)
+add_test(NAME cli.slurm_dry_run_quotes_paths
+  COMMAND bash ${expect} 0 "OUT='${CMAKE_CURRENT_BINARY_DIR}/it'\\''s a run'"
+          $<TARGET_FILE:spatula> slurm ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out "${CMAKE_CURRENT_BINARY_DIR}/it's a run"
+          --tasks 4 --dry-run)
+add_test(NAME cli.slurm_bad_tasks
+  COMMAND bash ${expect} 2 "--tasks"
+          $<TARGET_FILE:spatula> slurm ${PROJECT_SOURCE_DIR}/scenarios/smoke.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_slurm --tasks 0)
+set_tests_properties(cli.shard_out_of_range cli.merge_refuses_a_folder_that_is_no_shard cli.slurm_dry_run_quotes_paths
+                     cli.slurm_bad_tasks PROPERTIES LABELS unit)
 add_test(NAME cli.render_burger_off_the_grill
   COMMAND bash ${expect} 2 "outside the grill" $<TARGET_FILE:spatula> render --burger 1.9,0
           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_render.png)

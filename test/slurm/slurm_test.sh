@@ -12,11 +12,13 @@ build=$1 same_records=$2 scenario=$(realpath "$3") work=$4
 here=$(cd "$(dirname "$0")" && pwd)
 readonly kSkip=77 kWaitS=240 kShards=4
 
-rm -rf "$work"
-mkdir -p "$work/cluster"
 export SLURM_TEST_DIR="$work/cluster"
 # shellcheck source=slurm_cluster.sh
 . "$here/slurm_cluster.sh"
+# Daemons an earlier run left (killed at ctest's timeout, past its trap), by their pid files.
+slurm_cluster_stop
+rm -rf "$work"
+mkdir -p "$work/cluster"
 trap slurm_cluster_stop EXIT
 
 if ! slurm_cluster_install || ! slurm_cluster_configure || ! slurm_cluster_start; then
