@@ -21,6 +21,7 @@
 #include "scenarios/record_compare.h"
 #include "scenarios/run_log.h"
 #include "scenarios/runner.h"
+#include "scenarios/service_runner.h"
 #include "scenarios/scenario.h"
 #include "scenarios/shard.h"
 #include "scenarios/sweep.h"
@@ -95,6 +96,49 @@ TEST(RunMergeTest, ShardedSmokeRunMergesIntoTheUnshardedRun) {
   options.shard = Shard();
   ASSERT_EQ(RunScenario(*scenario, *text, options, &error), 0) << error;
   EXPECT_EQ(Records(d / "merged").size(), whole.size());
+}
+
+// Every record of a service folder's log, by shift.
+std::vector<nlohmann::json> Shifts(const fs::path& dir) {
+  std::string error;
+  std::vector<nlohmann::json> r = ReadRunLog((dir / "shifts.jsonl").string(), "shift", &error);
+  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a["shift"] < b["shift"]; });
+  return r;
+}
+
+TEST(RunMergeTest, ShardedServiceMergesIntoTheUnshardedService) {
+  const std::string file = FindResource("scenarios/service_small.yaml");
+  std::string error;
+  std::optional<std::string> text = ReadScenarioText(file, &error);
+  ASSERT_TRUE(text) << error;
+  ASSERT_NE(text->find("shifts: 1\n"), std::string::npos);
+  text->replace(text->find("shifts: 1\n"), 10, "shifts: 2\n");
+  const std::optional<Scenario> scenario = ParseScenario(*text, file, &error);
+  ASSERT_TRUE(scenario) << error;
+  const fs::path d = TempDir("service");
+  ServiceRunOptions options;
+  options.progress = false;
+  options.out_dir = (d / "whole").string();
+  ASSERT_EQ(RunService(*scenario, *text, options, &error), 0) << error;
+  MergeOptions merge;
+  merge.out_dir = (d / "merged").string();
+  for (int k = 0; k < 2; ++k) {
+    options.out_dir = (d / ("shard-" + std::to_string(k))).string();
+    options.shard = {k, 2};
+    ASSERT_EQ(RunService(*scenario, *text, options, &error), 0) << error;
+    merge.shard_dirs.push_back(options.out_dir);
+  }
+  MergeOutcome outcome;
+  ASSERT_EQ(MergeShards(merge, &outcome, &error), 0) << error;
+  EXPECT_EQ(outcome.log_name, "shifts.jsonl");
+  const std::vector<nlohmann::json> whole = Shifts(d / "whole"), merged = Shifts(d / "merged");
+  ASSERT_EQ(merged.size(), 2u);
+  ASSERT_EQ(whole.size(), 2u);
+  for (size_t i = 0; i < whole.size(); ++i) EXPECT_TRUE(CompareRecords(whole[i], merged[i]).empty()) << "shift " << i;
+  nlohmann::json whole_report, merged_report;
+  ASSERT_TRUE(ReadJsonFile(d / "whole" / "service.json", &whole_report, &error)) << error;
+  ASSERT_TRUE(ReadJsonFile(d / "merged" / "service.json", &merged_report, &error)) << error;
+  EXPECT_TRUE(CompareRecords(whole_report, merged_report).empty());
 }
 
 const char* kTinySweep = R"(name: tiny-sweep
