@@ -3,6 +3,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(spatula_scenarios
   scenario.cc
+  service_approach_check.cc
   scenario_values.cc
   scenario_schema.cc
   scenario_fields.cc

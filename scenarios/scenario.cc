@@ -17,6 +17,7 @@
 #include "scenarios/location_forms.h"
 #include "scenarios/scenario_schema.h"
 #include "scenarios/scenario_values.h"
+#include "scenarios/service_approach_check.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"  // kDefaultModelPath
 #include "trials/reachability.h"
@@ -121,6 +122,8 @@ bool CheckServiceLayout(const Scenario& s, std::string* error) {
       return false;
     }
   }
+  // Every patty has a way in for the blade among the others.
+  if (!CheckServiceApproaches(s, error)) return false;
   // The tray point, in the tray box's frame: on its top face, the largest
   // patty wholly on it.
   const int tray = mj_name2id(model.get(), mjOBJ_GEOM, kTrayGeomName);

@@ -13,6 +13,7 @@
 #include "common/stats.h"
 #include "scenarios/expectations.h"
 #include "scenarios/interval_json.h"
+#include "scenarios/record_json.h"
 #include "scenarios/service_runner.h"
 
 namespace spatula::scenarios {
@@ -82,6 +83,13 @@ std::string TotalsTable(const nlohmann::json& t, double cook1_s, double cook2_s)
   table.Row({"side 1", side("side1_error_s", cook1_s)});
   table.Row({"side 2", side("side2_error_s", cook2_s)});
   table.Row({"collisions", std::to_string(t["collisions"].get<int>())});
+  const nlohmann::json& sch = t["schedule"];
+  table.Row({"schedule against the rush",
+             fmt::format("largest planned error {} s, lower bound {} s, largest side error {} s (worst shift of each; "
+                         "{} of {} shifts' bounds within {:g} s)",
+                         Fixed(Get(sch, "schedule_error_s"), "{:.2f}"), Fixed(Get(sch, "rush_bound_s"), "{:.2f}"),
+                         Fixed(Get(sch, "largest_side_error_s"), "{:.2f}"), sch.value("bound_within_tolerance", 0),
+                         sch.value("shifts", 0), kCookToleranceS)});
   table.Row({"planning per shift", median_max(t["planning_s_per_shift"])});
   table.Row({"arm busy per shift", median_max(t["busy_s_per_shift"])});
   table.Row({"longest wait for a plan", Fixed(Get(t, "longest_plan_wait_s"), "{:.2f}") + " s"});
@@ -93,14 +101,16 @@ std::string TotalsTable(const nlohmann::json& t, double cook1_s, double cook2_s)
 std::string ShiftsTable(const nlohmann::json& r) {
   const size_t patties = r["scenario"]["service"]["burgers"].size();
   MarkdownTable table({"shift", "ran", "length (s)", "busy (s)", "idle (s)", "planning (s)", "longest plan wait (s)",
-                       "wall (s)", "flipped", "on tray", "collisions", "message"});
+                       "wall (s)", "flipped", "on tray", "collisions", "largest side error (s)",
+                       "schedule error (s)", "lower bound (s)", "message"});
   for (const nlohmann::json& sh : r["shifts"]) {
     table.Row({std::to_string(sh["shift"].get<int>()), sh.value("ok", false) ? "yes" : "**no**",
                Fixed(Get(sh, "shift_s")), Fixed(Get(sh, "busy_s")), Fixed(Get(sh, "idle_s")),
                Fixed(Get(sh, "planning_s"), "{:.2f}"), Fixed(Get(sh, "longest_plan_wait_s"), "{:.2f}"),
                Fixed(Get(sh, "wall_s")), RateWithInterval(sh.value("flipped", 0), static_cast<int>(patties)),
                RateWithInterval(sh.value("transferred", 0), static_cast<int>(patties)), std::to_string(sh.value("collisions", 0)),
-               sh.value("message", "")});
+               Fixed(Get(sh, "largest_side_error_s"), "{:.2f}"), Fixed(Get(sh, "schedule_error_s"), "{:.2f}"),
+               Fixed(Get(sh, "rush_bound_s"), "{:.2f}"), sh.value("message", "")});
   }
   return table.text();
 }
@@ -152,19 +162,36 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
   int shifts_ok = 0, flipped = 0, transferred = 0, collisions = 0;
   std::vector<double> side1_errors_s, side2_errors_s, planning_s, wall_s, busy_s;
   double longest_wait_s = 0;
+  // The schedule against the rush: the worst shift's figures.
+  double worst_schedule_s = std::nan(""), worst_bound_s = std::nan(""), worst_side_s = std::nan("");
+  int bounded_shifts = 0, bound_within = 0;
+  auto worst = [](double* w, double v) {
+    if (std::isfinite(v)) *w = std::isfinite(*w) ? std::max(*w, v) : v;
+  };
   for (nlohmann::json& shift : shifts) {
     int shift_flipped = 0, shift_transferred = 0;
+    double largest_side_s = std::nan("");
     for (nlohmann::json& b : shift["burgers"]) {
       shift_flipped += b.value("flipped", false) ? 1 : 0;
       shift_transferred += b.value("transferred", false) ? 1 : 0;
       const double e1 = Get(b, "side1_error_s"), e2 = Get(b, "side2_error_s");
       if (std::isfinite(e1)) side1_errors_s.push_back(e1);
       if (std::isfinite(e2)) side2_errors_s.push_back(e2);
+      worst(&largest_side_s, std::abs(e1));
+      worst(&largest_side_s, std::abs(e2));
       b["side1_on_time"] = OnTime(e1);
       b["side2_on_time"] = OnTime(e2);
     }
     shift["flipped"] = shift_flipped;
     shift["transferred"] = shift_transferred;
+    shift["largest_side_error_s"] = std::isfinite(largest_side_s) ? nlohmann::json(largest_side_s) : nlohmann::json();
+    worst(&worst_side_s, largest_side_s);
+    worst(&worst_schedule_s, Get(shift, "schedule_error_s"));
+    worst(&worst_bound_s, Get(shift, "rush_bound_s"));
+    if (std::isfinite(Get(shift, "rush_bound_s"))) {
+      ++bounded_shifts;
+      bound_within += Get(shift, "rush_bound_s") <= kCookToleranceS ? 1 : 0;
+    }
     shift["intervals"] = {{"flipped", IntervalJson(shift_flipped, per_shift)},
                           {"transferred", IntervalJson(shift_transferred, per_shift)}};
     flipped += shift_flipped;
@@ -196,6 +223,12 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
                       {"planning_s_per_shift", MedianMax(planning_s)},
                       {"busy_s_per_shift", MedianMax(busy_s)},
                       {"longest_plan_wait_s", longest_wait_s},
+                      {"schedule",
+                       {{"schedule_error_s", NumberOrNull(worst_schedule_s)},
+                        {"rush_bound_s", NumberOrNull(worst_bound_s)},
+                        {"largest_side_error_s", NumberOrNull(worst_side_s)},
+                        {"shifts", bounded_shifts},
+                        {"bound_within_tolerance", bound_within}}},
                       {"wall_s_per_shift", MedianMax(wall_s)}};
   report["expectations"] = ExpectationsJson(JudgeExpectations(s, report));
   return report;
@@ -222,7 +255,11 @@ std::string ServiceMarkdown(const nlohmann::json& r) {
   md << "\n## Patties\n\nSide times are on the grill, from the first touch down to the lift that ends the side; "
         "the error is the time minus the cook time.\n\n";
   md << PattiesTable(r, cook1_s, cook2_s);
-  md << "\n**!**: more than " << kCookToleranceS << " s off the cook time, or never reached.\n\n## Conflicts\n\n";
+  md << "\n**!**: more than " << kCookToleranceS << " s off the cook time, or never reached.\n\n";
+  md << "The schedule error is the largest gap, over a shift's tasks, between when the schedule started a task's "
+        "lift and its due time; the lower bound is the least largest first-side error any one-arm schedule of the "
+        "shift's flips could reach (the best schedule over every order, with the flips' planned durations): what "
+        "lies above it is the robot's, what lies below it the rush's.\n\n## Conflicts\n\n";
   bool any = false;
   for (const nlohmann::json& sh : r["shifts"]) {
     for (const nlohmann::json& c : sh["conflicts"]) {

@@ -28,6 +28,8 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"start_s", NumberOrNull(t.start_s)},
           {"lift_s", NumberOrNull(t.lift_s)},
           {"end_s", NumberOrNull(t.end_s)},
+          {"planned_error_s", NumberOrNull(t.planned_error_s)},
+          {"pending_bound_s", NumberOrNull(t.pending_bound_s)},
           {"iterations", t.iterations},
           {"warm_segments", t.warm_segments},
           {"planned", t.planned},
@@ -37,6 +39,8 @@ nlohmann::json TaskJson(const trials::ServiceTask& t) {
           {"approach_offset_m", t.approach_offset_m},
           {"approach_yaw_rad", t.approach_yaw_rad},
           {"approach_clearance_m", NumberOrNull(t.approach_clearance_m)},
+          {"swept_clearance_m", NumberOrNull(t.swept_clearance_m)},
+          {"approaches_tried", t.approaches_tried},
           {"land_offset", {t.land_offset_W.x(), t.land_offset_W.y()}},
           {"segments", segments}};
 }
@@ -152,6 +156,10 @@ nlohmann::json ShiftRecord(const Scenario& s, int shift, const trials::ServiceOp
           {"plans_over_charge", r.plans_over_charge},
           {"wall_s", NumberOrNull(r.wall_s)},
           {"collisions", r.collisions},
+          {"scheduler", o.scheduler == trials::ServiceOptions::Scheduler::kExact ? "exact" : "earliest_deadline"},
+          {"schedule_error_s", NumberOrNull(r.schedule_error_s)},
+          {"rush_bound_s", NumberOrNull(r.rush_bound_s)},
+          {"rush_packing_bound_s", NumberOrNull(r.rush_packing_bound_s)},
           {"conflicts", r.conflicts},
           {"tasks", tasks},
           {"burgers", burgers},

@@ -178,6 +178,9 @@ spatula_test(trials_service_scheduler_test
 spatula_test(trials_exact_schedule_test
   SOURCES trials/exact_schedule_test.cc
   LABELS unit LIBS spatula::trials)
+spatula_test(trials_swept_blade_test
+  SOURCES trials/swept_blade_test.cc
+  LABELS unit LIBS spatula::trials)
 spatula_test(trials_service_test
   SOURCES trials/service_test.cc
   LABELS integration LIBS spatula::trials)
@@ -494,6 +497,7 @@ foreach(case
     "service_misspelt|service_misspelt.yaml:5:15: burgers[1].locaton: unknown key (did you mean 'location'?)"
     "service_crowded|service_crowded.yaml:5: burgers[1].location: (0.7, 0.05) m is 0.050 m from burgers[0]'s"
     "service_tray|service_tray.yaml:5: tray: (0.5, 0.9, 0.06) m is not on the tray's top face"
+    "service_blocked|service_blocked.yaml:4: burgers[0].location: (0.62, -0.2) m has no clear approach"
     "service_trials|service_trials.yaml:3:9: trials: is for flip and translate"
     "misspelt|misspelt.yaml:3:1: trails: unknown key")
   string(FIND "${case}" "|" bar)

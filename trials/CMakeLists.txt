@@ -30,6 +30,7 @@ add_library(spatula_trials
   service_scheduler.cc
   video_recorder.cc
   exact_schedule.cc
+  swept_blade.cc
 )
 spatula_library(spatula_trials trials EXPORT_NAME trials)
 target_link_libraries(spatula_trials

@@ -18,6 +18,7 @@
 #include "sim/service_kitchen.h"
 #include "trials/believed_world.h"
 #include "trials/camera_locator.h"
+#include "trials/exact_schedule.h"
 #include "trials/planner_factory.h"
 #include "trials/service_scheduler.h"
 #include "trials/service_task_plan.h"
@@ -113,12 +114,15 @@ class ServiceShift {
   bool SetupRobot(const mjModel* nominal, std::string* error);
   double now() const { return world_->now(); }
   double ShiftEnd() const;
+  std::vector<ScheduledTask> Schedule(const std::vector<PendingTask>& pending, double* bound_s = nullptr) const;
+  void RushBound();
   void Look();
   void Loop();
   void NoteConflict(const std::vector<ScheduledTask>& plan);
   ServiceTaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, int spot);
   ServiceTaskPlan TakePlan(const ScheduledTask& scheduled);
   void RecordPlan(const ServiceTaskPlan& plan, ServiceTask* task);
+  int NthOther(int burger, int n) const;
   void FailTask(const ScheduledTask& scheduled, const std::string& why, ServiceTask* task);
   double StartAndPlanAhead(const ScheduledTask& scheduled, const ServiceTaskPlan& plan, double lead_s,
                            double duration_s, const ServiceTask& task);
@@ -152,6 +156,7 @@ class ServiceShift {
   Eigen::Vector3d tray_spot_W_ = Eigen::Vector3d::Zero();
   std::unique_ptr<ServiceTaskPlan> preplan_;  // the next task, planned while the arm is busy
   double arm_free_s_ = 0;  // the last motion's end and the pause after it
+  double pending_bound_s_ = 0;  // the running task's, from StartAndPlanAhead
   size_t task_collisions_taken_ = 0;  // of the running task's, copied into its record
   int bad_contacts_ = 0;
 };
@@ -223,6 +228,48 @@ bool ServiceShift::SetupRobot(const mjModel* nominal, std::string* error) {
   return true;
 }
 
+// The pending tasks' order and starts from now: the best schedule while
+// the exact program takes them, else earliest deadline first; `bound_s`,
+// the least largest error any schedule reaches (0 unless exact).
+std::vector<ScheduledTask> ServiceShift::Schedule(const std::vector<PendingTask>& pending, double* bound_s) const {
+  if (bound_s) *bound_s = 0;
+  if (o_.scheduler == ServiceOptions::Scheduler::kExact) {
+    ExactSchedule best = ScheduleExact(pending, now(), kGapS);
+    if (best.ok) {
+      if (bound_s) *bound_s = best.lower_bound_s;
+      return std::move(best.tasks);
+    }
+  }
+  return ScheduleTasks(pending, now(), kGapS);
+}
+
+// What the rush alone allows: the flips of the shift scheduled at best from
+// the start, with the leads and durations their plans took.
+void ServiceShift::RushBound() {
+  std::vector<PendingTask> flips(o_.burgers.size());
+  std::vector<bool> planned(o_.burgers.size(), false);
+  double shortest_s = std::numeric_limits<double>::infinity(), shortest_lead_s = shortest_s;
+  for (const ServiceTask& t : out_.tasks) {
+    if (t.kind != ServiceTaskKind::kFlip || t.end_s <= t.start_s || planned[t.burger]) continue;
+    PendingTask& f = flips[t.burger];
+    f.lead_s = t.lift_s - t.start_s;
+    f.duration_s = t.end_s - t.start_s;
+    planned[t.burger] = true;
+    shortest_s = std::min(shortest_s, f.duration_s);
+    shortest_lead_s = std::min(shortest_lead_s, f.lead_s);
+  }
+  if (!std::isfinite(shortest_s)) return;
+  for (size_t k = 0; k < flips.size(); ++k) {
+    flips[k].kind = ServiceTaskKind::kFlip;
+    flips[k].burger = static_cast<int>(k);
+    flips[k].due_s = o_.burgers[k].at_s + o_.cook_side1_s;
+    if (!planned[k]) flips[k].lead_s = shortest_lead_s, flips[k].duration_s = shortest_s;
+  }
+  const ExactSchedule best = ScheduleExact(flips, 0, kGapS);
+  if (best.ok) out_.rush_bound_s = best.lower_bound_s;
+  out_.rush_packing_bound_s = PackingBound(flips, kGapS);
+}
+
 double ServiceShift::ShiftEnd() const {
   double last = 0;
   for (const ServiceBurger& b : o_.burgers) last = std::max(last, b.at_s + o_.cook_side1_s + o_.cook_side2_s);
@@ -261,7 +308,7 @@ void ServiceShift::Loop() {
   while (now() < end) {
     world_->PutDownDue();
     tickets_->Read(now());
-    const std::vector<ScheduledTask> plan = ScheduleTasks(tickets_->Pending(), now(), kGapS);
+    const std::vector<ScheduledTask> plan = Schedule(tickets_->Pending());
     const double next_put_down = tickets_->NextPutDown();
     if (plan.empty()) {
       if (!std::isfinite(next_put_down)) break;  // every patty done or lost
@@ -304,9 +351,12 @@ void ServiceShift::NoteConflict(const std::vector<ScheduledTask>& plan) {
   }
   if (!others.empty()) {
     out_.conflicts.push_back(fmt::format(
-        "{} (due {:.1f} s) and {} are due within the {:.1f} s the arm needs for one: earliest deadline first, "
-        "the error split between them; {} is to leave the grill {:+.1f} s from due",
-        key, first.due_s, others, first.duration_s + kGapS, key, first.error_s()));
+        "{} (due {:.1f} s) and {} are due within the {:.1f} s the arm needs for one: {}; {} is to leave the grill "
+        "{:+.1f} s from due",
+        key, first.due_s, others, first.duration_s + kGapS,
+        o_.scheduler == ServiceOptions::Scheduler::kExact ? "the best order and starts (smallest largest error)"
+                                                          : "earliest deadline first, the error split between them",
+        key, first.error_s()));
   } else if (first.error_s() > 0) {
     out_.conflicts.push_back(fmt::format("{} (due {:.1f} s) is to leave the grill {:+.1f} s late: the arm was busy with {}",
                                          key, first.due_s, first.error_s(), last_task_));
@@ -330,15 +380,22 @@ ServiceTaskPlan ServiceShift::PlanTask(ServiceTaskKind kind, int burger, const J
 // settle; nothing moved).
 ServiceTaskPlan ServiceShift::TakePlan(const ScheduledTask& scheduled) {
   const Ticket& ticket = (*tickets_)[scheduled.burger];
-  const ApproachChoice approach_now =
-      ServiceApproach(planning_, ticket.p_W.head<2>(), tickets_->OthersOf(scheduled.burger));
+  const std::vector<Eigen::Vector2d> others = tickets_->OthersOf(scheduled.burger);
   ServiceTaskPlan plan;
-  if (preplan_ && preplan_->burger == scheduled.burger && preplan_->kind == scheduled.kind &&
-      (scheduled.kind == ServiceTaskKind::kFlip || spots_.FreeBy(preplan_->spot, scheduled.start_s)) &&
-      (preplan_->located_W - ticket.p_W).norm() < 0.005 && preplan_->approach.offset_m == approach_now.offset_m &&
-      preplan_->approach.yaw_rad == approach_now.yaw_rad) {
+  bool reuse = preplan_ && preplan_->burger == scheduled.burger && preplan_->kind == scheduled.kind &&
+               (scheduled.kind == ServiceTaskKind::kFlip || spots_.FreeBy(preplan_->spot, scheduled.start_s)) &&
+               (preplan_->located_W - ticket.p_W).norm() < 0.005 && preplan_->motion.success;
+  if (reuse) {
+    // The others where the camera sees them now: the planned blade must
+    // still clear them as well as it did (or enough).
+    const SweptClearance now_swept = PlannedSweep(planning_, preplan_->motion, others);
+    reuse = now_swept.clearance_m >= std::min(kSweptEnoughM, preplan_->swept.clearance_m) - 1e-9;
+    if (reuse) preplan_->swept = now_swept;
+  }
+  if (reuse) {
     plan = std::move(*preplan_);
-    plan.approach.clearance_m = approach_now.clearance_m;
+    plan.approach.clearance_m = ApproachClearance(ticket.p_W.head<2>(), plan.approach.offset_m, others,
+                                                  Geometry(planning_), plan.approach.yaw_rad);
   } else {
     const double decided = std::max(arm_free_s_, std::min(now(), scheduled.start_s - kDecideAheadS));
     plan = PlanTask(scheduled.kind, scheduled.burger, world_->ArmAngles(), spots_.FreeSpot(scheduled.start_s));
@@ -346,6 +403,15 @@ ServiceTaskPlan ServiceShift::TakePlan(const ScheduledTask& scheduled) {
   }
   preplan_.reset();
   return plan;
+}
+
+// The ticket index of the `n`th of OthersOf(burger) (-1: none).
+int ServiceShift::NthOther(int burger, int n) const {
+  for (int k = 0, seen = 0; k < tickets_->size(); ++k) {
+    if (k == burger || !(*tickets_)[k].located) continue;
+    if (seen++ == n) return k;
+  }
+  return -1;
 }
 
 // The task's record of its plan, and what the plan costs on the shift's
@@ -356,8 +422,10 @@ void ServiceShift::RecordPlan(const ServiceTaskPlan& plan, ServiceTask* task) {
   task->approach_offset_m = plan.approach.offset_m;
   task->approach_yaw_rad = plan.approach.yaw_rad;
   task->approach_clearance_m = plan.approach.clearance_m;
+  task->swept_clearance_m = plan.swept.clearance_m;
+  task->approaches_tried = plan.approaches_tried;
   task->land_offset_W = plan.land_offset_W;
-  if (plan.approach.clearance_m < 0) {
+  if (plan.approach.clearance_m < 0 && plan.swept.clearance_m < 0) {
     out_.conflicts.push_back(fmt::format(
         "{}: no clear approach; the blade's path comes {:.0f} mm into another patty even turned {:+.2f} rad and "
         "{:+.0f} mm sideways",
@@ -398,11 +466,12 @@ double ServiceShift::StartAndPlanAhead(const ScheduledTask& scheduled, const Ser
   for (PendingTask& p : pending) {
     if (p.burger == scheduled.burger) p.lead_s = lead_s, p.duration_s = duration_s;
   }
-  double start = now();
-  const std::vector<ScheduledTask> schedule = ScheduleTasks(pending, now(), kGapS);
+  double start = now(), bound = 0;
+  const std::vector<ScheduledTask> schedule = Schedule(pending, &bound);
   for (const ScheduledTask& s : schedule) {
     if (s.burger == scheduled.burger) start = s.start_s;
   }
+  pending_bound_s_ = bound;
   for (const ScheduledTask& next : schedule) {
     if (next.burger == scheduled.burger) continue;
     if (next.start_s - kDecideAheadS < start + duration_s) {
@@ -442,6 +511,16 @@ void ServiceShift::RunTask(const ScheduledTask& scheduled) {
     FailTask(scheduled, "planning failed: " + plan.motion.message, &task);
     return;
   }
+  if (plan.swept.clearance_m < 0) {
+    // Never into a patty knowingly: the task waits until the grill changes
+    // (another patty served or moved), with the reason.
+    const int other = NthOther(scheduled.burger, plan.swept.nearest);
+    ticket.blocked = fmt::format(
+        "no clear approach: of {} approaches planned the best blade comes {:.0f} mm into b{} (in {}); not run",
+        plan.approaches_tried, -1000 * plan.swept.clearance_m, other + 1, plan.swept.segment);
+    FailTask(scheduled, ticket.blocked, &task);
+    return;
+  }
   double lead = 0, duration = 0;
   LeadAndDuration(plan.motion, &lead, &duration);
   const double start = StartAndPlanAhead(scheduled, plan, lead, duration, task);
@@ -449,9 +528,13 @@ void ServiceShift::RunTask(const ScheduledTask& scheduled) {
   world_->IdleUntil(start);
   task.start_s = now();
   task.lift_s = task.start_s + lead;
+  task.planned_error_s = task.lift_s - task.due_s;
+  task.pending_bound_s = pending_bound_s_;
+  out_.schedule_error_s = std::max(out_.schedule_error_s, std::abs(task.planned_error_s));
   spot_ = plan.spot;
   tray_spot_W_ = plan.tray_spot_W;
   RunMotion(scheduled, plan.motion, &task);
+  tickets_->Unblock();  // the grill changed: a blocked task may be clear now
   // Adopt what the plans take from now on.
   tickets_->Expect(scheduled.kind, lead, duration);
   out_.tasks.push_back(task);
@@ -569,6 +652,7 @@ void ServiceShift::RunTransfer(const sim::JointTrajectory& trajectory, ServiceTa
 
 void ServiceShift::Finish() {
   out_.ok = true;
+  RushBound();
   out_.shift_s = now();
   out_.idle_s = out_.shift_s - out_.busy_s;
   out_.collisions = world_->collisions() + bad_contacts_;

@@ -84,10 +84,17 @@ struct ServiceOptions {
   /// The shift ends this long after the last patty's due transfer at the
   /// latest, s (a patty never transferred is then a miss).
   double overrun_s = 60;
-  /// How far the scoop's approach may turn off world +x to clear a
-  /// neighbouring patty, rad (ChooseApproach; 0: straight in, sideways
-  /// steps only).
+  /// How far the scoop's approach turns off world +x by preference to clear
+  /// a neighbouring patty, rad (ChooseApproach). Where no approach within it
+  /// clears, those turned further, up to the planner's range
+  /// (kApproachYawRad), are tried (ApproachGeometry::reach_yaw_rad).
   double max_approach_yaw_rad = 0.35;
+  /// Which order and starts the robot gives its pending tasks: the best
+  /// (trials/exact_schedule.h: the smallest largest cook-time error, then
+  /// the smallest sum, over every order of up to 12 tasks), or earliest
+  /// deadline first (ScheduleTasks, trials/service_scheduler.h).
+  enum class Scheduler { kExact, kEarliestDeadline };
+  Scheduler scheduler = Scheduler::kExact;
   /// Called as each task ends (task label such as "flip b2", and the world
   /// at that moment), e.g. to save a frame.
   std::function<void(const std::string& task, const mjModel*, mjData*)> on_task_end;
@@ -110,6 +117,12 @@ struct ServiceTask {
   double start_s = 0;       ///< motion start
   double lift_s = 0;        ///< planned moment the patty leaves the grill (end of scoop)
   double end_s = 0;         ///< motion end (back at home)
+  /// start_s + lead - due_s as the schedule set the start: when the patty
+  /// was to leave the grill against its due time, s (> 0 late).
+  double planned_error_s = 0;
+  /// The least largest error any schedule of the tasks pending at this
+  /// task's start could reach (ExactSchedule::lower_bound_s), s.
+  double pending_bound_s = 0;
   int iterations = 0;       ///< Ipopt iterations, all segments
   int warm_segments = 0;    ///< segments solved warm: from the plan library, or a flip replan from the flip before it
   bool planned = false;     ///< every segment solved
@@ -123,6 +136,11 @@ struct ServiceTask {
   double approach_offset_m = 0;
   double approach_yaw_rad = 0;
   double approach_clearance_m = std::numeric_limits<double>::infinity();
+  /// The planned blade's clearance from the other patties' rims where it is
+  /// low (trials/swept_blade.h), m (infinite: none near), and how many
+  /// approaches were planned to find it.
+  double swept_clearance_m = std::numeric_limits<double>::infinity();
+  int approaches_tried = 0;
   /// A flip's intended landing relative to where the patty lay, m, world
   /// x-y: 2 cm away from the other patties within 20 cm (each weighted by
   /// one over its distance), else zero.
@@ -175,6 +193,18 @@ struct ServiceShiftResult {
   /// and what the scheduler did.
   std::vector<std::string> conflicts;
   int collisions = 0;
+  /// The schedule against what the rush allows. schedule_error_s: the
+  /// largest |planned_error_s| of the shift's tasks that ran, s.
+  /// rush_bound_s: the least largest first-side error any one-arm schedule
+  /// of the shift's flips could reach, given when the patties went down and
+  /// the lead and duration the flips were planned with (the shortest for a
+  /// patty never flipped), ScheduleExact's optimum; the transfers only add
+  /// to it, so no schedule of the whole shift beats it, s.
+  /// rush_packing_bound_s: PackingBound of the same flips, a weaker bound
+  /// from the densest burst alone, s. NaN: no flip was planned.
+  double schedule_error_s = 0;
+  double rush_bound_s = std::numeric_limits<double>::quiet_NaN();
+  double rush_packing_bound_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Runs one shift on the kitchen model at `model_path` (one patty body per

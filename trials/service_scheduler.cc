@@ -63,18 +63,21 @@ Eigen::Vector2d ApproachChoice::offset_W() const {
   return offset_m * Eigen::Vector2d(-std::sin(yaw_rad), std::cos(yaw_rad));
 }
 
-ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
-                              const ApproachGeometry& g) {
+std::vector<ApproachChoice> RankApproaches(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                                           const ApproachGeometry& g) {
   // Every candidate, from straight in outward (minus before plus), ordered
-  // by how much it turns and shifts; the first that clears enough wins.
+  // by how much it turns and shifts.
   struct Candidate {
     ApproachChoice choice;
     double effort = 0;
+    int tier = 0;
   };
   std::vector<Candidate> candidates;
   const int yaw_steps = g.yaw_step_rad > 0 ? static_cast<int>(std::round(g.max_yaw_rad / g.yaw_step_rad)) : 0;
+  const int reach_steps =
+      g.yaw_step_rad > 0 ? std::max(yaw_steps, static_cast<int>(std::round(g.reach_yaw_rad / g.yaw_step_rad))) : 0;
   const int offset_steps = g.step_m > 0 ? static_cast<int>(std::round(g.max_offset_m / g.step_m)) : 0;
-  for (int i = 0; i <= yaw_steps; ++i) {
+  for (int i = 0; i <= reach_steps; ++i) {
     for (const double yaw_sign : {-1.0, 1.0}) {
       if (i == 0 && yaw_sign > 0) continue;
       for (int j = 0; j <= offset_steps; ++j) {
@@ -90,19 +93,31 @@ ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<E
           k.choice.clearance_m = ApproachClearance(p_b_xy, k.choice.offset_m, others_xy, g, k.choice.yaw_rad);
           k.effort = (yaw_steps > 0 ? static_cast<double>(i) / yaw_steps : 0.0) +
                      (offset_steps > 0 ? static_cast<double>(j) / offset_steps : 0.0);
+          const bool wide = i > yaw_steps;
+          const bool clear = k.choice.clearance_m >= g.enough_m;
+          k.tier = k.choice.clearance_m < 0 ? 4 : (wide ? 2 : 0) + (clear ? 0 : 1);
           candidates.push_back(k);
         }
       }
     }
   }
+  // By tier; those that clear enough by effort, the rest by clearance
+  // (ties by effort).
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.effort < b.effort - 1e-12; });
-  const Candidate* best = &candidates.front();
-  for (const Candidate& k : candidates) {
-    if (k.choice.clearance_m >= g.enough_m) return k.choice;
-    if (k.choice.clearance_m > best->choice.clearance_m + 1e-12) best = &k;
-  }
-  return best->choice;
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.tier != b.tier) return a.tier < b.tier;
+    if (a.tier % 2 == 0 && a.tier < 4) return a.effort < b.effort - 1e-12;
+    return a.choice.clearance_m > b.choice.clearance_m + 1e-12;
+  });
+  std::vector<ApproachChoice> out;
+  for (const Candidate& k : candidates) out.push_back(k.choice);
+  return out;
+}
+
+ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                              const ApproachGeometry& g) {
+  return RankApproaches(p_b_xy, others_xy, g).front();
 }
 
 }  // namespace spatula::trials

@@ -63,6 +63,11 @@ struct ApproachGeometry {
   double step_m = 0.0025;
   /// The approach may turn this far off world +x either way, rad (0: never).
   double max_yaw_rad = 0.35;
+  /// Past max_yaw_rad the approach may turn up to this far either way, rad
+  /// (the planner's range, kApproachYawRad: planned at the near, middle and
+  /// far rows of the grill, test/planner/plan_verification_test.cc), tried
+  /// only where nothing within max_yaw_rad clears the others at all.
+  double reach_yaw_rad = 0.6;
   double yaw_step_rad = 0.05;
   /// Turned this far or more, the blade is shifted at most
   /// max_offset_when_turned_m sideways. Over 40 shifts on two layouts the
@@ -104,5 +109,13 @@ struct ApproachChoice {
 /// in, when it clears), else the one with the largest clearance.
 ApproachChoice ChooseApproach(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
                               const ApproachGeometry& g);
+/// Every approach the geometry allows, best first: within max_yaw_rad,
+/// those that clear the others by enough_m with the least turn and shift
+/// first (ChooseApproach's choice is the front), then those that clear at
+/// all by clearance, largest first; then the same two of the approaches
+/// turned past max_yaw_rad up to reach_yaw_rad; last every one that does
+/// not clear, by clearance.
+std::vector<ApproachChoice> RankApproaches(const Eigen::Vector2d& p_b_xy, const std::vector<Eigen::Vector2d>& others_xy,
+                                           const ApproachGeometry& g);
 
 }  // namespace spatula::trials

@@ -10,6 +10,7 @@
 #include "trials/landing_aim.h"
 #include "trials/service.h"
 #include "trials/service_scheduler.h"
+#include "trials/swept_blade.h"
 #include "trials/trial_planner.h"
 
 namespace spatula::trials {
@@ -23,6 +24,9 @@ struct ServicePlanning {
   TransferRequest transfer_template;        ///< the side wall of the believed kitchen, which every transfer crosses
   LandingAimOptions landing_aim;
   double max_approach_yaw_rad = 0.35;  ///< ServiceOptions'
+  /// Approaches planned at most per task until one's swept blade clears
+  /// (PlanServiceTask).
+  int max_approach_tries = 3;
   Eigen::Vector3d tray_W = Eigen::Vector3d::Zero();  ///< ServiceOptions'
 };
 
@@ -36,9 +40,28 @@ struct ServiceTaskPlan {
   ApproachChoice approach;
   Eigen::Vector2d land_offset_W = Eigen::Vector2d::Zero();  ///< a flip's landing away from the others, m, world
   PlannedMotion motion;
+  /// The planned blade's clearance from the other patties (PlannedSweep).
+  SweptClearance swept;
+  int approaches_tried = 0;  ///< approaches planned before this one was taken
   double decided_s = 0;   ///< shift time the robot decided, s
   double planning_s = 0;  ///< wall time of every solve, s
 };
+
+/// A planned blade whose low part keeps this far from every other patty's
+/// rim clears them, m: the camera's and the tracking's few mm.
+inline constexpr double kSweptEnoughM = 0.005;
+/// The blade counts as low where it is below a patty's top and this, m.
+inline constexpr double kSweptLowMarginM = 0.005;
+
+/// The approach geometry of the believed blade and burger, the planner's
+/// scoop approach and descent band, and ServicePlanning's yaw range.
+ApproachGeometry Geometry(const ServicePlanning& planning);
+
+/// How close the blade of `motion` comes to the others at `others_xy_W`
+/// (m, world): SweptBladeClearance on the believed kitchen, low below the
+/// believed patty's top and kSweptLowMarginM.
+SweptClearance PlannedSweep(const ServicePlanning& planning, const PlannedMotion& motion,
+                            const std::vector<Eigen::Vector2d>& others_xy_W);
 
 /// The blade's approach (turn and sideways offset) to the patty at `p_xy_W`
 /// that clears the others at `others_xy_W` (m, world), for the believed
@@ -57,7 +80,11 @@ Eigen::Vector2d LandAway(const Eigen::Vector2d& p_xy_W, const std::vector<Eigen:
 /// Plans `kind` for patty `burger`, located at `located_W` (m, world), the
 /// others at `others_xy_W`, from the arm at rest at `q_start` (rad); a
 /// transfer to tray spot `spot`. A flip is planned and aimed as a flip
-/// trial's (PlanAimedFlip), the blade coming in as ServiceApproach says.
+/// trial's (PlanAimedFlip). The approaches are tried in RankApproaches'
+/// order (the first is ServiceApproach's), at most max_approach_tries and
+/// past the first only those whose footprint clears, until the planned
+/// blade's swept clearance is kSweptEnoughM; else the plan whose blade came
+/// closest to clearing. planning_s is the wall time of every try.
 ServiceTaskPlan PlanServiceTask(const ServicePlanning& planning, ServiceTaskKind kind, int burger,
                                 const Eigen::Vector3d& located_W, const std::vector<Eigen::Vector2d>& others_xy_W,
                                 const JointVec<double>& q_start, int spot);

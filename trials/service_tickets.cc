@@ -30,7 +30,7 @@ void ServiceTickets::Read(double now_s) {
 void ServiceTickets::Locate(const std::vector<Eigen::Vector2d>& seen_xy_W, const std::vector<bool>& seen_seared) {
   std::vector<std::optional<Eigen::Vector2d>> waiting(tickets_.size());
   for (size_t k = 0; k < tickets_.size(); ++k) {
-    if (tickets_[k].waiting()) waiting[k] = tickets_[k].p_W.head<2>();
+    if (tickets_[k].waiting() || tickets_[k].state == Ticket::kLost) waiting[k] = tickets_[k].p_W.head<2>();
     tickets_[k].located = false;
   }
   const std::vector<int> match = MatchDetectionsToTickets(seen_xy_W, waiting);
@@ -57,6 +57,7 @@ std::vector<PendingTask> ServiceTickets::Pending() const {
     const Ticket& t = tickets_[k];
     PendingTask p;
     p.burger = static_cast<int>(k);
+    if (!t.blocked.empty()) continue;
     if (t.state == Ticket::kSide1) {
       p.kind = ServiceTaskKind::kFlip;
       p.due_s = o_.burgers[k].at_s + o_.cook_side1_s;
@@ -73,6 +74,10 @@ std::vector<PendingTask> ServiceTickets::Pending() const {
     out.push_back(p);
   }
   return out;
+}
+
+void ServiceTickets::Unblock() {
+  for (Ticket& t : tickets_) t.blocked.clear();
 }
 
 double ServiceTickets::NextPutDown() const {

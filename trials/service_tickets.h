@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,10 @@ struct Ticket {
   /// When the robot's flip landed it, by the plan, shift time, s.
   double side2_since_s = std::numeric_limits<double>::quiet_NaN();
   int flip_attempts = 0, transfer_attempts = 0;
+  /// Why its task is not run now (its planned blade would touch another
+  /// patty); empty: not blocked. A blocked ticket has no pending task until
+  /// the grill changes (ServiceTickets::Unblock).
+  std::string blocked;
   bool located = false;    ///< found by the camera's last look
   bool seared_up = false;  ///< its seared face up at that look
   /// On the grill, a task still to do.
@@ -43,7 +48,8 @@ class ServiceTickets {
   void Read(double now_s);
   /// One look of the camera: the patties seen over the grill, bottom centre
   /// (m, world x-y) and whether seared side up, matched to the waiting
-  /// tickets by where each was last seen (MatchDetectionsToTickets).
+  /// tickets and the lost ones (a lost patty may still lie on the grill, in
+  /// the others' way) by where each was last seen (MatchDetectionsToTickets).
   void Locate(const std::vector<Eigen::Vector2d>& seen_xy_W, const std::vector<bool>& seen_seared);
   /// Where the camera last saw the patties other than `burger`, m, world
   /// x-y, in ticket order.
@@ -52,6 +58,8 @@ class ServiceTickets {
   /// transfer cook_side2_s after the flip landed, each expected to take
   /// what the last of its kind took (before any: a guess).
   std::vector<PendingTask> Pending() const;
+  /// The grill changed (a task ran): blocked tickets are pending again.
+  void Unblock();
   /// The next put-down still to come, shift time, s (infinite: none).
   double NextPutDown() const;
   /// A task of `kind` has been planned to take `lead_s` to lift-off and

@@ -12,6 +12,7 @@
 #include "planner/behaviors.h"
 #include "planner/bezier.h"
 #include "planner/dense_kkt.h"
+#include "common/quantities.h"
 #include "planner/sequence_planner.h"
 #include "test/planner/planner_fixture.h"
 
@@ -317,6 +318,31 @@ TEST_P(YawedApproachTest, TheScoopRunsAlongTheTurnedDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TurnedEitherWay, YawedApproachTest, ::testing::Range(0, 2));
+
+
+// The edge of the approach's range (kApproachYawRad, +-0.6 rad): which yaws
+// the planner can plan, at the near, middle and far rows of a full grill.
+// The pickup-and-flip is planned from home and its scoop ends under the
+// patty turned as asked.
+class EdgeOfYawRangeTest : public PlanVerificationTest {};
+
+TEST_P(EdgeOfYawRangeTest, ThePlannerPlansTurnedAsFarAsTheRangeAllows) {
+  const Eigen::Vector3d locations[3] = {{0.62, -0.40, 0.072}, {0.75, 0.0, 0.072}, {0.86, -0.14, 0.072}};
+  const Eigen::Vector3d p_b = locations[GetParam() / 2];
+  PlannerOptions options;
+  options.approach_yaw_rad = (GetParam() % 2 == 0 ? 1 : -1) * kApproachYawRad.hi;
+  options.approach_line_band_m = 0.005;
+  const PlannerWorld& world = kitchen_.world;
+  const BurgerTargets targets = ComputeBurgerTargets(world, options, kitchen_.burger, p_b);
+  const Plan plan = PlanPickupAndFlip(world, options, kitchen_.burger, p_b,
+                                      SegmentStart{world.q_home, JointVec<double>::Zero()});
+  std::printf("yaw %+.2f rad at (%.2f, %.2f): %s, solve %.2f s\n", options.approach_yaw_rad, p_b.x(), p_b.y(),
+              plan.success ? "planned" : plan.message.c_str(), plan.total_solve_time_s);
+  ASSERT_TRUE(plan.success) << plan.message;
+  ExpectPose(plan.segments[1].result.trajectory, targets.under_burger, "scoop end, turned to the range's edge");
+}
+
+INSTANTIATE_TEST_SUITE_P(NearMiddleFar, EdgeOfYawRangeTest, ::testing::Range(0, 6));
 
 }  // namespace
 }  // namespace spatula::planner

@@ -200,25 +200,31 @@ TEST(ServiceTest, ANeighbourBesideTheWayIsClearedByTurningTheApproach) {
   }
 }
 
-// A patty right in front of another along the blade's way in: the scoop and
-// the pickup's 2 cm forward run into it. The robot sees there is no clear
-// approach and says so, the touch is booked as a collision of both, and it
-// fails the first patty's flip in its scoop: touching a neighbour is a
-// collision as a link touching the grill is one in a flip trial.
-TEST(ServiceTest, APattyInTheBladesWayIsACollision) {
+// Two patties 11 cm apart along the blade's way in: the first's scoop and
+// pickup would run into the second, the second's go_to comes down on the
+// first, whichever way the blade turns. The robot plans the approaches,
+// finds each planned blade inside the other patty (its swept clearance),
+// and never drives into one: each is left with the reason, nothing touched.
+TEST(ServiceTest, APattyInTheBladesWayIsLeftWithTheReasonAndNeverTouched) {
   const ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.81, -0.15, 0.072));
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
   Print(r);
   ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_GE(r.collisions, 1);
-  bool no_clear_approach = false;
-  for (const std::string& c : r.conflicts) no_clear_approach |= c.find("no clear approach") != std::string::npos;
-  EXPECT_TRUE(no_clear_approach);
-  EXPECT_GE(r.burgers[1].collisions, 1);
-  EXPECT_TRUE(ACollisionNames(r, "burger2"));
-  EXPECT_FALSE(r.burgers[0].flipped);
-  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("scoop: "));
-  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("; collision: "));
+  EXPECT_EQ(r.collisions, 0);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_FALSE(r.burgers[k].flipped);
+    EXPECT_THAT(r.burgers[k].flip_message, ::testing::HasSubstr("no clear approach"));
+    EXPECT_THAT(r.burgers[k].flip_message, ::testing::HasSubstr(k == 0 ? "into b2" : "into b1"));
+  }
+  int refused = 0;
+  for (const ServiceTask& t : r.tasks) {
+    EXPECT_FALSE(t.success);
+    EXPECT_LT(t.swept_clearance_m, 0);
+    EXPECT_GE(t.approaches_tried, 1);
+    refused += t.start_s == t.end_s ? 1 : 0;  // not run
+  }
+  EXPECT_EQ(refused, static_cast<int>(r.tasks.size()));
+  EXPECT_GE(refused, 2);
 }
 
 }  // namespace
