@@ -511,7 +511,7 @@ void ServiceShift::RunTask(const ScheduledTask& scheduled) {
     FailTask(scheduled, "planning failed: " + plan.motion.message, &task);
     return;
   }
-  if (plan.swept.clearance_m < 0) {
+  if (o_.refuse_blocked_approach && plan.swept.clearance_m < 0) {
     // Never into a patty knowingly: the task waits until the grill changes
     // (another patty served or moved), with the reason.
     const int other = NthOther(scheduled.burger, plan.swept.nearest);

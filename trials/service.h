@@ -89,6 +89,11 @@ struct ServiceOptions {
   /// clears, those turned further, up to the planner's range
   /// (kApproachYawRad), are tried (ApproachGeometry::reach_yaw_rad).
   double max_approach_yaw_rad = 0.35;
+  /// True: a task whose best planned blade would enter another patty
+  /// (trials/swept_blade.h) is not run but waits until the grill changes.
+  /// False: it runs anyway, as a robot without the check would (for tests
+  /// of how a collision is judged).
+  bool refuse_blocked_approach = true;
   /// Which order and starts the robot gives its pending tasks: the best
   /// (trials/exact_schedule.h: the smallest largest cook-time error, then
   /// the smallest sum, over every order of up to 12 tasks), or earliest

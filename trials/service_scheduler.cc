@@ -84,7 +84,8 @@ std::vector<ApproachChoice> RankApproaches(const Eigen::Vector2d& p_b_xy, const 
         for (const double offset_sign : {-1.0, 1.0}) {
           if (j == 0 && offset_sign > 0) continue;
           Candidate k;
-          k.choice.yaw_rad = i == 0 ? 0.0 : yaw_sign * i * g.yaw_step_rad;
+          // Clamped: i steps may overshoot the planner's range by a rounding.
+          k.choice.yaw_rad = i == 0 ? 0.0 : std::clamp(yaw_sign * i * g.yaw_step_rad, -g.reach_yaw_rad, g.reach_yaw_rad);
           k.choice.offset_m = j == 0 ? 0.0 : offset_sign * j * g.step_m;
           if (std::abs(k.choice.yaw_rad) >= g.turned_yaw_rad - 1e-12 &&
               std::abs(k.choice.offset_m) > g.max_offset_when_turned_m + 1e-12) {

@@ -50,8 +50,9 @@ struct ServiceTaskPlan {
 /// A planned blade whose low part keeps this far from every other patty's
 /// rim clears them, m: the camera's and the tracking's few mm.
 inline constexpr double kSweptEnoughM = 0.005;
-/// The blade counts as low where it is below a patty's top and this, m.
-inline constexpr double kSweptLowMarginM = 0.005;
+/// The blade's bottom counts as low where it is below a patty's top and
+/// this, m: the believed thickness's few mm of error.
+inline constexpr double kSweptLowMarginM = 0.003;
 
 /// The approach geometry of the believed blade and burger, the planner's
 /// scoop approach and descent band, and ServicePlanning's yaw range.

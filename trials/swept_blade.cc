@@ -7,7 +7,7 @@
 namespace spatula::trials {
 namespace {
 
-// The blade's top face sampled this finely along its length and width:
+// The blade's bottom face sampled this finely along its length and width:
 // the rim of a patty 5 cm in radius is then found within about 1 mm.
 constexpr int kAlong = 15, kAcross = 13;
 
@@ -22,7 +22,7 @@ SweptClearance SweptBladeClearance(const mjModel* model, const sim::KitchenLayou
   mj_resetDataKeyframe(model, data.get(), layout.home_key_id);
   const int site = layout.site_id;
   const double half_l = 0.5 * layout.blade_length_m, half_w = 0.5 * layout.blade_width_m;
-  const double top = 0.5 * layout.blade_thickness_m;
+  const double bottom = -0.5 * layout.blade_thickness_m;
   // One moment: the arm at q, each low point of the blade against each patty.
   auto sample = [&](const PlannedMotionSegment& s, const Eigen::Matrix<double, 1, kNumJoints>& q, double t_s) {
     for (int j = 0; j < sim::kNumArmJoints; ++j) data->qpos[layout.qpos_adr[j]] = q(j);
@@ -32,7 +32,7 @@ SweptClearance SweptBladeClearance(const mjModel* model, const sim::KitchenLayou
     for (int a = 0; a < kAlong; ++a) {
       for (int b = 0; b < kAcross; ++b) {
         const Eigen::Vector3d p_S(-half_l + 2 * half_l * a / (kAlong - 1), -half_w + 2 * half_w * b / (kAcross - 1),
-                                  top);
+                                  bottom);
         const Eigen::Vector3d p_W = p_WS + R_WS * p_S;
         if (p_W.z() > low_z_m) continue;
         for (size_t o = 0; o < others_xy_W.size(); ++o) {

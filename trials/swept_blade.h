@@ -13,7 +13,8 @@
 namespace spatula::trials {
 
 /// How close a planned motion's blade comes to the patties it must not
-/// touch: the blade (its top face, a grid of points over its length and
+/// touch: the blade (its bottom face, the side that
+/// would land on a neighbour, a grid of points over its length and
 /// width in the spatula site's frame) at sampled moments of every segment,
 /// by the believed model's kinematics; a point counts where it is lower
 /// than `low_z_m` (world z: a neighbour's top and a margin), and its

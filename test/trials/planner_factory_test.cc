@@ -10,6 +10,7 @@
 #include "test/test_models.h"
 #include "trials/flip_trial.h"
 #include "trials/service.h"
+#include "trials/service_task_plan.h"
 #include "trials/transfer_trial.h"
 #include "trials/translate_trial.h"
 
@@ -131,8 +132,9 @@ TEST(PlannerFactoryTest, TheTransferTrialPlansWithTheFactorysPlanner) {
   EXPECT_EQ(calls.transfers, 1);
 }
 
-// A shift of one patty: its flip is planned twice (the second try after the
-// first failed), then the patty is left to the cook.
+// A shift of one patty: its flip is planned at two tries (the second after
+// the first failed), each at every approach a task may plan (a refused
+// plan tries the next), then the patty is left to the cook.
 TEST(PlannerFactoryTest, AServiceShiftPlansWithTheFactorysPlanner) {
   Calls calls;
   RegisterRefusing("refusing_service", &calls);
@@ -147,7 +149,7 @@ TEST(PlannerFactoryTest, AServiceShiftPlansWithTheFactorysPlanner) {
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), options);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(calls.made, 1);
-  EXPECT_EQ(calls.flips, 2);
+  EXPECT_EQ(calls.flips, 2 * ServicePlanning{}.max_approach_tries);
   ASSERT_EQ(r.tasks.size(), 2u);
   EXPECT_FALSE(r.tasks[0].planned);
   EXPECT_THAT(r.tasks[0].message, HasSubstr(kRefusal));

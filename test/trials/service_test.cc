@@ -139,6 +139,7 @@ TEST(ServiceTest, FlipsFromHomeStartWarmFromAPlanLibrary) {
 TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
   ServiceOptions o = NeighbourAtOnce(Eigen::Vector3d(0.804, -0.15, 0.072));
   o.burgers[1].placement_offset_W = Eigen::Vector2d(-0.006, 0.0);
+  o.refuse_blocked_approach = false;  // the robot goes, and the patties touch
   const ServiceShiftResult r = RunServiceShift(test::KitchenModelPath(), o);
   Print(r);
   ASSERT_TRUE(r.ok) << r.message;
@@ -146,8 +147,12 @@ TEST(ServiceTest, PattiesTouchingEachOtherAreACollisionOfBoth) {
   EXPECT_GE(r.burgers[0].collisions, 1);
   EXPECT_GE(r.burgers[1].collisions, 1);
   EXPECT_TRUE(ACollisionNames(r, "burger1 touches burger2"));
-  EXPECT_FALSE(r.burgers[0].flipped);
-  EXPECT_THAT(r.burgers[0].flip_message, ::testing::HasSubstr("collision: burger1 touches burger2"));
+  // Whichever the schedule serves first fails with the collision named.
+  int failed_by_it = 0;
+  for (const ServiceBurgerResult& b : r.burgers) {
+    if (!b.flipped && b.flip_message.find("collision: burger1 touches burger2") != std::string::npos) ++failed_by_it;
+  }
+  EXPECT_GE(failed_by_it, 1);
 }
 
 }  // namespace

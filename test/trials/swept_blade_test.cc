@@ -11,7 +11,7 @@
 namespace spatula::trials {
 namespace {
 
-// The blade's top face is sampled on a 15 x 13 grid: a rim 5 cm in radius
+// The blade's bottom face is sampled on a 15 x 13 grid: a rim 5 cm in radius
 // is found within about 1.5 mm of the face's true nearest point.
 constexpr double kGridTolM = 0.002;
 
@@ -40,7 +40,7 @@ class SweptBladeTest : public ::testing::Test {
     return m;
   }
 
-  // The blade's top face at home projected on x-y: distance from `p` to it
+  // The blade's bottom face at home projected on x-y: distance from `p` to it
   // (0 inside), by its four edges, an independent path.
   double DistanceToFace(const Eigen::Vector2d& p) const {
     const int site = layout_.site_id;
@@ -49,7 +49,7 @@ class SweptBladeTest : public ::testing::Test {
     const double l = 0.5 * layout_.blade_length_m, w = 0.5 * layout_.blade_width_m, t = 0.5 * layout_.blade_thickness_m;
     Eigen::Vector2d c[4];
     const double corners[4][2] = {{-l, -w}, {l, -w}, {l, w}, {-l, w}};
-    for (int k = 0; k < 4; ++k) c[k] = (p_WS + R * Eigen::Vector3d(corners[k][0], corners[k][1], t)).head<2>();
+    for (int k = 0; k < 4; ++k) c[k] = (p_WS + R * Eigen::Vector3d(corners[k][0], corners[k][1], -t)).head<2>();
     double d = std::numeric_limits<double>::infinity();
     bool inside = true;
     for (int k = 0; k < 4; ++k) {
@@ -92,6 +92,33 @@ TEST_F(SweptBladeTest, TheClearanceIsTheFacesDistanceToTheRim) {
   }
   // A patty under the blade: inside, negative.
   EXPECT_LT(SweptBladeClearance(model_.get(), layout_, AtHome(), {centre}, kRadiusM, 10.0).clearance_m, -0.04);
+}
+
+TEST_F(SweptBladeTest, TheBladesBottomFaceDecidesWhatIsLow) {
+  // The lowest corners of the bottom and top faces at home (the faces are
+  // flat): a patty top just above the bottom face's lowest corner and below
+  // the top face sees part of the blade low only if the bottom face is the
+  // one sampled.
+  const int site = layout_.site_id;
+  const Eigen::Map<const Eigen::Vector3d> p_WS(data_->site_xpos + 3 * site);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(data_->site_xmat + 9 * site);
+  const double l = 0.5 * layout_.blade_length_m, w = 0.5 * layout_.blade_width_m, t = 0.5 * layout_.blade_thickness_m;
+  double bottom_lo = 1e9, top_lo = 1e9;
+  for (double a : {-l, l}) {
+    for (double b : {-w, w}) {
+      bottom_lo = std::min(bottom_lo, (p_WS + R * Eigen::Vector3d(a, b, -t)).z());
+      top_lo = std::min(top_lo, (p_WS + R * Eigen::Vector3d(a, b, t)).z());
+    }
+  }
+  ASSERT_GT(layout_.blade_thickness_m, 0.0);
+  const Eigen::Vector2d centre = p_WS.head<2>();
+  // Below the whole bottom face: nothing is low.
+  EXPECT_TRUE(std::isinf(
+      SweptBladeClearance(model_.get(), layout_, AtHome(), {centre}, 0.05, bottom_lo - 1e-4).clearance_m));
+  // Just above the bottom face's lowest corner, below the top face: low.
+  const double between = std::min(bottom_lo + 1e-4, top_lo - 1e-4);
+  ASSERT_LT(bottom_lo, between);
+  EXPECT_LT(SweptBladeClearance(model_.get(), layout_, AtHome(), {centre}, 0.05, between).clearance_m, 0.0);
 }
 
 }  // namespace
