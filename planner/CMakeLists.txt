@@ -32,8 +32,9 @@ target_link_libraries(spatula_planner PUBLIC Eigen3::Eigen mujoco::mujoco spatul
 
 # Ipopt 3.11 from Debian: its cflags carry -DHAVE_CSTDDEF, which its headers need.
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
-# libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in.
-pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET nlopt_cxx)
+# libnlopt-cxx-dev ships nlopt.hpp with libnlopt_cxx; its pkg-config file is the unambiguous way in
+# (GLOBAL: taskspace/ links it too).
+pkg_check_modules(NLOPT_CXX REQUIRED IMPORTED_TARGET GLOBAL nlopt_cxx)
 target_link_libraries(spatula_planner PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT_CXX)
 # trajectory_json.h reads and writes nlohmann::json.
 target_link_libraries(spatula_planner PUBLIC nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})

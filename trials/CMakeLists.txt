@@ -6,6 +6,7 @@ add_library(spatula_trials
   believed_world.cc
   aimed_flip.cc
   collocation_planner.cc
+  task_space_planner.cc
   planner_world.cc
   reachability.cc
   landing_aim.cc
@@ -33,7 +34,7 @@ add_library(spatula_trials
 )
 spatula_library(spatula_trials trials EXPORT_NAME trials)
 target_link_libraries(spatula_trials
-  PUBLIC spatula::planner spatula::sim spatula::common nlohmann_json::nlohmann_json
+  PUBLIC spatula::planner spatula::taskspace spatula::sim spatula::common nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 # camera_locator.h hands the detector's options and results through.
 target_link_libraries(spatula_trials PUBLIC spatula::vision spatula::vision_types)

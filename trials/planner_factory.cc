@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "trials/collocation_planner.h"
+#include "trials/task_space_planner.h"
 
 namespace spatula::trials {
 namespace {
@@ -18,10 +19,20 @@ std::unique_ptr<TrialPlanner> MakeCollocationPlanner(const PlannerChoice& choice
   return planner;
 }
 
+// The task-space baseline (taskspace/) in the believed world.
+std::unique_ptr<TrialPlanner> MakeTaskSpacePlanner(const PlannerChoice& choice, const BelievedWorld& world,
+                                                   std::string* error) {
+  if (!choice.options.IsValid(error)) return nullptr;
+  return std::make_unique<TaskSpacePlanner>(world.planner_world, choice.options, world.burger);
+}
+
 // The registry: trials may run on several threads, so every access locks.
+// The built-in planners are listed here, not registered from their own files
+// by static initialisers, which a static library's link may drop.
 struct Registry {
   std::mutex mutex;
-  std::map<std::string, TrialPlannerConstructor> makers = {{"collocation", MakeCollocationPlanner}};
+  std::map<std::string, TrialPlannerConstructor> makers = {{"collocation", MakeCollocationPlanner},
+                                                           {"task_space", MakeTaskSpacePlanner}};
 };
 
 Registry& TheRegistry() {

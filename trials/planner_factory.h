@@ -16,7 +16,8 @@ namespace spatula::trials {
 /// settings it is made with.
 struct PlannerChoice {
   /// A registered kind (RegisteredTrialPlanners): "collocation", the
-  /// paper's planner (trials/collocation_planner.h), is always there.
+  /// paper's planner (trials/collocation_planner.h), and "task_space", the
+  /// task-space baseline (trials/task_space_planner.h), are always there.
   std::string kind = "collocation";
   /// The scenario's planner settings, as the trial resolved them (its mu
   /// from the believed blade friction).
