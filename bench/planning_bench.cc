@@ -455,6 +455,14 @@ nlohmann::json PrintWallTimes(const FlipFigures& flips) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, Eigen::Vector3d>> BenchFlipLocations(const planner::PlannerWorld& world, bool quick,
+                                                                        int random, uint64_t seed) {
+  const double h = world.grill_height_m;
+  std::vector<std::pair<std::string, Eigen::Vector3d>> locations = FlipLocations(quick, h);
+  for (auto& l : RandomLocations(world, random, seed, h)) locations.push_back(l);
+  return locations;
+}
+
 int RunPlanningBench(const PlannerKitchen& w, const PlanningBenchOptions& args) {
   std::string error;
   const planner::PlannerOptions& options = args.planner;
@@ -463,8 +471,8 @@ int RunPlanningBench(const PlannerKitchen& w, const PlanningBenchOptions& args) 
     return 2;
   }
   const double h = w.world.grill_height_m;
-  std::vector<std::pair<std::string, Eigen::Vector3d>> locations = FlipLocations(args.quick, h);
-  for (auto& l : RandomLocations(w.world, args.random, args.seed, h)) locations.push_back(l);
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> locations =
+      BenchFlipLocations(w.world, args.quick, args.random, args.seed);
   planner::PlanLibrary library;
   bool have_library = false;
   if (!args.no_library && std::filesystem::exists(args.library)) {

@@ -8,6 +8,10 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "planner/plan_library.h"
 #include "planner/world.h"
@@ -36,6 +40,13 @@ struct PlanningBenchOptions {
   /// right after the default plan: the baseline of the same run ("none": skip).
   std::string baseline = "paper";
 };
+
+/// The pickup-and-flip locations the benchmark plans (m, world; bottom
+/// centre), each labelled: the paper's Table I, then (unless `quick`: only
+/// its first two) a 4 x 5 grid over the grill at its height, then `random`
+/// locations drawn uniformly over the grill region with `seed`.
+std::vector<std::pair<std::string, Eigen::Vector3d>> BenchFlipLocations(const planner::PlannerWorld& world, bool quick,
+                                                                        int random, uint64_t seed);
 
 /// Runs the benchmark, prints its tables on stdout and writes `options.out`.
 /// Returns 0, 1 when the JSON could not be written, 2 on bad options.

@@ -1,10 +1,13 @@
 #include "cli/options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
 #include <fmt/format.h>
+
+#include "trials/planner_factory.h"
 
 namespace spatula::cli {
 namespace {
@@ -62,6 +65,22 @@ CLI::Option* AddNumberListOption(CLI::App* command, const std::string& name, std
       ->delimiter(',')
       ->expected(min_count, max_count)
       ->check(FiniteNumber());
+}
+
+CLI::Option* AddPlannerKindOption(CLI::App* command, std::string* kind) {
+  std::string kinds;
+  for (const std::string& k : trials::RegisteredTrialPlanners()) kinds += (kinds.empty() ? "" : ", ") + k;
+  return command->add_option("--planner", *kind, "the planner kind: " + kinds + " (trials/planner_factory.h)")
+      ->capture_default_str();
+}
+
+bool CheckPlannerKind(const std::string& kind, std::string* error) {
+  const std::vector<std::string> kinds = trials::RegisteredTrialPlanners();
+  if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) return true;
+  std::string known;
+  for (const std::string& k : kinds) known += (known.empty() ? "" : ", ") + k;
+  *error = "--planner " + kind + " is not registered (registered: " + known + ")";
+  return false;
 }
 
 CLI::Option* AddTranscriptionOption(CLI::App* command, planner::Transcription* transcription,

@@ -44,6 +44,15 @@ CLI::Option* AddTranscriptionOption(CLI::App* command, planner::Transcription* t
 /// joint-speed and duration terms), all into `*options`.
 void AddCostOptions(CLI::App* command, planner::PlannerOptions* options);
 
+/// Adds `--planner KIND` (a registered planner kind, trials/planner_factory.h;
+/// default collocation) into `*kind`. The kind is checked when the command
+/// runs (CheckPlannerKind), since a program may register its own first.
+CLI::Option* AddPlannerKindOption(CLI::App* command, std::string* kind);
+
+/// False with "--planner KIND is not registered (registered: ...)" when `kind`
+/// is not a registered planner kind; commands then exit 2.
+bool CheckPlannerKind(const std::string& kind, std::string* error);
+
 /// Adds `--flip-max-height M` (PlannerOptions::flip_max_height_m; inf: no
 /// cap) into `*options`.
 void AddFlipMaxHeightOption(CLI::App* command, planner::PlannerOptions* options);

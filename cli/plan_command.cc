@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.h"
@@ -13,6 +15,8 @@
 #include "planner/sequence_planner.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
+#include "trials/believed_world.h"
+#include "trials/planner_factory.h"
 #include "trials/planner_world.h"
 
 namespace spatula::cli {
@@ -28,6 +32,7 @@ struct PlanArgs {
   std::string out = "plan.json";
   std::string cone = "physical";
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
+  std::string planner_kind = "collocation";  ///< --planner
   int print_level = 0;
   std::vector<std::string> ipopt;
   PlanLibraryArgs library;
@@ -48,8 +53,71 @@ void PrintSegment(const planner::PlannedSegment& s) {
   if (!s.result.success) std::printf("    %s\n", s.message.c_str());
 }
 
+// A planned motion of a registered planner as the plan file's segments.
+planner::Plan AsPlan(const trials::PlannedMotion& motion) {
+  planner::Plan plan;
+  plan.success = motion.success;
+  plan.message = motion.message;
+  for (const trials::PlannedMotionSegment& m : motion.segments) {
+    planner::PlannedSegment s;
+    s.name = m.name;
+    s.attempts = 1;
+    s.message = m.message;
+    s.result.success = m.success;
+    s.result.status_name = m.status;
+    s.result.iterations = m.iterations;
+    s.result.solve_time_s = m.solve_time_s;
+    s.result.message = m.message;
+    s.result.trajectory = m.trajectory;
+    plan.total_solve_time_s += m.solve_time_s;
+    plan.segments.push_back(std::move(s));
+  }
+  return plan;
+}
+
+// The plan of a planner other than the collocation one (--planner), made
+// through the registry in the kitchen as the robot believes it (the nominal
+// model, nothing else told).
+bool PlanWithRegistry(const PlanArgs& args, const mjModel* model, const planner::PlannerOptions& options,
+                      const planner::SegmentStart& start, planner::Plan* plan, std::string* error) {
+  const std::optional<trials::BelievedWorld> believed = trials::MakeBelievedWorld(
+      model, args.model, trials::Belief{}, std::nan(""), sim::TrackerOptions{}, error);
+  if (!believed) return false;
+  const std::unique_ptr<trials::TrialPlanner> made =
+      trials::MakeTrialPlanner({args.planner_kind, options, nullptr}, *believed, error);
+  if (!made) return false;
+  if (args.behavior == "flip") {
+    trials::FlipRequest request;
+    request.p_b_W = Eigen::Vector3d(args.burger[0], args.burger[1], args.burger[2]);
+    request.q_start = start.q;
+    *plan = AsPlan(made->PlanPickupAndFlip(request));
+    return true;
+  }
+  if (args.to.size() != 3) {
+    *error = "--planner " + args.planner_kind + " translates to a flat blade: --to X,Y,Z";
+    return false;
+  }
+  trials::TranslateRequest request;
+  request.q_start = start.q;
+  request.qd_start = start.qd;
+  request.p_WS_goal = Eigen::Vector3d(args.to[0], args.to[1], args.to[2]);
+  trials::PlannedMotion motion;
+  motion.segments.push_back(made->PlanTranslate(request));
+  motion.success = motion.segments.back().success;
+  motion.message = motion.segments.back().message;
+  *plan = AsPlan(motion);
+  return true;
+}
+
+void PrintMotionSegment(const planner::PlannedSegment& s) {
+  std::printf("  %-10s %-18s evaluations %5d  %7.3f s  T %.3f s\n", s.name.c_str(), s.result.status_name.c_str(),
+              s.result.iterations, s.result.solve_time_s, s.result.trajectory.T);
+  if (!s.result.success) std::printf("    %s\n", s.message.c_str());
+}
+
 int RunPlan(const PlanArgs& args) {
   std::string error;
+  if (!CheckPlannerKind(args.planner_kind, &error)) return Fail(error);
   sim::ModelPtr model = sim::LoadModelFromFile(args.model, &error);
   if (!model) return Fail(error);
   sim::KitchenLayout layout;
@@ -90,9 +158,21 @@ int RunPlan(const PlanArgs& args) {
   header.mu = options.mu;
   header.cone = planner::ConeModelName(options.cone);
   header.behavior = args.behavior;
+  header.planner = args.planner_kind;
 
   planner::Plan plan;
-  if (args.behavior == "flip") {
+  if (args.planner_kind != "collocation") {
+    if (args.behavior != "flip" && args.behavior != "translate") {
+      return Fail("--behavior " + args.behavior + " is not one of flip, translate");
+    }
+    if (args.behavior == "flip") {
+      if (!args.has_burger) return Fail("--burger X,Y,Z (m, the burger's bottom centre) is required for a flip");
+      const Eigen::Vector3d p_b(args.burger[0], args.burger[1], args.burger[2]);
+      if (!planner::ValidateBurgerLocation(world, p_b, &error)) return Fail("--burger: " + error);
+      header.burger.assign(args.burger.begin(), args.burger.end());
+    }
+    if (!PlanWithRegistry(args, model.get(), options, start, &plan, &error)) return Fail(error);
+  } else if (args.behavior == "flip") {
     if (!args.has_burger) return Fail("--burger X,Y,Z (m, the burger's bottom centre) is required for a flip");
     const Eigen::Vector3d p_b(args.burger[0], args.burger[1], args.burger[2]);
     // The grill's ranges are the world's: checked now that it is loaded.
@@ -117,8 +197,15 @@ int RunPlan(const PlanArgs& args) {
     return Fail("--behavior " + args.behavior + " is not one of flip, translate");
   }
 
-  std::printf("%s plan (%s cone, mu %.2f):\n", args.behavior.c_str(), header.cone.c_str(), options.mu);
-  for (const planner::PlannedSegment& s : plan.segments) PrintSegment(s);
+  std::printf("%s plan (%s planner, %s cone, mu %.2f):\n", args.behavior.c_str(), args.planner_kind.c_str(),
+              header.cone.c_str(), options.mu);
+  for (const planner::PlannedSegment& s : plan.segments) {
+    if (args.planner_kind == "collocation") {
+      PrintSegment(s);
+    } else {
+      PrintMotionSegment(s);
+    }
+  }
   std::printf("%s; total solve time %.3f s\n", plan.success ? "planned" : "FAILED", plan.total_solve_time_s);
   if (!plan.success) std::printf("  %s\n", plan.message.c_str());
   if (!planner::WritePlanJson(args.out, header, plan, &error)) return Fail(error, 1);
@@ -148,7 +235,8 @@ bool ParseIpoptOptions(const std::vector<std::string>& texts,
 
 void AddPlanCommand(CLI::App* app, int* exit_code) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* cmd = app->add_subcommand("plan", "Plan a behaviour by direct collocation and write plan.json");
+  CLI::App* cmd = app->add_subcommand(
+      "plan", "Plan a behaviour (by direct collocation, or with --planner's) and write plan.json");
   cmd->add_option("--behavior", args->behavior, "flip (pickup and flip) or translate")->capture_default_str();
   CLI::Option* burger = AddPointOption(cmd, "--burger", &args->burger, "flip: burger bottom centre X,Y,Z, m");
   cmd->add_option("--from", args->from, "start: 'home' or the flat blade at X,Y,Z, m")
@@ -163,6 +251,7 @@ void AddPlanCommand(CLI::App* app, int* exit_code) {
       ->check(InRange(kBladeFriction))
       ->capture_default_str();
   cmd->add_option("--cone", args->cone, "physical, pyramid (eq. 5) or paper (eq. 20)")->capture_default_str();
+  AddPlannerKindOption(cmd, &args->planner_kind);
   AddCostOptions(cmd, &args->planner);
   cmd->add_option("--epsilon", args->planner.epsilon, "output convergence rate of Constraint 7, 1/s")
       ->check(InRange(kOutputRate))

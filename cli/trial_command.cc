@@ -38,6 +38,7 @@ struct TrialArgs {
   bool no_vision = false;
   std::string save_frames;
   planner::PlannerOptions planner;  ///< the library's defaults, changed by the options
+  std::string planner_kind = "collocation";  ///< --planner
   PlanLibraryArgs library;
 };
 
@@ -69,6 +70,7 @@ trials::FlipTrialOptions MakeTrialOptions(const TrialArgs& args, const Eigen::Ve
   options.belief.control_delay_steps = trials::NominalControlDelaySteps(profile);  // the cell's nominal
   options.judge.seat_burger_before_flip = args.seat;
   options.planner = args.planner;
+  options.planner_kind = args.planner_kind;
   // The camera in the loop (default): render the overhead camera with the arm
   // at home, detect the burger, and plan from its detected bottom centre.
   if (!args.no_vision) options.locate_burger = trials::MakeCameraLocator(args.save_frames, draw.camera);
@@ -88,7 +90,7 @@ void PrintLocatingAndPlanning(const TrialArgs& args, const trials::FlipTrialResu
   } else {
     std::printf("vision: %s\n", r.locate_message.c_str());
   }
-  std::printf("planning:\n");
+  std::printf("planning (%s planner):\n", r.planner.c_str());
   for (const trials::PlanningReport& s : r.planning) {
     std::printf("  %-10s %-26s %7.3f s  %3d iterations  T %.3f s\n", s.name.c_str(), s.status.c_str(),
                 s.solve_time_s, s.iterations, s.duration_s);
@@ -158,6 +160,7 @@ int WriteTrialOutputs(const TrialArgs& args, const trials::FrameSaver& frames, c
 int RunTrialCommand(const TrialArgs& args) {
   const Eigen::Vector3d burger_p_W(args.burger[0], args.burger[1], args.burger[2]);
   std::string error;
+  if (!CheckPlannerKind(args.planner_kind, &error)) return Fail(error, 2);
   trials::FlipTrialOptions options = MakeTrialOptions(args, burger_p_W);
   std::string note;
   options.plan_library = LoadPlanLibrary(args.library, args.model, options.planner, &note);
@@ -203,6 +206,7 @@ void AddTrialCommand(CLI::App* app, int* exit_code) {
       ->check(CLI::IsMember(trials::RealismProfileNames()))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the realism draw")->capture_default_str();
+  AddPlannerKindOption(cmd, &args->planner_kind);
   AddCostOptions(cmd, &args->planner);
   AddFlipMaxHeightOption(cmd, &args->planner);
   cmd->add_option("--flip-contact-fraction", args->planner.flip_contact_fraction,

@@ -26,6 +26,7 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
   doc["mu"] = header.mu;
   doc["cone"] = header.cone;
   doc["behavior"] = header.behavior;
+  doc["planner"] = header.planner;
   if (!header.burger.empty()) doc["burger"] = header.burger;
   doc["success"] = plan.success;
   doc["message"] = plan.message;
@@ -39,8 +40,10 @@ bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const 
     seg["success"] = s.result.success;
     seg["iterations"] = s.result.iterations;
     seg["attempts"] = s.attempts;
-    seg["transcription"] = TranscriptionName(s.transcription);
-    seg["linear_solver"] = s.result.kkt_solver_name();
+    if (header.planner == "collocation") {
+      seg["transcription"] = TranscriptionName(s.transcription);
+      seg["linear_solver"] = s.result.kkt_solver_name();
+    }
     seg["solve_time_s"] = s.result.solve_time_s;
     seg["cost"] = s.result.cost;
     seg["max_violation"] = s.result.max_violation;

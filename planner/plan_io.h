@@ -15,14 +15,16 @@ struct PlanFileHeader {
   double mu = 0;       ///< friction coefficient the cone used
   std::string cone;    ///< cone model name
   std::string behavior;
+  std::string planner = "collocation";  ///< the planner kind that made it
   std::vector<double> burger;  ///< p_b (m) for flip plans, empty otherwise
 };
 
 /// Writes `plan` as JSON: {"model", "joint_names", "site", "mu", "cone",
-/// "behavior", "success", "message", "total_solve_time_s", "segments": [{"name",
+/// "behavior", "planner", "success", "message", "total_solve_time_s", "segments": [{"name",
 /// "status", "success", "iterations", "solve_time_s", "cost", "max_violation",
 /// "T", "t" (N+1, s), "q", "qd", "qdd", "u" ((N+1) x 6; rad, rad/s, rad/s^2,
-/// N m), "alpha" (7 x 6, rad), "message"}]}. Written to a temporary file and
+/// N m), "alpha" (7 x 6, rad), "message"}]}; "transcription" and
+/// "linear_solver" only for the collocation planner's plans. Written to a temporary file and
 /// renamed, so a reader never sees half a file. False with `*error` on I/O failure.
 bool WritePlanJson(const std::string& path, const PlanFileHeader& header, const Plan& plan,
                    std::string* error);

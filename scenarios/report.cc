@@ -80,6 +80,8 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
   report["trials_per_location"] = s.trials;
   report["vision"] = s.vision;
   report["planner"] = PlannerSpecJson(s.planner, /*with_unset=*/false);
+  // The planner by name (planner.kind, else the default), always.
+  report["planner_kind"] = ScenarioPlannerKind(s.planner);
   report["realism"] = RealismProfileJson(s.realism);
   // What the robot is told: the scenario's belief with its defaults named.
   {
@@ -420,8 +422,8 @@ std::string ReportMarkdown(const nlohmann::json& r) {
   std::ostringstream md;
   md << "# " << r.value("scenario", "?") << "\n\n";
   if (!r.value("description", std::string()).empty()) md << r["description"].get<std::string>() << "\n\n";
-  md << "Scenario `" << r.value("file", "") << "`, seed " << r.value("seed", 0) << ", "
-     << r.value("trials_finished", 0) << " of " << r.value("trials_expected", 0) << " trials finished"
+  md << "Scenario `" << r.value("file", "") << "`, seed " << r.value("seed", 0) << ", planner `"
+     << r.value("planner_kind", "collocation") << "`, " << r.value("trials_finished", 0) << " of " << r.value("trials_expected", 0) << " trials finished"
      << (r.value("vision", true) ? ", planned from the overhead camera's detection" : ", planned from the true pose")
      << ".\n\n";
   if (r.contains("planner") && !r["planner"].empty()) {

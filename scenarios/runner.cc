@@ -60,6 +60,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   }
   options.judge.flip.landing_margin_m = s.landing_margin_m;
   options.planner = ScenarioPlannerOptions(s.planner);
+  options.planner_kind = ScenarioPlannerKind(s.planner);
   options.plan_library = std::move(plan_library);
   if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera);
   trials::FrameSaver frames(frames_dir);

@@ -286,6 +286,8 @@ const std::array<PlannerSetting, 6>& PlannerSettings() {
   return kSettings;
 }
 
+std::string ScenarioPlannerKind(const PlannerSpec& spec) { return spec.kind.value_or("collocation"); }
+
 planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec) {
   planner::PlannerOptions options;
   if (spec.cost) options.cost = *spec.cost;

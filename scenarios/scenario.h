@@ -35,6 +35,11 @@ struct PerturbSpec {
 /// Planner settings a flip scenario may change (absent = the planner's
 /// defaults, planner/world.h).
 struct PlannerSpec {
+  /// `kind: collocation` (the default, the paper's planner) or `kind:
+  /// task_space` (the task-space baseline), or any kind a program
+  /// registered (trials::RegisterTrialPlanner). In the scenario's JSON (and
+  /// so its fingerprint) only when set.
+  std::optional<std::string> kind;
   std::optional<double> flip_max_height_m;      ///< cap on the blade's height above the grill in the flip, m
   std::optional<double> flip_contact_fraction;  ///< fraction of the flip's nodes that keep the cone
   std::optional<double> scoop_press_m;          ///< blade planned this far below the told grill, m
@@ -62,6 +67,8 @@ struct PlannerSetting {
 /// Every `planner:` key; parsing, the fingerprint, the reports and the runner
 /// all go through this list.
 const std::array<PlannerSetting, 6>& PlannerSettings();
+/// The planner kind a scenario's trials run with: its `kind`, else "collocation".
+std::string ScenarioPlannerKind(const PlannerSpec& spec);
 /// The scenario's planner options: the library's defaults, then its cost
 /// model, then every numeric key it sets.
 planner::PlannerOptions ScenarioPlannerOptions(const PlannerSpec& spec);

@@ -17,6 +17,7 @@
 #include "scenarios/location_forms.h"
 #include "scenarios/scenario_values.h"
 #include "sim/model_loader.h"  // kDefaultModelPath
+#include "trials/planner_factory.h"
 
 namespace spatula::scenarios {
 namespace {
@@ -381,6 +382,22 @@ void AddPlanner(std::vector<ScenarioField>* t) {
     };
     t->push_back(f);
   }
+  // The planner by name: any registered kind (trials/planner_factory.h).
+  ScenarioField kind = Make("planner.kind", FieldKind::kChoice, nullptr,
+                            "the planner: collocation (the paper's) or task_space (blade curves in SE(3), then IK)");
+  kind.choices = trials::RegisteredTrialPlanners();
+  kind.default_text = "collocation";
+  kind.read = [](const YAML::Node& n, const std::string& field, Scenario* s) {
+    const std::vector<std::string> kinds = trials::RegisteredTrialPlanners();
+    const std::string value = Text(n, field);
+    if (std::find(kinds.begin(), kinds.end(), value) == kinds.end()) {
+      Throw(n, field, "expected " + OneOf(kinds) + ", got " + Show(n));
+    }
+    s->planner.kind = value;
+  };
+  kind.json = [](const Scenario& s) -> Value { return s.planner.kind ? Value(Json(*s.planner.kind)) : std::nullopt; };
+  kind.in_json = InJson::kWhenSet;
+  t->push_back(kind);
   using planner::CostModel, planner::Transcription, planner::LinearSolver;
   using planner::CostModelName, planner::TranscriptionName, planner::LinearSolverName;
   ScenarioField cost = PlannerChoiceField<CostModel>(

@@ -139,6 +139,7 @@ nlohmann::json BuildServiceReport(const Scenario& s, const std::vector<nlohmann:
                         {"seed", s.seed},
                         {"service", ServiceSpecJson(s)},
                         {"planner", PlannerSpecJson(s.planner, /*with_unset=*/false)},
+                        {"planner_kind", ScenarioPlannerKind(s.planner)},
                         {"realism", RealismProfileJson(s.realism)},
                         {"belief", trials::BeliefToJson(TrialBelief(s, 0))},
                         {"landing_margin_m", s.landing_margin_m},

@@ -122,6 +122,7 @@ trials::ServiceOptions DrawShift(const Scenario& s, int shift) {
   // What the robot is told and how it plans and judges: the scenario's.
   o.belief = TrialBelief(s, 0);
   o.planner = ScenarioPlannerOptions(s.planner);
+  o.planner_kind = ScenarioPlannerKind(s.planner);
   o.judge.flip.landing_margin_m = s.landing_margin_m;
   return o;
 }

@@ -19,10 +19,12 @@ double JumpRatio(const planner::PlannerWorld& world, const JointVec<double>& a, 
 
 // Why a sample has no solution in the joint ranges: the same IK with the
 // ranges lifted, from the previous sample. When it reaches the pose, the
-// joint it takes furthest out of its range is the limit that blocks it.
+// joint it takes furthest out of its range (less the IK's margin inside it)
+// is the limit that blocks it.
 std::string BeyondRange(const planner::PlannerWorld& world, const planner::SitePoseTarget& target,
                         const JointVec<double>& previous, planner::IkOptions options) {
   constexpr double kLiftedRangeRad = 2 * 3.14159265358979;
+  const double margin = options.joint_margin_rad;
   options.joint_margin_rad = -kLiftedRangeRad;
   const planner::IkResult free = planner::SolveInverseKinematics(world.robot, target, previous, options);
   if (!free.success) return "; unreachable even without the joint ranges";
@@ -30,15 +32,16 @@ std::string BeyondRange(const planner::PlannerWorld& world, const planner::SiteP
   int worst = -1;
   double worst_out = 0;
   for (int j = 0; j < kNumJoints; ++j) {
-    const double out = std::max(q_min[j] - free.q[j], free.q[j] - q_max[j]);
+    const double out = std::max(q_min[j] + margin - free.q[j], free.q[j] - (q_max[j] - margin));
     if (out > worst_out) {
       worst_out = out;
       worst = j;
     }
   }
   if (worst < 0) return "";
-  return fmt::format("; the pose needs joint {} at {:.3f} rad, outside its range [{:.3f}, {:.3f}] rad", worst + 1,
-                     free.q[worst], q_min[worst], q_max[worst]);
+  return fmt::format("; the pose needs joint {} at {:.3f} rad, outside its range [{:.3f}, {:.3f}] rad (less the IK's "
+                     "{:g} rad margin)",
+                     worst + 1, free.q[worst], q_min[worst], q_max[worst], margin);
 }
 
 // Central differences of q for qd and qdd, at rest at both ends.

@@ -625,3 +625,6 @@ add_test(NAME cli.html_report_in_headless_chromium
           --expect-video --expect-failed)
 set_tests_properties(cli.html_report_in_headless_chromium PROPERTIES
   LABELS integration FIXTURES_REQUIRED replay_run)
+spatula_test(taskspace_task_space_plan_test
+  SOURCES taskspace/task_space_plan_test.cc
+  LABELS unit LIBS spatula::taskspace spatula::trials)

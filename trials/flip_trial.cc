@@ -82,6 +82,7 @@ bool LocateBurger(const FlipTrialOptions& options, const mjModel* model, mjData*
 
 FlipTrialResult RunFlipTrial(const std::string& model_path, const FlipTrialOptions& options) {
   FlipTrialResult out;
+  out.planner = options.planner_kind;
   out.burger_true_W = options.burger_p_W;
   std::string error;
   auto finish = [&](FlipTrialResult::Status status, const std::string& why) {

@@ -90,6 +90,7 @@ struct FlipTrialResult : sim::JudgedRun {
   enum class Status { kOk, kBadInput, kPlanFailed };
   Status status = Status::kOk;
   std::string message;
+  std::string planner;  ///< the planner kind the trial planned with (PlannerChoice::kind)
   Eigen::Vector3d burger_true_W = Eigen::Vector3d::Zero();  ///< m, world (bottom centre)
   /// What the planner was given (the detection with locate_burger, else the
   /// truth), m, world; unset when locating failed.

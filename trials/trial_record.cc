@@ -145,6 +145,7 @@ TrialFailure FirstFailure(const TranslateTrialResult& r) {
 
 nlohmann::json TrialResultToJson(const FlipTrialResult& r) {
   nlohmann::json j;
+  j["planner"] = r.planner;
   j["true"] = Vec(r.burger_true_W);
   // What the planner got: the camera's detection (the truth with
   // --no-vision); null when the camera found no burger.

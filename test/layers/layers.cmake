@@ -8,6 +8,10 @@ set(spatula_layer_cases
   planner_includes_sim        spatula::planner "sim/kitchen.h"             0
   planner_includes_vision     spatula::planner "vision/camera_model.h"     0
   planner_includes_trials     spatula::planner "trials/belief.h"           0
+  taskspace_includes_planner  spatula::taskspace "planner/world.h"        1
+  taskspace_includes_sim      spatula::taskspace "sim/kitchen.h"          0
+  taskspace_includes_trials   spatula::taskspace "trials/belief.h"        0
+  planner_includes_taskspace  spatula::planner "taskspace/blade_curve.h"   0
   vision_includes_common      spatula::vision  "common/stats.h"            1
   vision_includes_sim         spatula::vision  "sim/kitchen.h"             0
   vision_includes_planner     spatula::vision  "planner/world.h"           0

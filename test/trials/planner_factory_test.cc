@@ -9,6 +9,7 @@
 
 #include "test/test_models.h"
 #include "trials/flip_trial.h"
+#include "trials/trial_record.h"
 #include "trials/service.h"
 #include "trials/transfer_trial.h"
 #include "trials/translate_trial.h"
@@ -76,6 +77,71 @@ TEST(PlannerFactoryTest, TheCollocationPlannerIsAlwaysRegistered) {
   EXPECT_THAT(RegisteredTrialPlanners(), Contains("collocation"));
 }
 
+TEST(PlannerFactoryTest, TheTaskSpacePlannerIsAlwaysRegistered) {
+  EXPECT_THAT(RegisteredTrialPlanners(), Contains("task_space"));
+}
+
+// The README's example: a planner of one's own. It plans every
+// sub-behaviour as a hold of the start posture for half a second.
+class HoldingPlanner : public TrialPlanner {
+ public:
+  std::string name() const override { return "holding"; }
+  bool ValidateBurgerLocation(const Eigen::Vector3d&, std::string*) const override { return true; }
+  PlannedMotion PlanPickupAndFlip(const FlipRequest& request) override {
+    PlannedMotion m;
+    for (const char* s : {kGoTo, kScoop, kPickup, kFlip, kTurnBack}) m.segments.push_back(Hold(s, request.q_start));
+    m.success = true;
+    return m;
+  }
+  PlannedMotionSegment PlanTurnBack(const FlipRequest& request, const NodeTrajectory&) override {
+    return Hold(kTurnBack, request.q_start);
+  }
+  PlannedMotionSegment PlanTranslate(const TranslateRequest& request) override {
+    return Hold(request.name.c_str(), request.q_start);
+  }
+  bool FlatBladeAt(const Eigen::Vector3d&, JointVec<double>*, std::string* error) const override {
+    *error = "the holding planner does not move";
+    return false;
+  }
+
+ private:
+  static PlannedMotionSegment Hold(const char* name, const JointVec<double>& q) {
+    PlannedMotionSegment s;
+    s.name = name;
+    s.success = true;
+    s.trajectory = test::Hold(q, 0.5);
+    return s;
+  }
+};
+
+TEST(PlannerFactoryTest, APlannerOfOnesOwnIsPickedByItsName) {
+  RegisterTrialPlanner("holding", [](const PlannerChoice&, const BelievedWorld&, std::string*) {
+    return std::make_unique<HoldingPlanner>();
+  });
+  EXPECT_THAT(RegisteredTrialPlanners(), Contains("holding"));
+  std::string error;
+  const sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_TRUE(model) << error;
+  const std::optional<BelievedWorld> world =
+      MakeBelievedWorld(model.get(), "kitchen.xml", Belief{}, 0.072, sim::TrackerOptions{}, &error);
+  ASSERT_TRUE(world) << error;
+  for (const char* kind : {"holding", "task_space", "collocation"}) {
+    PlannerChoice choice;
+    choice.kind = kind;
+    const std::unique_ptr<TrialPlanner> made = MakeTrialPlanner(choice, *world, &error);
+    ASSERT_NE(made, nullptr) << error;
+    EXPECT_EQ(made->name(), kind);
+  }
+  PlannerChoice choice;
+  choice.kind = "holding";
+  FlipRequest request;
+  request.q_start = world->planner_world.q_home;
+  const PlannedMotion m = MakeTrialPlanner(choice, *world, &error)->PlanPickupAndFlip(request);
+  ASSERT_TRUE(m.success);
+  EXPECT_EQ(m.segments.size(), 5u);
+  EXPECT_EQ(m.segments[0].trajectory.q.row(0).transpose(), request.q_start);
+}
+
 TEST(PlannerFactoryTest, AnUnknownKindIsAnErrorNamingTheRegisteredOnes) {
   std::string error;
   const sim::ModelPtr model = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
@@ -102,6 +168,8 @@ TEST(PlannerFactoryTest, TheFlipTrialPlansWithTheFactorysPlanner) {
   const FlipTrialResult r = RunFlipTrial(test::KitchenModelPath(), options);
   EXPECT_EQ(r.status, FlipTrialResult::Status::kPlanFailed);
   EXPECT_THAT(r.message, HasSubstr(kRefusal));
+  EXPECT_EQ(r.planner, "refusing_flip");  // the record names the planner
+  EXPECT_EQ(TrialResultToJson(r)["planner"], "refusing_flip");
   EXPECT_EQ(calls.made, 1);
   EXPECT_EQ(calls.flips, 1);
 }
