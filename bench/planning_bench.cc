@@ -522,6 +522,7 @@ int RunPlanningBench(const PlannerKitchen& w, const PlanningBenchOptions& args) 
   nlohmann::json ipopt_json = nlohmann::json::object();
   for (const auto& [name, value] : options.solver.ipopt) ipopt_json[name] = value;
   const nlohmann::json doc = {
+      {"planner", "collocation"},
       {"model", args.model},
       {"blas_threads", blas_threads},
       {"options",

@@ -42,18 +42,25 @@ void AddCornersAbove(const planner::PlannerWorld& world, const BladePath& path, 
 }
 
 // The friction cone (Constraint 8, PlannerOptions::cone) on the specific force
-// at the blade point p_S, at kSamples + 1 times in [t_from, t_to].
-void AddCone(const planner::PlannerWorld& world, const planner::PlannerOptions& options, const BladePath& path,
-             double T, const Eigen::Vector3d& p_S, double t_from, double t_to, std::vector<CurveRow>* rows) {
+// at the blade point p_S, at the times `times_s`.
+void AddConeAt(const planner::PlannerWorld& world, const planner::PlannerOptions& options, const BladePath& path,
+               double T, const Eigen::Vector3d& p_S, const std::vector<double>& times_s, std::vector<CurveRow>* rows) {
   const int n = planner::ConeRowCount(options.cone);
   std::vector<double> cone(n);
-  for (int k = 0; k <= kSamples; ++k) {
-    const double t = t_from + (t_to - t_from) * k / kSamples;
+  for (double t : times_s) {
     const planner::SiteMotion<double> m = BladeMotionAt(path, T, t);
     const Eigen::Vector3d a = PointAcceleration(m, p_S);
     planner::FrictionConeRows<double>(options.cone, options.mu, m.R_WS, a, world.robot.gravity_W(), cone.data());
     for (double row : cone) rows->push_back({"friction cone at the patty (Constraint 8)", -row, kForceScale, t});
   }
+}
+
+// The same at kSamples + 1 times in [t_from, t_to].
+void AddCone(const planner::PlannerWorld& world, const planner::PlannerOptions& options, const BladePath& path,
+             double T, const Eigen::Vector3d& p_S, double t_from, double t_to, std::vector<CurveRow>* rows) {
+  std::vector<double> times;
+  for (int k = 0; k <= kSamples; ++k) times.push_back(t_from + (t_to - t_from) * k / kSamples);
+  AddConeAt(world, options, path, T, p_S, times, rows);
 }
 
 void AddSiteLimits(const planner::PlannerWorld& world, const BladePath& path, double T, std::vector<CurveRow>* rows) {
@@ -190,10 +197,17 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
   nlp.rows = [&world, &o, p_SB, aim, p_b, h_g, z_land](const std::vector<double>&, const BladePath& path, double T,
                                                        std::vector<CurveRow>* rows) {
     AddSiteLimits(world, path, T, rows);
-    const double t_release = o.flip_contact_fraction * T;
+    // The collocation flip's nodes (PlannerOptions::num_nodes, uniform over
+    // T): the cone holds at nodes 0 to the release node, the last of the
+    // first flip_contact_fraction of them (Constraint 14), and the blade
+    // falls away from the patty at the nodes after it.
+    const int intervals = o.num_nodes - 1;
+    const int release_node = static_cast<int>(std::floor(o.flip_contact_fraction * intervals + 1e-9));
+    const double t_release = T * release_node / intervals;
     const Eigen::Vector3d& g = world.robot.gravity_W();
-    // Constraint 14: the cone where the patty rides, until the release.
-    AddCone(world, o, path, T, p_SB, 0.0, t_release, rows);
+    std::vector<double> contact_times;
+    for (int k = 0; k <= release_node; ++k) contact_times.push_back(T * k / intervals);
+    AddConeAt(world, o, path, T, p_SB, contact_times, rows);
     // The release: the blade barely presses; the ballistic landing upside
     // down, flat, at the aim (PlannerOptions' landing aim).
     const planner::SiteMotion<double> release = BladeMotionAt(path, T, t_release);
@@ -211,8 +225,8 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       rows->push_back({"landing upside down (Constraint 14)", flight.n_land_W.z() - o.flip_landing_top_face_z, 0.01,
                        t_release});
       // After the release the blade falls away from the patty.
-      for (int k = 1; k <= kSamples / 2; ++k) {
-        const double t = t_release + (T - t_release) * k / (kSamples / 2);
+      for (int k = release_node + 1; k <= intervals; ++k) {
+        const double t = T * k / intervals;
         const planner::SiteMotion<double> m = BladeMotionAt(path, T, t);
         const double n_f = m.R_WS.col(2).dot(PointAcceleration(m, p_SB) - g);
         rows->push_back({"after the release the blade falls away", n_f + o.flip_fall_away_m_s2, kForceScale, t});

@@ -46,16 +46,20 @@ CurveNlp ScoopCurve(const BehaviorContext& c);
 /// 13), the cone at the blade centre throughout. T in [0.2, 0.8] s.
 CurveNlp PickupCurve(const BehaviorContext& c);
 /// flip: from `start` (the lifted pose) the blade rolls by flip_roll_rad
-/// about its own x axis, rigidly about a parallel axis `h` above the blade
-/// (so that the roll presses the patty into the blade), its roll led or
-/// lagged by beta, while it moves by d (world) and rises on an arc e. Constraint 14: the cone at the patty (flip_burger_on_blade_S)
-/// until the release at flip_contact_fraction of T; at the release the
-/// blade barely presses, the ballistic landing (planner/burger_flight.h) is
-/// upside down and within the aim's margin of p_b + flip_aim_offset_W +
-/// `aim_offset_W`; after it the blade falls away; the end height h_g + 0.1
-/// to h_g + 0.4, the height cap, the box over p_b, the blade's x axis.
-/// Variables: T in [0.25, 1.0] s, h in [0, 0.3] m, d in [-0.1, 0.1]^2 x
-/// [-0.05, 0.3] m, beta in [-0.9, 0.9], e in [-0.1, 0.3] m.
+/// about its own x axis, rigidly about a parallel axis h above the blade
+/// (so that the roll presses the patty into the blade), the roll led or
+/// lagged by b1, b2, while the blade moves by d (world), rises on an arc
+/// (e, f) and swings across itself on another (g1, g2). Constraint 14, at
+/// the collocation flip's nodes (PlannerOptions::num_nodes over T): the cone
+/// at the patty (flip_burger_on_blade_S) up to the release node (the last of
+/// the first flip_contact_fraction of them); there the blade barely presses
+/// and the ballistic landing (planner/burger_flight.h) is upside down and
+/// within the aim's margin of p_b + flip_aim_offset_W + `aim_offset_W`;
+/// after it the blade falls away; the end height h_g + 0.1 to h_g + 0.4,
+/// the height cap, the box over p_b, the blade's x axis. Variables (x): T in
+/// [0.25, 1] s, h in [0, 0.3] m, d in [-0.1, 0.1]^2 x [-0.05, 0.3] m, b1 in
+/// [-0.9, 0.9], b2 in [-2, 2], e in [-0.1, 0.3] m, f in [-1, 1] m, g1 in
+/// [-0.3, 0.3] m, g2 in [-1, 1] m.
 CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen::Vector2d& aim_offset_W);
 /// turn_back: straight from `start` to the home pose (Constraint 15), the
 /// blade's corners 1 cm above the grill. T in [0.3, 1.5] s.

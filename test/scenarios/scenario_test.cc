@@ -387,6 +387,23 @@ TEST(ScenarioTest, PlannerTranscriptionReadsAndReachesTheOptions) {
               StartsWith("bad.yaml:15:18: planner.transcription: expected paper, condensed or auto, got 'fast'"));
 }
 
+TEST(ScenarioTest, PlannerKindReadsAndNamesTheRegisteredPlanners) {
+  std::string error;
+  const std::optional<Scenario> task_space =
+      ParseScenario(std::string(kGood) + "planner:\n  kind: task_space\n", "good.yaml", &error);
+  ASSERT_TRUE(task_space.has_value()) << error;
+  EXPECT_EQ(ScenarioPlannerKind(task_space->planner), "task_space");
+  EXPECT_EQ(PlannerSpecJson(task_space->planner, false).dump(), R"({"kind":"task_space"})");
+  const std::optional<Scenario> plain = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(plain.has_value()) << error;
+  EXPECT_EQ(ScenarioPlannerKind(plain->planner), "collocation");
+  // Unset, the kind is not in the fingerprint: the shipped scenarios keep theirs.
+  EXPECT_EQ(PlannerSpecJson(plain->planner, false).dump(), "{}");
+  EXPECT_NE(ScenarioFingerprint(*task_space), ScenarioFingerprint(*plain));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "planner:\n  kind: magic\n"),
+              StartsWith("bad.yaml:15:9: planner.kind: expected collocation or task_space, got 'magic'"));
+}
+
 TEST(ScenarioTest, PlannerLinearSolverReadsAndReachesTheOptions) {
   std::string error;
   const std::optional<Scenario> mumps =
@@ -571,8 +588,8 @@ TEST(ScenarioTest, ReadingAFileStopsPastTheLimit) {
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
-  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "stress.yaml", "translate.yaml", "smoke.yaml",
-                           "service.yaml", "service_small.yaml"}) {
+  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "table1_task_space.yaml", "stress.yaml",
+                           "translate.yaml", "smoke.yaml", "service.yaml", "service_small.yaml"}) {
     const std::string path = FindResource(std::string("scenarios/") + name);
     std::string error;
     const std::optional<Scenario> s = LoadScenario(path, &error);
