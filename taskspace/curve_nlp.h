@@ -4,12 +4,14 @@
 // duration T first, then the path's shape parameters), a cost of time plus
 // the blade's effort, and the task constraints sampled along the curve.
 //
-// Why NLopt's COBYLA and not Ipopt: the problem has one to five variables
-// and a few hundred cheap constraint rows whose derivatives would have to be
-// taken through the path's finite differences; a derivative-free method
-// with inequality constraints solves it in a few hundred evaluations, well
-// under 0.1 s, with no derivative code to get wrong. Ipopt pays off for the
-// collocation's thousands of variables, not here.
+// Why NLopt's COBYLA and not Ipopt: the problem has one to eleven
+// variables and a few hundred cheap constraint rows whose derivatives would
+// have to be taken through the path's finite differences; a derivative-free
+// method with inequality constraints solves it in tens to a thousand
+// evaluations (well under 0.5 s for the flip, under 0.02 s for the others)
+// with no derivative code to get wrong. Where it stalls short of the
+// feasible set, SLSQP on forward differences polishes its point. Ipopt pays
+// off for the collocation's thousands of variables, not here.
 
 #include <functional>
 #include <string>
