@@ -279,6 +279,22 @@ add_test(NAME cli.plan_burger_not_a_number
 add_test(NAME cli.plan_unknown_behavior
   COMMAND bash ${expect} 2 "is not one of flip, translate" $<TARGET_FILE:spatula> plan
           --behavior juggle --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
+# Planners by name: an unknown kind exits 2 naming the registered ones, on
+# every command that takes --planner; the task-space planner plans a flip.
+add_test(NAME cli.plan_unknown_planner
+  COMMAND bash ${expect} 2 "--planner magic is not registered (registered: collocation, task_space)"
+          $<TARGET_FILE:spatula> plan --planner magic --burger 0.75,0,0.073 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_magic.json)
+add_test(NAME cli.trial_unknown_planner
+  COMMAND bash ${expect} 2 "--planner magic is not registered (registered: collocation, task_space)"
+          $<TARGET_FILE:spatula> trial --planner magic --burger 0.75,0,0.073)
+add_test(NAME cli.bench_unknown_planner
+  COMMAND bash ${expect} 2 "--planner magic is not registered (registered: collocation, task_space)"
+          $<TARGET_FILE:spatula> bench --planner magic --quick --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bench_magic.json)
+add_test(NAME cli.plan_task_space_writes_plan
+  COMMAND bash ${expect} 0 "flip plan (task_space planner" $<TARGET_FILE:spatula> plan --planner task_space
+          --burger 0.75,0,0.073 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan_task_space.json)
+set_tests_properties(cli.plan_unknown_planner cli.trial_unknown_planner cli.bench_unknown_planner
+  cli.plan_task_space_writes_plan PROPERTIES LABELS unit)
 add_test(NAME cli.plan_translate_writes_plan
   COMMAND bash ${expect} 0 "wrote" $<TARGET_FILE:spatula> plan --behavior translate
           --from 0.65,-0.30,0.122 --to 0.80,-0.10,0.122 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_plan.json)
