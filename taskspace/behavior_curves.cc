@@ -125,6 +125,8 @@ CurveNlp ScoopCurve(const BehaviorContext& c) {
   nlp.x0 = {o.scoop_max_duration_s};
   nlp.lower = {std::min(0.2, o.scoop_max_duration_s)};
   nlp.upper = {o.scoop_max_duration_s};
+  // A slower scoop pushes the patty along the grill: its bound is the task's.
+  nlp.max_retimed_T_s = o.scoop_max_duration_s;
   nlp.make_path = [path](const std::vector<double>&) { return path; };
   nlp.rows = [&world](const std::vector<double>&, const BladePath& p, double T, std::vector<CurveRow>* rows) {
     AddSiteLimits(world, p, T, rows);
@@ -164,6 +166,8 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
   nlp.x0 = {0.5, 0.08, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   nlp.lower = {0.25, 0.0, -0.1, -0.1, -0.05, -0.9, -2.0, -0.1, -1.0, -0.3, -1.0};
   nlp.upper = {1.0, 0.3, 0.1, 0.1, 0.3, 0.9, 2.0, 0.3, 1.0, 0.3, 1.0};
+  // Its duration times the release and so the patty's flight: never retimed.
+  nlp.max_retimed_T_s = 0;
   nlp.max_evaluations = 1000;  // eleven variables: COBYLA needs more steps
   for (double T : {0.4, 0.7}) {
     for (double h : {0.04, 0.15}) {

@@ -53,6 +53,11 @@ struct CurveNlp {
   /// A row counts as held up to this share of its scale.
   double feasibility_tolerance = 1e-2;
   int max_evaluations = 600;
+  /// The longest duration the curve may be stretched to when its joint
+  /// trajectory breaks a speed, acceleration or torque limit, s
+  /// (taskspace/retiming.h); 0: the task pins the duration and the curve is
+  /// never retimed.
+  double max_retimed_T_s = 3.0;
   /// When COBYLA ends infeasible, polish its point with SLSQP on
   /// forward-difference gradients.
   bool polish = true;

@@ -1,17 +1,55 @@
 #include "taskspace/task_space_plan.h"
 
 #include <chrono>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "taskspace/joint_limit_check.h"
 
 namespace spatula::taskspace {
+namespace {
+
+// Walks the same curve slower while the joint trajectory in `*segment`
+// breaks a speed, acceleration or torque limit and the task lets the
+// segment's duration stretch (taskspace/retiming.h). A broken range is not
+// a matter of time. Returns the last limit check; on failure its message
+// says why the segment was not (or no further) retimed.
+LimitCheck RetimeWhileLimitsBreak(const planner::PlannerWorld& world, const CurveNlp& nlp, const CurveSolution& curve,
+                                  const JointVec<double>& q_start, const JointTrackingOptions& tracking,
+                                  const RetimingOptions& retiming, TaskSegment* segment) {
+  LimitCheck check = CheckJointLimits(world, segment->tracking.samples, nlp.name);
+  while (!check.ok && check.limit != "range") {
+    if (segment->retimings >= retiming.max_tries) {
+      check.message += fmt::format("; still after {} retimings to T = {:.3f} s", segment->retimings, segment->T_s);
+      return check;
+    }
+    const double k = RetimingFactor(WorstLimitRatios(world, segment->tracking.samples), retiming.safety_factor);
+    const double T_s = k * segment->T_s;
+    std::string why;
+    if (!MayRetime(nlp, curve.x, curve.path, T_s, &why)) {
+      check.message += "; not retimed: " + why;
+      return check;
+    }
+    JointTracking retimed = TrackBladeCurve(world, curve.path, T_s, q_start, nlp.name, tracking);
+    if (!retimed.success) {
+      check.message += fmt::format("; retimed to T = {:.3f} s its IK fails: {}", T_s, retimed.message);
+      return check;
+    }
+    segment->tracking = std::move(retimed);
+    segment->T_s = T_s;
+    ++segment->retimings;
+    check = CheckJointLimits(world, segment->tracking.samples, nlp.name);
+  }
+  return check;
+}
+
+}  // namespace
 
 JointVec<double> EndAngles(const NodeTrajectory& traj) { return traj.q.row(traj.num_nodes() - 1).transpose(); }
 
 TaskSegment PlanTaskSegment(const planner::PlannerWorld& world, const CurveNlp& nlp, const JointVec<double>& q_start,
-                            const JointTrackingOptions& tracking) {
+                            const JointTrackingOptions& tracking, const SegmentChecks& checks) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   TaskSegment out;
@@ -21,6 +59,7 @@ TaskSegment PlanTaskSegment(const planner::PlannerWorld& world, const CurveNlp& 
   out.evaluations = curve.evaluations;
   out.curve_time_s = curve.solve_time_s;
   out.T_s = curve.T_s;
+  out.curve_T_s = curve.T_s;
   out.curve = curve.path;
   if (!curve.success) {
     out.status = kCurveInfeasible;
@@ -36,31 +75,46 @@ TaskSegment PlanTaskSegment(const planner::PlannerWorld& world, const CurveNlp& 
     out.solve_time_s = elapsed();
     return out;
   }
-  // The limits the curve's NLP never saw.
-  const LimitCheck check = CheckJointLimits(world, out.tracking.samples, nlp.name);
+  // The limits the curve's NLP never saw, mended by retiming where the task
+  // allows it.
+  const LimitCheck check = RetimeWhileLimitsBreak(world, nlp, curve, q_start, tracking, checks.retiming, &out);
   out.trajectory = Decimate(out.tracking.samples, tracking.node_stride);
-  out.solve_time_s = elapsed();
   if (!check.ok) {
     out.status = kLimitBroken;
     out.message = "task_space: " + check.message;
+    out.solve_time_s = elapsed();
     return out;
   }
+  // The arm's links, which the blade's curve says nothing of.
+  if (checks.clearance) {
+    const ArmClearanceCheck clear = checks.clearance->Check(out.tracking.samples, nlp.name);
+    if (!clear.ok) {
+      out.status = kArmInGrill;
+      out.message = "task_space: " + clear.message;
+      out.solve_time_s = elapsed();
+      return out;
+    }
+  }
+  out.solve_time_s = elapsed();
   out.success = true;
   out.status = kPlanned;
-  out.message = fmt::format("{} planned in task space: T = {:.3f} s, {} IK samples ({} restarted)", nlp.name,
-                            curve.T_s, out.tracking.num_samples, out.tracking.ik_restarts);
+  out.message = fmt::format("{} planned in task space: T = {:.3f} s, {} IK samples ({} restarted)", nlp.name, out.T_s,
+                            out.tracking.num_samples, out.tracking.ik_restarts);
+  if (out.retimings > 0) {
+    out.message += fmt::format(", retimed {} time(s) from the curve's {:.3f} s", out.retimings, out.curve_T_s);
+  }
   return out;
 }
 
 TaskSpacePlan PlanPickupAndFlipInTaskSpace(const BehaviorContext& context, const JointVec<double>& q_start,
                                            const Eigen::Vector2d& aim_offset_W, const JointTrackingOptions& tracking,
-                                           bool with_turn_back) {
+                                           bool with_turn_back, const SegmentChecks& checks) {
   const planner::PlannerWorld& world = *context.world;
   TaskSpacePlan plan;
   JointVec<double> q = q_start;
   // Each sub-behaviour's curve starts at the pose the previous one ended in.
   auto run = [&](const CurveNlp& nlp) {
-    TaskSegment s = PlanTaskSegment(world, nlp, q, tracking);
+    TaskSegment s = PlanTaskSegment(world, nlp, q, tracking, checks);
     plan.solve_time_s += s.solve_time_s;
     const bool ok = s.success;
     if (ok) q = EndAngles(s.tracking.samples);

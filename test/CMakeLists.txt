@@ -644,3 +644,9 @@ set_tests_properties(cli.html_report_in_headless_chromium PROPERTIES
 spatula_test(taskspace_task_space_plan_test
   SOURCES taskspace/task_space_plan_test.cc
   LABELS unit LIBS spatula::taskspace spatula::trials)
+spatula_test(taskspace_retiming_test
+  SOURCES taskspace/retiming_test.cc
+  LABELS unit LIBS spatula::taskspace spatula::trials)
+spatula_test(taskspace_arm_clearance_test
+  SOURCES taskspace/arm_clearance_test.cc
+  LABELS unit LIBS spatula::taskspace spatula::trials)

@@ -2,8 +2,10 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <utility>
 
+#include "sim/kitchen.h"
 #include "trials/collocation_planner.h"
 #include "trials/task_space_planner.h"
 
@@ -19,11 +21,17 @@ std::unique_ptr<TrialPlanner> MakeCollocationPlanner(const PlannerChoice& choice
   return planner;
 }
 
-// The task-space baseline (taskspace/) in the believed world.
+// The task-space baseline (taskspace/) in the believed world, its arm's
+// links checked against the believed model's grill.
 std::unique_ptr<TrialPlanner> MakeTaskSpacePlanner(const PlannerChoice& choice, const BelievedWorld& world,
                                                    std::string* error) {
   if (!choice.options.IsValid(error)) return nullptr;
-  return std::make_unique<TaskSpacePlanner>(world.planner_world, choice.options, world.burger);
+  std::optional<taskspace::ArmClearance> clearance = taskspace::ArmClearance::FromMjModel(
+      world.model.get(), world.planner_world.robot, sim::kGrillGeomName, taskspace::ArmClearanceOptions{}, error);
+  if (!clearance) return nullptr;
+  auto planner = std::make_unique<TaskSpacePlanner>(world.planner_world, choice.options, world.burger);
+  planner->set_arm_clearance(std::move(*clearance));
+  return planner;
 }
 
 // The registry: trials may run on several threads, so every access locks.

@@ -45,6 +45,12 @@ planner::PlannerOptions TaskSpacePlanner::OptionsFor(const FlipRequest& request)
   return o;
 }
 
+taskspace::SegmentChecks TaskSpacePlanner::Checks() const {
+  taskspace::SegmentChecks checks;
+  checks.clearance = clearance_ ? &*clearance_ : nullptr;
+  return checks;
+}
+
 bool TaskSpacePlanner::ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, std::string* error) const {
   return planner::ValidateBurgerLocation(world_, p_b_W, error);
 }
@@ -55,7 +61,7 @@ PlannedMotion TaskSpacePlanner::PlanPickupAndFlip(const FlipRequest& request) {
   const planner::PlannerOptions options = OptionsFor(request);
   const taskspace::BehaviorContext context{&world_, &options, burger_, request.p_b_W};
   const taskspace::TaskSpacePlan plan =
-      taskspace::PlanPickupAndFlipInTaskSpace(context, request.q_start, request.aim_offset_W, tracking_);
+      taskspace::PlanPickupAndFlipInTaskSpace(context, request.q_start, request.aim_offset_W, tracking_, true, Checks());
   out.success = plan.success;
   out.message = plan.message;
   for (const taskspace::TaskSegment& s : plan.segments) out.segments.push_back(FromTaskSpace(s));
@@ -69,14 +75,15 @@ PlannedMotionSegment TaskSpacePlanner::ReplanFlip(const FlipRequest& request, co
   const taskspace::BehaviorContext context{&world_, &options, burger_, request.p_b_W};
   const JointVec<double> q = taskspace::EndAngles(plan.segments[pickup].trajectory);
   return FromTaskSpace(taskspace::PlanTaskSegment(
-      world_, taskspace::FlipCurve(context, taskspace::SitePoseAt(world_, q), request.aim_offset_W), q, tracking_));
+      world_, taskspace::FlipCurve(context, taskspace::SitePoseAt(world_, q), request.aim_offset_W), q, tracking_,
+      Checks()));
 }
 
 PlannedMotionSegment TaskSpacePlanner::PlanTurnBack(const FlipRequest& request, const NodeTrajectory& after) {
   const planner::PlannerOptions options = OptionsFor(request);
   const JointVec<double> q = taskspace::EndAngles(after);
   return FromTaskSpace(taskspace::PlanTaskSegment(
-      world_, taskspace::TurnBackCurve(world_, options, taskspace::SitePoseAt(world_, q)), q, tracking_));
+      world_, taskspace::TurnBackCurve(world_, options, taskspace::SitePoseAt(world_, q)), q, tracking_, Checks()));
 }
 
 PlannedMotionSegment TaskSpacePlanner::PlanTranslate(const TranslateRequest& request) {
@@ -89,7 +96,7 @@ PlannedMotionSegment TaskSpacePlanner::PlanTranslate(const TranslateRequest& req
   taskspace::CurveNlp nlp = taskspace::TranslateCurve(world_, options_, taskspace::SitePoseAt(world_, request.q_start),
                                                       FlatAt(request.p_WS_goal));
   nlp.name = request.name;
-  out = FromTaskSpace(taskspace::PlanTaskSegment(world_, nlp, request.q_start, tracking_));
+  out = FromTaskSpace(taskspace::PlanTaskSegment(world_, nlp, request.q_start, tracking_, Checks()));
   return out;
 }
 
