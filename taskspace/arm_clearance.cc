@@ -128,6 +128,34 @@ double ArmClearance::ClearanceAt(const JointVec<double>& q, std::string* geom) c
   return clearance;
 }
 
+std::vector<BladeFixedBall> ArmClearance::BladeFixedBalls(const planner::RobotModel& robot) const {
+  // A geom's centre in the blade frame at three postures that differ in
+  // every joint: those that do not move are fixed in it.
+  constexpr double kFixedToleranceM = 1e-9;
+  const mjModel* m = model_.get();
+  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  std::vector<std::vector<Eigen::Vector3d>> centres_S(link_geoms_.size());
+  for (double angle : {0.0, 0.7, -1.9}) {
+    const JointVec<double> q = JointVec<double>::Constant(angle);
+    for (int j = 0; j < kNumJoints; ++j) data->qpos[qpos_adr_[j]] = q[j];
+    mj_kinematics(m, data.get());
+    Eigen::Vector3d p_WS;
+    Eigen::Matrix3d R_WS;
+    robot.SitePose(q, &p_WS, &R_WS);
+    for (size_t i = 0; i < link_geoms_.size(); ++i) {
+      const Eigen::Vector3d p_WG = Eigen::Map<const Eigen::Vector3d>(data->geom_xpos + 3 * link_geoms_[i]);
+      centres_S[i].push_back(R_WS.transpose() * (p_WG - p_WS));
+    }
+  }
+  std::vector<BladeFixedBall> out;
+  for (size_t i = 0; i < link_geoms_.size(); ++i) {
+    const std::vector<Eigen::Vector3d>& c = centres_S[i];
+    if ((c[1] - c[0]).norm() > kFixedToleranceM || (c[2] - c[0]).norm() > kFixedToleranceM) continue;
+    out.push_back({c[0], m->geom_rbound[link_geoms_[i]]});
+  }
+  return out;
+}
+
 ArmClearanceCheck ArmClearance::Check(const NodeTrajectory& samples, const std::string& name) const {
   ArmClearanceCheck out;
   std::unique_ptr<mjData, DataDeleter> data(mj_makeData(model_.get()));

@@ -20,6 +20,7 @@
 
 #include "common/node_trajectory.h"
 #include "planner/robot_model.h"
+#include "taskspace/behavior_curves.h"
 
 namespace spatula::taskspace {
 
@@ -61,6 +62,12 @@ class ArmClearance {
   /// m above the grill's top (negative: inside), and that geom's name; a
   /// large value when no link is over the grill.
   double ClearanceAt(const JointVec<double>& q, std::string* geom) const;
+
+  /// The link geoms whose centres stay fixed in the blade's frame whatever
+  /// the joints (the wrist's, centred on joint 6's axis), each as its
+  /// bounding ball (geom_rbound): what a flip curve can keep above the
+  /// grill without knowing the joints (FlipCurve's "wrist above the grill").
+  std::vector<BladeFixedBall> BladeFixedBalls(const planner::RobotModel& robot) const;
 
   double grill_top_z_m() const { return grill_top_z_m_; }
   const std::vector<int>& link_geoms() const { return link_geoms_; }

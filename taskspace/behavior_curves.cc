@@ -198,8 +198,10 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       return pose;
     };
   };
-  nlp.rows = [&world, &o, p_SB, aim, p_b, h_g, z_land](const std::vector<double>&, const BladePath& path, double T,
-                                                       std::vector<CurveRow>* rows) {
+  const std::vector<BladeFixedBall> wrist = c.wrist_balls_S;
+  const double wrist_z_min = h_g + c.wrist_margin_m;
+  nlp.rows = [&world, &o, p_SB, aim, p_b, h_g, z_land, wrist, wrist_z_min](
+                 const std::vector<double>&, const BladePath& path, double T, std::vector<CurveRow>* rows) {
     AddSiteLimits(world, path, T, rows);
     // The collocation flip's nodes (PlannerOptions::num_nodes, uniform over
     // T): the cone holds at nodes 0 to the release node, the last of the
@@ -247,6 +249,11 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       }
       if (std::isfinite(cap)) rows->push_back({"flip height cap", pose.p_WS.z() - cap, kLengthScale, t});
       rows->push_back({"blade direction (Constraint 14)", 0.6 - pose.R_WS(0, 0), 0.01, t});
+      // The wrist the roll swings down stays above the grill.
+      for (const BladeFixedBall& ball : wrist) {
+        const double z = (pose.p_WS + pose.R_WS * ball.p_S).z() - ball.radius_m;
+        rows->push_back({"wrist above the grill", wrist_z_min - z, kLengthScale, t});
+      }
     }
     const BladePose end = path(1.0);
     rows->push_back({"end height (Constraint 14)", h_g + 0.1 - end.p_WS.z(), kLengthScale, T});

@@ -19,14 +19,27 @@
 
 namespace spatula::taskspace {
 
+/// A ball fixed in the blade's frame that bounds a part of the arm: a wrist
+/// geom centred on joint 6's axis (taskspace/arm_clearance.h
+/// ArmClearance::BladeFixedBalls).
+struct BladeFixedBall {
+  Eigen::Vector3d p_S = Eigen::Vector3d::Zero();  ///< centre, m, blade frame
+  double radius_m = 0;
+};
+
 /// What every sub-behaviour's NLP is built from: the believed world, the
 /// planner's options (mu, the cone, the flip's roll and aim, ...), the burger
-/// and its location p_b (bottom centre, m, world).
+/// and its location p_b (bottom centre, m, world); and the wrist's balls,
+/// which the flip keeps wrist_margin_m above the grill (none: no such rows).
 struct BehaviorContext {
   const planner::PlannerWorld* world = nullptr;
   const planner::PlannerOptions* options = nullptr;
   planner::BurgerParams burger;
   Eigen::Vector3d p_b_W = Eigen::Vector3d::Zero();
+  std::vector<BladeFixedBall> wrist_balls_S = {};
+  /// The arm check's margin (ArmClearanceOptions::margin_m) and 5 mm for
+  /// the rows' sampling, m.
+  double wrist_margin_m = 0.01;
 };
 
 /// The site's pose at joint angles q (rad).

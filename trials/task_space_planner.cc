@@ -45,6 +45,18 @@ planner::PlannerOptions TaskSpacePlanner::OptionsFor(const FlipRequest& request)
   return o;
 }
 
+void TaskSpacePlanner::set_arm_clearance(taskspace::ArmClearance clearance) {
+  wrist_balls_S_ = clearance.BladeFixedBalls(world_.robot);
+  clearance_ = std::move(clearance);
+}
+
+taskspace::BehaviorContext TaskSpacePlanner::ContextFor(const FlipRequest& request,
+                                                        const planner::PlannerOptions& options) const {
+  taskspace::BehaviorContext context{&world_, &options, burger_, request.p_b_W};
+  context.wrist_balls_S = wrist_balls_S_;
+  return context;
+}
+
 taskspace::SegmentChecks TaskSpacePlanner::Checks() const {
   taskspace::SegmentChecks checks;
   checks.clearance = clearance_ ? &*clearance_ : nullptr;
@@ -59,7 +71,7 @@ PlannedMotion TaskSpacePlanner::PlanPickupAndFlip(const FlipRequest& request) {
   PlannedMotion out;
   if (!ValidateBurgerLocation(request.p_b_W, &out.message)) return out;
   const planner::PlannerOptions options = OptionsFor(request);
-  const taskspace::BehaviorContext context{&world_, &options, burger_, request.p_b_W};
+  const taskspace::BehaviorContext context = ContextFor(request, options);
   const taskspace::TaskSpacePlan plan =
       taskspace::PlanPickupAndFlipInTaskSpace(context, request.q_start, request.aim_offset_W, tracking_, true, Checks());
   out.success = plan.success;
@@ -72,7 +84,7 @@ PlannedMotionSegment TaskSpacePlanner::ReplanFlip(const FlipRequest& request, co
   const int pickup = plan.Find(kPickup);
   if (pickup < 0 || !plan.segments[pickup].success) return TrialPlanner::ReplanFlip(request, plan);
   const planner::PlannerOptions options = OptionsFor(request);
-  const taskspace::BehaviorContext context{&world_, &options, burger_, request.p_b_W};
+  const taskspace::BehaviorContext context = ContextFor(request, options);
   const JointVec<double> q = taskspace::EndAngles(plan.segments[pickup].trajectory);
   return FromTaskSpace(taskspace::PlanTaskSegment(
       world_, taskspace::FlipCurve(context, taskspace::SitePoseAt(world_, q), request.aim_offset_W), q, tracking_,

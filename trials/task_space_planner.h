@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "planner/world.h"
 #include "taskspace/arm_clearance.h"
@@ -28,7 +29,8 @@ class TaskSpacePlanner : public TrialPlanner {
 
   /// Checks every segment's arm links against the grill with `clearance`
   /// (built from the believed model); without it they are not checked.
-  void set_arm_clearance(taskspace::ArmClearance clearance) { clearance_ = std::move(clearance); }
+  /// The flip's curve then keeps the wrist's balls (ArmClearance::BladeFixedBalls) above the grill.
+  void set_arm_clearance(taskspace::ArmClearance clearance);
 
   std::string name() const override { return "task_space"; }
   bool ValidateBurgerLocation(const Eigen::Vector3d& p_b_W, std::string* error) const override;
@@ -42,11 +44,13 @@ class TaskSpacePlanner : public TrialPlanner {
  private:
   planner::PlannerOptions OptionsFor(const FlipRequest& request) const;
   taskspace::SegmentChecks Checks() const;
+  taskspace::BehaviorContext ContextFor(const FlipRequest& request, const planner::PlannerOptions& options) const;
   planner::PlannerWorld world_;
   planner::PlannerOptions options_;
   planner::BurgerParams burger_;
   taskspace::JointTrackingOptions tracking_;
   std::optional<taskspace::ArmClearance> clearance_;
+  std::vector<taskspace::BladeFixedBall> wrist_balls_S_;
 };
 
 }  // namespace spatula::trials
