@@ -1,13 +1,15 @@
 // The arm's clearance to the grill (taskspace/arm_clearance.h): a
 // trajectory that lowers the wrist into the grill is refused with the link,
 // the sample and the segment named; the go_to, scoop and pickup of a Table I
-// location, which keep the wrist above it, pass.
+// location, which keep the wrist above it, pass; and the flip's curve, which
+// keeps the wrist's balls above the grill, passes too.
 #include "taskspace/arm_clearance.h"
 
 #include <cmath>
 #include <optional>
 #include <utility>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -105,6 +107,34 @@ TEST(TaskSpaceArmClearanceTest, TheGoToScoopAndPickupOfATableOneLocationAreClear
   for (int i = 0; i < 3; ++i) {
     EXPECT_TRUE(plan.segments[i].success) << plan.segments[i].message;
     EXPECT_TRUE(clearance.Check(plan.segments[i].tracking.samples, plan.segments[i].name).ok);
+  }
+}
+
+TEST(TaskSpaceArmClearanceTest, TheWristsBallsAreTheGeomsOnJointSixsAxis) {
+  test::KitchenPlanner k;
+  k.Load();
+  const ArmClearance clearance = KitchenClearance(k);
+  for (const BladeFixedBall& ball : clearance.BladeFixedBalls(k.world.robot)) {
+    EXPECT_GT(ball.radius_m, 0.0);
+    // Above the blade: the wrist is 0.11 m over it (sim/models/kitchen.xml).
+    EXPECT_NEAR(ball.p_S.z(), 0.11, 1e-9);
+  }
+  EXPECT_EQ(clearance.BladeFixedBalls(k.world.robot).size(), 3u);  // link5_hub, link5_neck, link6_flange
+}
+
+TEST(TaskSpaceArmClearanceTest, FlipsThatKeepTheWristsBallsAboveTheGrillPassTheArmCheck) {
+  test::KitchenPlanner k;
+  k.Load();
+  const ArmClearance clearance = KitchenClearance(k);
+  planner::PlannerOptions options;
+  SegmentChecks checks;
+  checks.clearance = &clearance;
+  for (const Eigen::Vector3d& p_b : {Eigen::Vector3d(0.64, -0.33, 0.073), Eigen::Vector3d(0.75, 0.0, 0.073),
+                                     Eigen::Vector3d(0.84, 0.12, 0.072)}) {
+    BehaviorContext c{&k.world, &options, k.burger, p_b};
+    c.wrist_balls_S = clearance.BladeFixedBalls(k.world.robot);
+    const TaskSpacePlan plan = PlanPickupAndFlipInTaskSpace(c, k.world.q_home, Eigen::Vector2d::Zero(), {}, true, checks);
+    EXPECT_TRUE(plan.success) << p_b.transpose() << ": " << plan.message;
   }
 }
 
