@@ -125,6 +125,8 @@ CurveNlp ScoopCurve(const BehaviorContext& c) {
   nlp.x0 = {o.scoop_max_duration_s};
   nlp.lower = {std::min(0.2, o.scoop_max_duration_s)};
   nlp.upper = {o.scoop_max_duration_s};
+  // A slower scoop pushes the patty along the grill: its bound is the task's.
+  nlp.max_retimed_T_s = o.scoop_max_duration_s;
   nlp.make_path = [path](const std::vector<double>&) { return path; };
   nlp.rows = [&world](const std::vector<double>&, const BladePath& p, double T, std::vector<CurveRow>* rows) {
     AddSiteLimits(world, p, T, rows);
@@ -164,6 +166,8 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
   nlp.x0 = {0.5, 0.08, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   nlp.lower = {0.25, 0.0, -0.1, -0.1, -0.05, -0.9, -2.0, -0.1, -1.0, -0.3, -1.0};
   nlp.upper = {1.0, 0.3, 0.1, 0.1, 0.3, 0.9, 2.0, 0.3, 1.0, 0.3, 1.0};
+  // Its duration times the release and so the patty's flight: never retimed.
+  nlp.max_retimed_T_s = 0;
   nlp.max_evaluations = 1000;  // eleven variables: COBYLA needs more steps
   for (double T : {0.4, 0.7}) {
     for (double h : {0.04, 0.15}) {
@@ -194,8 +198,10 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       return pose;
     };
   };
-  nlp.rows = [&world, &o, p_SB, aim, p_b, h_g, z_land](const std::vector<double>&, const BladePath& path, double T,
-                                                       std::vector<CurveRow>* rows) {
+  const std::vector<BladeFixedBall> wrist = c.wrist_balls_S;
+  const double wrist_z_min = h_g + c.wrist_margin_m;
+  nlp.rows = [&world, &o, p_SB, aim, p_b, h_g, z_land, wrist, wrist_z_min](
+                 const std::vector<double>&, const BladePath& path, double T, std::vector<CurveRow>* rows) {
     AddSiteLimits(world, path, T, rows);
     // The collocation flip's nodes (PlannerOptions::num_nodes, uniform over
     // T): the cone holds at nodes 0 to the release node, the last of the
@@ -243,6 +249,11 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       }
       if (std::isfinite(cap)) rows->push_back({"flip height cap", pose.p_WS.z() - cap, kLengthScale, t});
       rows->push_back({"blade direction (Constraint 14)", 0.6 - pose.R_WS(0, 0), 0.01, t});
+      // The wrist the roll swings down stays above the grill.
+      for (const BladeFixedBall& ball : wrist) {
+        const double z = (pose.p_WS + pose.R_WS * ball.p_S).z() - ball.radius_m;
+        rows->push_back({"wrist above the grill", wrist_z_min - z, kLengthScale, t});
+      }
     }
     const BladePose end = path(1.0);
     rows->push_back({"end height (Constraint 14)", h_g + 0.1 - end.p_WS.z(), kLengthScale, T});
