@@ -6,9 +6,18 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <nlopt.hpp>
 
 namespace spatula::planner {
+
+SitePoseTarget FlatFacingAway(const Eigen::Vector3d& p_WS) {
+  SitePoseTarget goal;
+  goal.p_WS = p_WS;
+  goal.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
+  return goal;
+}
+
 namespace {
 
 // Weight of the orientation term 3 - tr(R*^T R) ~ theta^2 against the squared

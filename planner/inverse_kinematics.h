@@ -15,6 +15,11 @@ struct SitePoseTarget {
   Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
 };
 
+/// The blade flat at `p_WS` (m, world), its x axis pointing away from the
+/// robot's base (the base's z axis is the world's, through the origin): the
+/// pose of every flat carry, set-down and IK seed.
+SitePoseTarget FlatFacingAway(const Eigen::Vector3d& p_WS);
+
 struct IkOptions {
   double position_tolerance_m = 1e-4;
   double orientation_tolerance_rad = 1e-3;

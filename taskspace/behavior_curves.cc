@@ -68,8 +68,6 @@ void AddSiteLimits(const planner::PlannerWorld& world, const BladePath& path, do
                    world.site_upper_m, rows);
 }
 
-BladePose PoseOf(const planner::SitePoseTarget& t) { return {t.p_WS, t.R_WS}; }
-
 }  // namespace
 
 BladePose SitePoseAt(const planner::PlannerWorld& world, const JointVec<double>& q) {
@@ -84,7 +82,7 @@ BladePose SitePoseAt(const planner::PlannerWorld& world, const JointVec<double>&
 
 CurveNlp GoToCurve(const BehaviorContext& c, const BladePose& start) {
   const planner::BurgerTargets targets = planner::ComputeBurgerTargets(*c.world, *c.options, c.burger, c.p_b_W);
-  const BladePose goal = PoseOf(targets.scoop_ready);
+  const BladePose goal = targets.scoop_ready;
   const planner::PlannerWorld& world = *c.world;
   const double clear_z = targets.grill_height_m + kGrillClearanceM;
   CurveNlp nlp;
@@ -138,7 +136,7 @@ CurveNlp PickupCurve(const BehaviorContext& c) {
   const planner::PlannerWorld& world = *c.world;
   const planner::PlannerOptions& o = *c.options;
   const planner::BurgerTargets targets = planner::ComputeBurgerTargets(world, o, c.burger, c.p_b_W);
-  const BladePath path = StraightPath(PoseOf(targets.under_burger), PoseOf(targets.lifted));
+  const BladePath path = StraightPath(targets.under_burger, targets.lifted);
   CurveNlp nlp;
   nlp.name = planner::kPickup;
   nlp.x0 = {0.5};

@@ -10,15 +10,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "planner/inverse_kinematics.h"
 #include "planner/robot_model.h"
 
 namespace spatula::taskspace {
 
-/// A pose of the site S in the world W: position (m) and orientation.
-struct BladePose {
-  Eigen::Vector3d p_WS = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();
-};
+/// A pose of the site S in the world W: position (m) and orientation, the
+/// planner's (and the IK's) own type.
+using BladePose = planner::SitePoseTarget;
 
 /// A geometric path of the blade: the pose at path parameter s, s in [0, 1]
 /// (s = 0 the start, s = 1 the end). A path must be smooth (C2) in s and be

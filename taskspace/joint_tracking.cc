@@ -100,8 +100,7 @@ JointTracking TrackBladeCurve(const planner::PlannerWorld& world, const BladePat
   restart.seed_spread_rad = options.seed_spread_rad;
   for (int k = 1; k < out.num_samples; ++k) {
     const double t = k * dt;
-    const BladePose pose = path(MinJerk(t, T_s).s);
-    const planner::SitePoseTarget target{pose.p_WS, pose.R_WS};
+    const BladePose target = path(MinJerk(t, T_s).s);
     const JointVec<double> previous = traj.q.row(k - 1).transpose();
     // From the previous sample, extrapolated by its step: continuity.
     JointVec<double> seed = previous;

@@ -38,14 +38,6 @@ PlannedMotion FromPlanner(const planner::Plan& plan) {
   return out;
 }
 
-// The blade flat, its x axis pointing away from the robot's base.
-planner::SitePoseTarget FlatAt(const Eigen::Vector3d& p_WS) {
-  planner::SitePoseTarget goal;
-  goal.p_WS = p_WS;
-  goal.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-  return goal;
-}
-
 // The transfer's geometry (TransferRequest): how high the carry crosses the
 // side wall, and how far the withdraw pulls the blade back.
 // The blade's bottom face this far above the wall's top as it crosses, m: the
@@ -86,17 +78,17 @@ TransferTargets TransferTargetsFor(const planner::PlannerWorld& world, const pla
   const double z_blade_m = surface_m + 0.5 * world.blade_thickness_m;
   Eigen::Vector3d p_set_W(request.p_tray_W.x(), request.p_tray_W.y(), z_blade_m);
   for (int k = 0; k < 3; ++k) {
-    p_set_W.head<2>() = request.p_tray_W.head<2>() - seat_m * FlatAt(p_set_W).R_WS.col(0).head<2>();
+    p_set_W.head<2>() = request.p_tray_W.head<2>() - seat_m * planner::FlatFacingAway(p_set_W).R_WS.col(0).head<2>();
   }
   TransferTargets out;
   out.surface_m = surface_m;
-  out.set_down = FlatAt(p_set_W);
+  out.set_down = planner::FlatFacingAway(p_set_W);
   const planner::SitePoseTarget& set_down = out.set_down;
   // The carry crosses the wall midway between the pickup and the set-down
   // in x, flat, the blade's bottom kWallClearanceM above the wall's top.
   const double z_clear_m = request.wall_top_z_m + kWallClearanceM + 0.5 * world.blade_thickness_m;
-  out.over_wall = FlatAt(Eigen::Vector3d(0.5 * (request.p_b_W.x() + p_set_W.x()), request.wall_y_m, z_clear_m));
-  out.over_spot = FlatAt(Eigen::Vector3d(p_set_W.x(), p_set_W.y(), z_clear_m));
+  out.over_wall = planner::FlatFacingAway(Eigen::Vector3d(0.5 * (request.p_b_W.x() + p_set_W.x()), request.wall_y_m, z_clear_m));
+  out.over_spot = planner::FlatFacingAway(Eigen::Vector3d(p_set_W.x(), p_set_W.y(), z_clear_m));
   // The withdraw: straight back along the blade's -x until its tip is past
   // the patty's centre by its radius and a margin.
   out.withdrawn = set_down;
@@ -177,7 +169,7 @@ PlannedMotionSegment CollocationPlanner::PlanTurnBack(const FlipRequest& request
 
 PlannedMotionSegment CollocationPlanner::PlanTranslate(const TranslateRequest& request) {
   const planner::Plan plan =
-      planner::PlanTranslate(world_, options_, {request.q_start, request.qd_start}, FlatAt(request.p_WS_goal));
+      planner::PlanTranslate(world_, options_, {request.q_start, request.qd_start}, planner::FlatFacingAway(request.p_WS_goal));
   PlannedMotionSegment out;
   if (!plan.segments.empty()) out = FromPlanner(plan.segments.front());
   out.name = request.name;
@@ -259,7 +251,7 @@ PlannedMotion CollocationPlanner::PlanTransfer(const TransferRequest& request) {
 }
 
 bool CollocationPlanner::FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const {
-  const planner::IkResult ik = planner::SolveInverseKinematics(world_.robot, FlatAt(p_WS), world_.q_home);
+  const planner::IkResult ik = planner::SolveInverseKinematics(world_.robot, planner::FlatFacingAway(p_WS), world_.q_home);
   if (!ik.success) {
     *error = ik.message;
     return false;

@@ -25,14 +25,6 @@ PlannedMotionSegment FromTaskSpace(const taskspace::TaskSegment& s) {
   return out;
 }
 
-// The blade flat at p_WS, its x axis pointing away from the robot's base.
-taskspace::BladePose FlatAt(const Eigen::Vector3d& p_WS) {
-  taskspace::BladePose pose;
-  pose.p_WS = p_WS;
-  pose.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-  return pose;
-}
-
 }  // namespace
 
 TaskSpacePlanner::TaskSpacePlanner(planner::PlannerWorld world, planner::PlannerOptions options,
@@ -106,14 +98,14 @@ PlannedMotionSegment TaskSpacePlanner::PlanTranslate(const TranslateRequest& req
     return out;
   }
   taskspace::CurveNlp nlp = taskspace::TranslateCurve(world_, options_, taskspace::SitePoseAt(world_, request.q_start),
-                                                      FlatAt(request.p_WS_goal));
+                                                      planner::FlatFacingAway(request.p_WS_goal));
   nlp.name = request.name;
   out = FromTaskSpace(taskspace::PlanTaskSegment(world_, nlp, request.q_start, tracking_, Checks()));
   return out;
 }
 
 bool TaskSpacePlanner::FlatBladeAt(const Eigen::Vector3d& p_WS, JointVec<double>* q, std::string* error) const {
-  const taskspace::BladePose pose = FlatAt(p_WS);
+  const taskspace::BladePose pose = planner::FlatFacingAway(p_WS);
   const planner::IkResult ik = planner::SolveInverseKinematics(world_.robot, {pose.p_WS, pose.R_WS}, world_.q_home);
   if (!ik.success) {
     *error = ik.message;

@@ -28,13 +28,6 @@ using ::testing::StartsWith;
 // a blade centre this far under the grill's top puts it about 2 cm in.
 constexpr double kBladeBelowGrillTopM = 0.13;
 
-BladePose FlatAt(const Eigen::Vector3d& p_WS) {
-  BladePose pose;
-  pose.p_WS = p_WS;
-  pose.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-  return pose;
-}
-
 ArmClearance KitchenClearance(const test::KitchenPlanner& k) {
   std::string error;
   std::optional<ArmClearance> clearance =
@@ -64,8 +57,8 @@ TEST(TaskSpaceArmClearanceTest, ATrajectoryThatPutsTheWristIntoTheGrillIsRefused
   // From the blade flat 0.2 m above the grill down to a pose whose wrist is
   // inside it, linearly in the joints over 1 s at 1 ms.
   const double top = clearance.grill_top_z_m();
-  const BladePose high = FlatAt(Eigen::Vector3d(0.75, -0.10, top + 0.20));
-  const BladePose low = FlatAt(Eigen::Vector3d(0.75, -0.10, top - kBladeBelowGrillTopM));
+  const BladePose high = planner::FlatFacingAway(Eigen::Vector3d(0.75, -0.10, top + 0.20));
+  const BladePose low = planner::FlatFacingAway(Eigen::Vector3d(0.75, -0.10, top - kBladeBelowGrillTopM));
   const planner::IkResult ik_high = planner::SolveInverseKinematics(k.world.robot, {high.p_WS, high.R_WS}, k.world.q_home);
   ASSERT_TRUE(ik_high.success) << ik_high.message;
   const planner::IkResult ik_low = planner::SolveInverseKinematics(k.world.robot, {low.p_WS, low.R_WS}, ik_high.q);

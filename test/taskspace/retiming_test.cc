@@ -25,13 +25,6 @@ constexpr double kSpeedRatio = 1.25;
 // The stretch is computed from that one ratio, so it is exact to round-off.
 constexpr double kStretchTolerance = 1e-9;
 
-BladePose FlatAt(const Eigen::Vector3d& p_WS) {
-  BladePose pose;
-  pose.p_WS = p_WS;
-  pose.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-  return pose;
-}
-
 // The peak joint speed of any joint along `samples`, rad/s.
 double PeakSpeed(const NodeTrajectory& samples) { return samples.qd.cwiseAbs().maxCoeff(); }
 
@@ -54,8 +47,8 @@ TEST(TaskSpaceRetimingTest, ASegmentTooFastForItsJointsIsStretchedByTheWorstRati
   test::KitchenPlanner k;
   k.Load();
   planner::PlannerOptions options;
-  const BladePose start = FlatAt(Eigen::Vector3d(0.65, -0.20, 0.20));
-  const BladePose goal = FlatAt(Eigen::Vector3d(0.80, 0.05, 0.25));
+  const BladePose start = planner::FlatFacingAway(Eigen::Vector3d(0.65, -0.20, 0.20));
+  const BladePose goal = planner::FlatFacingAway(Eigen::Vector3d(0.80, 0.05, 0.25));
   const planner::IkResult ik0 = planner::SolveInverseKinematics(k.world.robot, {start.p_WS, start.R_WS}, k.world.q_home);
   ASSERT_TRUE(ik0.success) << ik0.message;
   JointTrackingOptions tracking;

@@ -29,17 +29,10 @@ double AngleBetween(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
   return std::acos(std::clamp(((A * B.transpose()).trace() - 1) / 2, -1.0, 1.0));
 }
 
-BladePose FlatAt(const Eigen::Vector3d& p_WS) {
-  BladePose pose;
-  pose.p_WS = p_WS;
-  pose.R_WS = Eigen::AngleAxisd(std::atan2(p_WS.y(), p_WS.x()), Eigen::Vector3d::UnitZ()).matrix();
-  return pose;
-}
-
 TEST(TaskSpaceTest, MinJerkMotionMatchesItsAnalyticDerivatives) {
   // A straight line of length L along x walked by the quintic: v = L sd and
   // a = L sdd exactly, no rotation.
-  const BladePose a = FlatAt(Eigen::Vector3d(0.6, 0.0, 0.2));
+  const BladePose a = planner::FlatFacingAway(Eigen::Vector3d(0.6, 0.0, 0.2));
   BladePose b = a;
   b.p_WS.x() += 0.2;
   const BladePath path = StraightPath(a, b);
@@ -61,8 +54,8 @@ TEST(TaskSpaceTest, StraightLineCurveIsReproducedThroughIk) {
   k.Load();
   // A reachable straight move of the flat blade over the grill, with a yaw
   // of the blade on the way (the geodesic of the two flat poses).
-  const BladePose start = FlatAt(Eigen::Vector3d(0.65, -0.20, 0.20));
-  const BladePose goal = FlatAt(Eigen::Vector3d(0.80, 0.05, 0.25));
+  const BladePose start = planner::FlatFacingAway(Eigen::Vector3d(0.65, -0.20, 0.20));
+  const BladePose goal = planner::FlatFacingAway(Eigen::Vector3d(0.80, 0.05, 0.25));
   const planner::IkResult ik0 = planner::SolveInverseKinematics(k.world.robot, {start.p_WS, start.R_WS}, k.world.q_home);
   ASSERT_TRUE(ik0.success) << ik0.message;
   const BladePath path = StraightPath(start, goal);
@@ -145,8 +138,8 @@ TEST(TaskSpaceTest, ASpeedLimitBrokenAlongTheCurveIsReportedWithTheJointAndTheSa
   slow.qd_limit_rad_s.setConstant(0.3);
   JointTrackingOptions options;
   options.max_jump_factor = 1e3;
-  const BladePose start = FlatAt(Eigen::Vector3d(0.65, -0.20, 0.20));
-  const BladePose goal = FlatAt(Eigen::Vector3d(0.80, 0.05, 0.25));
+  const BladePose start = planner::FlatFacingAway(Eigen::Vector3d(0.65, -0.20, 0.20));
+  const BladePose goal = planner::FlatFacingAway(Eigen::Vector3d(0.80, 0.05, 0.25));
   const planner::IkResult ik0 = planner::SolveInverseKinematics(k.world.robot, {start.p_WS, start.R_WS}, k.world.q_home);
   ASSERT_TRUE(ik0.success) << ik0.message;
   const JointTracking tracking = TrackBladeCurve(slow, StraightPath(start, goal), 1.0, ik0.q, "translate", options);
