@@ -25,6 +25,7 @@ const std::vector<std::string>& WallClockFields() {
       "solve_time_s",     "wall_time_s",        "forward_model_s", "planning_time_s",   "plan_s",
       "landing_aim_replans_s", "total_s",       "process_wall_s",  "longest_planning_s", "trial_wall_time_s",
       "planning_s",       "wall_s",             "run_wall_s",      "longest_plan_wait_s",
+      "cpu_time_s",       "trial_cpu_time_s",
       // service.json's totals: the shifts' planning and wall times, summarised.
       "planning_s_per_shift", "wall_s_per_shift"};
   return fields;

@@ -132,7 +132,7 @@ nlohmann::json ReportHeader(const Scenario& s, size_t finished) {
 void AddTimes(const std::vector<nlohmann::json>& trials, nlohmann::json* report) {
   std::map<std::string, std::vector<double>> per_segment;
   std::vector<std::string> segment_order;  // as the behaviour runs them
-  std::vector<double> per_trial, wall;
+  std::vector<double> per_trial, wall, cpu;
   for (const nlohmann::json& t : trials) {
     if (t.contains("planning")) {
       double sum = 0;
@@ -145,6 +145,7 @@ void AddTimes(const std::vector<nlohmann::json>& trials, nlohmann::json* report)
       per_trial.push_back(sum);
     }
     if (t.contains("wall_time_s")) wall.push_back(t["wall_time_s"].get<double>());
+    if (t.contains("cpu_time_s")) cpu.push_back(t["cpu_time_s"].get<double>());
   }
   nlohmann::json planning;
   for (const auto& [name, v] : per_segment) planning["segments"][name] = ToJson(Summarise(v));
@@ -152,6 +153,7 @@ void AddTimes(const std::vector<nlohmann::json>& trials, nlohmann::json* report)
   planning["segment_order"] = segment_order;
   (*report)["planning_time_s"] = planning;
   (*report)["trial_wall_time_s"] = ToJson(Summarise(wall));
+  if (!cpu.empty()) (*report)["trial_cpu_time_s"] = ToJson(Summarise(cpu));
 }
 
 std::map<std::string, int> FailuresByStage(const std::vector<nlohmann::json>& trials, int location = -1) {
@@ -459,6 +461,11 @@ std::string ReportMarkdown(const nlohmann::json& r) {
      << Num(r["planning_time_s"]["per_trial"]["max"].get<double>(), "%.2f") << ".\n\n";
   if (r["planning_time_s"].contains("segments")) {
     md << SegmentTimesTable(r) << "\n";
+  }
+  if (r.contains("trial_cpu_time_s")) {
+    const nlohmann::json& c = r["trial_cpu_time_s"];
+    md << "CPU time per trial (s, one core): median " << Num(c["median"].get<double>(), "%.2f") << ", p95 "
+       << Num(c["p95"].get<double>(), "%.2f") << ".\n\n";
   }
   if (r.contains("wall_time_s")) {
     md << "Run wall time " << Num(r["wall_time_s"].get<double>(), "%.1f") << " s with " << r.value("jobs", 1)

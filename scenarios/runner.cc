@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "common/demand.h"
+#include "common/cpu_stopwatch.h"
 #include "common/stopwatch.h"
 #include "scenarios/draws.h"
 #include "scenarios/record_json.h"
@@ -162,6 +163,7 @@ std::vector<TrialSpec> DrawTrials(const Scenario& s) {
 nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::string& frames_dir,
                            std::shared_ptr<const planner::PlanLibrary> plan_library, const std::string& video_stem) {
   const Stopwatch watch;
+  const CpuStopwatch cpu;
   if (!frames_dir.empty()) {
     std::error_code ec;
     fs::create_directories(frames_dir, ec);
@@ -177,6 +179,7 @@ nlohmann::json RunOneTrial(const Scenario& s, const TrialSpec& t, const std::str
   head["perturbation"] = PerturbationJson(t);
   head["realism"] = trials::RealismToJson(s.realism, t.realism);
   head["wall_time_s"] = watch.ElapsedS();
+  head["cpu_time_s"] = cpu.ElapsedS();
   head.update(rec);
   return head;
 }

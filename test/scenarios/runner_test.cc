@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/dense_kkt.h"
+#include "scenarios/record_compare.h"
 #include "scenarios/scenario.h"
 
 namespace spatula::scenarios {
@@ -52,23 +53,9 @@ std::vector<nlohmann::json> Records(const fs::path& dir) {
   return out;
 }
 
-// Wall-clock measurements differ between runs; everything else must not.
-nlohmann::json WithoutTimes(nlohmann::json j) {
-  if (j.is_object()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (auto& [k, v] : j.items()) {
-      // The wall-clock fields: the only ones that differ between runs.
-      if (k != "solve_time_s" && k != "wall_time_s" && k != "forward_model_s" && k != "planning_time_s") {
-        out[k] = WithoutTimes(v);
-      }
-    }
-    return out;
-  }
-  if (j.is_array()) {
-    for (auto& v : j) v = WithoutTimes(v);
-  }
-  return j;
-}
+// Wall-clock and CPU-time measurements differ between runs; everything
+// else must not.
+nlohmann::json WithoutTimes(const nlohmann::json& j) { return ComparableRecord(j); }
 
 class RunnerTest : public ::testing::Test {
  protected:
@@ -147,6 +134,12 @@ TEST_F(RunnerTest, WritesEveryTrialAndTheReports) {
   ASSERT_EQ(report["locations"].size(), 1u);
   EXPECT_EQ(report["locations"][0]["trials"], 2);
   EXPECT_EQ(report["totals"]["trials"], 2);
+  // What each trial cost a core: measured in its own process, and summarised.
+  for (const nlohmann::json& r : records) {
+    EXPECT_GT(r["cpu_time_s"].get<double>(), 0.01) << "a trial plans and simulates for more than 10 ms";
+    EXPECT_LT(r["cpu_time_s"].get<double>(), 60.0);
+  }
+  EXPECT_EQ(report["trial_cpu_time_s"]["count"], 2);
   int scoops = 0;
   for (const nlohmann::json& r : records) scoops += r["scoop"]["success"].get<bool>() ? 1 : 0;
   EXPECT_EQ(report["locations"][0]["scoop"], scoops);
