@@ -28,13 +28,14 @@ struct Prediction {
 // burger has landed, and is replanned only once the aim is final).
 Prediction PredictLanding(const mjModel* model, const mjData* after_pickup, const sim::KitchenLayout& layout,
                           const NodeTrajectory& flip, const Eigen::Vector2d& target_xy_W,
-                          const sim::TrackerOptions& tracker) {
+                          const sim::TrackerOptions& tracker, double settle_s) {
   sim::DataPtr data = sim::MakeData(model);
   mj_copyData(data.get(), model, after_pickup);
   sim::JointTrajectory trajectory;
   trajectory.Append(kFlip, flip);
   sim::JudgeOptions judge;
   judge.landing_target_xy_W = target_xy_W;
+  judge.flip_settle_s = settle_s;
   // Only where it lands matters here, not whether it stays: skip the
   // re-check a second later.
   judge.flip.still_there_after_s = 0.001;
@@ -93,8 +94,9 @@ struct ForwardModel {
   const sim::KitchenLayout& layout;
   const Eigen::Vector2d target_xy_W;  // where the patty should come to rest, m, world
   const sim::TrackerOptions& tracker;
+  double settle_s;
   Prediction Predict(const NodeTrajectory& flip) const {
-    return PredictLanding(model, after_pickup, layout, flip, target_xy_W, tracker);
+    return PredictLanding(model, after_pickup, layout, flip, target_xy_W, tracker, settle_s);
   }
 };
 
@@ -174,6 +176,8 @@ bool LandingAimOptions::IsValid(std::string* error) const {
     msg << "landing aim max_replans = " << max_replans << " must be in [0, 5]";
   } else if (!(tolerance_m > 0 && tolerance_m < 0.05)) {
     msg << "landing aim tolerance_m = " << tolerance_m << " m must be in (0, 0.05)";
+  } else if (!(settle_s >= 0.05 && settle_s <= 2)) {
+    msg << "landing aim settle_s = " << settle_s << " s must be in [0.05, 2]";
   }
   if (error) *error = msg.str();
   return msg.str().empty();
@@ -208,7 +212,7 @@ LandingAimReport AimLandingWithForwardModel(const mjModel* nominal_model, const 
 
   // Aim by the forward model's misses, and keep the flip that misses least.
   const ForwardModel forward{nominal_model, after_pickup.get(), layout,
-                             Eigen::Vector2d(p_b.head<2>() + request.land_offset_W), tracker};
+                             Eigen::Vector2d(p_b.head<2>() + request.land_offset_W), tracker, aim.settle_s};
   const PlannedMotionSegment original_flip = plan->segments[k_flip];
   std::ostringstream msg;
   Aim best = SearchAim(forward, planner, request, aim, k_flip, plan, &report, &msg);

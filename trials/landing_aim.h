@@ -29,6 +29,12 @@ struct LandingAimOptions {
   int max_replans = 2;
   /// Stop once the predicted miss is at most this in x and y, m.
   double tolerance_m = 0.01;
+  /// Each forward simulation judges the landing this long after the flip
+  /// ends, or up to as long again while the burger still moves faster than
+  /// 1 cm/s, s. The burger lands at about the flip's end and comes to rest
+  /// within about 0.2 s; the trial's judge waits 1 s and looks again 1 s
+  /// later, which would only add simulated rest to every prediction.
+  double settle_s = 0.3;
   bool IsValid(std::string* error) const;
 };
 

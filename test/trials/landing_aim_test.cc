@@ -149,6 +149,43 @@ TEST(LandingAimTest, AMovedLandingSpotIsWhereTheMissesAreMeasuredFrom) {
   EXPECT_GT(report.aim_offset_W.y(), 0.015) << report.message;
 }
 
+// The forward model judges a landing 0.3 s after the flip (more while the
+// patty still slides); the trial's judge waits 1 s. At three Table I
+// locations both see the same landing: flipped alike, misses within 2 mm.
+TEST(LandingAimTest, AShortSettlePredictsTheLandingTheTrialsLongOneSees) {
+  std::string error;
+  ModelPtr model = LoadModelFromFile(test::KitchenModelPath(), &error);
+  ASSERT_NE(model, nullptr) << error;
+  KitchenLayout layout;
+  ASSERT_TRUE(ResolveKitchenLayout(model.get(), "kitchen.xml", &layout, &error)) << error;
+  planner::PlannerWorld world;
+  ASSERT_TRUE(MakePlannerWorld(model.get(), layout, &world, &error)) << error;
+  CollocationPlanner planner(world, planner::PlannerOptions{}, BurgerParamsFromModel(model.get()));
+  const double thickness = BurgerParamsFromModel(model.get()).thickness_m;
+  for (const Eigen::Vector3d& p_b : {kTableIBurger, Eigen::Vector3d(0.64, -0.33, 0.072), Eigen::Vector3d(0.84, 0.12, 0.072)}) {
+    FlipRequest request;
+    request.p_b_W = p_b;
+    request.q_start = world.q_home;
+    const PlannedMotion plan = planner.PlanPickupAndFlip(request);
+    ASSERT_TRUE(plan.success) << plan.message;
+    std::vector<LandingAimReport> reports;
+    for (double settle_s : {LandingAimOptions{}.settle_s, 1.0}) {
+      LandingAimOptions aim;
+      aim.max_replans = 0;  // the plan's own flip, predicted once
+      aim.settle_s = settle_s;
+      PlannedMotion copy = plan;
+      reports.push_back(
+          AimLandingWithForwardModel(model.get(), layout, &planner, request, thickness, TrackerOptions{}, aim, &copy));
+      ASSERT_TRUE(reports.back().ran) << reports.back().message;
+      ASSERT_EQ(reports.back().predicted_miss_W.size(), 1u) << reports.back().message;
+    }
+    EXPECT_EQ(reports[0].predicted_flipped[0], reports[1].predicted_flipped[0]) << p_b.transpose();
+    EXPECT_LT((reports[0].predicted_miss_W[0] - reports[1].predicted_miss_W[0]).cwiseAbs().maxCoeff(), 0.002)
+        << p_b.transpose() << ": " << reports[0].message << " | " << reports[1].message;
+    EXPECT_LT(reports[0].forward_model_s, reports[1].forward_model_s) << "a shorter settle simulates less";
+  }
+}
+
 TEST(LandingAimTest, BadOptionsAreRejectedWithTheValueAndTheBound) {
   LandingAimOptions aim;
   std::string error;
@@ -160,6 +197,10 @@ TEST(LandingAimTest, BadOptionsAreRejectedWithTheValueAndTheBound) {
   aim.tolerance_m = 0;
   EXPECT_FALSE(aim.IsValid(&error));
   EXPECT_THAT(error, HasSubstr("tolerance_m = 0 m must be in (0, 0.05)"));
+  aim = LandingAimOptions{};
+  aim.settle_s = 0.01;
+  EXPECT_FALSE(aim.IsValid(&error));
+  EXPECT_THAT(error, HasSubstr("settle_s = 0.01 s must be in [0.05, 2]"));
 
   // And through a trial, before anything is planned.
   FlipTrialOptions options;
