@@ -15,3 +15,8 @@ if(SPATULA_BUILD_BENCH)
     message(STATUS "Google Benchmark not found: no spatula_micro_bench (SPATULA_BUILD_BENCH)")
   endif()
 endif()
+
+# What preloading the GL driver saves each trial's process (sim/
+# gl_driver_preload.h). Figures: run ./build/release/bench/gl_preload_bench.
+add_executable(gl_preload_bench gl_preload_bench.cc)
+target_link_libraries(gl_preload_bench PRIVATE spatula::sim)

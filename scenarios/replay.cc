@@ -12,6 +12,7 @@
 #include "scenarios/run_log.h"
 #include "scenarios/json_file.h"
 #include "scenarios/runner.h"
+#include "sim/gl_driver_preload.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;
@@ -104,6 +105,7 @@ std::vector<nlohmann::json> ReplayTrials(const Scenario& scenario, const std::ve
     });
   }
   std::vector<nlohmann::json> records(indices.size());
+  sim::PreloadGlDriver();  // each replayed trial's process inherits it (sim/gl_driver_preload.h)
   ProcessPoolOptions pool;
   pool.max_jobs = std::max(1, jobs);
   pool.timeout_s = scenario.trial_timeout_s;

@@ -9,6 +9,7 @@
 #include "common/stopwatch.h"
 #include "scenarios/run_folder.h"
 #include "scenarios/json_file.h"
+#include "sim/gl_driver_preload.h"
 #include "scenarios/run_log.h"
 #include "common/atomic_file.h"
 
@@ -65,6 +66,9 @@ int RunPendingUnits(const RunUnits& units, const std::vector<int>& pending, int 
                     RunLog* log, RunProgress* progress, std::string* error) {
   std::vector<PoolJob> work;
   for (const int index : pending) work.push_back(UnitJob(units, index));
+  // Units render (the camera, frames, videos): the GL driver mapped once
+  // here is inherited by every unit's process instead of loaded by each.
+  sim::PreloadGlDriver();
   ProcessPoolOptions pool;
   pool.max_jobs = jobs;
   pool.timeout_s = units.timeout_s;

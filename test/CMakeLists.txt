@@ -130,6 +130,9 @@ spatula_test(sim_model_loader_test
 spatula_test(sim_renderer_test
   SOURCES sim/renderer_test.cc
   LABELS integration LIBS spatula::sim opencv_imgcodecs)
+spatula_test(sim_gl_driver_preload_test
+  SOURCES sim/gl_driver_preload_test.cc
+  LABELS integration LIBS spatula::sim ${CMAKE_DL_LIBS})
 spatula_test(sim_trajectory_test
   SOURCES sim/trajectory_test.cc
   LABELS unit LIBS spatula::sim)
