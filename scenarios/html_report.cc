@@ -9,7 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/proportion.h"
-#include "common/utf8.h"
+#include "common/xml_text.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -30,14 +30,14 @@ bool Exists(const fs::path& dir, const std::string& rel) {
 }
 
 std::string Head(const std::string& title) {
-  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + HtmlEscape(title) +
-         "</title>\n<style>" + kStyle + "</style></head><body>\n<h1>" + HtmlEscape(title) + "</h1>\n";
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + XmlEscape(title) +
+         "</title>\n<style>" + kStyle + "</style></head><body>\n<h1>" + XmlEscape(title) + "</h1>\n";
 }
 
 std::string Summary(const nlohmann::json& r) {
   std::ostringstream h;
-  if (!r.value("description", std::string()).empty()) h << "<p>" << HtmlEscape(r["description"].get<std::string>()) << "</p>\n";
-  h << "<p>Scenario <code>" << HtmlEscape(r.value("file", "")) << "</code>, seed " << r.value("seed", 0) << ", "
+  if (!r.value("description", std::string()).empty()) h << "<p>" << XmlEscape(r["description"].get<std::string>()) << "</p>\n";
+  h << "<p>Scenario <code>" << XmlEscape(r.value("file", "")) << "</code>, seed " << r.value("seed", 0) << ", "
     << r.value("trials_finished", 0) << " of " << r.value("trials_expected", 0) << " trials finished"
     << (r.value("vision", true) ? ", planned from the overhead camera's detection" : ", planned from the true pose")
     << ".</p>\n";
@@ -47,11 +47,11 @@ std::string Summary(const nlohmann::json& r) {
 std::string Table(const ReportTable& t) {
   std::ostringstream h;
   h << "<table><thead><tr>";
-  for (const std::string& c : t.header) h << "<th>" << HtmlEscape(c) << "</th>";
+  for (const std::string& c : t.header) h << "<th>" << XmlEscape(c) << "</th>";
   h << "</tr></thead><tbody>\n";
   for (size_t i = 0; i < t.rows.size(); ++i) {
     h << (i + 1 == t.rows.size() ? "<tr class=\"total\">" : "<tr>");
-    for (const std::string& c : t.rows[i]) h << "<td>" << HtmlEscape(c) << "</td>";
+    for (const std::string& c : t.rows[i]) h << "<td>" << XmlEscape(c) << "</td>";
     h << "</tr>\n";
   }
   h << "</tbody></table>\n<p>Each rate is a count of trials with its 95 % Wilson score interval in brackets.</p>\n";
@@ -60,8 +60,8 @@ std::string Table(const ReportTable& t) {
 
 std::string Image(const fs::path& dir, const std::string& rel, const std::string& alt, const char* cls = "wide") {
   if (!Exists(dir, rel)) return "";
-  return fmt::format("<a href=\"{0}\"><img class=\"{2}\" src=\"{0}\" alt=\"{1}\"></a>\n", HtmlEscape(rel),
-                     HtmlEscape(alt), cls);
+  return fmt::format("<a href=\"{0}\"><img class=\"{2}\" src=\"{0}\" alt=\"{1}\"></a>\n", XmlEscape(rel),
+                     XmlEscape(alt), cls);
 }
 
 std::string Map(const fs::path& dir) {
@@ -79,10 +79,10 @@ std::string Expectations(const nlohmann::json& r) {
   for (const nlohmann::json& e : r["expectations"]) {
     const bool passed = e.value("passed", false);
     const std::string on = e.value("on", "point");
-    h << "<tr><td>" << HtmlEscape(e.value("name", "")) << "</td><td>" << HtmlEscape(e.value("stage", ""))
-      << "</td><td>" << HtmlEscape(e.value("scope", "")) << "</td><td>"
-      << HtmlEscape(RateWithInterval(e.value("k", 0), e.value("n", 0))) << "</td><td>"
-      << HtmlEscape(fmt::format("{} >= {:.1f} %", on == "lower" ? "lower end" : "rate",
+    h << "<tr><td>" << XmlEscape(e.value("name", "")) << "</td><td>" << XmlEscape(e.value("stage", ""))
+      << "</td><td>" << XmlEscape(e.value("scope", "")) << "</td><td>"
+      << XmlEscape(RateWithInterval(e.value("k", 0), e.value("n", 0))) << "</td><td>"
+      << XmlEscape(fmt::format("{} >= {:.1f} %", on == "lower" ? "lower end" : "rate",
                                 100 * e.value("min_rate", 0.0)))
       << "</td><td class=\"" << (passed ? "pass\">pass" : "fail\">FAIL") << "</td></tr>\n";
   }
@@ -111,8 +111,8 @@ std::string TrialMedia(const fs::path& dir, int trial) {
   h << Image(dir, frames + "/fig7.png", "Fig. 7: the trial's joint and contact records");
   const std::string video = fs::relative(TrialVideoStem(dir.string(), trial), dir).string();
   if (Exists(dir, video + ".mp4")) {
-    h << "<p><video controls preload=\"metadata\" src=\"" << HtmlEscape(video + ".mp4")
-      << "\"></video><br><a href=\"" << HtmlEscape(video + ".mp4") << "\">" << HtmlEscape(video + ".mp4")
+    h << "<p><video controls preload=\"metadata\" src=\"" << XmlEscape(video + ".mp4")
+      << "\"></video><br><a href=\"" << XmlEscape(video + ".mp4") << "\">" << XmlEscape(video + ".mp4")
       << "</a></p>\n";
   }
   h << Image(dir, video + "_flip.png", "the flip, frame by frame");
@@ -133,11 +133,11 @@ std::string FailedTrials(const fs::path& dir, const std::vector<nlohmann::json>&
     const int trial = (*r)["trial"].get<int>();
     const nlohmann::json stage = r->value("failed_stage", nlohmann::json());
     h << "<div class=\"trial\" id=\"trial-" << trial << "\"><h3>Trial " << trial;
-    if (r->contains("location") && (*r)["location"].is_array()) h << " at " << HtmlEscape((*r)["location"].dump());
-    h << "</h3>\n<p>Status <code>" << HtmlEscape(r->value("status", "?")) << "</code>, failed stage <b>"
-      << HtmlEscape(stage.is_string() ? stage.get<std::string>() : "-") << "</b></p>\n";
+    if (r->contains("location") && (*r)["location"].is_array()) h << " at " << XmlEscape((*r)["location"].dump());
+    h << "</h3>\n<p>Status <code>" << XmlEscape(r->value("status", "?")) << "</code>, failed stage <b>"
+      << XmlEscape(stage.is_string() ? stage.get<std::string>() : "-") << "</b></p>\n";
     const nlohmann::json failure = r->value("failure", nlohmann::json());
-    if (failure.is_string()) h << "<pre>" << HtmlEscape(failure.get<std::string>()) << "</pre>\n";
+    if (failure.is_string()) h << "<pre>" << XmlEscape(failure.get<std::string>()) << "</pre>\n";
     h << TrialMedia(dir, trial) << "</div>\n";
   }
   return h.str();
@@ -146,30 +146,6 @@ std::string FailedTrials(const fs::path& dir, const std::vector<nlohmann::json>&
 std::string Foot() { return "</body></html>\n"; }
 
 }  // namespace
-
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  std::string_view rest(text);
-  while (!rest.empty()) {
-    const size_t bad = FindInvalidUtf8(rest);
-    const std::string_view good = rest.substr(0, bad);
-    for (const char c : good) {
-      switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
-      }
-    }
-    if (bad == std::string_view::npos) break;
-    out += "\xEF\xBF\xBD";  // U+FFFD for the byte that is not UTF-8
-    rest = rest.substr(bad + 1);
-  }
-  return out;
-}
 
 bool WriteRunHtmlReport(const std::string& dir, const nlohmann::json& report,
                         const std::vector<nlohmann::json>& records, std::string* error) {
@@ -188,10 +164,10 @@ bool WriteSummaryHtmlReport(const std::string& dir, const SummaryPage& p, std::s
   for (const std::string& img : p.images) page += Image(d, img, img);
   std::string links;
   for (const HtmlLink& l : p.links) {
-    if (Exists(d, l.href)) links += "<li><a href=\"" + HtmlEscape(l.href) + "\">" + HtmlEscape(l.text) + "</a></li>\n";
+    if (Exists(d, l.href)) links += "<li><a href=\"" + XmlEscape(l.href) + "\">" + XmlEscape(l.text) + "</a></li>\n";
   }
   if (!links.empty()) page += "<ul>\n" + links + "</ul>\n";
-  page += "<h2>Report</h2>\n<pre>" + HtmlEscape(p.markdown) + "</pre>\n" + Foot();
+  page += "<h2>Report</h2>\n<pre>" + XmlEscape(p.markdown) + "</pre>\n" + Foot();
   return WriteFileAtomically((d / kHtmlReportName).string(), page, error);
 }
 

@@ -10,10 +10,6 @@ namespace spatula::scenarios {
 /// The page every run folder gets beside report.md.
 inline constexpr const char* kHtmlReportName = "report.html";
 
-/// `text` safe as HTML text or a quoted attribute value: & < > " ' become
-/// entities; bytes that are not UTF-8 become U+FFFD.
-std::string HtmlEscape(const std::string& text);
-
 /// A run's report.html from its report.json content `report` and its trial
 /// records: the table with its 95 % intervals, map.png, the expectations
 /// and their verdicts (when `report` has "expectations"), and per failed

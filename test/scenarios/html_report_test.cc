@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/xml_text.h"
 #include "scenarios/runner.h"
 
 namespace spatula::scenarios {
@@ -19,15 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-TEST(HtmlEscapeTest, MarkupAndQuotesBecomeEntities) {
-  EXPECT_EQ(HtmlEscape("<script>alert('x & \"y\"')</script>"),
-            "&lt;script&gt;alert(&#39;x &amp; &quot;y&quot;&#39;)&lt;/script&gt;");
-}
-
-TEST(HtmlEscapeTest, BytesThatAreNotUtf8BecomeReplacementCharacters) {
-  EXPECT_EQ(HtmlEscape("caf\xE9 \xC3\xA9"), "caf\xEF\xBF\xBD \xC3\xA9");
-}
 
 class HtmlReportTest : public ::testing::Test {
  protected:
@@ -59,7 +51,7 @@ TEST_F(HtmlReportTest, ShowsTheExpectationsAndTheirVerdicts) {
   EXPECT_THAT(page, HasSubstr("class=\"fail\">FAIL</td>"));
   EXPECT_THAT(page, HasSubstr("class=\"pass\">pass</td>"));
   // The table's rates with their intervals, as report.md writes them.
-  EXPECT_THAT(page, HasSubstr("<td>" + HtmlEscape(ReportTableOf(report_).rows[0][3]) + "</td>"));
+  EXPECT_THAT(page, HasSubstr("<td>" + XmlEscape(ReportTableOf(report_).rows[0][3]) + "</td>"));
   EXPECT_THAT(page, HasSubstr("<title>fixture &lt;run&gt;</title>"));
 }
 
