@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "scenarios/record_compare.h"
 #include "scenarios/run_log.h"
 #include "scenarios/runner.h"
 #include "trials/realism.h"
@@ -63,16 +64,6 @@ std::vector<nlohmann::json> Records(const fs::path& log) {
 }
 
 // The record without its wall-clock fields (the only ones that differ between runs).
-nlohmann::json WithoutClock(nlohmann::json j) {
-  if (j.is_object()) {
-    for (const char* k : {"solve_time_s", "wall_time_s", "forward_model_s", "planning_time_s"}) j.erase(k);
-    for (auto& [key, value] : j.items()) value = WithoutClock(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = WithoutClock(value);
-  }
-  return j;
-}
-
 RunOptions Options(const fs::path& dir) {
   RunOptions o;
   o.out_dir = dir.string();
@@ -257,7 +248,7 @@ TEST(SweepTest, OneLevelSweepIsThePlainRun) {
   const std::vector<nlohmann::json> plain = Records(run_dir / "trials.jsonl");
   ASSERT_EQ(swept.size(), 2u);
   ASSERT_EQ(plain.size(), 2u);
-  for (size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(WithoutClock(swept[i]), WithoutClock(plain[i])) << i;
+  for (size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(ComparableRecord(swept[i]), ComparableRecord(plain[i])) << i;
 }
 
 }  // namespace
