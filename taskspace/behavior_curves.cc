@@ -150,6 +150,11 @@ CurveNlp PickupCurve(const BehaviorContext& c) {
   return nlp;
 }
 
+// How many uniformly drawn starts the flip's NLP may try after its
+// hand-picked ones, and the seed of their stream (any fixed value).
+constexpr int kFlipUniformStarts = 24;
+constexpr uint64_t kFlipUniformStartsSeed = 0x5EA7ED5EEDull;
+
 CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen::Vector2d& aim_offset_W) {
   const planner::PlannerWorld& world = *c.world;
   const planner::PlannerOptions& o = *c.options;
@@ -172,6 +177,11 @@ CurveNlp FlipCurve(const BehaviorContext& c, const BladePose& start, const Eigen
       nlp.more_starts.push_back({T, h, 0.0, 0.0, 0.05, 0.3, 0.0, 0.15, -0.3, 0.0, 0.0});
     }
   }
+  // Then starts spread over the whole box: the eleven-variable NLP has
+  // local minima just short of the task rows (on grid.yaml, 11 of 60 flips
+  // stopped 1.0-1.3 % of a row's scale short, 1 % allowed), and each of
+  // those solves from one of these. Tried only while no start has met every row.
+  AppendUniformStarts(kFlipUniformStarts, kFlipUniformStartsSeed, &nlp);
   // The blade rolls rigidly about the axis through the pivot (h = x[1]
   // above the blade centre along its normal), parallel to its x axis, by
   // roll (s + s (1 - s) (b1 + b2 (s - 1/2))) (b1, b2 = x[5], x[6] lead or

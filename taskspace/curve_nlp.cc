@@ -167,6 +167,21 @@ CurveSolution SolveCurveNlp(const CurveNlp& nlp) {
   return out;
 }
 
+void AppendUniformStarts(int count, uint64_t seed, CurveNlp* nlp) {
+  uint64_t state = seed;
+  auto next_unit = [&state]() {  // SplitMix64, then the top 53 bits as a double in [0, 1)
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < count; ++k) {
+    std::vector<double> x(nlp->lower.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = nlp->lower[i] + next_unit() * (nlp->upper[i] - nlp->lower[i]);
+    nlp->more_starts.push_back(std::move(x));
+  }
+}
+
 void AddSiteLimitRows(const BladePath& path, double T_s, int samples, double speed_limit_m_s,
                       double accel_limit_m_s2, const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m,
                       std::vector<CurveRow>* rows) {

@@ -13,6 +13,7 @@
 // feasible set, SLSQP on forward differences polishes its point. Ipopt pays
 // off for the collocation's thousands of variables, not here.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -80,6 +81,11 @@ struct CurveSolution {
 /// from x0 with T at the middle and the top of its range, then from
 /// more_starts.
 CurveSolution SolveCurveNlp(const CurveNlp& nlp);
+
+/// Appends `count` starts to nlp->more_starts, each drawn uniformly within
+/// [lower, upper] from a SplitMix64 stream seeded with `seed`: the same
+/// starts on every machine and every call, so plans stay deterministic.
+void AppendUniformStarts(int count, uint64_t seed, CurveNlp* nlp);
 
 /// The standard rows every sub-behaviour keeps (Constraint 1): at `samples`
 /// times in [0, T], the site's speed and acceleration under their limits and

@@ -692,6 +692,9 @@ set_tests_properties(slurm.array_of_shards_merges_into_the_local_run PROPERTIES
 spatula_test(taskspace_task_space_plan_test
   SOURCES taskspace/task_space_plan_test.cc
   LABELS unit LIBS spatula::taskspace spatula::trials)
+spatula_test(taskspace_curve_nlp_test
+  SOURCES taskspace/curve_nlp_test.cc
+  LABELS unit LIBS spatula::taskspace)
 spatula_test(taskspace_retiming_test
   SOURCES taskspace/retiming_test.cc
   LABELS unit LIBS spatula::taskspace spatula::trials)
