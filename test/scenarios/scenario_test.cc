@@ -588,7 +588,7 @@ TEST(ScenarioTest, ReadingAFileStopsPastTheLimit) {
 }
 
 TEST(ScenarioTest, TheShippedScenariosAreValidAndReachable) {
-  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "table1_task_space.yaml", "stress.yaml",
+  for (const char* name : {"table1.yaml", "table1_low_flip.yaml", "table1_task_space.yaml", "grid_task_space.yaml", "stress.yaml",
                            "translate.yaml", "smoke.yaml", "service.yaml", "service_small.yaml"}) {
     const std::string path = FindResource(std::string("scenarios/") + name);
     std::string error;
