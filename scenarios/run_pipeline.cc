@@ -5,13 +5,13 @@
 #include <filesystem>
 #include <set>
 
+#include "common/atomic_file.h"
 #include "common/demand.h"
 #include "common/stopwatch.h"
-#include "scenarios/run_folder.h"
 #include "scenarios/json_file.h"
-#include "sim/gl_driver_preload.h"
+#include "scenarios/run_folder.h"
 #include "scenarios/run_log.h"
-#include "common/atomic_file.h"
+#include "sim/gl_driver_preload.h"
 
 namespace spatula::scenarios {
 namespace fs = std::filesystem;

@@ -45,13 +45,16 @@ std::string FileText(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Every record of a run folder's log, by trial.
-std::vector<nlohmann::json> Records(const fs::path& dir) {
+// Every record of the log `file`, sorted by its index field `key`.
+std::vector<nlohmann::json> SortedLog(const fs::path& file, const std::string& key) {
   std::string error;
-  std::vector<nlohmann::json> r = ReadRunLog((dir / "trials.jsonl").string(), "trial", &error);
-  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a["trial"] < b["trial"]; });
+  std::vector<nlohmann::json> r = ReadRunLog(file.string(), key, &error);
+  std::sort(r.begin(), r.end(), [&key](const auto& a, const auto& b) { return a[key] < b[key]; });
   return r;
 }
+
+// Every record of a run folder's log, by trial.
+std::vector<nlohmann::json> Records(const fs::path& dir) { return SortedLog(dir / "trials.jsonl", "trial"); }
 
 TEST(RunMergeTest, ShardedSmokeRunMergesIntoTheUnshardedRun) {
   const std::string file = FindResource("scenarios/smoke.yaml");
@@ -99,12 +102,7 @@ TEST(RunMergeTest, ShardedSmokeRunMergesIntoTheUnshardedRun) {
 }
 
 // Every record of a service folder's log, by shift.
-std::vector<nlohmann::json> Shifts(const fs::path& dir) {
-  std::string error;
-  std::vector<nlohmann::json> r = ReadRunLog((dir / "shifts.jsonl").string(), "shift", &error);
-  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a["shift"] < b["shift"]; });
-  return r;
-}
+std::vector<nlohmann::json> Shifts(const fs::path& dir) { return SortedLog(dir / "shifts.jsonl", "shift"); }
 
 TEST(RunMergeTest, ShardedServiceMergesIntoTheUnshardedService) {
   const std::string file = FindResource("scenarios/service_small.yaml");
