@@ -122,7 +122,6 @@ class ServiceShift {
   ServiceTaskPlan PlanTask(ServiceTaskKind kind, int burger, const JointVec<double>& q_start, int spot);
   ServiceTaskPlan TakePlan(const ScheduledTask& scheduled);
   void RecordPlan(const ServiceTaskPlan& plan, ServiceTask* task);
-  int NthOther(int burger, int n) const;
   void FailTask(const ScheduledTask& scheduled, const std::string& why, ServiceTask* task);
   double StartAndPlanAhead(const ScheduledTask& scheduled, const ServiceTaskPlan& plan, double lead_s,
                            double duration_s, const ServiceTask& task);
@@ -405,15 +404,6 @@ ServiceTaskPlan ServiceShift::TakePlan(const ScheduledTask& scheduled) {
   return plan;
 }
 
-// The ticket index of the `n`th of OthersOf(burger) (-1: none).
-int ServiceShift::NthOther(int burger, int n) const {
-  for (int k = 0, seen = 0; k < tickets_->size(); ++k) {
-    if (k == burger || !(*tickets_)[k].located) continue;
-    if (seen++ == n) return k;
-  }
-  return -1;
-}
-
 // The task's record of its plan, and what the plan costs on the shift's
 // clock.
 void ServiceShift::RecordPlan(const ServiceTaskPlan& plan, ServiceTask* task) {
@@ -514,7 +504,9 @@ void ServiceShift::RunTask(const ScheduledTask& scheduled) {
   if (o_.refuse_blocked_approach && plan.swept.clearance_m < 0) {
     // Never into a patty knowingly: the task waits until the grill changes
     // (another patty served or moved), with the reason.
-    const int other = NthOther(scheduled.burger, plan.swept.nearest);
+    const std::vector<int> others = tickets_->OtherTickets(scheduled.burger);
+    const int n = plan.swept.nearest;
+    const int other = n >= 0 && n < static_cast<int>(others.size()) ? others[n] : -1;
     ticket.blocked = fmt::format(
         "no clear approach: of {} approaches planned the best blade comes {:.0f} mm into b{} (in {}); not run",
         plan.approaches_tried, -1000 * plan.swept.clearance_m, other + 1, plan.swept.segment);

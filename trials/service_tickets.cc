@@ -43,11 +43,17 @@ void ServiceTickets::Locate(const std::vector<Eigen::Vector2d>& seen_xy_W, const
   }
 }
 
+std::vector<int> ServiceTickets::OtherTickets(int burger) const {
+  std::vector<int> others;
+  for (size_t k = 0; k < tickets_.size(); ++k) {
+    if (static_cast<int>(k) != burger && tickets_[k].located) others.push_back(static_cast<int>(k));
+  }
+  return others;
+}
+
 std::vector<Eigen::Vector2d> ServiceTickets::OthersOf(int burger) const {
   std::vector<Eigen::Vector2d> others;
-  for (size_t k = 0; k < tickets_.size(); ++k) {
-    if (static_cast<int>(k) != burger && tickets_[k].located) others.push_back(tickets_[k].p_W.head<2>());
-  }
+  for (const int k : OtherTickets(burger)) others.push_back(tickets_[k].p_W.head<2>());
   return others;
 }
 

@@ -51,8 +51,9 @@ class ServiceTickets {
   /// tickets and the lost ones (a lost patty may still lie on the grill, in
   /// the others' way) by where each was last seen (MatchDetectionsToTickets).
   void Locate(const std::vector<Eigen::Vector2d>& seen_xy_W, const std::vector<bool>& seen_seared);
-  /// Where the camera last saw the patties other than `burger`, m, world
-  /// x-y, in ticket order.
+  /// The tickets of the located patties other than `burger`, in order.
+  std::vector<int> OtherTickets(int burger) const;
+  /// Where the camera last saw them (OtherTickets' order), m, world x-y.
   std::vector<Eigen::Vector2d> OthersOf(int burger) const;
   /// The tasks to do: a flip due cook_side1_s after the put-down, a
   /// transfer cook_side2_s after the flip landed, each expected to take
