@@ -36,6 +36,10 @@ void PrintTable(const trials::VisionBenchOptions& o, const trials::VisionBenchRe
   row("  in the open", RateWithInterval(r.detected_open.successes, r.detected_open.trials));
   row("  partly under the blade", RateWithInterval(r.detected_occluded.successes, r.detected_occluded.trials));
   row("  with the true camera pose", RateWithInterval(r.detected_true_camera.successes, r.detected_true_camera.trials));
+  row("  with the camera as installed",
+      RateWithInterval(r.detected_installed_camera.successes, r.detected_installed_camera.trials));
+  row("self-calibrated against the markers", std::to_string(r.self_calibrated) + " of " + std::to_string(r.images) +
+                                                 " images");
   row("face up told right (of those found)", RateWithInterval(r.face_right.successes, r.face_right.trials));
   row("false detections on empty grills", std::to_string(r.false_on_empty) + " on " + std::to_string(r.empty_images) +
                                              " images");
@@ -47,6 +51,9 @@ void PrintTable(const trials::VisionBenchOptions& o, const trials::VisionBenchRe
   std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * r.true_camera_p50_m, 1e3 * r.true_camera_p90_m,
                 1e3 * r.true_camera_p99_m, 1e3 * r.true_camera_max_m);
   row("  with the true camera pose, mm", e);
+  std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * r.installed_camera_p50_m,
+                1e3 * r.installed_camera_p90_m, 1e3 * r.installed_camera_p99_m, 1e3 * r.installed_camera_max_m);
+  row("  with the camera as installed, mm", e);
 }
 
 int RunBenchVision(BenchVisionArgs args) {

@@ -226,6 +226,9 @@ spatula_test(vision_sensor_noise_test
 spatula_test(vision_burger_detector_unit_test
   SOURCES vision/burger_detector_unit_test.cc
   LABELS unit LIBS spatula::vision opencv_imgproc)
+spatula_test(vision_calibration_markers_test
+  SOURCES vision/calibration_markers_test.cc
+  LABELS unit LIBS spatula::vision spatula::sim opencv_imgproc opencv_imgcodecs)
 spatula_test(vision_burger_detector_test
   SOURCES vision/burger_detector_test.cc
   LABELS integration LIBS spatula::vision spatula::sim)
@@ -390,7 +393,7 @@ add_test(NAME cli.bench_vision_refuses_tuning_seeds
 set_tests_properties(cli.bench_vision_refuses_tuning_seeds PROPERTIES LABELS unit)
 # The closed loop with the camera: render, detect, plan from the detection, track, judge.
 add_test(NAME cli.trial_plans_from_the_camera
-  COMMAND bash ${expect} 0 "vision: found 1 burger; planned from (0.7" $<TARGET_FILE:spatula> trial
+  COMMAND bash ${expect} 0 "vision: found 1 burger; self-calibrated against 4 markers" $<TARGET_FILE:spatula> trial
           --burger 0.75,0,0.073 --realism ideal --save-frames ${CMAKE_CURRENT_BINARY_DIR}/trial_frames
           --json ${CMAKE_CURRENT_BINARY_DIR}/trial.json)
 set_tests_properties(cli.trial_plans_from_the_camera PROPERTIES LABELS integration FIXTURES_SETUP trial_frames)

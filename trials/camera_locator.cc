@@ -1,5 +1,7 @@
 #include "trials/camera_locator.h"
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "sim/model_loader.h"
@@ -30,6 +32,37 @@ vision::DetectorOptions GrillDetectorOptions(const sim::KitchenLayout& layout, d
   return detector;
 }
 
+std::vector<vision::CalibrationMarker> SurveyedMarkers(const mjModel* model) {
+  std::vector<vision::CalibrationMarker> markers;
+  constexpr char kPrefix[] = "marker_";
+  for (int g = 0; g < model->ngeom; ++g) {
+    const char* name = mj_id2name(model, mjOBJ_GEOM, g);
+    if (name == nullptr || std::strncmp(name, kPrefix, sizeof(kPrefix) - 1) != 0) continue;
+    char* end = nullptr;
+    const long id = std::strtol(name + sizeof(kPrefix) - 1, &end, 10);
+    if (end == name + sizeof(kPrefix) - 1 || *end != '\0' || id < 0 || id >= 50) continue;
+    if (model->geom_type[g] != mjGEOM_BOX || model->geom_bodyid[g] != 0) continue;  // a tile on the counter
+    const mjtNum* size = model->geom_size + 3 * g;
+    const double hx = vision::kMarkerSideFraction * size[0], hy = vision::kMarkerSideFraction * size[1];
+    vision::CalibrationMarker m;
+    m.id = static_cast<int>(id);
+    const double corner_G[4][2] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};  // on the top face, geom frame
+    for (int k = 0; k < 4; ++k) {
+      const mjtNum local[3] = {corner_G[k][0], corner_G[k][1], size[2]};
+      mjtNum p_W[3];
+      mju_rotVecQuat(p_W, local, model->geom_quat + 4 * g);
+      m.corners_W[k] = Eigen::Vector3d(p_W[0], p_W[1], p_W[2]) + Eigen::Map<const Eigen::Vector3d>(model->geom_pos + 3 * g);
+    }
+    markers.push_back(m);
+  }
+  return markers;
+}
+
+vision::MarkerCalibration CalibrateOverhead(const vision::Image& image, const vision::CameraModel& installed,
+                                            const mjModel* believed) {
+  return vision::CalibrateAgainstMarkers(image, installed, SurveyedMarkers(believed), vision::MarkerCalibrationOptions());
+}
+
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
                            const sim::KitchenLayout& believed_layout, double burger_thickness_m,
                            const vision::SensorNoise& noise) {
@@ -53,9 +86,11 @@ OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData
   mj_kinematics(believed, calibration.get());
   mj_camlight(believed, calibration.get());
   look.camera = sim::MakeCameraModel(believed, calibration.get(), camera_id, frame.image.width, frame.image.height);
+  look.calibration = CalibrateOverhead(frame.image, look.camera, believed);
+  look.camera = look.calibration.camera;
   const vision::DetectorOptions detector = GrillDetectorOptions(believed_layout, burger_thickness_m);
   look.found = vision::DetectBurgers(frame.image, look.camera, detector);
-  look.message = look.found.message;
+  look.message = look.found.message + "; " + look.calibration.message;
   look.image = std::move(frame.image);
   look.ok = true;
   return look;

@@ -5,6 +5,7 @@
 #include "sim/kitchen.h"
 #include "trials/flip_trial.h"
 #include "vision/burger_detector.h"
+#include "vision/calibration_markers.h"
 #include "vision/camera_model.h"
 #include "vision/image.h"
 #include "vision/sensor_noise.h"
@@ -20,15 +21,26 @@ struct OverheadLook {
   bool ok = false;              ///< rendered and detected (found may be empty)
   std::string message;          ///< why not, or the detector's message
   vision::Image image;          ///< the noisy frame the detector saw
-  vision::CameraModel camera;   ///< the calibrated camera it was read with
+  vision::CameraModel camera;   ///< the camera it was read with: self-calibrated if that took
+  vision::MarkerCalibration calibration;  ///< the self-calibration against the markers
   vision::DetectionResult found;
 };
+
+/// The calibration markers of `model` as surveyed: its geoms named
+/// marker_<id> (sim/models/kitchen.xml), each the black square of
+/// vision::kMarkerSideFraction of its top face. Empty if it has none.
+std::vector<vision::CalibrationMarker> SurveyedMarkers(const mjModel* model);
+
+/// `installed` (the camera as calibrated) refined against the markers of
+/// `believed` seen in `image` (vision/calibration_markers.h).
+vision::MarkerCalibration CalibrateOverhead(const vision::Image& image, const vision::CameraModel& installed,
+                                            const mjModel* believed);
 
 /// Renders the overhead camera of the true world (`truth`, `truth_data`:
 /// where it truly is, lit and coloured as drawn) with `renderer` (made for
 /// `truth`), adds the sensor's `noise`, and finds the patties with what the
-/// robot believes alone: the calibrated camera (the `believed` world's), its
-/// grill's top face (`believed_layout`; the region to look in) and a patty
+/// robot believes alone: the calibrated camera (the `believed` world's),
+/// refined against the markers it sees, its grill's top face (`believed_layout`; the region to look in) and a patty
 /// of `burger_thickness_m` lying on it.
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
                            const sim::KitchenLayout& believed_layout, double burger_thickness_m,

@@ -166,14 +166,17 @@ bool OneImage(Kitchen* k, sim::Renderer* renderer, const VisionBenchOptions& o, 
   vision::SensorNoise noise = draw.camera;
   noise.noise_grey = o.max_noise_grey * r.Uniform01();
   vision::ApplySensorNoise(noise, &frame.image);
-  const vision::DetectionResult found = vision::DetectBurgers(frame.image, k->calibrated, k->detector);
+  const vision::MarkerCalibration calibration = CalibrateOverhead(frame.image, k->calibrated, k->nominal.get());
+  const vision::DetectionResult found = vision::DetectBurgers(frame.image, calibration.camera, k->detector);
+  const vision::DetectionResult installed = vision::DetectBurgers(frame.image, k->calibrated, k->detector);
   const vision::DetectionResult own = vision::DetectBurgers(frame.image, frame.camera, k->detector);
 
   rec->seed = seed;
   rec->kind = scene.kind;
   rec->seared_up = scene.seared_up;
+  rec->self_calibrated = calibration.ok;
   rec->detections = static_cast<int>(found.burgers.size());
-  rec->message = found.message;
+  rec->message = found.message + "; " + calibration.message;
   for (const vision::BurgerDetection& b : found.burgers) {
     if (scene.kind == "empty" || (b.p_W - scene.p_W).head<2>().norm() > o.false_beyond_m) ++rec->false_detections;
   }
@@ -181,6 +184,7 @@ bool OneImage(Kitchen* k, sim::Renderer* renderer, const VisionBenchOptions& o, 
     const vision::BurgerDetection* best = nullptr;
     rec->error_m = Nearest(found, scene.p_W, &best);
     rec->error_true_camera_m = Nearest(own, scene.p_W, nullptr);
+    rec->error_installed_camera_m = Nearest(installed, scene.p_W, nullptr);
     rec->face_right = best != nullptr && (best->colour == "seared") == scene.seared_up;
     if (best != nullptr) rec->saturation = best->saturation;
   }
@@ -234,12 +238,13 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
     out.message = made.message;
     return out;
   }
-  int found = 0, found_open = 0, open = 0, found_occluded = 0, face_right = 0, found_own = 0;
-  std::vector<double> errors, own_errors;
+  int found = 0, found_open = 0, open = 0, found_occluded = 0, face_right = 0, found_own = 0, found_installed = 0;
+  std::vector<double> errors, own_errors, installed_errors;
   for (int i = 0; i < o.images; ++i) {
     VisionBenchRecord rec;
     if (!OneImage(&k, made.renderer.get(), o, o.first_seed + i, &rec, &out.message)) return out;
     ++out.images;
+    out.self_calibrated += rec.self_calibrated;
     out.false_detections += rec.false_detections;
     if (rec.kind == "empty") {
       ++out.empty_images;
@@ -249,6 +254,7 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
       const bool hit = rec.error_m >= 0 && rec.error_m <= o.found_within_m;
       found += hit;
       found_own += rec.error_true_camera_m >= 0 && rec.error_true_camera_m <= o.found_within_m;
+      found_installed += rec.error_installed_camera_m >= 0 && rec.error_installed_camera_m <= o.found_within_m;
       face_right += hit && rec.face_right;
       if (rec.kind == "occluded") {
         ++out.occluded_images;
@@ -261,6 +267,9 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
       if (rec.error_true_camera_m >= 0 && rec.error_true_camera_m <= o.false_beyond_m) {
         own_errors.push_back(rec.error_true_camera_m);
       }
+      if (rec.error_installed_camera_m >= 0 && rec.error_installed_camera_m <= o.false_beyond_m) {
+        installed_errors.push_back(rec.error_installed_camera_m);
+      }
     }
     if (o.keep_records) out.records.push_back(rec);
   }
@@ -269,6 +278,9 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
   out.detected_occluded = WilsonInterval(found_occluded, out.occluded_images);
   out.face_right = WilsonInterval(face_right, found);
   out.detected_true_camera = WilsonInterval(found_own, out.patty_images);
+  out.detected_installed_camera = WilsonInterval(found_installed, out.patty_images);
+  Percentiles(installed_errors, &out.installed_camera_p50_m, &out.installed_camera_p90_m,
+              &out.installed_camera_p99_m, &out.installed_camera_max_m);
   Percentiles(errors, &out.error_p50_m, &out.error_p90_m, &out.error_p99_m, &out.error_max_m);
   Percentiles(own_errors, &out.true_camera_p50_m, &out.true_camera_p90_m, &out.true_camera_p99_m,
               &out.true_camera_max_m);
@@ -300,6 +312,8 @@ nlohmann::json VisionBenchToJson(const VisionBenchOptions& o, const VisionBenchR
       {"detection_rate_open", rate(r.detected_open)},
       {"detection_rate_occluded", rate(r.detected_occluded)},
       {"detection_rate_true_camera", rate(r.detected_true_camera)},
+      {"detection_rate_installed_camera", rate(r.detected_installed_camera)},
+      {"self_calibrated_images", r.self_calibrated},
       {"face_right_rate", rate(r.face_right)},
       {"false_detections", r.false_detections},
       {"false_detections_on_empty", r.false_on_empty},
@@ -311,6 +325,9 @@ nlohmann::json VisionBenchToJson(const VisionBenchOptions& o, const VisionBenchR
       {"position_error_true_camera_mm",
        {{"p50", 1e3 * r.true_camera_p50_m}, {"p90", 1e3 * r.true_camera_p90_m}, {"p99", 1e3 * r.true_camera_p99_m},
         {"max", 1e3 * r.true_camera_max_m}}},
+      {"position_error_installed_camera_mm",
+       {{"p50", 1e3 * r.installed_camera_p50_m}, {"p90", 1e3 * r.installed_camera_p90_m},
+        {"p99", 1e3 * r.installed_camera_p99_m}, {"max", 1e3 * r.installed_camera_max_m}}},
       {"seconds", r.seconds}};
   if (!r.records.empty()) {
     nlohmann::json recs = nlohmann::json::array();
@@ -320,6 +337,9 @@ nlohmann::json VisionBenchToJson(const VisionBenchOptions& o, const VisionBenchR
                       {"error_mm", x.error_m < 0 ? nlohmann::json() : nlohmann::json(1e3 * x.error_m)},
                       {"error_true_camera_mm",
                        x.error_true_camera_m < 0 ? nlohmann::json() : nlohmann::json(1e3 * x.error_true_camera_m)},
+                      {"error_installed_camera_mm",
+                       x.error_installed_camera_m < 0 ? nlohmann::json() : nlohmann::json(1e3 * x.error_installed_camera_m)},
+                      {"self_calibrated", x.self_calibrated},
                       {"face_right", x.face_right}, {"saturation", x.saturation}, {"message", x.message}});
     }
     j["records"] = recs;

@@ -58,6 +58,9 @@ struct VisionBenchRecord {
   /// The same with the camera's true pose: the detector's own error,
   /// without the calibration's.
   double error_true_camera_m = -1;
+  /// The same with the camera as installed, not refined against the markers.
+  double error_installed_camera_m = -1;
+  bool self_calibrated = false;  ///< the self-calibration against the markers took
   bool face_right = false;      ///< the nearest detection told the face up right
   double saturation = -1;       ///< the nearest detection's face saturation (-1: none)
   std::string message;          ///< the detector's
@@ -73,6 +76,9 @@ struct VisionBenchResult {
   /// With the camera's true pose: the detector's own rate, without the
   /// calibration's error.
   Proportion detected_true_camera;
+  /// With the camera as installed (no self-calibration against the markers).
+  Proportion detected_installed_camera;
+  int self_calibrated = 0;      ///< images whose self-calibration took
   Proportion face_right;        ///< of the detected, the face up told right
   int false_detections = 0;     ///< over all images
   int false_on_empty = 0;       ///< on the empty-grill images
@@ -81,13 +87,16 @@ struct VisionBenchResult {
   /// with the true camera (the detector's own).
   double error_p50_m = 0, error_p90_m = 0, error_p99_m = 0, error_max_m = 0;
   double true_camera_p50_m = 0, true_camera_p90_m = 0, true_camera_p99_m = 0, true_camera_max_m = 0;
+  double installed_camera_p50_m = 0, installed_camera_p90_m = 0, installed_camera_p99_m = 0,
+         installed_camera_max_m = 0;
   double seconds = 0;           ///< wall time
   std::vector<VisionBenchRecord> records;  ///< if keep_records
 };
 
 /// Renders `options.images` overhead images of the kitchen drawn across
 /// the envelope and runs the detector on each with the robot's nominal
-/// knowledge only (the calibrated camera, the nominal patty, the grill).
+/// knowledge only (the calibrated camera refined against the markers it
+/// sees, the nominal patty, the grill).
 VisionBenchResult RunVisionBench(const VisionBenchOptions& options);
 
 /// The result as JSON (every figure, the options, the records if kept).

@@ -38,6 +38,17 @@
   <asset>
     <texture name="grill_top" type="2d" file="grill_top.png"/>
     <material name="grill_top" texture="grill_top" texrepeat="1 1" specular="0.3" shininess="0.2"/>
+    <!-- The overhead camera's calibration markers (vision/calibration_markers.h;
+         build/release/vision/make_marker_textures writes marker_<id>.png):
+         ArUco DICT_4X4_50, each on a white quiet zone. -->
+    <texture name="marker_0" type="2d" file="marker_0.png"/>
+    <texture name="marker_1" type="2d" file="marker_1.png"/>
+    <texture name="marker_2" type="2d" file="marker_2.png"/>
+    <texture name="marker_3" type="2d" file="marker_3.png"/>
+    <material name="marker_0" texture="marker_0" specular="0" shininess="0"/>
+    <material name="marker_1" texture="marker_1" specular="0" shininess="0"/>
+    <material name="marker_2" texture="marker_2" specular="0" shininess="0"/>
+    <material name="marker_3" texture="marker_3" specular="0" shininess="0"/>
   </asset>
 
   <custom>
@@ -124,6 +135,21 @@
          grill service's tray, trials/service.cc). -->
     <geom name="tray" type="box" pos="0.50 0.57 0.03" size="0.20 0.15 0.03"
           rgba="0.85 0.85 0.8 1"/>
+
+    <!-- Calibration markers printed on tiles laid on the counter where the
+         overhead camera sees them around the grill and nothing is set down:
+         two in front of the grill clear of the arm's base, two beyond the
+         low wall clear of the tray (and of the wall's shadow in the view).
+         10 cm tiles, the marker 7.5 cm of it. marker_<id>: the geom's name
+         carries the marker's id; no contacts. -->
+    <geom name="marker_0" type="box" pos="0.32 -0.55 0.0005" size="0.05 0.05 0.0005"
+          material="marker_0" contype="0" conaffinity="0"/>
+    <geom name="marker_1" type="box" pos="0.32 -0.30 0.0005" size="0.05 0.05 0.0005"
+          material="marker_1" contype="0" conaffinity="0"/>
+    <geom name="marker_2" type="box" pos="0.82 0.50 0.0005" size="0.05 0.05 0.0005"
+          material="marker_2" contype="0" conaffinity="0"/>
+    <geom name="marker_3" type="box" pos="1.04 0.50 0.0005" size="0.05 0.05 0.0005"
+          material="marker_3" contype="0" conaffinity="0"/>
 
     <!-- Near top-down views. overhead: image up = +x, right = -y; at
          fovy 45 from 1.23 m above the grill it sees 1.36 x 1.02 m. -->

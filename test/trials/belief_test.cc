@@ -229,9 +229,10 @@ TEST(BeliefTest, ABurgerUnderTheFormerHomeBladeIsDetectedFromHome) {
   }
 }
 
-// The detector uses the calibrated camera (the believed world's), not where
-// the camera truly is: a camera truly 1 cm off its calibration moves the
-// detection by about that much.
+// The detector uses the camera as the robot knows it, never where it truly
+// is: the installed calibration refined against the markers as surveyed
+// (the believed world's). A camera truly 1 cm off is found from the
+// markers; markers whose survey is 1 cm off move the detection with them.
 TEST(BeliefTest, TheDetectorDoesNotKnowWhereTheCameraTrulyIs) {
   std::string error;
   sim::ModelPtr truth = sim::LoadModelFromFile(test::KitchenModelPath(), &error);
@@ -249,8 +250,18 @@ TEST(BeliefTest, TheDetectorDoesNotKnowWhereTheCameraTrulyIs) {
   Eigen::Vector3d found;
   std::string message;
   ASSERT_TRUE(MakeCameraLocator("")(truth.get(), data.get(), believed.get(), layout, &found, &message)) << message;
-  // Seen by a camera moved +1 cm in x, the patty appears 1 cm further in -x.
-  EXPECT_NEAR(found.x() - p_b.x(), -0.01, 0.002) << message;
+  EXPECT_THAT(message, HasSubstr("self-calibrated against 4 markers"));
+  EXPECT_NEAR(found.x() - p_b.x(), 0.0, 0.002) << message;
+  EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
+  // Surveyed 1 cm further in +x than they lie, the markers make the camera
+  // look 1 cm further on, and the patty appears 1 cm further in +x.
+  ASSERT_EQ(SurveyedMarkers(believed.get()).size(), 4u);
+  for (int g = 0; g < believed->ngeom; ++g) {
+    const char* name = mj_id2name(believed.get(), mjOBJ_GEOM, g);
+    if (name != nullptr && std::string(name).rfind("marker_", 0) == 0) believed->geom_pos[3 * g] += 0.01;
+  }
+  ASSERT_TRUE(MakeCameraLocator("")(truth.get(), data.get(), believed.get(), layout, &found, &message)) << message;
+  EXPECT_NEAR(found.x() - p_b.x(), 0.01, 0.002) << message;
   EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
 }
 

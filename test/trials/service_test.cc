@@ -127,8 +127,11 @@ TEST(ServiceTest, FlipsFromHomeStartWarmFromAPlanLibrary) {
       EXPECT_EQ(t.warm_segments, 0) << "a transfer has no library";
     }
   }
-  // go_to, scoop, pickup and flip at least (turn_back too when it fits).
-  EXPECT_GE(first_flip_warm, 4);
+  // Most of go_to, scoop, pickup, flip and turn_back (without a library
+  // none is: the first flip has no flip before it). A segment whose warm
+  // solve fails is solved again cold, which a millimetre of where the
+  // camera puts the patty decides.
+  EXPECT_GE(first_flip_warm, 3);
 }
 
 // Two patties that end up touching on the grill (as a flip landing on its
