@@ -47,6 +47,9 @@ int RunDetect(const std::string& model_path, const std::string& camera,
   const Eigen::Vector3d truth_W = BurgerTopCentre(scene);
 
   std::printf("%s\n", result.message.c_str());
+  // The camera here is where it truly is: its self-calibration against the
+  // markers should move it by a fraction of a millimetre.
+  std::printf("camera: %s\n", trials::CalibrateOverhead(frame.image, frame.camera, m).message.c_str());
   std::printf("top-face plane z = %.4f m (grill %.4f m + burger %.4f m)\n",
               options.top_face_height_m, scene.layout.grill_height_m, scene.burger_thickness_m);
   for (std::size_t i = 0; i < result.burgers.size(); ++i) {

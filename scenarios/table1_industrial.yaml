@@ -29,6 +29,10 @@ perturb:
   burger_diameter_m: [0.095, 0.105]
 vision: true
 realism: industrial
-# No expect: yet. In this cell the detector does not yet find the patty
-# reliably, and what the scenario should achieve is still being settled;
-# an expectation is added once it is.
+# A regression gate on the 95 % intervals' lower ends, not the target
+# (95 % flips): 96/100 scoops and 86/100 flips when it was set.
+expect:
+  total:
+    scoop: {min_rate: 0.85, on: lower}
+    pickup: {min_rate: 0.85, on: lower}
+    flip: {min_rate: 0.7, on: lower}
