@@ -63,7 +63,7 @@ nlohmann::json RunFlipTrial(const Scenario& s, const TrialSpec& t, const std::st
   options.planner = ScenarioPlannerOptions(s.planner);
   options.planner_kind = ScenarioPlannerKind(s.planner);
   options.plan_library = std::move(plan_library);
-  if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera);
+  if (s.vision) options.locate_burger = trials::MakeCameraLocator(frames_dir, t.realism.camera, s.camera_markers);
   trials::FrameSaver frames(frames_dir);
   if (!frames_dir.empty()) {
     options.on_segment_end = [&frames](const std::string& seg, const mjModel* m, mjData* d) { frames.Save(seg, m, d); };

@@ -160,6 +160,9 @@ struct Scenario {
   trials::RealismProfile realism = trials::PaperProfile();
   PlannerSpec planner;
   bool vision = true;  ///< plan from the detected pose (flip), not the true one
+  /// The overhead camera re-solves its pose from the kitchen's markers at
+  /// every look (trials/camera_locator.h); false: the installed calibration.
+  bool camera_markers = true;
   std::string model;   ///< MJCF world, resolved path (default: the kitchen)
   /// Flip judge: landing margin in x and y, m (paper: 5 cm).
   double landing_margin_m = 0.05;

@@ -429,6 +429,13 @@ void AddTrialSettings(std::vector<ScenarioField>* t) {
   vision.refusal[kService] = "is for flip; a service robot always locates its patties through the overhead camera";
   t->push_back(vision);
 
+  ScenarioField markers = BoolField("camera_markers", [](auto& s) -> auto& { return s.camera_markers; },
+                                    "the overhead camera re-solves its pose from the kitchen's calibration markers "
+                                    "at every look (false: it keeps its installed calibration)");
+  markers.refusal[kService] = "is for flip and translate; a service robot always self-calibrates its camera";
+  markers.in_json = InJson::kWhenSet;
+  t->push_back(markers);
+
   ScenarioField model = Make("model", FieldKind::kPath, nullptr, "the MJCF world");
   model.default_text = sim::kDefaultModelPath;
   model.read = [](const YAML::Node& n, const std::string& field, Scenario* s) {

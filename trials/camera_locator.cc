@@ -65,7 +65,7 @@ vision::MarkerCalibration CalibrateOverhead(const vision::Image& image, const vi
 
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
                            const sim::KitchenLayout& believed_layout, double burger_thickness_m,
-                           const vision::SensorNoise& noise) {
+                           const vision::SensorNoise& noise, bool self_calibrate) {
   OverheadLook look;
   mj_forward(truth, truth_data);
   sim::RenderResult frame = renderer->Render(truth, truth_data, sim::kOverheadCameraName);
@@ -86,8 +86,13 @@ OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData
   mj_kinematics(believed, calibration.get());
   mj_camlight(believed, calibration.get());
   look.camera = sim::MakeCameraModel(believed, calibration.get(), camera_id, frame.image.width, frame.image.height);
-  look.calibration = CalibrateOverhead(frame.image, look.camera, believed);
-  look.camera = look.calibration.camera;
+  if (self_calibrate) {
+    look.calibration = CalibrateOverhead(frame.image, look.camera, believed);
+    look.camera = look.calibration.camera;
+  } else {
+    look.calibration.camera = look.camera;
+    look.calibration.message = "the installed calibration (camera_markers: false)";
+  }
   const vision::DetectorOptions detector = GrillDetectorOptions(believed_layout, burger_thickness_m);
   look.found = vision::DetectBurgers(frame.image, look.camera, detector);
   look.message = look.found.message + "; " + look.calibration.message;
@@ -96,9 +101,10 @@ OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData
   return look;
 }
 
-BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::SensorNoise& noise) {
+BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::SensorNoise& noise,
+                                bool self_calibrate) {
   const std::string frames = frames_dir;
-  return [frames, noise](const mjModel* truth, mjData* truth_data, const mjModel* believed,
+  return [frames, noise, self_calibrate](const mjModel* truth, mjData* truth_data, const mjModel* believed,
                          const sim::KitchenLayout& believed_layout, Eigen::Vector3d* p_b, std::string* message) {
     sim::RendererResult made = sim::Renderer::Create(truth);
     if (!made.renderer) {
@@ -107,7 +113,7 @@ BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::Sen
     }
     const double thickness = sim::BurgerFromModel(believed).thickness_m;
     const OverheadLook look =
-        LookFromAbove(made.renderer.get(), truth, truth_data, believed, believed_layout, thickness, noise);
+        LookFromAbove(made.renderer.get(), truth, truth_data, believed, believed_layout, thickness, noise, self_calibrate);
     *message = look.message;
     if (!look.ok) return false;
     if (!frames.empty()) {

@@ -40,11 +40,12 @@ vision::MarkerCalibration CalibrateOverhead(const vision::Image& image, const vi
 /// where it truly is, lit and coloured as drawn) with `renderer` (made for
 /// `truth`), adds the sensor's `noise`, and finds the patties with what the
 /// robot believes alone: the calibrated camera (the `believed` world's),
-/// refined against the markers it sees, its grill's top face (`believed_layout`; the region to look in) and a patty
+/// refined against the markers it sees (unless `self_calibrate` is false),
+/// its grill's top face (`believed_layout`; the region to look in) and a patty
 /// of `burger_thickness_m` lying on it.
 OverheadLook LookFromAbove(sim::Renderer* renderer, const mjModel* truth, mjData* truth_data, const mjModel* believed,
                            const sim::KitchenLayout& believed_layout, double burger_thickness_m,
-                           const vision::SensorNoise& noise);
+                           const vision::SensorNoise& noise, bool self_calibrate = true);
 /// The detector's options for a patty of `burger_thickness_m` on the grill
 /// of `layout` (its top face, 2 cm beyond each edge, the region to look in).
 vision::DetectorOptions GrillDetectorOptions(const sim::KitchenLayout& layout, double burger_thickness_m);
@@ -56,6 +57,9 @@ vision::DetectorOptions GrillDetectorOptions(const sim::KitchenLayout& layout, d
 /// image, z from the believed grill height). Writes overhead.png (the noisy
 /// image the detector saw) and detection.png to `frames_dir` unless it is
 /// empty.
-BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::SensorNoise& noise = {});
+/// `self_calibrate` false: the camera keeps its installed calibration (a
+/// cell without markers, or to measure what they do).
+BurgerLocator MakeCameraLocator(const std::string& frames_dir, const vision::SensorNoise& noise = {},
+                                bool self_calibrate = true);
 
 }  // namespace spatula::trials

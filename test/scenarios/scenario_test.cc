@@ -85,6 +85,20 @@ TEST(ScenarioTest, AMisspeltKeyIsNamedWithItsLineAndASuggestion) {
                     HasSubstr("did you mean 'grill_height_m'?")));
 }
 
+TEST(ScenarioTest, TheCameraSelfCalibratesUnlessTold) {
+  std::string error;
+  const std::optional<Scenario> on = ParseScenario(kGood, "good.yaml", &error);
+  ASSERT_TRUE(on) << error;
+  EXPECT_TRUE(on->camera_markers);
+  const std::optional<Scenario> off = ParseScenario(std::string(kGood) + "camera_markers: false\n", "good.yaml", &error);
+  ASSERT_TRUE(off) << error;
+  EXPECT_FALSE(off->camera_markers);
+  // Unset, it leaves the scenario's fingerprint as it was; set, it is a
+  // different experiment.
+  EXPECT_NE(ScenarioFingerprint(*on), ScenarioFingerprint(*off));
+  EXPECT_THAT(ErrorOf(std::string(kGood) + "camera_markers: 2\n"), HasSubstr("camera_markers: expected true or false"));
+}
+
 TEST(ScenarioTest, AWrongTypeIsNamed) {
   EXPECT_THAT(ErrorOf(Replace(kGood, "trials: 3", "trials: three")),
               AllOf(StartsWith("bad.yaml:3:9: trials: expected an integer in [1, 1000]"), HasSubstr("'three'")));
@@ -216,6 +230,8 @@ TEST(ServiceScenarioTest, KeysOfOtherBehavioursAreRefusedBothWays) {
   EXPECT_THAT(ErrorOf(std::string(kService) + "locations: [[0.7, 0, 0.072]]\n"),
               HasSubstr("locations: is for flip; a service scenario lists burgers"));
   EXPECT_THAT(ErrorOf(std::string(kService) + "vision: false\n"), HasSubstr("vision: is for flip"));
+  EXPECT_THAT(ErrorOf(std::string(kService) + "camera_markers: false\n"),
+              HasSubstr("camera_markers: is for flip and translate; a service robot always self-calibrates"));
   EXPECT_THAT(ErrorOf(std::string(kService) + "trial_timeout_s: 10\n"), HasSubstr("shift_timeout_s"));
   EXPECT_THAT(ErrorOf(std::string(kGood) + "shifts: 2\n"),
               StartsWith("bad.yaml:14:9: shifts: is for behavior service; a flip scenario does not take it"));

@@ -253,6 +253,14 @@ TEST(BeliefTest, TheDetectorDoesNotKnowWhereTheCameraTrulyIs) {
   EXPECT_THAT(message, HasSubstr("self-calibrated against 4 markers"));
   EXPECT_NEAR(found.x() - p_b.x(), 0.0, 0.002) << message;
   EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
+  // Without the markers (camera_markers: false) it keeps its installed
+  // calibration: seen by a camera truly +1 cm in x, the patty appears 1 cm
+  // further in -x.
+  ASSERT_TRUE(MakeCameraLocator("", {}, false)(truth.get(), data.get(), believed.get(), layout, &found, &message))
+      << message;
+  EXPECT_THAT(message, HasSubstr("the installed calibration"));
+  EXPECT_NEAR(found.x() - p_b.x(), -0.01, 0.002) << message;
+  EXPECT_NEAR(found.y() - p_b.y(), 0.0, 0.002) << message;
   // Surveyed 1 cm further in +x than they lie, the markers make the camera
   // look 1 cm further on, and the patty appears 1 cm further in +x.
   ASSERT_EQ(SurveyedMarkers(believed.get()).size(), 4u);
