@@ -433,7 +433,11 @@ void AddTrialSettings(std::vector<ScenarioField>* t) {
                                     "the overhead camera re-solves its pose from the kitchen's calibration markers "
                                     "at every look (false: it keeps its installed calibration)");
   markers.refusal[kService] = "is for flip and translate; a service robot always self-calibrates its camera";
+  // In the JSON (and the fingerprint) only when false: older run folders of
+  // the default resume.
+  markers.json = [](const Scenario& s) -> Value { return s.camera_markers ? Value() : Value(Json(false)); };
   markers.in_json = InJson::kWhenSet;
+  markers.default_text = "true";
   t->push_back(markers);
 
   ScenarioField model = Make("model", FieldKind::kPath, nullptr, "the MJCF world");
