@@ -20,3 +20,8 @@ endif()
 # gl_driver_preload.h). Figures: run ./build/release/bench/gl_preload_bench.
 add_executable(gl_preload_bench gl_preload_bench.cc)
 target_link_libraries(gl_preload_bench PRIVATE spatula::sim)
+
+# What the overhead camera's self-calibration against the markers costs a
+# look. Figures: run ./build/release/bench/marker_calibration_bench.
+add_executable(marker_calibration_bench marker_calibration_bench.cc)
+target_link_libraries(marker_calibration_bench PRIVATE spatula::trials)
