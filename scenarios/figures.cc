@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/proportion.h"
+#include "scenarios/json_file.h"
 #include "scenarios/sweep_crossings.h"
 
 namespace spatula::scenarios {
@@ -186,14 +187,8 @@ bool ReadFiguresInput(const std::string& path, FiguresInput* out, std::string* e
   } else {
     out->label = file.stem().string();
   }
-  std::ifstream in(file);
-  if (!in) {
-    *error = file.string() + ": cannot read it (a run folder holds report.json or service.json, a sweep folder sweep.json)";
-    return false;
-  }
-  out->report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (out->report.is_discarded()) {
-    *error = file.string() + ": not valid JSON";
+  if (!ReadJsonFile(file, &out->report, error)) {
+    *error += " (a run folder holds report.json or service.json, a sweep folder sweep.json)";
     return false;
   }
   return true;

@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "scenarios/html_report.h"
+#include "scenarios/json_file.h"
 #include "scenarios/record_compare.h"
 #include "scenarios/replay.h"
 #include "scenarios/run_folder.h"
@@ -208,8 +209,7 @@ int RunScenario(const Scenario& scenario, const std::string& scenario_text, cons
     return 1;
   }
   nlohmann::json report;
-  std::ifstream in(dir / "report.json");
-  report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!ReadJsonFile(dir / "report.json", &report, error)) return 1;
   return WriteRunHtmlReport(dir.string(), report, records, error) ? 0 : 1;
 }
 
