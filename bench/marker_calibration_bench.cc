@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "common/stats.h"
 #include "sim/kitchen.h"
 #include "sim/model_loader.h"
 #include "sim/renderer.h"
@@ -20,11 +21,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
 
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -66,7 +62,7 @@ int main(int argc, char** argv) {
     look_s.push_back(Seconds(t0, t1));
     calibration_s.push_back(Seconds(t1, t2));
   }
-  const double look = Median(look_s), calibration = Median(calibration_s);
+  const double look = Quantile(look_s, 0.5), calibration = Quantile(calibration_s, 0.5);
   std::printf("%d rounds (640 x 480 overhead frame)\n", rounds);
   std::printf("render + detect, median      %8.2f ms\n", 1e3 * look);
   std::printf("self-calibration, median     %8.2f ms (%d of %d took)\n", 1e3 * calibration, calibrated, rounds);

@@ -44,16 +44,16 @@ void PrintTable(const trials::VisionBenchOptions& o, const trials::VisionBenchRe
   row("false detections on empty grills", std::to_string(r.false_on_empty) + " on " + std::to_string(r.empty_images) +
                                              " images");
   row("false detections, all images", std::to_string(r.false_detections));
-  char e[96];
-  std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * r.error_p50_m, 1e3 * r.error_p90_m,
-                1e3 * r.error_p99_m, 1e3 * r.error_max_m);
-  row("error p50/p90/p99/max, mm", e);
-  std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * r.true_camera_p50_m, 1e3 * r.true_camera_p90_m,
-                1e3 * r.true_camera_p99_m, 1e3 * r.true_camera_max_m);
-  row("  with the true camera pose, mm", e);
-  std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * r.installed_camera_p50_m,
-                1e3 * r.installed_camera_p90_m, 1e3 * r.installed_camera_p99_m, 1e3 * r.installed_camera_max_m);
-  row("  with the camera as installed, mm", e);
+  auto errors_mm = [](double p50_m, double p90_m, double p99_m, double max_m) {
+    char e[96];
+    std::snprintf(e, sizeof(e), "%.2f / %.2f / %.2f / %.2f", 1e3 * p50_m, 1e3 * p90_m, 1e3 * p99_m, 1e3 * max_m);
+    return std::string(e);
+  };
+  row("error p50/p90/p99/max, mm", errors_mm(r.error_p50_m, r.error_p90_m, r.error_p99_m, r.error_max_m));
+  row("  with the true camera pose, mm",
+      errors_mm(r.true_camera_p50_m, r.true_camera_p90_m, r.true_camera_p99_m, r.true_camera_max_m));
+  row("  with the camera as installed, mm", errors_mm(r.installed_camera_p50_m, r.installed_camera_p90_m,
+                                                      r.installed_camera_p99_m, r.installed_camera_max_m));
 }
 
 int RunBenchVision(BenchVisionArgs args) {

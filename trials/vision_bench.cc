@@ -199,6 +199,23 @@ void Percentiles(const std::vector<double>& e, double* p50, double* p90, double*
   *max = Quantile(e, 1.0);
 }
 
+// One camera's figures over the patty images: how many it found within
+// found_within_m, and the errors of its nearest detections within
+// false_beyond_m (farther ones are false, not errors).
+struct CameraTally {
+  int found = 0;
+  std::vector<double> errors;
+  void Add(double error_m, const VisionBenchOptions& o) {
+    found += error_m >= 0 && error_m <= o.found_within_m;
+    if (error_m >= 0 && error_m <= o.false_beyond_m) errors.push_back(error_m);
+  }
+};
+
+// Percentiles of errors, m, as the JSON's mm.
+nlohmann::json ErrorsMm(double p50_m, double p90_m, double p99_m, double max_m) {
+  return {{"p50", 1e3 * p50_m}, {"p90", 1e3 * p90_m}, {"p99", 1e3 * p99_m}, {"max", 1e3 * max_m}};
+}
+
 }  // namespace
 
 bool VisionBenchOptions::IsValid(std::string* error) const {
@@ -238,8 +255,8 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
     out.message = made.message;
     return out;
   }
-  int found = 0, found_open = 0, open = 0, found_occluded = 0, face_right = 0, found_own = 0, found_installed = 0;
-  std::vector<double> errors, own_errors, installed_errors;
+  int found_open = 0, open = 0, found_occluded = 0, face_right = 0;
+  CameraTally calibrated, true_camera, installed;
   for (int i = 0; i < o.images; ++i) {
     VisionBenchRecord rec;
     if (!OneImage(&k, made.renderer.get(), o, o.first_seed + i, &rec, &out.message)) return out;
@@ -252,9 +269,9 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
     } else {
       ++out.patty_images;
       const bool hit = rec.error_m >= 0 && rec.error_m <= o.found_within_m;
-      found += hit;
-      found_own += rec.error_true_camera_m >= 0 && rec.error_true_camera_m <= o.found_within_m;
-      found_installed += rec.error_installed_camera_m >= 0 && rec.error_installed_camera_m <= o.found_within_m;
+      calibrated.Add(rec.error_m, o);
+      true_camera.Add(rec.error_true_camera_m, o);
+      installed.Add(rec.error_installed_camera_m, o);
       face_right += hit && rec.face_right;
       if (rec.kind == "occluded") {
         ++out.occluded_images;
@@ -263,27 +280,20 @@ VisionBenchResult RunVisionBench(const VisionBenchOptions& o) {
         ++open;
         found_open += hit;
       }
-      if (rec.error_m >= 0 && rec.error_m <= o.false_beyond_m) errors.push_back(rec.error_m);
-      if (rec.error_true_camera_m >= 0 && rec.error_true_camera_m <= o.false_beyond_m) {
-        own_errors.push_back(rec.error_true_camera_m);
-      }
-      if (rec.error_installed_camera_m >= 0 && rec.error_installed_camera_m <= o.false_beyond_m) {
-        installed_errors.push_back(rec.error_installed_camera_m);
-      }
     }
     if (o.keep_records) out.records.push_back(rec);
   }
-  out.detected = WilsonInterval(found, out.patty_images);
+  out.detected = WilsonInterval(calibrated.found, out.patty_images);
   out.detected_open = WilsonInterval(found_open, open);
   out.detected_occluded = WilsonInterval(found_occluded, out.occluded_images);
-  out.face_right = WilsonInterval(face_right, found);
-  out.detected_true_camera = WilsonInterval(found_own, out.patty_images);
-  out.detected_installed_camera = WilsonInterval(found_installed, out.patty_images);
-  Percentiles(installed_errors, &out.installed_camera_p50_m, &out.installed_camera_p90_m,
-              &out.installed_camera_p99_m, &out.installed_camera_max_m);
-  Percentiles(errors, &out.error_p50_m, &out.error_p90_m, &out.error_p99_m, &out.error_max_m);
-  Percentiles(own_errors, &out.true_camera_p50_m, &out.true_camera_p90_m, &out.true_camera_p99_m,
+  out.face_right = WilsonInterval(face_right, calibrated.found);
+  out.detected_true_camera = WilsonInterval(true_camera.found, out.patty_images);
+  out.detected_installed_camera = WilsonInterval(installed.found, out.patty_images);
+  Percentiles(calibrated.errors, &out.error_p50_m, &out.error_p90_m, &out.error_p99_m, &out.error_max_m);
+  Percentiles(true_camera.errors, &out.true_camera_p50_m, &out.true_camera_p90_m, &out.true_camera_p99_m,
               &out.true_camera_max_m);
+  Percentiles(installed.errors, &out.installed_camera_p50_m, &out.installed_camera_p90_m,
+              &out.installed_camera_p99_m, &out.installed_camera_max_m);
   out.seconds = watch.ElapsedS();
   out.ok = true;
   return out;
@@ -319,15 +329,11 @@ nlohmann::json VisionBenchToJson(const VisionBenchOptions& o, const VisionBenchR
       {"false_detections_on_empty", r.false_on_empty},
       {"false_detections_per_empty_image",
        r.empty_images > 0 ? nlohmann::json(static_cast<double>(r.false_on_empty) / r.empty_images) : nlohmann::json()},
-      {"position_error_mm",
-       {{"p50", 1e3 * r.error_p50_m}, {"p90", 1e3 * r.error_p90_m}, {"p99", 1e3 * r.error_p99_m},
-        {"max", 1e3 * r.error_max_m}}},
+      {"position_error_mm", ErrorsMm(r.error_p50_m, r.error_p90_m, r.error_p99_m, r.error_max_m)},
       {"position_error_true_camera_mm",
-       {{"p50", 1e3 * r.true_camera_p50_m}, {"p90", 1e3 * r.true_camera_p90_m}, {"p99", 1e3 * r.true_camera_p99_m},
-        {"max", 1e3 * r.true_camera_max_m}}},
-      {"position_error_installed_camera_mm",
-       {{"p50", 1e3 * r.installed_camera_p50_m}, {"p90", 1e3 * r.installed_camera_p90_m},
-        {"p99", 1e3 * r.installed_camera_p99_m}, {"max", 1e3 * r.installed_camera_max_m}}},
+       ErrorsMm(r.true_camera_p50_m, r.true_camera_p90_m, r.true_camera_p99_m, r.true_camera_max_m)},
+      {"position_error_installed_camera_mm", ErrorsMm(r.installed_camera_p50_m, r.installed_camera_p90_m,
+                                                      r.installed_camera_p99_m, r.installed_camera_max_m)},
       {"seconds", r.seconds}};
   if (!r.records.empty()) {
     nlohmann::json recs = nlohmann::json::array();
